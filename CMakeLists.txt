@@ -1,0 +1,41 @@
+# facet: a 3D rendering runtime for constrained devices.
+# Libraries: facet::runtime (platform-free core), facet::null, facet::soft (software
+# scanline renderer), facet::png (headless PNG display). Apps, tests and benchmarks on top.
+cmake_minimum_required(VERSION 3.25)
+project(facet VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FACET_FIXED_POINT "Make facet::real a Q16.16 fixed-point type instead of float" OFF)
+option(FACET_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(FACET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FACET_WITH_PNG "Build the PNG writer (libpng)" ON)
+option(FACET_BUILD_APPS "Build facet-render, facet-bench and the examples" ON)
+option(FACET_BUILD_TESTS "Build the test suite" ON)
+option(FACET_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+
+include(GNUInstallDirs)
+include(cmake/FacetCompileOptions.cmake)
+
+find_package(glm REQUIRED)
+if(FACET_WITH_PNG)
+  find_package(PNG REQUIRED)
+endif()
+
+add_subdirectory(runtime)
+add_subdirectory(backends)
+if(FACET_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(FACET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FACET_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/FacetInstall.cmake)

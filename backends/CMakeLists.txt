@@ -1,0 +1,5 @@
+add_subdirectory(null)
+add_subdirectory(soft)
+if(FACET_WITH_PNG)
+  add_subdirectory(display/png)
+endif()

@@ -1,0 +1,65 @@
+// facet::null: a backend that records what it is given and draws nothing. The
+// front end's tests run on it, and it shows the backend contract at a glance:
+// resource pools, frame brackets, and the flat draw records a renderer receives.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "runtime/core/handle_pool.h"
+#include "runtime/render/backend.h"
+
+namespace facet {
+
+struct NullBackendDesc {
+  std::uint32_t max_meshes = 256;
+  std::uint32_t max_textures = 256;
+  std::uint32_t max_materials = 256;
+  std::uint32_t max_recorded_draws = 4096;  // draws beyond this are counted, not recorded
+};
+
+class NullBackend final : public Backend {
+ public:
+  struct MeshInfo {
+    std::uint32_t vertex_count = 0;
+    std::uint32_t index_count = 0;
+  };
+
+  explicit NullBackend(const NullBackendDesc& desc = {});
+  const char* name() const override { return "null"; }
+
+  Result<MeshHandle> create_mesh(const MeshDesc& desc) override;
+  void destroy_mesh(MeshHandle mesh) override;
+  Result<TextureHandle> create_texture(const TextureDesc& desc) override;
+  void destroy_texture(TextureHandle texture) override;
+  Result<MaterialHandle> create_material(const MaterialDesc& desc) override;
+  void destroy_material(MaterialHandle material) override;
+
+  Status begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
+  void draw(const DrawDesc& draw) override;
+  Status end_frame() override;
+  BackendStats stats() const override { return stats_; }
+
+  // What the last frame received, for tests.
+  const std::vector<DrawDesc>& recorded_draws() const { return draws_; }
+  const FrameDesc& recorded_frame() const { return frame_; }
+  const RenderTarget& recorded_target() const { return target_; }
+  std::uint32_t frames_ended() const { return frames_ended_; }
+  std::uint32_t live_meshes() const { return meshes_.size(); }
+  std::uint32_t live_textures() const { return textures_.size(); }
+  std::uint32_t live_materials() const { return materials_.size(); }
+
+ private:
+  HandlePool<MeshInfo> meshes_;
+  HandlePool<TextureDesc> textures_;
+  HandlePool<MaterialDesc> materials_;
+  std::vector<DrawDesc> draws_;
+  std::uint32_t max_recorded_draws_;
+  FrameDesc frame_;
+  RenderTarget target_;
+  BackendStats stats_;
+  bool in_frame_ = false;
+  std::uint32_t frames_ended_ = 0;
+};
+
+}  // namespace facet

@@ -1,0 +1,13 @@
+# facet::soft: the software scanline renderer.
+add_library(facet_soft
+  clipper.cpp
+  snap.cpp
+  soft_backend.cpp
+  soft_mesh.cpp
+  span_rasterizer.cpp
+  triangle_setup.cpp
+  vertex_stage.cpp)
+add_library(facet::soft ALIAS facet_soft)
+set_target_properties(facet_soft PROPERTIES EXPORT_NAME soft OUTPUT_NAME facet_soft)
+facet_target_options(facet_soft)
+target_link_libraries(facet_soft PUBLIC facet::runtime)

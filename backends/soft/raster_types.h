@@ -1,0 +1,47 @@
+// The records that travel through the software pipeline (book 4.1's stages):
+//   ClipVertex   per vertex, facet::real: clip-space position and varyings
+//   ScreenVertex per vertex after snapping: all integer from here on
+// and the integer formats they use. ARCHITECTURE.md lists the same table.
+#pragma once
+
+#include <cstdint>
+
+#include "runtime/math/real.h"
+
+namespace facet::soft {
+
+// Varyings interpolated per pixel: linear rgba colour, then texture uv.
+constexpr int varying_r = 0, varying_g = 1, varying_b = 2, varying_a = 3, varying_u = 4, varying_v = 5;
+constexpr int max_varyings = 6;
+
+struct ClipVertex {
+  rvec4 position;               // clip space, OpenGL conventions
+  real varyings[max_varyings];  // colour in [0, 1], uv in texture units
+};
+
+// Sub-pixel precision of snapped coordinates: 28.4 fixed point, so a vertex lands
+// on a 1/16-pixel grid. Pixel centres are at half-integers: pixel (px, py) is
+// sampled at (16 px + 8, 16 py + 8).
+constexpr int subpixel_bits = 4;
+constexpr std::int32_t subpixel_one = 1 << subpixel_bits;
+
+// Snapped coordinates stay within +-2^18 sub-pixels (16384 pixels): clipping
+// against the guard band guarantees it, and it keeps edge functions within 2^38.
+constexpr std::int32_t max_screen_pixels = 1 << 14;
+
+// Varyings after snapping: signed 16.16 fixed point (colour scaled to 0..255).
+constexpr int varying_frac_bits = 16;
+
+struct ScreenVertex {
+  std::int32_t x = 0, y = 0;  // 28.4, logical image coordinates, row 0 at the top
+  std::uint32_t z = 0;        // depth, unsigned 0.32: 0 = near plane, 2^32-1 = far plane
+  std::int32_t varyings[max_varyings] = {};
+};
+
+// Perspective weights: q_i = w_min / w_i of a triangle's vertices, unsigned 0.16
+// (the largest is exactly 1.0 = 2^16). Normalising by the triangle's nearest
+// vertex keeps 1/w inside a fixed range whatever the scene's scale (Q16.16 could
+// not hold 1/w for both w = 0.01 and w = 1000).
+constexpr int perspective_bits = 16;
+
+}  // namespace facet::soft

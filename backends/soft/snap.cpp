@@ -1,0 +1,95 @@
+#include "backends/soft/snap.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace facet::soft {
+namespace {
+
+constexpr std::int64_t depth_one = std::int64_t(1) << 32;
+
+std::uint32_t clamp_depth(std::int64_t z) { return std::uint32_t(std::clamp<std::int64_t>(z, 0, depth_one - 1)); }
+
+#if FACET_FIXED_POINT
+// Division rounding to nearest, ties towards +infinity, for a positive divisor.
+std::int64_t div_round(std::int64_t n, std::int64_t d) {
+  const std::int64_t num = 2 * n + d;
+  const std::int64_t den = 2 * d;
+  const std::int64_t q = num / den;
+  return (num % den != 0 && num < 0) ? q - 1 : q;  // floor division
+}
+
+// All raw Q16.16 integers: x/w is formed as one 64-bit division per coordinate.
+ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
+  const std::int64_t w = v.position.w.raw();
+  ScreenVertex s;
+  const std::int64_t half_w = std::int64_t(vp.width) * (subpixel_one / 2);
+  const std::int64_t half_h = std::int64_t(vp.height) * (subpixel_one / 2);
+  s.x = std::int32_t(vp.x * subpixel_one + half_w + div_round(v.position.x.raw() * half_w, w));
+  s.y = std::int32_t(vp.y * subpixel_one + half_h - div_round(v.position.y.raw() * half_h, w));
+  s.z = clamp_depth((std::int64_t(1) << 31) + div_round(std::int64_t(v.position.z.raw()) * (std::int64_t(1) << 31), w));
+  for (int i = 0; i < varying_u; ++i) s.varyings[i] = v.varyings[i].raw() * 255;
+  for (int i = varying_u; i < max_varyings; ++i) s.varyings[i] = v.varyings[i].raw();
+  return s;
+}
+
+std::uint32_t perspective_weight(real w_min, real w) {
+  const std::int64_t q = (std::int64_t(w_min.raw()) << perspective_bits) / w.raw();
+  return std::uint32_t(std::clamp<std::int64_t>(q, 1, std::int64_t(1) << perspective_bits));
+}
+#else
+// Double precision for the divide and the depth, so that a float build's depth
+// keeps more than float's 24 bits; rounding is explicit and deterministic.
+std::int64_t round_to_int(double v) { return std::int64_t(std::floor(v + 0.5)); }
+
+ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
+  const double w = v.position.w;
+  const double half_w = double(vp.width) * (subpixel_one / 2);
+  const double half_h = double(vp.height) * (subpixel_one / 2);
+  ScreenVertex s;
+  s.x = std::int32_t(vp.x * subpixel_one + round_to_int(half_w + double(v.position.x) / w * half_w));
+  s.y = std::int32_t(vp.y * subpixel_one + round_to_int(half_h - double(v.position.y) / w * half_h));
+  s.z = clamp_depth(round_to_int((double(v.position.z) / w + 1.0) * 2147483648.0));
+  for (int i = 0; i < varying_u; ++i) s.varyings[i] = std::int32_t(round_to_int(double(v.varyings[i]) * 255.0 * 65536.0));
+  for (int i = varying_u; i < max_varyings; ++i)
+    s.varyings[i] = std::int32_t(std::clamp(round_to_int(double(v.varyings[i]) * 65536.0),
+                                            std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
+  return s;
+}
+
+std::uint32_t perspective_weight(real w_min, real w) {
+  const std::int64_t q = round_to_int(double(w_min) / double(w) * double(1 << perspective_bits));
+  return std::uint32_t(std::clamp<std::int64_t>(q, 1, std::int64_t(1) << perspective_bits));
+}
+#endif
+
+}  // namespace
+
+void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out) {
+  real w_min = in[0].position.w;
+  for (int i = 1; i < count; ++i) w_min = std::min(w_min, in[i].position.w);
+  for (int i = 0; i < count; ++i) {
+    out[i].screen = snap_vertex(in[i], viewport);
+    out[i].q = perspective_weight(w_min, in[i].position.w);
+  }
+}
+
+}  // namespace facet::soft
+
+namespace facet::soft {
+namespace {
+
+std::uint8_t snap_channel(real v) {
+#if FACET_FIXED_POINT
+  const std::int64_t c = (std::int64_t(v.raw()) * 255 + (1 << 15)) >> 16;
+#else
+  const auto c = std::int64_t(std::floor(double(v) * 255.0 + 0.5));
+#endif
+  return std::uint8_t(std::clamp<std::int64_t>(c, 0, 255));
+}
+
+}  // namespace
+
+Rgba8 snap_color(const rvec4& c) { return {snap_channel(c.x), snap_channel(c.y), snap_channel(c.z), snap_channel(c.w)}; }
+
+}  // namespace facet::soft

@@ -1,0 +1,33 @@
+// Snapping: the step from facet::real to integers. A clipped polygon's vertices
+// are divided by w, mapped to the viewport and rounded to the 28.4 sub-pixel grid;
+// depth becomes unsigned 0.32, varyings 16.16, and 1/w a per-polygon weight
+// (raster_types.h). Everything after this is integer in every build.
+#pragma once
+
+#include "backends/soft/raster_types.h"
+#include "runtime/render/target.h"
+
+namespace facet::soft {
+
+struct SnapViewport {
+  std::int32_t x = 0, y = 0, width = 1, height = 1;  // logical pixels
+};
+
+// Perspective weight of a vertex for the polygon it belongs to (see raster_types.h).
+struct SnappedVertex {
+  ScreenVertex screen;
+  std::uint32_t q = 0;  // w_min / w, unsigned 0.16, in [1, 2^16]
+};
+
+// Snaps count vertices of one clipped polygon (all with w > 0, which clipping
+// against the near plane guarantees).
+void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out);
+
+}  // namespace facet::soft
+
+namespace facet::soft {
+
+// A colour in [0, 1] as 8-bit channels, rounded to nearest (for flat shading).
+Rgba8 snap_color(const rvec4& c);
+
+}  // namespace facet::soft

@@ -1,0 +1,241 @@
+#include "backends/soft/soft_backend.h"
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include "backends/soft/clipper.h"
+#include "backends/soft/snap.h"
+#include "backends/soft/soft_mesh.h"
+#include "backends/soft/span_rasterizer.h"
+#include "backends/soft/triangle_setup.h"
+#include "backends/soft/vertex_stage.h"
+#include "runtime/core/check.h"
+#include "runtime/core/handle_pool.h"
+#include "runtime/render/validate.h"
+
+namespace facet::soft {
+namespace {
+
+struct SoftTexture {
+  std::uint32_t width = 0, height = 0;
+  std::vector<Rgba8> texels;
+};
+
+std::uint32_t or_default(std::uint32_t v) { return v ? v : 256; }
+
+Rect intersect(const Rect& a, const Rect& b) {
+  const std::int32_t x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+  const std::int32_t x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
+  return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+// Half-extent of the guard band in NDC units: as wide as keeps every snapped
+// coordinate within +-max_screen_pixels (raster_types.h), and at most 16
+// viewports, so that guard * w stays representable in Q16.16.
+real guard_band(const SnapViewport& vp) {
+  const std::int32_t largest = std::max(vp.width, vp.height);
+  const std::int32_t guard = std::clamp(max_screen_pixels / largest - 1, 1, 16);
+  return real(guard);
+}
+
+}  // namespace
+
+struct SoftBackend::State {
+  HandlePool<SoftMesh> meshes;
+  HandlePool<SoftTexture> textures;
+  HandlePool<MaterialDesc> materials;
+
+  // Scratch sized when meshes are created, never per frame.
+  std::vector<ClipVertex> clip_vertices;
+  std::vector<std::uint8_t> outcodes;
+  std::vector<std::uint8_t> own_depth;  // grows on the first frame of a larger target
+
+  bool in_frame = false;
+  CameraDesc camera;
+  FrameLights lights;
+  RasterTarget target;
+  SnapViewport viewport;
+  real guard = real(1);
+  BackendStats stats;
+
+  explicit State(const SoftBackendDesc& d)
+      : meshes(or_default(d.max_meshes)), textures(or_default(d.max_textures)),
+        materials(or_default(d.max_materials)) {}
+
+  void draw_triangle(const ClipVertex* const v[3], const std::uint8_t codes[3], const RasterState& raster,
+                     CullMode cull);
+  void raster_polygon(const ClipVertex* poly, int count, const RasterState& raster, CullMode cull);
+};
+
+SoftBackend::SoftBackend(const SoftBackendDesc& desc) : state_(std::make_unique<State>(desc)) {}
+SoftBackend::~SoftBackend() = default;
+
+Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
+  if (Status s = validate_mesh_desc(desc); !s) return s.error();
+  Result<SoftMesh> mesh = make_soft_mesh(desc);
+  if (!mesh) return mesh.error();
+  const std::uint32_t vertices = mesh->vertex_count();
+  Result<std::uint32_t> id = state_->meshes.insert(std::move(*mesh));
+  if (!id) return id.error();
+  if (state_->clip_vertices.size() < vertices) {
+    state_->clip_vertices.resize(vertices);
+    state_->outcodes.resize(vertices);
+  }
+  return MeshHandle{*id};
+}
+
+void SoftBackend::destroy_mesh(MeshHandle mesh) {
+  FACET_CHECK(state_->meshes.erase(mesh.id), "destroy_mesh: not a live mesh handle");
+}
+
+Result<TextureHandle> SoftBackend::create_texture(const TextureDesc& desc) {
+  if (Status s = validate_texture_desc(desc); !s) return s.error();
+  SoftTexture t{desc.width, desc.height, std::vector<Rgba8>(std::size_t(desc.width) * desc.height)};
+  std::memcpy(t.texels.data(), desc.pixels, t.texels.size() * sizeof(Rgba8));
+  Result<std::uint32_t> id = state_->textures.insert(std::move(t));
+  if (!id) return id.error();
+  return TextureHandle{*id};
+}
+
+void SoftBackend::destroy_texture(TextureHandle texture) {
+  FACET_CHECK(state_->textures.erase(texture.id), "destroy_texture: not a live texture handle");
+}
+
+Result<MaterialHandle> SoftBackend::create_material(const MaterialDesc& desc) {
+  if (desc.base_color_texture && !state_->textures.get(desc.base_color_texture.id))
+    return make_error(ErrorCode::invalid_handle, "material: base_color_texture is not a live texture");
+  Result<std::uint32_t> id = state_->materials.insert(desc);
+  if (!id) return id.error();
+  return MaterialHandle{*id};
+}
+
+void SoftBackend::destroy_material(MaterialHandle material) {
+  FACET_CHECK(state_->materials.erase(material.id), "destroy_material: not a live material handle");
+}
+
+Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& frame) {
+  FACET_CHECK(!state_->in_frame, "begin_frame: the previous frame was not ended");
+  if (Status s = validate_render_target(target); !s) return s;
+  State& st = *state_;
+  const ColorSurface& c = target.color;
+  const int bpp = bytes_per_pixel(c.format);
+  const Rect surface{target.origin_x, target.origin_y, c.width, c.height};
+  const Rect viewport = target.viewport.empty() ? surface : target.viewport;
+  const Rect scissored = target.scissor.empty() ? surface : intersect(surface, target.scissor);
+
+  RasterTarget& rt = st.target;
+  rt.color = static_cast<std::uint8_t*>(c.pixels);
+  rt.color_stride = c.stride_bytes ? c.stride_bytes : c.width * bpp;
+  rt.format = c.format;
+  rt.depth_format = target.depth.format;
+  const int depth_bytes = target.depth.format == DepthFormat::d16 ? 2 : 4;
+  if (target.depth.pixels) {
+    rt.depth = static_cast<std::uint8_t*>(target.depth.pixels);
+    rt.depth_stride = target.depth.stride_bytes ? target.depth.stride_bytes : c.width * depth_bytes;
+  } else {
+    const std::size_t needed = std::size_t(c.width) * c.height * depth_bytes;
+    if (st.own_depth.size() < needed) st.own_depth.resize(needed);
+    rt.depth = st.own_depth.data();
+    rt.depth_stride = c.width * depth_bytes;
+  }
+  rt.origin_x = target.origin_x;
+  rt.origin_y = target.origin_y;
+  rt.bounds = intersect(scissored, viewport);
+  rt.dither = target.dither && (c.format == PixelFormat::rgb565 || c.format == PixelFormat::bgr565 ||
+                                c.format == PixelFormat::rgb565_be);
+
+  st.viewport = {viewport.x, viewport.y, viewport.width, viewport.height};
+  st.guard = guard_band(st.viewport);
+  st.camera = frame.camera;
+  st.lights = prepare_lights(frame.lights, frame.camera.view);
+  st.stats = {};
+  st.in_frame = true;
+
+  // Clears cover the scissor, not the viewport, as in GL.
+  for (std::int32_t y = scissored.y; y < scissored.y + scissored.height; ++y) {
+    const std::int32_t sy = y - target.origin_y;
+    const std::int32_t sx = scissored.x - target.origin_x;
+    if (frame.clear.color) {
+      std::uint8_t* row = rt.color + std::int64_t(sy) * rt.color_stride + std::int64_t(sx) * bpp;
+      for (std::int32_t i = 0; i < scissored.width; ++i) encode_pixel(c.format, frame.clear.color_value, row + i * bpp);
+    }
+    if (frame.clear.depth) {
+      std::uint8_t* row = rt.depth + std::int64_t(sy) * rt.depth_stride + std::int64_t(sx) * depth_bytes;
+      std::memset(row, 0xFF, std::size_t(scissored.width) * depth_bytes);
+    }
+  }
+  return {};
+}
+
+void SoftBackend::State::raster_polygon(const ClipVertex* poly, int count, const RasterState& raster, CullMode cull) {
+  SnappedVertex snapped[max_clip_vertices];
+  snap_polygon(poly, count, viewport, snapped);
+  for (int k = 1; k + 1 < count; ++k) {
+    TriangleSetup tri;
+    if (!setup_triangle(snapped[0], snapped[k], snapped[k + 1], cull, tri)) continue;
+    ++stats.triangles_rasterized;
+    stats.pixels_written += rasterize_triangle(tri, raster, target);
+  }
+}
+
+void SoftBackend::State::draw_triangle(const ClipVertex* const v[3], const std::uint8_t codes[3],
+                                       const RasterState& raster, CullMode cull) {
+  if (codes[0] & codes[1] & codes[2]) return;  // entirely outside one plane
+  if (!(codes[0] | codes[1] | codes[2])) {
+    const ClipVertex poly[3] = {*v[0], *v[1], *v[2]};
+    raster_polygon(poly, 3, raster, cull);
+    return;
+  }
+  ClipVertex clipped[max_clip_vertices];
+  const int count = clip_triangle(v, codes, guard, clipped);
+  if (count >= 3) raster_polygon(clipped, count, raster, cull);
+}
+
+void SoftBackend::draw(const DrawDesc& draw) {
+  State& st = *state_;
+  FACET_CHECK(st.in_frame, "draw: outside begin_frame/end_frame");
+  const SoftMesh* mesh = st.meshes.get(draw.mesh.id);
+  FACET_CHECK(mesh, "draw: not a live mesh handle");
+  const MaterialDesc* material = st.materials.get(draw.material.id);
+  FACET_CHECK(material, "draw: not a live material handle");
+  const std::uint32_t count = resolved_index_count(draw, mesh->index_count);
+  FACET_CHECK(draw.first_index <= mesh->index_count && count <= mesh->index_count - draw.first_index,
+              "draw: index range outside the mesh");
+  FACET_CHECK(count % 3 == 0 && draw.first_index % 3 == 0, "draw: index range is not whole triangles");
+
+  const DrawTransform t = prepare_draw(st.camera, draw.model, *material);
+  const bool flat = material->shading == Shading::flat || (t.lit && mesh->normals.empty());
+  transform_vertices(*mesh, t, st.lights, flat, st.clip_vertices.data());
+  for (std::uint32_t v = 0; v < mesh->vertex_count(); ++v)
+    st.outcodes[v] = clip_outcode(st.clip_vertices[v].position, st.guard);
+
+  RasterState raster;
+  raster.depth_test = material->depth_test;
+  raster.depth_write = material->depth_write;
+  raster.depth_compare = material->depth_compare;
+  raster.flat = flat;
+  ++st.stats.draws;
+  st.stats.triangles_submitted += count / 3;
+  const rvec4 white(real(1), real(1), real(1), real(1));
+  for (std::uint32_t i = draw.first_index; i < draw.first_index + count; i += 3) {
+    const std::uint32_t idx[3] = {mesh->index(i), mesh->index(i + 1), mesh->index(i + 2)};
+    const ClipVertex* v[3] = {&st.clip_vertices[idx[0]], &st.clip_vertices[idx[1]], &st.clip_vertices[idx[2]]};
+    const std::uint8_t codes[3] = {st.outcodes[idx[0]], st.outcodes[idx[1]], st.outcodes[idx[2]]};
+    if (flat) {
+      const rvec4& base = mesh->colors.empty() ? white : mesh->colors[idx[0]];
+      raster.flat_color = snap_color(light_color(t, st.lights, mesh->face_normals[i / 3], base));
+    }
+    st.draw_triangle(v, codes, raster, material->cull);
+  }
+}
+
+Status SoftBackend::end_frame() {
+  FACET_CHECK(state_->in_frame, "end_frame: no frame begun");
+  state_->in_frame = false;
+  return {};
+}
+
+BackendStats SoftBackend::stats() const { return state_->stats; }
+
+}  // namespace facet::soft

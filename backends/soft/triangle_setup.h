@@ -1,0 +1,46 @@
+// Triangle setup in integer arithmetic (book 4.2.5's scanline fill, made exact):
+// edge functions over the 28.4 sub-pixel grid, the winding for face culling, the
+// top-left fill rule, and the reciprocal of the area that turns edge functions
+// into barycentric weights.
+//
+// Conventions (ARCHITECTURE.md): image coordinates, x right, y down. A triangle
+// that is counter-clockwise in NDC (front-facing, as in glTF and GL) is clockwise
+// on the screen and has a positive signed area here. Edge functions are positive
+// inside. A pixel centre exactly on an edge belongs to the triangle only if the
+// edge is a top edge (horizontal, the triangle below it) or a left edge (the
+// Direct3D 10 rule), so triangles sharing an edge cover each pixel exactly once.
+#pragma once
+
+#include <cstdint>
+
+#include "backends/soft/snap.h"
+#include "runtime/render/backend.h"
+
+namespace facet::soft {
+
+// E(X, Y) = a X + b Y + c over sub-pixel coordinates; |E| < 2^40 in range.
+struct EdgeFunction {
+  std::int64_t a = 0, b = 0, c = 0;
+  bool top_left = false;
+  std::int64_t at(std::int64_t x, std::int64_t y) const { return a * x + b * y + c; }
+};
+
+// Barycentric weights are unsigned 0.28 fixed point.
+constexpr int barycentric_bits = 28;
+
+struct TriangleSetup {
+  SnappedVertex v[3];    // in clockwise screen order (positive area)
+  EdgeFunction edge[3];  // edge[i] is opposite v[i]: zero on it, area2 at v[i]
+  std::int64_t area2 = 0;
+  std::uint64_t inv_area = 0;  // 2^(28 + 32) / area2, so b_i = (E_i * inv_area) >> 32
+  std::int32_t min_x = 0, max_x = 0, min_y = 0, max_y = 0;  // covered pixel bounds (inclusive), unclipped
+  bool perspective = false;  // false when every q is equal: barycentrics need no correction
+};
+
+// Sets up v0 v1 v2 in their given order. Returns false when the triangle is
+// degenerate (zero area) or culled; a back-facing triangle drawn with
+// CullMode::none is reordered to positive area.
+bool setup_triangle(const SnappedVertex& v0, const SnappedVertex& v1, const SnappedVertex& v2, CullMode cull,
+                    TriangleSetup& out);
+
+}  // namespace facet::soft

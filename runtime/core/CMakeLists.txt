@@ -1,0 +1,1 @@
+target_sources(facet_runtime PRIVATE error.cpp check.cpp)

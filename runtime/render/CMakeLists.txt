@@ -1,0 +1,1 @@
+target_sources(facet_runtime PRIVATE image.cpp pixel_format.cpp validate.cpp)

@@ -1,0 +1,137 @@
+// The backend contract: the one interface between the render front end and every
+// renderer (null, soft, later gles2). Resources are described by plain structs whose
+// zero value is valid (sokol style), uploaded once, and released explicitly. A frame
+// is begin_frame(target, frame) ... draw(...) ... end_frame(). Backends see only
+// these records, never the scene graph.
+//
+// Failures the caller cannot prevent (memory, a budget, an unusable target) come back
+// as Status/Result. Using a destroyed handle or an index range outside its mesh is a
+// caller's bug and goes to FACET_CHECK.
+#pragma once
+
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "runtime/core/error.h"
+#include "runtime/render/handles.h"
+#include "runtime/render/target.h"
+
+namespace facet {
+
+// ---- resources ------------------------------------------------------------
+
+// Vertex data is copied (and converted to facet::real) at creation; the pointers
+// need only live for the call. Triangles are counter-clockwise when front-facing,
+// as in glTF and OpenGL.
+struct MeshDesc {
+  const float* positions = nullptr;  // xyz per vertex; required
+  const float* normals = nullptr;    // xyz per vertex; optional (lighting needs them)
+  const float* colors = nullptr;     // linear rgba per vertex; optional (white)
+  const float* texcoords = nullptr;  // uv per vertex; optional
+  std::uint32_t vertex_count = 0;
+  const std::uint16_t* indices16 = nullptr;  // at most one of indices16/indices32;
+  const std::uint32_t* indices32 = nullptr;  // neither: vertices 0, 1, 2, ... in order
+  std::uint32_t index_count = 0;             // a multiple of 3 (triangle lists)
+  const char* label = nullptr;               // named in error messages
+};
+
+enum class TextureFormat : std::uint8_t { rgba8 = 0 };
+
+struct TextureDesc {
+  const void* pixels = nullptr;  // rows top to bottom; texcoord (0,0) is the first texel
+  std::uint32_t width = 0, height = 0;
+  TextureFormat format = TextureFormat::rgba8;
+  const char* label = nullptr;
+};
+
+enum class CullMode : std::uint8_t { back = 0, none, front };
+enum class CompareFunc : std::uint8_t { less = 0, lequal, equal, gequal, greater, notequal, always, never };
+enum class Shading : std::uint8_t {
+  gouraud = 0,  // colour computed per vertex, interpolated per pixel
+  flat,         // one colour per triangle, lit with the face normal
+};
+
+struct MaterialDesc {
+  glm::vec4 base_color = {1, 1, 1, 1};  // linear rgba, multiplies vertex colours
+  Shading shading = Shading::gouraud;
+  bool unlit = false;  // true: base colour x vertex colour, no lights
+  CullMode cull = CullMode::back;
+  CompareFunc depth_compare = CompareFunc::less;
+  bool depth_test = true;
+  bool depth_write = true;
+  TextureHandle base_color_texture;  // optional
+  const char* label = nullptr;
+};
+
+// ---- frames ---------------------------------------------------------------
+
+struct CameraDesc {
+  glm::mat4 view = glm::mat4(1.0f);        // world -> view (right-handed, looking down -Z)
+  glm::mat4 projection = glm::mat4(1.0f);  // view -> clip, OpenGL conventions (NDC z in [-1,1])
+};
+
+enum class LightType : std::uint8_t { directional = 0, ambient };
+
+struct LightDesc {
+  LightType type = LightType::directional;
+  glm::vec3 color = {1, 1, 1};       // linear, already multiplied by intensity
+  glm::vec3 direction = {0, 0, -1};  // world space, the direction the light travels
+};
+
+constexpr std::uint32_t max_lights = 8;
+
+struct LightSet {
+  LightDesc lights[max_lights];
+  std::uint32_t count = 0;
+};
+
+struct ClearDesc {
+  bool color = true;
+  Rgba8 color_value = {0, 0, 0, 0xFF};  // in the target's encoding, written unchanged
+  bool depth = true;
+};
+
+struct FrameDesc {
+  ClearDesc clear;
+  CameraDesc camera;
+  LightSet lights;
+};
+
+struct DrawDesc {
+  MeshHandle mesh;
+  std::uint32_t first_index = 0;
+  std::uint32_t index_count = 0;  // 0: to the end of the mesh
+  MaterialHandle material;
+  glm::mat4 model = glm::mat4(1.0f);  // object -> world
+};
+
+struct BackendStats {
+  std::uint64_t draws = 0;
+  std::uint64_t triangles_submitted = 0;
+  std::uint64_t triangles_rasterized = 0;  // after culling and clipping
+  std::uint64_t pixels_written = 0;        // colour writes that passed every test
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual const char* name() const = 0;
+
+  virtual Result<MeshHandle> create_mesh(const MeshDesc& desc) = 0;
+  virtual void destroy_mesh(MeshHandle mesh) = 0;
+  virtual Result<TextureHandle> create_texture(const TextureDesc& desc) = 0;
+  virtual void destroy_texture(TextureHandle texture) = 0;
+  virtual Result<MaterialHandle> create_material(const MaterialDesc& desc) = 0;
+  virtual void destroy_material(MaterialHandle material) = 0;
+
+  virtual Status begin_frame(const RenderTarget& target, const FrameDesc& frame) = 0;
+  virtual void draw(const DrawDesc& draw) = 0;
+  virtual Status end_frame() = 0;
+
+  // Counters since the last begin_frame.
+  virtual BackendStats stats() const = 0;
+};
+
+}  // namespace facet

@@ -1,0 +1,74 @@
+#include "runtime/render/validate.h"
+
+#include <string>
+
+namespace facet {
+namespace {
+
+std::string label_of(const char* label, const char* kind) {
+  return label ? std::string(kind) + " '" + label + "'" : std::string(kind);
+}
+
+Error invalid(const std::string& what, const std::string& why) {
+  return make_error(ErrorCode::invalid_argument, what + ": " + why);
+}
+
+}  // namespace
+
+Status validate_mesh_desc(const MeshDesc& desc) {
+  const std::string what = label_of(desc.label, "mesh");
+  if (!desc.positions) return invalid(what, "no positions");
+  if (desc.vertex_count == 0) return invalid(what, "vertex_count is 0");
+  if (desc.indices16 && desc.indices32) return invalid(what, "both 16- and 32-bit indices given");
+  const bool indexed = desc.indices16 || desc.indices32;
+  const std::uint32_t count = indexed ? desc.index_count : desc.vertex_count;
+  if (indexed && desc.index_count == 0) return invalid(what, "indices given but index_count is 0");
+  if (!indexed && desc.index_count != 0) return invalid(what, "index_count given without indices");
+  if (count % 3 != 0) return invalid(what, std::to_string(count) + " indices is not a multiple of 3");
+  for (std::uint32_t i = 0; indexed && i < desc.index_count; ++i) {
+    const std::uint32_t index = desc.indices16 ? desc.indices16[i] : desc.indices32[i];
+    if (index >= desc.vertex_count)
+      return make_error(ErrorCode::out_of_range, what + ": index " + std::to_string(index) + " at position " +
+                                                     std::to_string(i) + " is not below vertex_count " +
+                                                     std::to_string(desc.vertex_count));
+  }
+  return {};
+}
+
+Status validate_texture_desc(const TextureDesc& desc) {
+  const std::string what = label_of(desc.label, "texture");
+  if (!desc.pixels) return invalid(what, "no pixels");
+  if (desc.width == 0 || desc.height == 0) return invalid(what, "zero size");
+  if (desc.width > 8192 || desc.height > 8192)
+    return make_error(ErrorCode::out_of_range, what + ": larger than 8192 texels on a side");
+  if (desc.format != TextureFormat::rgba8) return make_error(ErrorCode::unsupported, what + ": unknown format");
+  return {};
+}
+
+Status validate_render_target(const RenderTarget& target) {
+  const ColorSurface& c = target.color;
+  if (!c.pixels) return invalid("render target", "colour surface has no pixels");
+  const int bpp = bytes_per_pixel(c.format);
+  if (bpp == 0) return make_error(ErrorCode::unsupported, "render target: unknown pixel format");
+  if (c.width <= 0 || c.height <= 0) return invalid("render target", "colour surface has no size");
+  if (c.stride_bytes != 0 && c.stride_bytes < c.width * bpp)
+    return invalid("render target", "stride " + std::to_string(c.stride_bytes) + " is shorter than a row");
+  const Rect& v = target.viewport;
+  if (!v.empty() && (v.width > max_viewport_size || v.height > max_viewport_size))
+    return make_error(ErrorCode::out_of_range, "render target: viewport larger than " +
+                                                   std::to_string(max_viewport_size) + " pixels");
+  if (v.empty() && (c.width > max_viewport_size || c.height > max_viewport_size))
+    return make_error(ErrorCode::out_of_range, "render target: surface larger than " +
+                                                   std::to_string(max_viewport_size) + " pixels");
+  if (target.depth.pixels && target.depth.stride_bytes != 0 &&
+      target.depth.stride_bytes < c.width * (target.depth.format == DepthFormat::d16 ? 2 : 4))
+    return invalid("render target", "depth stride is shorter than a row");
+  return {};
+}
+
+std::uint32_t resolved_index_count(const DrawDesc& draw, std::uint32_t mesh_index_count) {
+  if (draw.index_count != 0) return draw.index_count;
+  return draw.first_index < mesh_index_count ? mesh_index_count - draw.first_index : 0;
+}
+
+}  // namespace facet

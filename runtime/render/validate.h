@@ -1,0 +1,24 @@
+// Checks every backend runs on what it is handed, so that all backends refuse the
+// same descriptors with the same error ids and messages.
+#pragma once
+
+#include "runtime/core/error.h"
+#include "runtime/render/backend.h"
+
+namespace facet {
+
+// Positions present, counts consistent, every index below vertex_count.
+Status validate_mesh_desc(const MeshDesc& desc);
+Status validate_texture_desc(const TextureDesc& desc);
+// A surface with pixels, a known format, a stride that holds a row, a viewport
+// of positive size within the limits of the rasterizer's coordinates.
+Status validate_render_target(const RenderTarget& target);
+
+// The index count a draw covers once 0 ("to the end") is resolved.
+std::uint32_t resolved_index_count(const DrawDesc& draw, std::uint32_t mesh_index_count);
+
+// Largest viewport edge any backend accepts, in pixels: keeps snapped 28.4
+// coordinates and edge functions inside their integer ranges (ARCHITECTURE.md).
+constexpr std::int32_t max_viewport_size = 8192;
+
+}  // namespace facet

@@ -1,0 +1,21 @@
+# facet's test suite. Every test binary is a GoogleTest program registered with
+# ctest through gtest_discover_tests(DISCOVERY_MODE PRE_TEST), so cross builds
+# never run target binaries at build time.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# facet_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
+function(facet_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  facet_target_options(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(math)
+add_subdirectory(soft)
+add_subdirectory(install)
