@@ -10,8 +10,8 @@ EdgeFunction make_edge(const ScreenVertex& from, const ScreenVertex& to) {
   e.a = std::int64_t(from.y) - to.y;
   e.b = std::int64_t(to.x) - from.x;
   e.c = -(e.a * from.x + e.b * from.y);
-  // Clockwise on screen: a top edge runs right along the top (a == 0, b > 0);
-  // a left edge runs upwards (to.y < from.y, so a > 0).
+  // With a positive area (clockwise as seen with y pointing down), a top edge runs
+  // right along the top (a == 0, b > 0) and a left edge runs upwards (a > 0).
   e.top_left = e.a > 0 || (e.a == 0 && e.b > 0);
   return e;
 }
@@ -36,13 +36,16 @@ bool setup_triangle(const SnappedVertex& v0, const SnappedVertex& v1, const Snap
   const std::int64_t area2 =
       (std::int64_t(s1.x) - s0.x) * (std::int64_t(s2.y) - s0.y) - (std::int64_t(s2.x) - s0.x) * (std::int64_t(s1.y) - s0.y);
   if (area2 == 0) return false;
-  const bool front = area2 > 0;
+  // Counter-clockwise in NDC (y up) is a negative area in image coordinates (y down).
+  const bool front = area2 < 0;
   if ((cull == CullMode::back && !front) || (cull == CullMode::front && front)) return false;
 
+  // From here on every triangle has a positive area: edge functions are positive inside.
+  const bool swap = area2 < 0;
   out.v[0] = v0;
-  out.v[1] = front ? v1 : v2;
-  out.v[2] = front ? v2 : v1;
-  out.area2 = front ? area2 : -area2;
+  out.v[1] = swap ? v2 : v1;
+  out.v[2] = swap ? v1 : v2;
+  out.area2 = swap ? -area2 : area2;
   for (int i = 0; i < 3; ++i) out.edge[i] = make_edge(out.v[(i + 1) % 3].screen, out.v[(i + 2) % 3].screen);
   out.inv_area = (std::uint64_t(1) << (barycentric_bits + 32)) / std::uint64_t(out.area2);
   out.perspective = !(v0.q == v1.q && v1.q == v2.q);

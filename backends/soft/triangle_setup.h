@@ -4,11 +4,13 @@
 // into barycentric weights.
 //
 // Conventions (ARCHITECTURE.md): image coordinates, x right, y down. A triangle
-// that is counter-clockwise in NDC (front-facing, as in glTF and GL) is clockwise
-// on the screen and has a positive signed area here. Edge functions are positive
-// inside. A pixel centre exactly on an edge belongs to the triangle only if the
-// edge is a top edge (horizontal, the triangle below it) or a left edge (the
-// Direct3D 10 rule), so triangles sharing an edge cover each pixel exactly once.
+// that is counter-clockwise in NDC (y up; front-facing, as in glTF and GL) is
+// clockwise in image coordinates: its signed area (x1-x0)(y2-y0)-(x2-x0)(y1-y0)
+// is negative. Setup reorders every triangle it keeps to a positive area, so edge
+// functions are positive inside. A pixel centre exactly on an edge belongs to the
+// triangle only if the edge is a top edge (horizontal, the triangle below it) or a
+// left edge (the Direct3D 10 rule), so triangles sharing an edge cover each pixel
+// exactly once.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +31,7 @@ struct EdgeFunction {
 constexpr int barycentric_bits = 28;
 
 struct TriangleSetup {
-  SnappedVertex v[3];    // in clockwise screen order (positive area)
+  SnappedVertex v[3];    // reordered to a positive area
   EdgeFunction edge[3];  // edge[i] is opposite v[i]: zero on it, area2 at v[i]
   std::int64_t area2 = 0;
   std::uint64_t inv_area = 0;  // 2^(28 + 32) / area2, so b_i = (E_i * inv_area) >> 32
@@ -37,9 +39,8 @@ struct TriangleSetup {
   bool perspective = false;  // false when every q is equal: barycentrics need no correction
 };
 
-// Sets up v0 v1 v2 in their given order. Returns false when the triangle is
-// degenerate (zero area) or culled; a back-facing triangle drawn with
-// CullMode::none is reordered to positive area.
+// Sets up v0 v1 v2. Returns false when the triangle is degenerate (zero area),
+// culled, or covers no pixel centre.
 bool setup_triangle(const SnappedVertex& v0, const SnappedVertex& v1, const SnappedVertex& v2, CullMode cull,
                     TriangleSetup& out);
 

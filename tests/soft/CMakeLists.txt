@@ -2,5 +2,6 @@ facet_add_test(soft_raster_tests
   SOURCES
     raster_test_util.cpp
     coverage_test.cpp
+    pipeline_test.cpp
   LIBS facet::soft
   LABELS soft bitexact)

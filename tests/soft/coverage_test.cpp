@@ -131,9 +131,10 @@ TEST(Watertight, JitteredGridCoversEveryPixelOnce) {
 }
 
 TEST(Culling, WindingSelectsFaces) {
-  // Clockwise on screen = counter-clockwise in NDC = front-facing.
+  // Image coordinates, y down: a -> c -> b runs down, right, back up-left, which
+  // is counter-clockwise on the screen and in NDC: front-facing.
   const SubPixel a{16, 16}, b{400, 16}, c{16, 400};
-  const FlatTriangle front{{a, b, c}}, back{{a, c, b}};
+  const FlatTriangle front{{a, c, b}}, back{{a, b, c}};
   auto drawn = [](const FlatTriangle& t, CullMode cull) {
     BackendStats stats;
     draw_flat({t}, kSize, kSize, &stats, cull);
