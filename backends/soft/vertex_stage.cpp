@@ -64,13 +64,15 @@ rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3
 void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights, bool flat,
                         ClipVertex* out) {
   const rvec4 white(real(1), real(1), real(1), real(1));
+  const bool has_normals = !mesh.normals.empty();
   for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
     ClipVertex& o = out[v];
     const rvec3& p = mesh.positions[v];
     o.position = t.model_view_projection * rvec4(p.x, p.y, p.z, real(1));
     const rvec4 base = mesh.colors.empty() ? white : mesh.colors[v];
     // Flat shading lights each face later, from its face normal.
-    const rvec4 c = flat ? base : light_color(t, lights, mesh.normals[v], base);
+    rvec4 c = base;
+    if (!flat) c = (t.lit && has_normals) ? light_color(t, lights, mesh.normals[v], base) : unlit_color(t, base);
     o.varyings[varying_r] = c.x;
     o.varyings[varying_g] = c.y;
     o.varyings[varying_b] = c.z;

@@ -5,3 +5,6 @@ facet_add_test(soft_raster_tests
     pipeline_test.cpp
   LIBS facet::soft
   LABELS soft bitexact)
+
+# Its own binary: it replaces the global operator new.
+facet_add_test(soft_allocation_tests SOURCES allocation_test.cpp LIBS facet::soft LABELS soft)
