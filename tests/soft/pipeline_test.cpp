@@ -322,6 +322,25 @@ TEST(Target, EveryFormatStoresItsBytes) {
   }
 }
 
+TEST(Target, ClearWritesAnyColourUnchangedTransparentIncluded) {
+  Scene s(5, 3, PixelFormat::argb8888);
+  s.frame.clear.color_value = {0x12, 0x34, 0x56, 0x00};
+  s.render({});
+  for (std::size_t i = 0; i < s.pixels.size(); i += 4) {
+    ASSERT_EQ(s.pixels[i + 0], 0x56);  // B G R A in memory
+    ASSERT_EQ(s.pixels[i + 1], 0x34);
+    ASSERT_EQ(s.pixels[i + 2], 0x12);
+    ASSERT_EQ(s.pixels[i + 3], 0x00);
+  }
+  Scene d(4, 4, PixelFormat::rgb565);  // dither never touches the clear colour
+  d.frame.clear.color_value = {0x21, 0x43, 0x65, 0xFF};
+  RenderTarget t = d.target();
+  t.dither = true;
+  d.render({}, t);
+  for (std::size_t i = 0; i < d.pixels.size(); i += 2)
+    ASSERT_EQ(d.pixels[i] | d.pixels[i + 1] << 8, (0x21 >> 3) << 11 | (0x43 >> 2) << 5 | (0x65 >> 3));
+}
+
 TEST(Errors, TargetsAndMeshesAreValidated) {
   soft::SoftBackend backend;
   RenderTarget none;
