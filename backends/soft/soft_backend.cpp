@@ -158,7 +158,7 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
     const std::int32_t sx = scissored.x - target.origin_x;
     if (frame.clear.color) {
       std::uint8_t* row = rt.color + std::int64_t(sy) * rt.color_stride + std::int64_t(sx) * bpp;
-      for (std::int32_t i = 0; i < scissored.width; ++i) encode_pixel(c.format, frame.clear.color_value, row + i * bpp);
+      fill_row(c.format, row, scissored.width, frame.clear.color_value);
     }
     if (frame.clear.depth) {
       std::uint8_t* row = rt.depth + std::int64_t(sy) * rt.depth_stride + std::int64_t(sx) * depth_bytes;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "backends/soft/depth_test.h"
+#include "runtime/render/pixel_codec.h"
 
 namespace facet::soft {
 namespace {
@@ -73,22 +74,17 @@ Rgba8 shade(const TriangleSetup& t, const RasterState& state, Weights w) {
 }
 
 // Depth test and write for one pixel; true when the pixel is to be coloured.
-bool depth_pass(const RasterState& state, const RasterTarget& target, std::uint8_t* depth_row, std::int32_t sx,
-                std::uint32_t z) {
-  if (!state.depth_test || !depth_row) return true;
-  if (target.depth_format == DepthFormat::d16) {
-    auto* d = reinterpret_cast<std::uint16_t*>(depth_row) + sx;
-    const auto z16 = std::uint16_t(z >> 16);
-    if (!depth_compare(state.depth_compare, z16, *d)) return false;
-    if (state.depth_write) *d = z16;
-  } else {
-    auto* d = reinterpret_cast<std::uint32_t*>(depth_row) + sx;
-    if (!depth_compare(state.depth_compare, z, *d)) return false;
-    if (state.depth_write) *d = z;
-  }
+template <class Depth>
+bool depth_pass(const RasterState& state, Depth* d, std::uint32_t z) {
+  const auto stored_z = Depth(z >> (32 - 8 * sizeof(Depth)));
+  if (!depth_compare(state.depth_compare, stored_z, *d)) return false;
+  if (state.depth_write) *d = stored_z;
   return true;
 }
 
+// One span, compiled per pixel format (Codec) and depth format (Depth): the
+// innermost loop of the renderer, with no per-pixel switch on either.
+template <class Codec, class Depth>
 std::uint64_t rasterize_span(const TriangleSetup& t, const RasterState& state, const RasterTarget& target,
                              std::int32_t py, std::int32_t x0, std::int32_t x1) {
   const std::int64_t row_y = std::int64_t(py) * subpixel_one + subpixel_one / 2;
@@ -98,25 +94,30 @@ std::uint64_t rasterize_span(const TriangleSetup& t, const RasterState& state, c
   const std::int64_t step1 = t.edge[1].a * subpixel_one;
   const std::int64_t step2 = t.edge[2].a * subpixel_one;
   const std::int32_t sy = py - target.origin_y;
-  std::uint8_t* color_row = target.color + std::int64_t(sy) * target.color_stride;
-  std::uint8_t* depth_row = target.depth ? target.depth + std::int64_t(sy) * target.depth_stride : nullptr;
-  const int bpp = bytes_per_pixel(target.format);
+  std::uint8_t* color = target.color + std::int64_t(sy) * target.color_stride +
+                        std::int64_t(x0 - target.origin_x) * Codec::bytes;
+  Depth* depth = target.depth && state.depth_test
+                     ? reinterpret_cast<Depth*>(target.depth + std::int64_t(sy) * target.depth_stride) +
+                           (x0 - target.origin_x)
+                     : nullptr;
   std::uint64_t written = 0;
-  for (std::int32_t px = x0; px <= x1; ++px, e1 += step1, e2 += step2) {
+  for (std::int32_t px = x0; px <= x1; ++px, e1 += step1, e2 += step2, color += Codec::bytes) {
     const Weights w = barycentrics(t, e1, e2);
-    const std::int32_t sx = px - target.origin_x;
-    if (!depth_pass(state, target, depth_row, sx, interpolate_depth(t, w))) continue;
+    if (depth) {
+      const bool pass = depth_pass(state, depth, interpolate_depth(t, w));
+      ++depth;
+      if (!pass) continue;
+    }
     Rgba8 c = shade(t, state, w);
-    if (target.dither) c = dither_565(c, px, py);
-    encode_pixel(target.format, c, color_row + std::int64_t(sx) * bpp);
+    if (target.dither) c = pixel_codec::dither_565(c, px, py);
+    Codec::encode(c, color);
     ++written;
   }
   return written;
 }
 
-}  // namespace
-
-std::uint64_t rasterize_triangle(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
+template <class Codec, class Depth>
+std::uint64_t rasterize_rows(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
   const Rect& b = target.bounds;
   const std::int32_t y0 = std::max(t.min_y, b.y);
   const std::int32_t y1 = std::min(t.max_y, b.y + b.height - 1);
@@ -126,9 +127,19 @@ std::uint64_t rasterize_triangle(const TriangleSetup& t, const RasterState& stat
     std::int32_t x0 = std::max(t.min_x, b.x);
     std::int32_t x1 = std::min(t.max_x, b.x + b.width - 1);
     for (const EdgeFunction& e : t.edge) clip_span_to_edge(e, row_y, x0, x1);
-    if (x0 <= x1) written += rasterize_span(t, state, target, py, x0, x1);
+    if (x0 <= x1) written += rasterize_span<Codec, Depth>(t, state, target, py, x0, x1);
   }
   return written;
+}
+
+}  // namespace
+
+std::uint64_t rasterize_triangle(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
+  return pixel_codec::with_pixel_codec(target.format, [&](auto codec) {
+    using Codec = decltype(codec);
+    return target.depth_format == DepthFormat::d16 ? rasterize_rows<Codec, std::uint16_t>(t, state, target)
+                                                   : rasterize_rows<Codec, std::uint32_t>(t, state, target);
+  });
 }
 
 }  // namespace facet::soft
