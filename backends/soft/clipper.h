@@ -9,10 +9,11 @@
 #include <cstdint>
 
 #include "backends/soft/raster_types.h"
+#include "backends/soft/snap.h"
 
 namespace facet::soft {
 
-constexpr int max_clip_vertices = 3 + 6;  // a triangle gains at most one vertex per plane
+constexpr int max_clip_vertices = max_polygon_vertices;  // a triangle gains at most one vertex per plane
 
 // Bits of the planes a vertex lies outside of.
 enum ClipPlaneBit : std::uint8_t {

@@ -10,6 +10,10 @@ constexpr std::int64_t depth_one = std::int64_t(1) << 32;
 
 std::uint32_t clamp_depth(std::int64_t z) { return std::uint32_t(std::clamp<std::int64_t>(z, 0, depth_one - 1)); }
 
+std::uint32_t clamp_weight(std::int64_t q) {
+  return std::uint32_t(std::clamp<std::int64_t>(q, 1, std::int64_t(1) << perspective_bits));
+}
+
 #if FACET_FIXED_POINT
 // Division rounding to nearest, ties towards +infinity, for a positive divisor.
 std::int64_t div_round(std::int64_t n, std::int64_t d) {
@@ -19,6 +23,28 @@ std::int64_t div_round(std::int64_t n, std::int64_t d) {
   return (num % den != 0 && num < 0) ? q - 1 : q;  // floor division
 }
 
+std::uint32_t perspective_weight(real w_min, real w) {
+  return clamp_weight((std::int64_t(w_min.raw()) << perspective_bits) / w.raw());
+}
+
+std::uint8_t snap_channel(real v) {
+  return std::uint8_t(std::clamp<std::int64_t>((std::int64_t(v.raw()) * 255 + (1 << 15)) >> 16, 0, 255));
+}
+#else
+std::int64_t round_to_int(double v) { return std::int64_t(std::floor(v + 0.5)); }
+
+std::uint32_t perspective_weight(real w_min, real w) {
+  return clamp_weight(round_to_int(double(w_min) / double(w) * double(1 << perspective_bits)));
+}
+
+std::uint8_t snap_channel(real v) {
+  return std::uint8_t(std::clamp<std::int64_t>(round_to_int(double(v) * 255.0), 0, 255));
+}
+#endif
+
+}  // namespace
+
+#if FACET_FIXED_POINT
 // All raw Q16.16 integers: x/w is formed as one 64-bit division per coordinate.
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
   const std::int64_t w = v.position.w.raw();
@@ -32,16 +58,9 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
   for (int i = varying_u; i < max_varyings; ++i) s.varyings[i] = v.varyings[i].raw();
   return s;
 }
-
-std::uint32_t perspective_weight(real w_min, real w) {
-  const std::int64_t q = (std::int64_t(w_min.raw()) << perspective_bits) / w.raw();
-  return std::uint32_t(std::clamp<std::int64_t>(q, 1, std::int64_t(1) << perspective_bits));
-}
 #else
 // Double precision for the divide and the depth, so that a float build's depth
 // keeps more than float's 24 bits; rounding is explicit and deterministic.
-std::int64_t round_to_int(double v) { return std::int64_t(std::floor(v + 0.5)); }
-
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
   const double w = v.position.w;
   const double half_w = double(vp.width) * (subpixel_one / 2);
@@ -56,39 +75,24 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
                                             std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
   return s;
 }
-
-std::uint32_t perspective_weight(real w_min, real w) {
-  const std::int64_t q = round_to_int(double(w_min) / double(w) * double(1 << perspective_bits));
-  return std::uint32_t(std::clamp<std::int64_t>(q, 1, std::int64_t(1) << perspective_bits));
-}
 #endif
 
-}  // namespace
+void perspective_weights(const real* w, int count, std::uint32_t* q) {
+  real w_min = w[0];
+  for (int i = 1; i < count; ++i) w_min = std::min(w_min, w[i]);
+  for (int i = 0; i < count; ++i) q[i] = perspective_weight(w_min, w[i]);
+}
 
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out) {
-  real w_min = in[0].position.w;
-  for (int i = 1; i < count; ++i) w_min = std::min(w_min, in[i].position.w);
+  real w[max_polygon_vertices];
+  std::uint32_t q[max_polygon_vertices];
   for (int i = 0; i < count; ++i) {
     out[i].screen = snap_vertex(in[i], viewport);
-    out[i].q = perspective_weight(w_min, in[i].position.w);
+    w[i] = in[i].position.w;
   }
+  perspective_weights(w, count, q);
+  for (int i = 0; i < count; ++i) out[i].q = q[i];
 }
-
-}  // namespace facet::soft
-
-namespace facet::soft {
-namespace {
-
-std::uint8_t snap_channel(real v) {
-#if FACET_FIXED_POINT
-  const std::int64_t c = (std::int64_t(v.raw()) * 255 + (1 << 15)) >> 16;
-#else
-  const auto c = std::int64_t(std::floor(double(v) * 255.0 + 0.5));
-#endif
-  return std::uint8_t(std::clamp<std::int64_t>(c, 0, 255));
-}
-
-}  // namespace
 
 Rgba8 snap_color(const rvec4& c) { return {snap_channel(c.x), snap_channel(c.y), snap_channel(c.z), snap_channel(c.w)}; }
 

@@ -9,6 +9,8 @@
 
 namespace facet::soft {
 
+constexpr int max_polygon_vertices = 9;  // a triangle clipped by six planes
+
 struct SnapViewport {
   std::int32_t x = 0, y = 0, width = 1, height = 1;  // logical pixels
 };
@@ -19,13 +21,14 @@ struct SnappedVertex {
   std::uint32_t q = 0;  // w_min / w, unsigned 0.16, in [1, 2^16]
 };
 
-// Snaps count vertices of one clipped polygon (all with w > 0, which clipping
-// against the near plane guarantees).
+// Snaps one vertex with w > 0 (clipping against the near plane guarantees it).
+ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& viewport);
+
+// The perspective weights q_i = w_min / w_i of one polygon's vertices.
+void perspective_weights(const real* w, int count, std::uint32_t* q);
+
+// Snaps count (at most max_polygon_vertices) vertices of one clipped polygon.
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out);
-
-}  // namespace facet::soft
-
-namespace facet::soft {
 
 // A colour in [0, 1] as 8-bit channels, rounded to nearest (for flat shading).
 Rgba8 snap_color(const rvec4& c);

@@ -49,6 +49,7 @@ struct SoftBackend::State {
   // Scratch sized when meshes are created, never per frame.
   std::vector<ClipVertex> clip_vertices;
   std::vector<std::uint8_t> outcodes;
+  std::vector<ScreenVertex> screen_vertices;  // snapped once per draw, for vertices that need no clipping
   std::vector<std::uint8_t> own_depth;  // grows on the first frame of a larger target
 
   bool in_frame = false;
@@ -63,9 +64,8 @@ struct SoftBackend::State {
       : meshes(or_default(d.max_meshes)), textures(or_default(d.max_textures)),
         materials(or_default(d.max_materials)) {}
 
-  void draw_triangle(const ClipVertex* const v[3], const std::uint8_t codes[3], const RasterState& raster,
-                     CullMode cull);
-  void raster_polygon(const ClipVertex* poly, int count, const RasterState& raster, CullMode cull);
+  void draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull);
+  void raster_polygon(const SnappedVertex* poly, int count, const RasterState& raster, CullMode cull);
 };
 
 SoftBackend::SoftBackend(const SoftBackendDesc& desc) : state_(std::make_unique<State>(desc)) {}
@@ -81,6 +81,7 @@ Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
   if (state_->clip_vertices.size() < vertices) {
     state_->clip_vertices.resize(vertices);
     state_->outcodes.resize(vertices);
+    state_->screen_vertices.resize(vertices);
   }
   return MeshHandle{*id};
 }
@@ -168,9 +169,8 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   return {};
 }
 
-void SoftBackend::State::raster_polygon(const ClipVertex* poly, int count, const RasterState& raster, CullMode cull) {
-  SnappedVertex snapped[max_clip_vertices];
-  snap_polygon(poly, count, viewport, snapped);
+void SoftBackend::State::raster_polygon(const SnappedVertex* snapped, int count, const RasterState& raster,
+                                        CullMode cull) {
   for (int k = 1; k + 1 < count; ++k) {
     TriangleSetup tri;
     if (!setup_triangle(snapped[0], snapped[k], snapped[k + 1], cull, tri)) continue;
@@ -179,17 +179,28 @@ void SoftBackend::State::raster_polygon(const ClipVertex* poly, int count, const
   }
 }
 
-void SoftBackend::State::draw_triangle(const ClipVertex* const v[3], const std::uint8_t codes[3],
-                                       const RasterState& raster, CullMode cull) {
+void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull) {
+  const std::uint8_t codes[3] = {outcodes[idx[0]], outcodes[idx[1]], outcodes[idx[2]]};
   if (codes[0] & codes[1] & codes[2]) return;  // entirely outside one plane
+  SnappedVertex snapped[max_clip_vertices];
   if (!(codes[0] | codes[1] | codes[2])) {
-    const ClipVertex poly[3] = {*v[0], *v[1], *v[2]};
-    raster_polygon(poly, 3, raster, cull);
+    real w[3];
+    std::uint32_t q[3];
+    for (int i = 0; i < 3; ++i) {
+      snapped[i].screen = screen_vertices[idx[i]];
+      w[i] = clip_vertices[idx[i]].position.w;
+    }
+    perspective_weights(w, 3, q);
+    for (int i = 0; i < 3; ++i) snapped[i].q = q[i];
+    raster_polygon(snapped, 3, raster, cull);
     return;
   }
+  const ClipVertex* v[3] = {&clip_vertices[idx[0]], &clip_vertices[idx[1]], &clip_vertices[idx[2]]};
   ClipVertex clipped[max_clip_vertices];
   const int count = clip_triangle(v, codes, guard, clipped);
-  if (count >= 3) raster_polygon(clipped, count, raster, cull);
+  if (count < 3) return;
+  snap_polygon(clipped, count, viewport, snapped);
+  raster_polygon(snapped, count, raster, cull);
 }
 
 void SoftBackend::draw(const DrawDesc& draw) {
@@ -207,8 +218,10 @@ void SoftBackend::draw(const DrawDesc& draw) {
   const DrawTransform t = prepare_draw(st.camera, draw.model, *material);
   const bool flat = material->shading == Shading::flat || (t.lit && mesh->normals.empty());
   transform_vertices(*mesh, t, st.lights, flat, st.clip_vertices.data());
-  for (std::uint32_t v = 0; v < mesh->vertex_count(); ++v)
+  for (std::uint32_t v = 0; v < mesh->vertex_count(); ++v) {
     st.outcodes[v] = clip_outcode(st.clip_vertices[v].position, st.guard);
+    if (st.outcodes[v] == 0) st.screen_vertices[v] = snap_vertex(st.clip_vertices[v], st.viewport);
+  }
 
   RasterState raster;
   raster.depth_test = material->depth_test;
@@ -220,13 +233,11 @@ void SoftBackend::draw(const DrawDesc& draw) {
   const rvec4 white(real(1), real(1), real(1), real(1));
   for (std::uint32_t i = draw.first_index; i < draw.first_index + count; i += 3) {
     const std::uint32_t idx[3] = {mesh->index(i), mesh->index(i + 1), mesh->index(i + 2)};
-    const ClipVertex* v[3] = {&st.clip_vertices[idx[0]], &st.clip_vertices[idx[1]], &st.clip_vertices[idx[2]]};
-    const std::uint8_t codes[3] = {st.outcodes[idx[0]], st.outcodes[idx[1]], st.outcodes[idx[2]]};
     if (flat) {
       const rvec4& base = mesh->colors.empty() ? white : mesh->colors[idx[0]];
       raster.flat_color = snap_color(light_color(t, st.lights, mesh->face_normals[i / 3], base));
     }
-    st.draw_triangle(v, codes, raster, material->cull);
+    st.draw_triangle(idx, raster, material->cull);
   }
 }
 
