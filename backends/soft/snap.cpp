@@ -84,8 +84,8 @@ void perspective_weights(const real* w, int count, std::uint32_t* q) {
 }
 
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out) {
-  real w[max_polygon_vertices];
-  std::uint32_t q[max_polygon_vertices];
+  real w[max_polygon_vertices] = {};
+  std::uint32_t q[max_polygon_vertices] = {};
   for (int i = 0; i < count; ++i) {
     out[i].screen = snap_vertex(in[i], viewport);
     w[i] = in[i].position.w;

@@ -1,0 +1,41 @@
+#include "apps/common/scene_resources.h"
+
+#include "runtime/core/check.h"
+
+namespace facet::apps {
+
+SceneResources::~SceneResources() {
+  for (MaterialHandle material : materials_) backend_.destroy_material(material);
+  for (MeshHandle mesh : meshes_) backend_.destroy_mesh(mesh);
+}
+
+Result<MeshHandle> SceneResources::add_mesh(const MeshData& mesh, const char* label) {
+  Result<MeshHandle> handle = backend_.create_mesh(mesh.desc(label));
+  if (handle) meshes_.push_back(*handle);
+  return handle;
+}
+
+Result<MaterialHandle> SceneResources::add_material(const MaterialDesc& desc) {
+  Result<MaterialHandle> handle = backend_.create_material(desc);
+  if (handle) materials_.push_back(*handle);
+  return handle;
+}
+
+float target_aspect(const RenderTarget& target) {
+  const Rect& v = target.viewport;
+  const std::int32_t width = v.empty() ? target.color.width : v.width;
+  const std::int32_t height = v.empty() ? target.color.height : v.height;
+  // A target without a size is refused by begin_frame; any finite aspect will do here.
+  return height > 0 ? static_cast<float>(width) / static_cast<float>(height) : 1.0f;
+}
+
+float turn_angle(std::uint32_t frame, std::uint32_t frames_per_turn) {
+  return 2 * pi * static_cast<float>(frame % frames_per_turn) / static_cast<float>(frames_per_turn);
+}
+
+void add_light(LightSet& lights, LightType type, glm::vec3 color, glm::vec3 direction) {
+  FACET_CHECK(lights.count < max_lights, "add_light: the light set is full");
+  lights.lights[lights.count++] = LightDesc{type, color, direction};
+}
+
+}  // namespace facet::apps

@@ -1,0 +1,45 @@
+// What every demo scene does with its backend: create meshes and materials, keep
+// their handles, release them all when the scene goes; the aspect ratio of the
+// target it is asked to draw into; the angle of an animation at a frame.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "runtime/assets/primitives.h"
+#include "runtime/core/error.h"
+#include "runtime/render/backend.h"
+
+namespace facet::apps {
+
+class SceneResources {
+ public:
+  explicit SceneResources(Backend& backend) : backend_(backend) {}
+  ~SceneResources();
+  SceneResources(const SceneResources&) = delete;
+  SceneResources& operator=(const SceneResources&) = delete;
+
+  Backend& backend() { return backend_; }
+  Result<MeshHandle> add_mesh(const MeshData& mesh, const char* label);
+  Result<MaterialHandle> add_material(const MaterialDesc& desc);
+
+ private:
+  Backend& backend_;
+  std::vector<MeshHandle> meshes_;
+  std::vector<MaterialHandle> materials_;
+};
+
+// Width over height of the viewport a target draws into (the surface when the
+// viewport is empty).
+float target_aspect(const RenderTarget& target);
+
+constexpr float pi = 3.14159265358979323846f;
+
+// The angle of frame `frame` of an animation turning once every frames_per_turn
+// frames. From frame % frames_per_turn, so frame 10^6 is as exact as frame 10.
+float turn_angle(std::uint32_t frame, std::uint32_t frames_per_turn);
+
+// Appends a light to a frame's set (FACET_CHECK: at most max_lights).
+void add_light(LightSet& lights, LightType type, glm::vec3 color, glm::vec3 direction = {0, 0, -1});
+
+}  // namespace facet::apps

@@ -1,0 +1,62 @@
+#include "apps/common/tool_options.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+
+#include "backends/soft/soft_backend.h"
+#include "runtime/render/validate.h"
+
+namespace facet::apps {
+namespace {
+
+constexpr std::array<PixelFormat, 6> formats = {PixelFormat::xrgb8888, PixelFormat::argb8888, PixelFormat::abgr8888,
+                                                PixelFormat::rgb565,   PixelFormat::bgr565,   PixelFormat::rgb565_be};
+constexpr std::array<const char*, 2> backends = {"soft", "gles2"};
+
+std::optional<std::int32_t> parse_edge(std::string_view text) {
+  std::int32_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  if (value < 1 || value > max_viewport_size) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::optional<Size> parse_size(std::string_view text) {
+  const std::size_t x = text.find_first_of("xX");
+  if (x == std::string_view::npos) return std::nullopt;
+  const auto width = parse_edge(text.substr(0, x));
+  const auto height = parse_edge(text.substr(x + 1));
+  if (!width || !height) return std::nullopt;
+  return Size{*width, *height};
+}
+
+std::span<const PixelFormat> render_formats() { return formats; }
+
+std::string render_format_names(std::string_view separator) {
+  std::string names;
+  for (PixelFormat format : formats) {
+    if (!names.empty()) names += separator;
+    names += pixel_format_name(format);
+  }
+  return names;
+}
+
+std::optional<PixelFormat> parse_render_format(std::string_view name) {
+  const std::optional<PixelFormat> format = parse_pixel_format(name);
+  if (!format || std::find(formats.begin(), formats.end(), *format) == formats.end()) return std::nullopt;
+  return format;
+}
+
+std::span<const char* const> backend_names() { return backends; }
+
+Result<std::unique_ptr<Backend>> create_backend(std::string_view name) {
+  if (name == "soft") return std::unique_ptr<Backend>(std::make_unique<soft::SoftBackend>());
+  if (name == "gles2")
+    return make_error(ErrorCode::backend_unavailable, "backend 'gles2' is not available in this build yet");
+  return make_error(ErrorCode::invalid_argument, "unknown backend '" + std::string(name) + "' (known: soft, gles2)");
+}
+
+}  // namespace facet::apps

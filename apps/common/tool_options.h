@@ -1,0 +1,39 @@
+// Option values every facet-* tool parses the same way: a size "WxH", a pixel
+// format name, and a backend name.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "runtime/core/error.h"
+#include "runtime/render/backend.h"
+#include "runtime/render/pixel_format.h"
+
+namespace facet::apps {
+
+struct Size {
+  std::int32_t width = 0, height = 0;
+};
+
+// "320x240" (or "320X240"): both numbers in 1..8192, the largest viewport a
+// backend accepts. nullopt for anything else.
+std::optional<Size> parse_size(std::string_view text);
+
+// The pixel formats a tool can render into, in the order --help lists them.
+std::span<const PixelFormat> render_formats();
+// "XRGB8888, ARGB8888, ..." for messages and help text.
+std::string render_format_names(std::string_view separator = ", ");
+// A format of render_formats() by its name, case-insensitive.
+std::optional<PixelFormat> parse_render_format(std::string_view name);
+
+// Backend names a tool accepts on its command line; only "soft" exists today.
+std::span<const char* const> backend_names();
+// backend_unavailable for a known backend this build lacks (gles2),
+// invalid_argument for a name that is no backend.
+Result<std::unique_ptr<Backend>> create_backend(std::string_view name);
+
+}  // namespace facet::apps

@@ -1,0 +1,5 @@
+# facet-render: one frame of a built-in scene to a PNG file.
+find_package(CLI11 REQUIRED)
+add_executable(facet-render main.cpp)
+facet_target_options(facet-render)
+target_link_libraries(facet-render PRIVATE facet_demo facet::png CLI11::CLI11)

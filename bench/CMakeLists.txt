@@ -1,0 +1,6 @@
+# facet-microbench: Google Benchmark microbenchmarks of the software rasterizer
+# (fill and triangle rates). A tool to run by hand, not a test.
+find_package(benchmark REQUIRED)
+add_executable(facet-microbench raster_rate_bench.cpp)
+facet_target_options(facet-microbench)
+target_link_libraries(facet-microbench PRIVATE facet::soft benchmark::benchmark)

@@ -1,0 +1,177 @@
+// The built-in demo scenes on the null backend, which records what it is given:
+// the registry, resource ownership, what each scene draws, and the SPHERE10K
+// scene's camera, light and animation against SOFT-PEERS.md §1.
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <string>
+
+#include "apps/common/demo_scene.h"
+#include "backends/null/null_backend.h"
+#include "runtime/render/image.h"
+
+namespace facet::apps {
+namespace {
+
+// A small target; the null backend reads nothing from its pixels.
+class DemoScenesTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Result<Image> made = Image::create(800, 480, PixelFormat::xrgb8888);
+    ASSERT_TRUE(made.ok());
+    image_ = std::move(*made);
+    target_.color = image_.surface();
+  }
+
+  std::unique_ptr<DemoInstance> load(const char* name) {
+    const DemoScene* scene = find_demo_scene(name);
+    EXPECT_NE(scene, nullptr) << name;
+    if (!scene) return nullptr;
+    Result<std::unique_ptr<DemoInstance>> instance = scene->load(backend_);
+    EXPECT_TRUE(instance.ok()) << name << ": " << (instance.ok() ? "" : instance.error().message);
+    return instance.ok() ? std::move(*instance) : nullptr;
+  }
+
+  Image image_;
+  RenderTarget target_;
+  NullBackend backend_;
+};
+
+TEST(DemoRegistry, ListsEveryScene) {
+  const char* expected[] = {"cube", "icosphere", "triangles", "sphere10k", "fixture_f"};
+  ASSERT_EQ(demo_scenes().size(), std::size(expected));
+  for (std::size_t i = 0; i < std::size(expected); ++i) {
+    EXPECT_STREQ(demo_scenes()[i].name, expected[i]);
+    EXPECT_EQ(find_demo_scene(expected[i]), &demo_scenes()[i]);
+    EXPECT_NE(std::string(demo_scenes()[i].summary), "");
+  }
+  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f");
+  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f");
+}
+
+TEST(DemoRegistry, UnknownNamesAreNotFound) {
+  EXPECT_EQ(find_demo_scene(""), nullptr);
+  EXPECT_EQ(find_demo_scene("Cube"), nullptr);
+  EXPECT_EQ(find_demo_scene("cube "), nullptr);
+}
+
+TEST_F(DemoScenesTest, EverySceneRendersAndReleasesItsResources) {
+  for (const DemoScene& scene : demo_scenes()) {
+    {
+      std::unique_ptr<DemoInstance> instance = load(scene.name);
+      ASSERT_NE(instance, nullptr);
+      EXPECT_GT(backend_.live_meshes(), 0u) << scene.name;
+      EXPECT_GT(backend_.live_materials(), 0u) << scene.name;
+      const std::uint32_t ended = backend_.frames_ended();
+      for (std::uint32_t frame : {0u, 1u, 57u}) {
+        ASSERT_TRUE(instance->render(target_, frame).ok()) << scene.name;
+        EXPECT_GT(backend_.stats().draws, 0u) << scene.name;
+      }
+      EXPECT_EQ(backend_.frames_ended(), ended + 3) << scene.name;
+    }
+    EXPECT_EQ(backend_.live_meshes(), 0u) << scene.name;
+    EXPECT_EQ(backend_.live_materials(), 0u) << scene.name;
+  }
+}
+
+TEST_F(DemoScenesTest, ARefusedTargetIsReported) {
+  std::unique_ptr<DemoInstance> instance = load("cube");
+  ASSERT_NE(instance, nullptr);
+  RenderTarget no_pixels = target_;
+  no_pixels.color.pixels = nullptr;
+  const Status status = instance->render(no_pixels, 0);
+  EXPECT_EQ(status.code(), ErrorCode::invalid_argument);
+  EXPECT_TRUE(instance->render(target_, 0).ok());  // nothing was left half begun
+}
+
+TEST_F(DemoScenesTest, TriangleCounts) {
+  const std::pair<const char*, std::uint64_t> expected[] = {
+      {"cube", 12}, {"icosphere", 640}, {"triangles", 200}, {"sphere10k", 10000}, {"fixture_f", 8}};
+  for (const auto& [name, triangles] : expected) {
+    std::unique_ptr<DemoInstance> instance = load(name);
+    ASSERT_NE(instance, nullptr);
+    ASSERT_TRUE(instance->render(target_, 3).ok());
+    EXPECT_EQ(backend_.stats().triangles_submitted, triangles) << name;
+  }
+}
+
+TEST_F(DemoScenesTest, AnimationIsAFunctionOfTheFrameNumber) {
+  const std::pair<const char*, std::uint32_t> turns[] = {
+      {"cube", 120}, {"icosphere", 180}, {"triangles", 360}, {"sphere10k", 100}};
+  for (const auto& [name, frames_per_turn] : turns) {
+    std::unique_ptr<DemoInstance> instance = load(name);
+    ASSERT_NE(instance, nullptr);
+    ASSERT_TRUE(instance->render(target_, 5).ok());
+    const glm::mat4 at5 = backend_.recorded_draws().at(0).model;
+    ASSERT_TRUE(instance->render(target_, 6).ok());
+    EXPECT_NE(backend_.recorded_draws().at(0).model, at5) << name << " does not move";
+    ASSERT_TRUE(instance->render(target_, 5 + frames_per_turn).ok());
+    EXPECT_EQ(backend_.recorded_draws().at(0).model, at5) << name << " after one turn";
+  }
+}
+
+TEST_F(DemoScenesTest, FixtureFIsStillAndUsesIdentityCamera) {
+  std::unique_ptr<DemoInstance> instance = load("fixture_f");
+  ASSERT_NE(instance, nullptr);
+  ASSERT_TRUE(instance->render(target_, 0).ok());
+  EXPECT_EQ(backend_.recorded_frame().camera.view, glm::mat4(1.0f));
+  EXPECT_EQ(backend_.recorded_frame().camera.projection, glm::mat4(1.0f));
+  EXPECT_EQ(backend_.recorded_draws().at(0).model, glm::mat4(1.0f));
+  EXPECT_EQ(backend_.recorded_frame().lights.count, 0u);
+  ASSERT_TRUE(instance->render(target_, 99).ok());
+  EXPECT_EQ(backend_.recorded_draws().at(0).model, glm::mat4(1.0f));
+}
+
+// SOFT-PEERS.md §1: glFrustum(-0.1, 0.1, -0.06, 0.06, 0.1, 10) at 800 x 480,
+// clear RGB (32, 32, 48), I = 0.15 + 0.85 max(0, N.L), L = normalize(0.5, 0.7, 1).
+TEST_F(DemoScenesTest, Sphere10kFrameMatchesTheBenchmark) {
+  std::unique_ptr<DemoInstance> instance = load("sphere10k");
+  ASSERT_NE(instance, nullptr);
+  ASSERT_TRUE(instance->render(target_, 0).ok());
+  const FrameDesc& frame = backend_.recorded_frame();
+  EXPECT_EQ(frame.clear.color_value, (Rgba8{32, 32, 48, 0xFF}));
+  EXPECT_TRUE(frame.clear.color);
+  EXPECT_TRUE(frame.clear.depth);
+  EXPECT_EQ(frame.camera.view, glm::mat4(1.0f));
+
+  const glm::mat4& p = frame.camera.projection;
+  EXPECT_FLOAT_EQ(p[0][0], 1.0f);          // 2n / (r - l) = 0.2 / 0.2
+  EXPECT_FLOAT_EQ(p[1][1], 0.2f / 0.12f);  // 2n / (t - b)
+  EXPECT_FLOAT_EQ(p[2][0], 0.0f);
+  EXPECT_FLOAT_EQ(p[2][1], 0.0f);
+  EXPECT_FLOAT_EQ(p[2][2], -10.1f / 9.9f);  // -(f + n) / (f - n)
+  EXPECT_FLOAT_EQ(p[2][3], -1.0f);
+  EXPECT_FLOAT_EQ(p[3][2], -2.0f / 9.9f);  // -2 f n / (f - n)
+  EXPECT_FLOAT_EQ(p[3][3], 0.0f);
+
+  ASSERT_EQ(frame.lights.count, 2u);
+  const LightDesc& sun = frame.lights.lights[0];
+  EXPECT_EQ(sun.type, LightType::directional);
+  EXPECT_EQ(sun.color, glm::vec3(0.85f));
+  const glm::vec3 towards_light = glm::normalize(glm::vec3(0.5f, 0.7f, 1.0f));
+  for (int axis = 0; axis < 3; ++axis) EXPECT_FLOAT_EQ(sun.direction[axis], -towards_light[axis]);
+  EXPECT_EQ(frame.lights.lights[1].type, LightType::ambient);
+  EXPECT_EQ(frame.lights.lights[1].color, glm::vec3(0.15f));
+
+  // M(0) = T(0, 0, -2.2); M(25) turns +X a quarter turn about +Y, onto -Z.
+  glm::mat4 translate(1.0f);
+  translate[3] = {0, 0, -2.2f, 1};
+  EXPECT_EQ(backend_.recorded_draws().at(0).model, translate);
+  ASSERT_TRUE(instance->render(target_, 25).ok());
+  const glm::vec4 x = backend_.recorded_draws().at(0).model * glm::vec4(1, 0, 0, 1);
+  EXPECT_NEAR(x.x, 0.0f, 1e-6f);
+  EXPECT_NEAR(x.y, 0.0f, 1e-6f);
+  EXPECT_NEAR(x.z, -3.2f, 1e-6f);
+}
+
+TEST_F(DemoScenesTest, Sphere10kKeepsTheSphereRoundAtOtherAspects) {
+  std::unique_ptr<DemoInstance> instance = load("sphere10k");
+  ASSERT_NE(instance, nullptr);
+  target_.viewport = {0, 0, 480, 480};
+  ASSERT_TRUE(instance->render(target_, 0).ok());
+  const glm::mat4& p = backend_.recorded_frame().camera.projection;
+  EXPECT_FLOAT_EQ(p[0][0], p[1][1]);
+}
+
+}  // namespace
+}  // namespace facet::apps

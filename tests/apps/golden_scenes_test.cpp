@@ -1,0 +1,77 @@
+// Golden images of the demo scenes on the soft backend, at odd sizes (so no row
+// length is a multiple of 4 or 8), in XRGB8888 and in RGB565 with and without
+// dither. The undithered RGB565 render is checked against the XRGB8888
+// reference: encoding a colour to 565 truncates it, so the two must agree once
+// the reference is re-encoded, as the harness does.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "apps/common/demo_scene.h"
+#include "backends/soft/soft_backend.h"
+#include "runtime/render/image.h"
+#include "tests/golden/golden.h"
+
+namespace facet::apps {
+namespace {
+
+struct SceneCase {
+  const char* scene;
+  std::int32_t width, height;
+  std::uint32_t frame;
+};
+
+struct Variant {
+  const char* name;
+  PixelFormat format;
+  bool dither;
+  const char* reference_suffix;  // which reference it compares with
+};
+
+constexpr SceneCase scene_cases[] = {
+    {"fixture_f", 61, 37, 0},
+    {"cube", 161, 121, 2},
+    {"icosphere", 201, 113, 11},
+    {"triangles", 177, 99, 13},
+};
+
+constexpr Variant variants[] = {
+    {"xrgb8888", PixelFormat::xrgb8888, false, ""},
+    {"rgb565", PixelFormat::rgb565, false, ""},
+    {"rgb565_dither", PixelFormat::rgb565, true, "_rgb565_dither"},
+};
+
+std::string reference_name(const SceneCase& c, const Variant& v) {
+  return "scenes/" + std::string(c.scene) + "_" + std::to_string(c.width) + "x" + std::to_string(c.height) +
+         v.reference_suffix;
+}
+
+class GoldenScenes : public ::testing::TestWithParam<std::tuple<SceneCase, Variant>> {};
+
+TEST_P(GoldenScenes, MatchesReference) {
+  const auto& [scene_case, variant] = GetParam();
+  const DemoScene* scene = find_demo_scene(scene_case.scene);
+  ASSERT_NE(scene, nullptr);
+  soft::SoftBackend backend;
+  Result<std::unique_ptr<DemoInstance>> instance = scene->load(backend);
+  ASSERT_TRUE(instance.ok()) << instance.error().message;
+  Result<Image> image = Image::create(scene_case.width, scene_case.height, variant.format);
+  ASSERT_TRUE(image.ok());
+  RenderTarget target;
+  target.color = image->surface();
+  target.dither = variant.dither;
+  const Status rendered = (*instance)->render(target, scene_case.frame);
+  ASSERT_TRUE(rendered.ok()) << rendered.message();
+  EXPECT_TRUE(matches_golden(image->surface(), reference_name(scene_case, variant)));
+}
+
+std::string case_name(const ::testing::TestParamInfo<GoldenScenes::ParamType>& info) {
+  return std::string(std::get<0>(info.param).scene) + "_" + std::get<1>(info.param).name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Soft, GoldenScenes,
+                         ::testing::Combine(::testing::ValuesIn(scene_cases), ::testing::ValuesIn(variants)),
+                         case_name);
+
+}  // namespace
+}  // namespace facet::apps

@@ -1,0 +1,69 @@
+// Option parsing shared by the facet-* tools, and the exit status table.
+#include "apps/common/tool_options.h"
+
+#include <gtest/gtest.h>
+
+#include "apps/common/exit_status.h"
+
+namespace facet::apps {
+namespace {
+
+TEST(ParseSize, AcceptsWidthByHeight) {
+  const std::optional<Size> size = parse_size("320x240");
+  ASSERT_TRUE(size.has_value());
+  EXPECT_EQ(size->width, 320);
+  EXPECT_EQ(size->height, 240);
+  EXPECT_EQ(parse_size("1X8192")->height, 8192);
+  EXPECT_EQ(parse_size("8192x1")->width, 8192);
+}
+
+TEST(ParseSize, RefusesMalformedAndOutOfRange) {
+  for (const char* text : {"", "x", "320", "320x", "x240", "0x240", "320x0", "8193x1", "-1x5", "32 x24", "32x24x",
+                           "axb", "320x240 ", "99999999999x1"})
+    EXPECT_FALSE(parse_size(text).has_value()) << "'" << text << "'";
+}
+
+TEST(RenderFormats, NamesParseBackCaseInsensitively) {
+  ASSERT_FALSE(render_formats().empty());
+  EXPECT_EQ(render_formats()[0], PixelFormat::xrgb8888);  // the tools' default comes first
+  for (PixelFormat format : render_formats()) {
+    const std::string name = pixel_format_name(format);
+    EXPECT_EQ(parse_render_format(name), format) << name;
+    std::string lower = name;
+    for (char& c : lower) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    EXPECT_EQ(parse_render_format(lower), format) << lower;
+    EXPECT_NE(render_format_names().find(name), std::string::npos) << name;
+  }
+  EXPECT_FALSE(parse_render_format("RGB888").has_value());
+  EXPECT_FALSE(parse_render_format("").has_value());
+}
+
+TEST(CreateBackend, SoftExistsGles2IsUnavailableOthersAreUnknown) {
+  Result<std::unique_ptr<Backend>> soft = create_backend("soft");
+  ASSERT_TRUE(soft.ok());
+  EXPECT_STREQ((*soft)->name(), "soft");
+  EXPECT_EQ(create_backend("gles2").code(), ErrorCode::backend_unavailable);
+  EXPECT_EQ(create_backend("vulkan").code(), ErrorCode::invalid_argument);
+  EXPECT_NE(create_backend("vulkan").error().message.find("vulkan"), std::string::npos);
+}
+
+TEST(ExitStatus, TableValues) {
+  EXPECT_EQ(exit_code(ExitStatus::success), 0);
+  EXPECT_EQ(exit_code(ExitStatus::bad_command_line), 2);
+  EXPECT_EQ(exit_code(ExitStatus::unrenderable_input), 3);
+  EXPECT_EQ(exit_code(ExitStatus::output_unwritable), 4);
+  EXPECT_EQ(exit_code(ExitStatus::backend_unavailable), 5);
+}
+
+TEST(ExitStatus, ErrorCodesMapToTheTable) {
+  EXPECT_EQ(exit_status_for(ErrorCode::ok), ExitStatus::success);
+  EXPECT_EQ(exit_status_for(ErrorCode::file_unwritable), ExitStatus::output_unwritable);
+  EXPECT_EQ(exit_status_for(ErrorCode::backend_unavailable), ExitStatus::backend_unavailable);
+  EXPECT_EQ(exit_status_for(ErrorCode::device_unavailable), ExitStatus::backend_unavailable);
+  EXPECT_EQ(exit_status_for(ErrorCode::file_not_found), ExitStatus::unrenderable_input);
+  EXPECT_EQ(exit_status_for(ErrorCode::bad_format), ExitStatus::unrenderable_input);
+  EXPECT_EQ(exit_status_for(ErrorCode::budget_exceeded), ExitStatus::unrenderable_input);
+}
+
+}  // namespace
+}  // namespace facet::apps

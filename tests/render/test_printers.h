@@ -1,0 +1,19 @@
+// Readable gtest failure output for render types: RGBA(1, 2, 3, 4), not raw bytes.
+#pragma once
+
+#include <ostream>
+
+#include "runtime/render/pixel_format.h"
+
+namespace facet {
+
+inline void PrintTo(const Rgba8& c, std::ostream* out) {
+  *out << "RGBA(" << int(c.r) << ", " << int(c.g) << ", " << int(c.b) << ", " << int(c.a) << ")";
+}
+
+inline void PrintTo(PixelFormat format, std::ostream* out) {
+  const char* name = pixel_format_name(format);
+  *out << (name ? name : "unknown pixel format");
+}
+
+}  // namespace facet
