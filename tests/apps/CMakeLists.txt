@@ -67,5 +67,5 @@ endif()
 
 if(TARGET facet_golden_harness)
   facet_add_test(facet_golden_scenes_test SOURCES golden_scenes_test.cpp LIBS facet_demo facet_golden_harness
-    LABELS apps golden)
+    LABELS apps golden bitexact)
 endif()

@@ -9,6 +9,7 @@
 
 #include "apps/common/demo_scene.h"
 #include "backends/soft/soft_backend.h"
+#include "runtime/math/real.h"
 #include "runtime/render/image.h"
 #include "tests/golden/golden.h"
 
@@ -41,8 +42,10 @@ constexpr Variant variants[] = {
     {"rgb565_dither", PixelFormat::rgb565, true, "_rgb565_dither"},
 };
 
+// One reference set per build of facet::real: the fixed-point build's images are
+// the ones that must be identical on every CPU; the float build has its own.
 std::string reference_name(const SceneCase& c, const Variant& v) {
-  return "scenes/" + std::string(c.scene) + "_" + std::to_string(c.width) + "x" + std::to_string(c.height) +
+  return std::string("scenes/") + (real_is_fixed ? "fixed/" : "float/") + c.scene + "_" + std::to_string(c.width) + "x" + std::to_string(c.height) +
          v.reference_suffix;
 }
 
