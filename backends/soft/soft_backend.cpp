@@ -8,6 +8,7 @@
 #include "backends/soft/snap.h"
 #include "backends/soft/soft_mesh.h"
 #include "backends/soft/span_rasterizer.h"
+#include "backends/soft/texture_sampler.h"
 #include "backends/soft/triangle_setup.h"
 #include "backends/soft/vertex_stage.h"
 #include "runtime/core/check.h"
@@ -16,11 +17,6 @@
 
 namespace facet::soft {
 namespace {
-
-struct SoftTexture {
-  std::uint32_t width = 0, height = 0;
-  std::vector<Rgba8> texels;
-};
 
 std::uint32_t or_default(std::uint32_t v) { return v ? v : 256; }
 
@@ -228,6 +224,8 @@ void SoftBackend::draw(const DrawDesc& draw) {
   raster.depth_write = material->depth_write;
   raster.depth_compare = material->depth_compare;
   raster.flat = flat;
+  raster.texture = material->base_color_texture ? st.textures.get(material->base_color_texture.id) : nullptr;
+  FACET_CHECK(!material->base_color_texture || raster.texture, "draw: the material's texture was destroyed");
   ++st.stats.draws;
   st.stats.triangles_submitted += count / 3;
   const rvec4 white(real(1), real(1), real(1), real(1));

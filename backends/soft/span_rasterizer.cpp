@@ -67,10 +67,17 @@ std::int64_t interpolate_varying(const TriangleSetup& t, Weights w, int i) {
 }
 
 Rgba8 shade(const TriangleSetup& t, const RasterState& state, Weights w) {
-  if (state.flat) return state.flat_color;
+  if (state.flat && !state.texture) return state.flat_color;
   const Weights pw = t.perspective ? perspective_correct(t, w) : w;
-  return {to_channel(interpolate_varying(t, pw, varying_r)), to_channel(interpolate_varying(t, pw, varying_g)),
-          to_channel(interpolate_varying(t, pw, varying_b)), to_channel(interpolate_varying(t, pw, varying_a))};
+  const Rgba8 color = state.flat ? state.flat_color
+                                 : Rgba8{to_channel(interpolate_varying(t, pw, varying_r)),
+                                         to_channel(interpolate_varying(t, pw, varying_g)),
+                                         to_channel(interpolate_varying(t, pw, varying_b)),
+                                         to_channel(interpolate_varying(t, pw, varying_a))};
+  if (!state.texture) return color;
+  const Rgba8 texel = sample_nearest_repeat(*state.texture, interpolate_varying(t, pw, varying_u),
+                                            interpolate_varying(t, pw, varying_v));
+  return modulate(color, texel);
 }
 
 // Depth test and write for one pixel; true when the pixel is to be coloured.

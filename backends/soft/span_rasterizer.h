@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "backends/soft/texture_sampler.h"
 #include "backends/soft/triangle_setup.h"
 #include "runtime/render/backend.h"
 #include "runtime/render/target.h"
@@ -33,6 +34,7 @@ struct RasterState {
   CompareFunc depth_compare = CompareFunc::less;
   bool flat = false;
   Rgba8 flat_color;
+  const SoftTexture* texture = nullptr;  // modulates the colour when set
 };
 
 // Returns the number of pixels written.

@@ -341,6 +341,50 @@ TEST(Target, ClearWritesAnyColourUnchangedTransparentIncluded) {
     ASSERT_EQ(d.pixels[i] | d.pixels[i + 1] << 8, (0x21 >> 3) << 11 | (0x43 >> 2) << 5 | (0x65 >> 3));
 }
 
+// texcoord (0, 0) is the first texel of the first row, with no flip: a 2 x 2
+// texture on a quad whose top-left corner has uv (0, 0) shows texel row 0 at the
+// top of the image; uv up to 2 repeats it twice across.
+TEST(Texture, NearestRepeatWithoutFlip) {
+  const Rgba8 texels[4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
+  const float positions[] = {-1, 1, 0, -1, -1, 0, 1, -1, 0, -1, 1, 0, 1, -1, 0, 1, 1, 0};
+  const float uv[] = {0, 0, 0, 2, 2, 2, 0, 0, 2, 2, 2, 0};
+  soft::SoftBackend backend;
+  TextureDesc td;
+  td.pixels = texels;
+  td.width = td.height = 2;
+  const TextureHandle texture = *backend.create_texture(td);
+  MeshDesc md;
+  md.positions = positions;
+  md.texcoords = uv;
+  md.vertex_count = 6;
+  MaterialDesc mat;
+  mat.unlit = true;
+  mat.base_color = {1, 1, 1, 1};
+  mat.base_color_texture = texture;
+  std::vector<std::uint32_t> px(8 * 8);
+  RenderTarget t;
+  t.color = {px.data(), 32, 8, 8, PixelFormat::xrgb8888};
+  ASSERT_TRUE(backend.begin_frame(t, {}).ok());
+  backend.draw({*backend.create_mesh(md), 0, 0, *backend.create_material(mat)});
+  ASSERT_TRUE(backend.end_frame().ok());
+  const std::uint32_t expected[2][2] = {{0xFFFF0000, 0xFF00FF00}, {0xFF0000FF, 0xFFFFFFFF}};
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) EXPECT_EQ(px[y * 8 + x], expected[(y / 2) % 2][(x / 2) % 2]) << x << "," << y;
+}
+
+TEST(Texture, MaterialWithADestroyedTextureIsRefused) {
+  soft::SoftBackend backend;
+  const Rgba8 texel{1, 2, 3, 4};
+  TextureDesc td;
+  td.pixels = &texel;
+  td.width = td.height = 1;
+  const TextureHandle texture = *backend.create_texture(td);
+  backend.destroy_texture(texture);
+  MaterialDesc mat;
+  mat.base_color_texture = texture;
+  EXPECT_EQ(backend.create_material(mat).code(), ErrorCode::invalid_handle);
+}
+
 TEST(Errors, TargetsAndMeshesAreValidated) {
   soft::SoftBackend backend;
   RenderTarget none;
