@@ -1,0 +1,102 @@
+# What `cmake --install` puts under the prefix, and the .deb CPack makes of it:
+#   lib/                       libfacet_runtime.a, libfacet_null.a, libfacet_soft.a, libfacet_png.a
+#   include/facet/runtime/...  headers, same tree as the sources, so a consumer writes
+#   include/facet/backends/... #include "runtime/render/backend.h" as facet itself does
+#   lib/cmake/facet/           facetConfig.cmake: find_package(facet) -> facet::runtime, ...
+#   lib/pkgconfig/facet.pc     for builds without CMake
+#   bin/                       facet-render, facet-bench
+# Build choices that change the API or the link (FACET_FIXED_POINT, FACET_SANITIZE,
+# FACET_WITH_PNG) travel with the package, so a consumer cannot mix them up.
+include(CMakePackageConfigHelpers)
+
+set(FACET_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/facet)
+
+# Listed in link order (dependents before what they depend on) for facet.pc.
+set(facet_installed_libraries)
+foreach(library facet_png facet_soft facet_null facet_runtime)
+  if(TARGET ${library})
+    list(APPEND facet_installed_libraries ${library})
+  endif()
+endforeach()
+
+install(TARGETS ${facet_installed_libraries}
+  EXPORT facetTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Each library's headers live beside its sources; install them at the same path
+# relative to the project root.
+foreach(library IN LISTS facet_installed_libraries)
+  get_target_property(library_source_dir ${library} SOURCE_DIR)
+  file(RELATIVE_PATH library_include_subdir ${PROJECT_SOURCE_DIR} ${library_source_dir})
+  install(DIRECTORY ${library_source_dir}/
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/facet/${library_include_subdir}
+    FILES_MATCHING PATTERN "*.h")
+endforeach()
+
+if(FACET_SANITIZE)
+  set_property(TARGET facet_runtime APPEND PROPERTY
+    INTERFACE_LINK_OPTIONS "$<INSTALL_INTERFACE:${FACET_SANITIZER_LINK_FLAGS}>")
+endif()
+
+install(EXPORT facetTargets
+  NAMESPACE facet::
+  DESTINATION ${FACET_CMAKE_INSTALL_DIR})
+
+configure_package_config_file(cmake/facetConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/facetConfig.cmake
+  INSTALL_DESTINATION ${FACET_CMAKE_INSTALL_DIR})
+# 0.x: a minor version may break the API.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/facetConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/facetConfig.cmake ${PROJECT_BINARY_DIR}/facetConfigVersion.cmake
+  DESTINATION ${FACET_CMAKE_INSTALL_DIR})
+
+# facet.pc finds the prefix from its own location, so the package can be installed
+# with --prefix or DESTDIR anywhere. The libraries are static archives, so what they
+# link against goes into Requires/Libs, not the .private fields.
+file(RELATIVE_PATH FACET_PC_PREFIX_FROM_PCFILEDIR "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" FACET_PC_PREFIX_FROM_PCFILEDIR "${FACET_PC_PREFIX_FROM_PCFILEDIR}")
+set(FACET_PC_REQUIRES glm)
+if(TARGET facet_png)
+  string(APPEND FACET_PC_REQUIRES " libpng")
+endif()
+if(FACET_FIXED_POINT)
+  set(FACET_PC_FIXED_POINT 1)
+else()
+  set(FACET_PC_FIXED_POINT 0)
+endif()
+set(FACET_PC_LIBS)
+foreach(library IN LISTS facet_installed_libraries)
+  get_target_property(library_output_name ${library} OUTPUT_NAME)
+  string(APPEND FACET_PC_LIBS " -l${library_output_name}")
+endforeach()
+if(FACET_SANITIZE)
+  list(JOIN FACET_SANITIZER_LINK_FLAGS " " sanitizer_link_flags)
+  string(APPEND FACET_PC_LIBS " ${sanitizer_link_flags}")
+endif()
+configure_file(cmake/facet.pc.in ${PROJECT_BINARY_DIR}/facet.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/facet.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+foreach(app facet-render facet-bench)
+  if(TARGET ${app})
+    install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endforeach()
+
+# `cpack` in a build directory makes facet_<version>_<arch>.deb of the above.
+set(CPACK_PACKAGE_NAME facet)
+set(CPACK_PACKAGE_VENDOR facet)
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "3D rendering runtime for constrained devices (software scanline renderer)")
+set(CPACK_PACKAGE_CONTACT "facet maintainers")
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
+# Headers include glm's and the archives need libpng at link time.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev")
+if(TARGET facet_png)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libpng-dev")
+endif()
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the apps' shared-library dependencies
+include(CPack)
