@@ -36,10 +36,16 @@ constexpr SceneCase scene_cases[] = {
     {"triangles", 177, 99, 13},
 };
 
+// Every target format, each compared in its own bytes with the one reference.
 constexpr Variant variants[] = {
     {"xrgb8888", PixelFormat::xrgb8888, false, ""},
+    {"argb8888", PixelFormat::argb8888, false, ""},
+    {"abgr8888", PixelFormat::abgr8888, false, ""},
     {"rgb565", PixelFormat::rgb565, false, ""},
+    {"bgr565", PixelFormat::bgr565, false, ""},
+    {"rgb565_be", PixelFormat::rgb565_be, false, ""},
     {"rgb565_dither", PixelFormat::rgb565, true, "_rgb565_dither"},
+    {"rgb565_be_dither", PixelFormat::rgb565_be, true, "_rgb565_dither"},
 };
 
 // One reference set per build of facet::real: the fixed-point build's images are

@@ -4,7 +4,9 @@
 # the prefix is used, so it shows what a user of the installed package gets.
 #
 # Inputs (-D): FACET_BUILD_DIR, FACET_CONFIG (build type), WORK_DIR, CONSUMER_DIR,
-# GENERATOR, MAKE_PROGRAM, CXX_COMPILER, INSTALL_LIBDIR, EXPECT_FIXED_POINT (0/1).
+# GENERATOR, MAKE_PROGRAM, CXX_COMPILER, INSTALL_LIBDIR, EXPECT_FIXED_POINT (0/1);
+# for cross builds TOOLCHAIN_FILE, EMULATOR ('|'-separated command), PKG_CONFIG (the
+# target's) and EXTRA_PKG_CONFIG_PATH.
 cmake_minimum_required(VERSION 3.25)
 
 foreach(input FACET_BUILD_DIR FACET_CONFIG WORK_DIR CONSUMER_DIR GENERATOR MAKE_PROGRAM CXX_COMPILER
@@ -14,6 +16,11 @@ foreach(input FACET_BUILD_DIR FACET_CONFIG WORK_DIR CONSUMER_DIR GENERATOR MAKE_
   endif()
 endforeach()
 
+string(REPLACE "|" ";" emulator "${EMULATOR}")
+set(toolchain_args)
+if(TOOLCHAIN_FILE)
+  set(toolchain_args -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN_FILE})
+endif()
 set(prefix ${WORK_DIR}/prefix)
 set(cmake_consumer_dir ${WORK_DIR}/cmake-consumer)
 set(pkgconfig_consumer ${WORK_DIR}/pkgconfig-consumer)
@@ -37,7 +44,7 @@ run("install ${FACET_BUILD_DIR} into ${prefix}"
 
 run("configure the consumer with find_package(facet)"
   ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${cmake_consumer_dir} -G ${GENERATOR}
-    -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+    -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${toolchain_args}
     -DCMAKE_BUILD_TYPE=${FACET_CONFIG} -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DFACET_EXPECT_FIXED_POINT=${EXPECT_FIXED_POINT})
 file(STRINGS ${cmake_consumer_dir}/CMakeCache.txt found_config REGEX "^facet_DIR:")
@@ -45,11 +52,15 @@ if(NOT found_config MATCHES "^facet_DIR:PATH=${prefix}/")
   message(FATAL_ERROR "install test: the consumer found a facet outside ${prefix}: ${found_config}")
 endif()
 run("build the find_package consumer" ${CMAKE_COMMAND} --build ${cmake_consumer_dir})
-run("run the find_package consumer" ${cmake_consumer_dir}/facet_consumer)
+run("run the find_package consumer" ${emulator} ${cmake_consumer_dir}/facet_consumer)
 
-find_program(PKG_CONFIG_EXECUTABLE pkg-config REQUIRED)
 set(ENV{PKG_CONFIG_PATH} ${prefix}/${INSTALL_LIBDIR}/pkgconfig)
-execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --cflags --libs facet
+if(EXTRA_PKG_CONFIG_PATH)
+  set(ENV{PKG_CONFIG_PATH} "$ENV{PKG_CONFIG_PATH}:${EXTRA_PKG_CONFIG_PATH}")
+endif()
+# --static: facet's libraries are static archives, so their dependencies' private
+# libraries (zlib behind libpng) belong on the link line too.
+execute_process(COMMAND ${PKG_CONFIG} --static --cflags --libs facet
   OUTPUT_VARIABLE pkgconfig_flags OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "install test: pkg-config --cflags --libs facet failed (${status})")
@@ -59,4 +70,4 @@ separate_arguments(pkgconfig_flags UNIX_COMMAND "${pkgconfig_flags}")
 run("build the consumer with pkg-config"
   ${CXX_COMPILER} -std=c++20 -DFACET_EXPECT_FIXED_POINT=${EXPECT_FIXED_POINT}
     ${CONSUMER_DIR}/main.cpp ${pkgconfig_flags} -o ${pkgconfig_consumer})
-run("run the pkg-config consumer" ${pkgconfig_consumer})
+run("run the pkg-config consumer" ${emulator} ${pkgconfig_consumer})
