@@ -11,7 +11,7 @@ set(CMAKE_CXX_COMPILER ${FACET_CROSS_TRIPLE}-g++)
 set(CMAKE_C_FLAGS_INIT "${FACET_CROSS_FLAGS}")
 set(CMAKE_CXX_FLAGS_INIT "${FACET_CROSS_FLAGS}")
 
-# A board's own sysroot (FACET_SYSROOT, see docs/CROSS.md) replaces multiarch.
+# A board's own sysroot (FACET_SYSROOT, see docs/FIRMWARE.md) replaces multiarch.
 set(FACET_SYSROOT "" CACHE PATH "A target root filesystem to build against instead of Debian multiarch")
 if(FACET_SYSROOT)
   set(CMAKE_SYSROOT ${FACET_SYSROOT})
