@@ -93,10 +93,41 @@ set(CPACK_PACKAGE_CONTACT "facet maintainers")
 set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
+# The package is for the machine facet was built for: in a cross build that is not
+# the one running cpack, whose architecture CPack would put in by default.
+if(NOT CPACK_DEBIAN_PACKAGE_ARCHITECTURE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -dumpmachine
+    OUTPUT_VARIABLE facet_target_triplet OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND dpkg-architecture -qDEB_HOST_ARCH -t${facet_target_triplet}
+    OUTPUT_VARIABLE CPACK_DEBIAN_PACKAGE_ARCHITECTURE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(CMAKE_CROSSCOMPILING AND NOT CPACK_DEBIAN_PACKAGE_ARCHITECTURE)
+    message(WARNING "No Debian architecture for '${facet_target_triplet}' (is dpkg-dev installed?): "
+      "a .deb made here would say the host's; set CPACK_DEBIAN_PACKAGE_ARCHITECTURE")
+  endif()
+endif()
 # Headers include glm's and the archives need libpng at link time.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev")
 if(TARGET facet_png)
   string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libpng-dev")
 endif()
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the apps' shared-library dependencies
+# The apps' shared-library dependencies. dpkg-shlibdeps looks them up in this
+# machine's dpkg database, which knows the target's libraries only when they are
+# native or Debian multiarch packages (libc6:<arch> is installed) and facet was not
+# built against a board's own sysroot; otherwise name what the apps link.
+set(facet_target_libc_status "")
+if(CPACK_DEBIAN_PACKAGE_ARCHITECTURE AND NOT FACET_SYSROOT)
+  execute_process(COMMAND dpkg-query -W -f=\${Status} libc6:${CPACK_DEBIAN_PACKAGE_ARCHITECTURE}
+    OUTPUT_VARIABLE facet_target_libc_status ERROR_QUIET)
+endif()
+if(facet_target_libc_status STREQUAL "install ok installed")
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+else()
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
+  if(TARGET facet-render OR TARGET facet-bench)
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libc6, libgcc-s1, libstdc++6")
+    if(TARGET facet_png AND NOT PNG_LIBRARY MATCHES "\\.a$")  # a static libpng is in the apps
+      string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libpng16-16")
+    endif()
+  endif()
+endif()
 include(CPack)

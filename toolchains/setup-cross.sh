@@ -19,10 +19,11 @@ targets=("$@")
 declare -A debian_arch=([aarch64]=arm64 [armhf]=armhf [armel]=armel)
 # Target libraries facet links or tests with; glm and CLI11 are header-only (arch all).
 declare -A target_libs=(
-  [aarch64]="libpng-dev libgtest-dev libgmock-dev pkgconf"
-  [armhf]="libpng-dev libgtest-dev libgmock-dev pkgconf"
+  [aarch64]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6"
+  [armhf]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6"
   # armel has no security mirror, so its libpng16-16/zlib1g lag the amd64 versions and
   # Multi-Arch: same refuses to install them beside amd64's: see armel_private_libs.
+  # Its tests run on the cross toolchain's own libc and libstdc++ (qemu -L).
   [armel]="libgtest-dev libgmock-dev pkgconf"
 )
 # Where armel's libpng and zlib are unpacked (static archives only, linked into
