@@ -22,9 +22,9 @@ constexpr std::array<glm::vec4, 6> face_colors = {{
     {0.95f, 0.85f, 0.1f, 1}, // yellow
 }};
 
-class CubeScene final : public DemoInstance {
+class CubeScene final : public SingleMeshScene {
  public:
-  explicit CubeScene(Backend& backend) : resources_(backend) {}
+  explicit CubeScene(Backend& backend) : SingleMeshScene(backend) {}
 
   Status create() {
     MeshData mesh = cube(0.5f);
@@ -32,16 +32,10 @@ class CubeScene final : public DemoInstance {
       const glm::vec4& c = face_colors[v / 4];
       mesh.colors.insert(mesh.colors.end(), {c.r, c.g, c.b, c.a});
     }
-    Result<MeshHandle> m = resources_.add_mesh(mesh, "cube");
-    if (!m) return m.status();
-    mesh_ = *m;
     MaterialDesc material;
     material.shading = Shading::gouraud;
     material.label = "cube";
-    Result<MaterialHandle> mat = resources_.add_material(material);
-    if (!mat) return mat.status();
-    material_ = *mat;
-    return {};
+    return create_single(mesh, material, "cube");
   }
 
   Status render(const RenderTarget& target, std::uint32_t frame) override {
@@ -51,21 +45,9 @@ class CubeScene final : public DemoInstance {
     desc.camera.projection = math::perspective(pi / 3, target_aspect(target), 0.1f, 10.0f);
     add_light(desc.lights, LightType::directional, {0.8f, 0.8f, 0.8f}, glm::normalize(glm::vec3(-0.5f, -0.6f, -1)));
     add_light(desc.lights, LightType::ambient, {0.2f, 0.2f, 0.2f});
-    if (Status s = resources_.backend().begin_frame(target, desc); !s) return s;
-
     const float spin = turn_angle(frame, frames_per_turn);
-    DrawDesc draw;
-    draw.mesh = mesh_;
-    draw.material = material_;
-    draw.model = math::rotate(0.45f, {1, 0, 0}) * math::rotate(spin - 0.6f, {0, 1, 0});
-    resources_.backend().draw(draw);
-    return resources_.backend().end_frame();
+    return draw_single(target, desc, math::rotate(0.45f, {1, 0, 0}) * math::rotate(spin - 0.6f, {0, 1, 0}));
   }
-
- private:
-  SceneResources resources_;
-  MeshHandle mesh_;
-  MaterialHandle material_;
 };
 
 }  // namespace

@@ -40,38 +40,22 @@ MeshData fixture_mesh() {
   return mesh;
 }
 
-class FixtureFScene final : public DemoInstance {
+class FixtureFScene final : public SingleMeshScene {
  public:
-  explicit FixtureFScene(Backend& backend) : resources_(backend) {}
+  explicit FixtureFScene(Backend& backend) : SingleMeshScene(backend) {}
 
   Status create() {
-    Result<MeshHandle> m = resources_.add_mesh(fixture_mesh(), "fixture_f");
-    if (!m) return m.status();
-    mesh_ = *m;
     MaterialDesc material;
     material.unlit = true;
     material.label = "fixture_f";
-    Result<MaterialHandle> mat = resources_.add_material(material);
-    if (!mat) return mat.status();
-    material_ = *mat;
-    return {};
+    return create_single(fixture_mesh(), material, "fixture_f");
   }
 
   Status render(const RenderTarget& target, std::uint32_t /*frame*/) override {
     FrameDesc desc;
     desc.clear.color_value = {0, 0, 0, 0xFF};
-    if (Status s = resources_.backend().begin_frame(target, desc); !s) return s;
-    DrawDesc draw;
-    draw.mesh = mesh_;
-    draw.material = material_;
-    resources_.backend().draw(draw);
-    return resources_.backend().end_frame();
+    return draw_single(target, desc);
   }
-
- private:
-  SceneResources resources_;
-  MeshHandle mesh_;
-  MaterialHandle material_;
 };
 
 }  // namespace

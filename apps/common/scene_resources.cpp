@@ -38,4 +38,25 @@ void add_light(LightSet& lights, LightType type, glm::vec3 color, glm::vec3 dire
   lights.lights[lights.count++] = LightDesc{type, color, direction};
 }
 
+Status SingleMeshScene::create_single(const MeshData& mesh, const MaterialDesc& material, const char* label) {
+  Result<MeshHandle> m = resources_.add_mesh(mesh, label);
+  if (!m) return m.status();
+  mesh_ = *m;
+  Result<MaterialHandle> mat = resources_.add_material(material);
+  if (!mat) return mat.status();
+  material_ = *mat;
+  return {};
+}
+
+Status SingleMeshScene::draw_single(const RenderTarget& target, const FrameDesc& frame, const glm::mat4& model) {
+  Backend& backend = resources_.backend();
+  if (Status s = backend.begin_frame(target, frame); !s) return s;
+  DrawDesc draw;
+  draw.mesh = mesh_;
+  draw.material = material_;
+  draw.model = model;
+  backend.draw(draw);
+  return backend.end_frame();
+}
+
 }  // namespace facet::apps

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "apps/common/demo_scene.h"
 #include "runtime/assets/primitives.h"
 #include "runtime/core/error.h"
 #include "runtime/render/backend.h"
@@ -27,6 +28,22 @@ class SceneResources {
   Backend& backend_;
   std::vector<MeshHandle> meshes_;
   std::vector<MaterialHandle> materials_;
+};
+
+// A scene of one mesh drawn with one material: creates both, and draws a frame
+// as begin_frame, one draw with the given model matrix, end_frame.
+class SingleMeshScene : public DemoInstance {
+ public:
+  explicit SingleMeshScene(Backend& backend) : resources_(backend) {}
+
+ protected:
+  Status create_single(const MeshData& mesh, const MaterialDesc& material, const char* label);
+  Status draw_single(const RenderTarget& target, const FrameDesc& frame, const glm::mat4& model = glm::mat4(1.0f));
+
+ private:
+  SceneResources resources_;
+  MeshHandle mesh_;
+  MaterialHandle material_;
 };
 
 // Width over height of the viewport a target draws into (the surface when the

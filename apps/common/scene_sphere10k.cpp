@@ -16,23 +16,17 @@ namespace {
 
 constexpr std::uint32_t frames_per_turn = 100;
 
-class Sphere10kScene final : public DemoInstance {
+class Sphere10kScene final : public SingleMeshScene {
  public:
-  explicit Sphere10kScene(Backend& backend) : resources_(backend) {}
+  explicit Sphere10kScene(Backend& backend) : SingleMeshScene(backend) {}
 
   Status create() {
-    Result<MeshHandle> m = resources_.add_mesh(uv_sphere(51, 100), "sphere10k");
-    if (!m) return m.status();
-    mesh_ = *m;
     MaterialDesc material;
     material.base_color = {1.0f, 0.8f, 0.6f, 1.0f};
     material.shading = Shading::gouraud;
     material.cull = CullMode::none;
     material.label = "sphere10k";
-    Result<MaterialHandle> mat = resources_.add_material(material);
-    if (!mat) return mat.status();
-    material_ = *mat;
-    return {};
+    return create_single(uv_sphere(51, 100), material, "sphere10k");
   }
 
   Status render(const RenderTarget& target, std::uint32_t frame) override {
@@ -49,21 +43,9 @@ class Sphere10kScene final : public DemoInstance {
     // towards L travels along -L.
     add_light(desc.lights, LightType::directional, {0.85f, 0.85f, 0.85f}, -glm::normalize(glm::vec3(0.5f, 0.7f, 1.0f)));
     add_light(desc.lights, LightType::ambient, {0.15f, 0.15f, 0.15f});
-    if (Status s = resources_.backend().begin_frame(target, desc); !s) return s;
-
     const glm::mat4 translate = glm::translate(glm::mat4(1.0f), {0, 0, -2.2f});
-    DrawDesc draw;
-    draw.mesh = mesh_;
-    draw.material = material_;
-    draw.model = translate * math::rotate(turn_angle(frame, frames_per_turn), {0, 1, 0});
-    resources_.backend().draw(draw);
-    return resources_.backend().end_frame();
+    return draw_single(target, desc, translate * math::rotate(turn_angle(frame, frames_per_turn), {0, 1, 0}));
   }
-
- private:
-  SceneResources resources_;
-  MeshHandle mesh_;
-  MaterialHandle material_;
 };
 
 }  // namespace

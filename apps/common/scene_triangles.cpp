@@ -12,26 +12,20 @@ constexpr std::uint32_t triangle_count = 200;
 constexpr std::uint64_t seed = 20240601;
 constexpr std::uint32_t frames_per_turn = 360;
 
-class TrianglesScene final : public DemoInstance {
+class TrianglesScene final : public SingleMeshScene {
  public:
-  explicit TrianglesScene(Backend& backend) : resources_(backend) {}
+  explicit TrianglesScene(Backend& backend) : SingleMeshScene(backend) {}
 
   Status create() {
     RandomTrianglesDesc shape;
     shape.center_min = {-1.1f, -0.8f, -0.8f};
     shape.center_max = {1.1f, 0.8f, 0.8f};
     shape.max_offset = 0.3f;
-    Result<MeshHandle> m = resources_.add_mesh(random_triangles(triangle_count, seed, shape), "triangles");
-    if (!m) return m.status();
-    mesh_ = *m;
     MaterialDesc material;
     material.unlit = true;
     material.cull = CullMode::none;
     material.label = "triangles";
-    Result<MaterialHandle> mat = resources_.add_material(material);
-    if (!mat) return mat.status();
-    material_ = *mat;
-    return {};
+    return create_single(random_triangles(triangle_count, seed, shape), material, "triangles");
   }
 
   Status render(const RenderTarget& target, std::uint32_t frame) override {
@@ -40,20 +34,8 @@ class TrianglesScene final : public DemoInstance {
     FrameDesc desc;
     desc.clear.color_value = {0, 0, 0, 0xFF};
     desc.camera.projection = math::orthographic(-aspect, aspect, -1, 1, -2, 2);
-    if (Status s = resources_.backend().begin_frame(target, desc); !s) return s;
-
-    DrawDesc draw;
-    draw.mesh = mesh_;
-    draw.material = material_;
-    draw.model = math::rotate(turn_angle(frame, frames_per_turn), {0, 0, 1});
-    resources_.backend().draw(draw);
-    return resources_.backend().end_frame();
+    return draw_single(target, desc, math::rotate(turn_angle(frame, frames_per_turn), {0, 0, 1}));
   }
-
- private:
-  SceneResources resources_;
-  MeshHandle mesh_;
-  MaterialHandle material_;
 };
 
 }  // namespace
