@@ -22,6 +22,7 @@ option(FACET_WITH_PNG "Build the PNG writer (libpng)" ON)
 option(FACET_BUILD_APPS "Build facet-render, facet-bench and the examples" ON)
 option(FACET_BUILD_TESTS "Build the test suite" ON)
 option(FACET_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(FACET_FUZZ "Also build libFuzzer targets (needs clang)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/FacetCompileOptions.cmake)

@@ -276,5 +276,31 @@ TEST_F(PngIo, CorruptImageDataIsBadFormat) {
   EXPECT_NE(read.error().message.find("is not a valid PNG file"), std::string::npos) << read.error().message;
 }
 
+TEST_F(PngIo, DecodesFromMemoryLikeFromAFile) {
+  Image original = pattern_image(PixelFormat::abgr8888, 13, 7);
+  const std::string file = path("memory.png");
+  ASSERT_TRUE(write_png(file, original.surface()).ok());
+  const std::vector<char> bytes = file_bytes(file);
+  const Result<Image> decoded = decode_png(bytes.data(), bytes.size(), "embedded image 3");
+  ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+  for (int y = 0; y < 7; ++y)
+    for (int x = 0; x < 13; ++x) ASSERT_EQ(decoded->pixel(x, y), original.pixel(x, y)) << x << "," << y;
+  const Result<Image> cut = decode_png(bytes.data(), bytes.size() / 2, "embedded image 3");
+  EXPECT_EQ(cut.code(), ErrorCode::bad_format);
+  EXPECT_NE(cut.error().message.find("'embedded image 3' is a truncated PNG file"), std::string::npos)
+      << cut.error().message;
+  EXPECT_EQ(decode_png(bytes.data(), 0, "empty").code(), ErrorCode::bad_format);
+}
+
+TEST_F(PngIo, APixelBudgetIsCheckedFromTheHeader) {
+  Image original = pattern_image(PixelFormat::abgr8888, 13, 7);
+  const std::string file = path("budget.png");
+  ASSERT_TRUE(write_png(file, original.surface()).ok());
+  EXPECT_TRUE(read_png(file, 13 * 7).ok());
+  const Result<Image> over = read_png(file, 13 * 7 - 1);
+  EXPECT_EQ(over.code(), ErrorCode::budget_exceeded);
+  EXPECT_NE(over.error().message.find("13x7"), std::string::npos) << over.error().message;
+}
+
 }  // namespace
 }  // namespace facet

@@ -126,7 +126,7 @@ Error read_failure(std::FILE* file, const std::string& path, const PngErrorSink&
   return make_error(ErrorCode::bad_format, quoted(path) + " is not a valid PNG file: " + sink.message);
 }
 
-Result<Image> decode_png(std::FILE* file, const std::string& path) {
+Result<Image> decode_png(std::FILE* file, const std::string& path, std::uint64_t max_pixels) {
   PngErrorSink sink;
   PngReader reader(&sink);
   if (!reader.created()) return make_error(ErrorCode::out_of_memory, "cannot read " + quoted(path) + ": no memory for libpng");
@@ -141,6 +141,10 @@ Result<Image> decode_png(std::FILE* file, const std::string& path) {
                                                      std::to_string(header.height) + ", larger than " +
                                                      std::to_string(max_image_size) + " pixels on a side");
   }
+  if (std::uint64_t(header.width) * header.height > max_pixels)
+    return make_error(ErrorCode::budget_exceeded, quoted(path) + " is " + std::to_string(header.width) + "x" +
+                                                      std::to_string(header.height) + ", more than the " +
+                                                      std::to_string(max_pixels) + " pixels allowed");
   Result<Image> image = Image::create(std::int32_t(header.width), std::int32_t(header.height), PixelFormat::abgr8888);
   if (!image) return make_error(image.code(), quoted(path) + ": " + image.error().message);
   std::vector<png_bytep> rows(header.height);
@@ -179,20 +183,38 @@ Status write_png(const std::string& path, const ColorSurface& surface) {
   return make_error(ErrorCode::file_unwritable, "cannot write " + quoted(path) + ": " + reason);
 }
 
-Result<Image> read_png(const std::string& path) {
+namespace {
+
+// Checks the signature, then decodes the rest of the stream.
+Result<Image> read_png_stream(std::FILE* file, const std::string& path, std::uint64_t max_pixels) {
+  png_byte signature[8] = {};
+  const std::size_t got = std::fread(signature, 1, sizeof signature, file);
+  if (std::ferror(file))
+    return make_error(ErrorCode::file_unreadable, "cannot read " + quoted(path) + ": " + std::strerror(errno));
+  if (got != sizeof signature || png_sig_cmp(signature, 0, sizeof signature) != 0)
+    return make_error(ErrorCode::bad_format, quoted(path) + " is not a PNG file (no PNG signature)");
+  return decode_png(file, path, max_pixels);
+}
+
+}  // namespace
+
+Result<Image> read_png(const std::string& path, std::uint64_t max_pixels) {
   InputFile file(std::fopen(path.c_str(), "rb"));
   if (!file) {
     const int error = errno;
     return make_error(error == ENOENT ? ErrorCode::file_not_found : ErrorCode::file_unreadable,
                       "cannot open " + quoted(path) + " for reading: " + std::strerror(error));
   }
-  png_byte signature[8] = {};
-  const std::size_t got = std::fread(signature, 1, sizeof signature, file.get());
-  if (std::ferror(file.get()))
-    return make_error(ErrorCode::file_unreadable, "cannot read " + quoted(path) + ": " + std::strerror(errno));
-  if (got != sizeof signature || png_sig_cmp(signature, 0, sizeof signature) != 0)
-    return make_error(ErrorCode::bad_format, quoted(path) + " is not a PNG file (no PNG signature)");
-  return decode_png(file.get(), path);
+  return read_png_stream(file.get(), path, max_pixels);
+}
+
+Result<Image> decode_png(const void* data, std::size_t size, const std::string& name, std::uint64_t max_pixels) {
+  if (size == 0) return make_error(ErrorCode::bad_format, quoted(name) + " is not a PNG file (no PNG signature)");
+  // fmemopen gives libpng's stdio reader a stream over the bytes, so memory and
+  // files share one decoder and one set of error messages.
+  InputFile file(fmemopen(const_cast<void*>(data), size, "rb"));
+  if (!file) return make_error(ErrorCode::out_of_memory, "cannot read " + quoted(name) + ": " + std::strerror(errno));
+  return read_png_stream(file.get(), name, max_pixels);
 }
 
 }  // namespace facet
