@@ -1,0 +1,199 @@
+#include "runtime/render/front_end.h"
+
+#include <algorithm>
+#include <string>
+
+#include "runtime/core/check.h"
+#include "runtime/scene/validate_scene.h"
+
+namespace facet {
+namespace {
+
+const char* label_or_null(const std::string& name) { return name.empty() ? nullptr : name.c_str(); }
+
+Error upload_error(const std::string& what, const Error& error) {
+  return make_error(error.code, what + ": " + error.message);
+}
+
+MaterialDesc material_desc(const SceneMaterial& material, TextureHandle base_color_texture) {
+  MaterialDesc desc;
+  desc.base_color = material.base_color;
+  desc.unlit = material.unlit;
+  desc.cull = material.double_sided ? CullMode::none : CullMode::back;
+  desc.depth_write = material.alpha_mode != AlphaMode::blend;  // blended surfaces do not hide what follows
+  desc.base_color_texture = base_color_texture;
+  desc.label = label_or_null(material.name);
+  return desc;
+}
+
+bool draws_before(const auto& a, const auto& b) {
+  if (a.blend != b.blend) return !a.blend;
+  if (a.sort_key != b.sort_key) return a.sort_key < b.sort_key;
+  return a.item < b.item;
+}
+
+}  // namespace
+
+Status RenderFrontEnd::upload(const Scene& scene, std::uint32_t scene_index) {
+  release();
+  FACET_CHECK(scene.update_order.size() == scene.nodes.size(), "upload: the hierarchy is not linked (link_node_hierarchy)");
+  if (scene_index >= scene.scenes.size())
+    return make_error(ErrorCode::invalid_argument, "front end: scene " + std::to_string(scene_index) +
+                                                       " is not one of the " + std::to_string(scene.scenes.size()) +
+                                                       " scenes");
+  if (Status s = validate_scene(scene); !s) return s;
+  for (auto step : {&RenderFrontEnd::upload_images, &RenderFrontEnd::upload_materials,
+                    &RenderFrontEnd::upload_meshes}) {
+    if (Status s = (this->*step)(scene); !s) {
+      release();
+      return s;
+    }
+  }
+  scene_ = &scene;
+  collect_draw_items(scene, scene_index);
+  queue_.reserve(items_.size());
+  return {};
+}
+
+Status RenderFrontEnd::upload_images(const Scene& scene) {
+  images_.reserve(scene.images.size());
+  for (std::size_t i = 0; i < scene.images.size(); ++i) {
+    const SceneImage& image = scene.images[i];
+    TextureDesc desc;
+    desc.pixels = image.rgba8.data();
+    desc.width = image.width;
+    desc.height = image.height;
+    desc.label = label_or_null(image.name);
+    Result<TextureHandle> texture = backend_.create_texture(desc);
+    if (!texture) return upload_error("image " + std::to_string(i), texture.error());
+    images_.push_back(*texture);
+  }
+  return {};
+}
+
+Status RenderFrontEnd::upload_materials(const Scene& scene) {
+  Result<MaterialHandle> fallback = backend_.create_material(material_desc(SceneMaterial{}, {}));
+  if (!fallback) return upload_error("default material", fallback.error());
+  default_material_ = *fallback;
+  materials_.reserve(scene.materials.size());
+  for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+    const SceneMaterial& material = scene.materials[i];
+    TextureHandle texture;
+    if (material.base_color_texture != scene_no_index)
+      texture = images_[scene.textures[material.base_color_texture].image];
+    Result<MaterialHandle> handle = backend_.create_material(material_desc(material, texture));
+    if (!handle) return upload_error("material " + std::to_string(i), handle.error());
+    materials_.push_back(*handle);
+  }
+  return {};
+}
+
+Status RenderFrontEnd::upload_meshes(const Scene& scene) {
+  first_primitive_.reserve(scene.meshes.size());
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    first_primitive_.push_back(static_cast<std::uint32_t>(primitives_.size()));
+    const SceneMesh& mesh = scene.meshes[m];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const std::string what = "mesh " + std::to_string(m) + " primitive " + std::to_string(p);
+      Result<MeshHandle> handle = backend_.create_mesh(mesh.primitives[p].data.desc(what.c_str()));
+      if (!handle) return upload_error(what, handle.error());
+      primitives_.push_back(*handle);
+    }
+  }
+  return {};
+}
+
+// Depth first from the roots, parents before children, children in their order.
+void RenderFrontEnd::collect_draw_items(const Scene& scene, std::uint32_t scene_index) {
+  const std::vector<std::uint32_t>& roots = scene.scenes[scene_index].nodes;
+  std::vector<std::uint32_t> pending(roots.rbegin(), roots.rend());
+  while (!pending.empty()) {
+    const std::uint32_t n = pending.back();
+    pending.pop_back();
+    const SceneNode& node = scene.nodes[n];
+    if (node.mesh != scene_no_index) {
+      const std::vector<ScenePrimitive>& primitives = scene.meshes[node.mesh].primitives;
+      for (std::size_t p = 0; p < primitives.size(); ++p) {
+        const ScenePrimitive& primitive = primitives[p];
+        const bool has_material = primitive.material != scene_no_index;
+        DrawItem item;
+        item.node = n;
+        item.mesh = primitives_[first_primitive_[node.mesh] + p];
+        item.material = material(primitive.material);
+        item.blend = has_material && scene.materials[primitive.material].alpha_mode == AlphaMode::blend;
+        item.bounds = primitive.bounds;
+        items_.push_back(item);
+      }
+    }
+    pending.insert(pending.end(), node.children.rbegin(), node.children.rend());
+  }
+}
+
+void RenderFrontEnd::release() {
+  for (const MeshHandle mesh : primitives_) backend_.destroy_mesh(mesh);
+  for (const MaterialHandle m : materials_) backend_.destroy_material(m);  // before the textures they name
+  if (default_material_) backend_.destroy_material(default_material_);
+  for (const TextureHandle texture : images_) backend_.destroy_texture(texture);
+  primitives_.clear();
+  first_primitive_.clear();
+  materials_.clear();
+  default_material_ = {};
+  images_.clear();
+  items_.clear();
+  queue_.clear();
+  scene_ = nullptr;
+  stats_ = {};
+}
+
+void RenderFrontEnd::queue_visible_draws(const CameraDesc& camera) {
+  const Frustum frustum = frustum_from_matrix(camera.projection * camera.view);
+  queue_.clear();
+  for (std::uint32_t i = 0; i < items_.size(); ++i) {
+    const DrawItem& item = items_[i];
+    const Aabb world_bounds = transform_aabb(item.bounds, scene_->nodes[item.node].world);
+    if (outside_frustum(frustum, world_bounds)) {
+      ++stats_.culled;
+      continue;
+    }
+    float depth = -(camera.view * glm::vec4(world_bounds.center(), 1.0f)).z;
+    if (depth != depth) depth = 0.0f;  // NaN bounds would break the ordering's strict weak order
+    queue_.push_back({item.blend, item.blend ? -depth : depth, i});
+  }
+}
+
+Status RenderFrontEnd::render(const RenderTarget& target, const FrameDesc& frame) {
+  FACET_CHECK(scene_, "render: nothing uploaded");
+  FACET_CHECK(!scene_->world_transforms_dirty, "render: world transforms are stale (update_world_transforms)");
+  stats_ = {};
+  stats_.candidates = static_cast<std::uint32_t>(items_.size());
+  if (Status s = backend_.begin_frame(target, frame); !s) return s;
+  queue_visible_draws(frame.camera);
+  std::sort(queue_.begin(), queue_.end(), [](const QueuedDraw& a, const QueuedDraw& b) { return draws_before(a, b); });
+  for (const QueuedDraw& queued : queue_) {
+    const DrawItem& item = items_[queued.item];
+    DrawDesc draw;
+    draw.mesh = item.mesh;
+    draw.material = item.material;
+    draw.model = scene_->nodes[item.node].world;
+    backend_.draw(draw);
+  }
+  stats_.drawn = static_cast<std::uint32_t>(queue_.size());
+  return backend_.end_frame();
+}
+
+MeshHandle RenderFrontEnd::primitive_mesh(std::uint32_t mesh, std::uint32_t primitive) const {
+  FACET_CHECK(mesh < first_primitive_.size(), "primitive_mesh: not an uploaded mesh");
+  const std::uint32_t slot = first_primitive_[mesh] + primitive;
+  const std::uint32_t end =
+      mesh + 1 < first_primitive_.size() ? first_primitive_[mesh + 1] : static_cast<std::uint32_t>(primitives_.size());
+  FACET_CHECK(slot < end, "primitive_mesh: not a primitive of the mesh");
+  return primitives_[slot];
+}
+
+MaterialHandle RenderFrontEnd::material(std::uint32_t material) const {
+  if (material == scene_no_index) return default_material_;
+  FACET_CHECK(material < materials_.size(), "material: not an uploaded material");
+  return materials_[material];
+}
+
+}  // namespace facet

@@ -1,0 +1,97 @@
+// The render front end: between a Scene (runtime/scene/) and a Backend. It uploads a
+// scene's meshes, materials and images once, and each frame walks the chosen
+// scene's nodes, culls every primitive's world-space bounds against the view
+// frustum, orders the survivors and hands them to the backend as flat DrawDesc
+// records. Backends never see the scene graph.
+//
+// Draw order, the one every backend receives (ARCHITECTURE.md, "Scene and front
+// end"): first OPAQUE and MASK primitives front to back by the view depth of their
+// bounds' centre, then BLEND primitives back to front; equal depths keep scene order
+// (depth-first node order from the scene's roots, then primitive order in the mesh).
+//
+// Memory is decided at upload: the draw list holds one entry per (node, primitive)
+// of the scene, so frames allocate nothing.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "runtime/core/error.h"
+#include "runtime/render/backend.h"
+#include "runtime/scene/bounds.h"
+#include "runtime/scene/scene.h"
+
+namespace facet {
+
+struct FrontEndStats {
+  std::uint32_t candidates = 0;  // (node, primitive) pairs walked
+  std::uint32_t culled = 0;      // outside the view frustum
+  std::uint32_t drawn = 0;       // handed to the backend
+};
+
+class RenderFrontEnd {
+ public:
+  explicit RenderFrontEnd(Backend& backend) : backend_(backend) {}
+  ~RenderFrontEnd() { release(); }
+  RenderFrontEnd(const RenderFrontEnd&) = delete;
+  RenderFrontEnd& operator=(const RenderFrontEnd&) = delete;
+
+  // Uploads every mesh primitive, material and image of `scene` (releasing what was
+  // uploaded before) and sizes the draw list for scene `scene_index`. The scene must
+  // have passed link_node_hierarchy and stays referenced: each frame reads its
+  // nodes' world matrices, so it must outlive the upload and keep its structure,
+  // while transforms may change. invalid_argument for a scene index that is not a
+  // scene, validate_scene's status, or the backend's (nothing stays uploaded then).
+  Status upload(const Scene& scene, std::uint32_t scene_index);
+
+  // Destroys every backend resource the upload created; does nothing when none.
+  void release();
+
+  // One frame: begin_frame(target, frame), the culled and ordered draws, end_frame.
+  // frame.camera is the view culled against. Needs an upload and up-to-date world
+  // transforms (FACET_CHECK). Returns the backend's failure, if any.
+  Status render(const RenderTarget& target, const FrameDesc& frame);
+
+  // The last frame's counts.
+  FrontEndStats stats() const { return stats_; }
+  // Entries of the draw list, fixed at upload.
+  std::uint32_t draw_capacity() const { return static_cast<std::uint32_t>(items_.size()); }
+  // The backend resources of the scene's objects, for tests and tools.
+  MeshHandle primitive_mesh(std::uint32_t mesh, std::uint32_t primitive) const;
+  MaterialHandle material(std::uint32_t material) const;  // scene_no_index: the default material
+
+ private:
+  // One (node, primitive) of the chosen scene, in scene order.
+  struct DrawItem {
+    std::uint32_t node = 0;
+    MeshHandle mesh;
+    MaterialHandle material;
+    bool blend = false;
+    Aabb bounds;  // object space
+  };
+  // A draw that survived culling, with the depth it sorts by.
+  struct QueuedDraw {
+    bool blend = false;
+    float sort_key = 0;     // view depth (opaque) or its negation (blend): ascending
+    std::uint32_t item = 0;  // scene order
+  };
+
+  Status upload_images(const Scene& scene);
+  Status upload_materials(const Scene& scene);
+  Status upload_meshes(const Scene& scene);
+  void collect_draw_items(const Scene& scene, std::uint32_t scene_index);
+  void queue_visible_draws(const CameraDesc& camera);
+
+  Backend& backend_;
+  const Scene* scene_ = nullptr;
+  std::vector<TextureHandle> images_;
+  std::vector<MaterialHandle> materials_;
+  MaterialHandle default_material_;
+  std::vector<MeshHandle> primitives_;               // every mesh's primitives, mesh after mesh
+  std::vector<std::uint32_t> first_primitive_;       // per mesh, into primitives_
+  std::vector<DrawItem> items_;
+  std::vector<QueuedDraw> queue_;  // capacity items_.size(), reserved at upload
+  FrontEndStats stats_;
+};
+
+}  // namespace facet

@@ -1,0 +1,3 @@
+# Sources of runtime/scene (the scene model: data, hierarchy, bounds, cameras, checks).
+# scene.h is header-only.
+target_sources(facet_runtime PRIVATE bounds.cpp camera.cpp hierarchy.cpp index_narrowing.cpp validate_scene.cpp)

@@ -1,0 +1,16 @@
+// Checks that every index in a Scene names an object and every array has the size
+// its counts imply, so that the front end and other users can index without
+// checking. The glTF loader calls it after link_node_hierarchy (hierarchy.h); a
+// scene built by hand should pass it too. Failures are bad_format with a message
+// naming the object ("node 4: mesh 9 is not a mesh").
+#pragma once
+
+#include "runtime/core/error.h"
+#include "runtime/scene/scene.h"
+
+namespace facet {
+
+// Needs a linked hierarchy: a scene's root nodes must have no parent (glTF).
+Status validate_scene(const Scene& scene);
+
+}  // namespace facet
