@@ -15,6 +15,7 @@ function(facet_add_test name)
     PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(math)
 add_subdirectory(soft)

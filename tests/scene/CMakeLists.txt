@@ -6,4 +6,4 @@ facet_add_test(scene_tests
   LABELS scene)
 
 # Its own binary: it replaces the global operator new.
-facet_add_test(scene_allocation_tests SOURCES allocation_test.cpp LIBS facet::runtime facet::null LABELS scene)
+facet_add_test(scene_allocation_tests SOURCES allocation_test.cpp LIBS facet::runtime facet::null facet_counting_allocator LABELS scene)

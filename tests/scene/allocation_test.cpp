@@ -3,9 +3,6 @@
 // cull, sort and draw.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "backends/null/null_backend.h"
@@ -13,26 +10,7 @@
 #include "runtime/render/front_end.h"
 #include "runtime/scene/hierarchy.h"
 #include "tests/scene/scene_builders.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// GCC 12 flags free() on memory from a replaced operator new as a mismatch once
-// it inlines both; here the pairing is exactly what is intended.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "tests/support/counting_allocator.h"
 
 namespace facet {
 namespace {
@@ -42,9 +20,11 @@ TEST(FrontEndAllocation, FramesAfterTheFirstAllocateNothing) {
   const std::uint32_t opaque = test::add_mesh(scene, {test::add_material(scene, AlphaMode::opaque)});
   const std::uint32_t blend = test::add_mesh(scene, {test::add_material(scene, AlphaMode::blend)});
   const std::uint32_t root = test::add_node(scene, {0, 0, -10});
-  for (int i = 0; i < 12; ++i)
-    scene.nodes[root].children.push_back(
-        test::add_node(scene, {float(i % 5) * 3.0f - 6.0f, 0, float(i) - 6.0f}, i % 3 ? opaque : blend));
+  for (int i = 0; i < 12; ++i) {
+    // Added first: add_node grows scene.nodes, which would leave a reference to the root dangling.
+    const std::uint32_t child = test::add_node(scene, {float(i % 5) * 3.0f - 6.0f, 0, float(i) - 6.0f}, i % 3 ? opaque : blend);
+    scene.nodes[root].children.push_back(child);
+  }
   scene.scenes.push_back({"", {root}});
   ASSERT_TRUE(link_node_hierarchy(scene).ok());
 
@@ -67,9 +47,14 @@ TEST(FrontEndAllocation, FramesAfterTheFirstAllocateNothing) {
     drawn += front.stats().drawn;
   };
   render(0);
-  const long before = g_allocations.load();
+  // The counter sees allocations at all (the replacement operator new is linked in).
+  const long probe = test::allocation_count();
+  int* volatile probe_allocation = new int(7);  // volatile: not elided
+  delete probe_allocation;
+  ASSERT_EQ(test::allocation_count() - probe, 1);
+  const long before = test::allocation_count();
   for (int f = 1; f < 20; ++f) render(f);
-  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in frames 2..20";
+  EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 2..20";
   EXPECT_GT(culled, 0u) << "some boxes were culled";
   EXPECT_GT(drawn, 0u) << "some were drawn";
 }

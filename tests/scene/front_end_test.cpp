@@ -73,7 +73,8 @@ TEST_F(FrontEndTest, ChildrenAreDrawnWithTheirWorldMatrix) {
   const std::uint32_t mesh = add_mesh(scene, {scene_no_index});
   const std::uint32_t parent = add_node(scene, {0, 0, -5});
   scene.nodes[parent].rotation = glm::quat(0, 0, 0, 1);  // half a turn about Z
-  scene.nodes[parent].children = {add_node(scene, {2, 1, 0}, mesh)};
+  const std::uint32_t child = add_node(scene, {2, 1, 0}, mesh);  // grows scene.nodes: before indexing it
+  scene.nodes[parent].children = {child};
   scene.scenes.push_back({"", {parent}});
   render(scene);
   ASSERT_EQ(backend.recorded_draws().size(), 1u);
@@ -105,7 +106,9 @@ TEST_F(FrontEndTest, CullingUsesWorldBoundsAfterTheParentsTransform) {
   const std::uint32_t mesh = add_mesh(scene, {scene_no_index});
   const std::uint32_t parent = add_node(scene, {0, 0, 0});
   scene.nodes[parent].rotation = glm::quat(0, 0, 1, 0);  // half a turn about Y: local +Z is world -Z
-  scene.nodes[parent].children = {add_node(scene, {0, 0, 5}, mesh), add_node(scene, {0, 0, -5}, mesh)};
+  const std::uint32_t behind = add_node(scene, {0, 0, 5}, mesh);  // grows scene.nodes: before indexing it
+  const std::uint32_t ahead = add_node(scene, {0, 0, -5}, mesh);
+  scene.nodes[parent].children = {behind, ahead};
   scene.scenes.push_back({"", {parent}});
   render(scene);
   EXPECT_EQ(drawn_positions(), (std::vector<glm::vec3>{{0, 0, -5}}));

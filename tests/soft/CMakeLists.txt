@@ -6,5 +6,5 @@ facet_add_test(soft_raster_tests
   LIBS facet::soft
   LABELS soft bitexact)
 
-# Its own binary: it replaces the global operator new.
-facet_add_test(soft_allocation_tests SOURCES allocation_test.cpp LIBS facet::soft LABELS soft)
+# Its own binary: the counting allocator replaces the global operator new.
+facet_add_test(soft_allocation_tests SOURCES allocation_test.cpp LIBS facet::soft facet_counting_allocator LABELS soft)

@@ -2,32 +2,10 @@
 // new watches frames 2..N of a scene that clips, culls, tests depth and dithers.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "backends/soft/soft_backend.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// GCC 12 flags free() on memory from a replaced operator new as a mismatch once
-// it inlines both; here the pairing is exactly what is intended.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "tests/support/counting_allocator.h"
 
 namespace facet {
 namespace {
@@ -79,9 +57,14 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
     ASSERT_TRUE(backend.end_frame().ok());
   };
   render(0);
-  const long before = g_allocations.load();
+  // The counter sees allocations at all (the replacement operator new is linked in).
+  const long probe = test::allocation_count();
+  int* volatile probe_allocation = new int(7);  // volatile: not elided
+  delete probe_allocation;
+  ASSERT_EQ(test::allocation_count() - probe, 1);
+  const long before = test::allocation_count();
   for (int f = 1; f < 20; ++f) render(f);
-  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in frames 2..20";
+  EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 2..20";
   EXPECT_GT(backend.stats().pixels_written, 1000u) << "the frames drew something";
 }
 

@@ -1,0 +1,11 @@
+// A replacement global operator new that counts every allocation, for tests that
+// check "no heap allocation per frame". Linking counting_allocator.cpp into a test
+// binary replaces operator new for that whole binary, so it gets a binary of its own.
+#pragma once
+
+namespace facet::test {
+
+// Allocations made through operator new since the program started.
+long allocation_count();
+
+}  // namespace facet::test
