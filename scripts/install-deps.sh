@@ -17,9 +17,12 @@ if ! command -v dpkg-query >/dev/null; then
 fi
 
 missing=()
+native=$(dpkg --print-architecture)
 for package in "${packages[@]}"; do
-  status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
-  if [[ "$status" != "install ok installed" ]]; then
+  # With multiarch (toolchains/setup-cross.sh) a package may be installed for other
+  # architectures too: only the native (or arch-independent) one counts here.
+  if ! dpkg-query -W -f='${Architecture} ${Status}\n' "$package" 2>/dev/null |
+       grep -qE "^($native|all) install ok installed$"; then
     missing+=("$package")
   fi
 done
