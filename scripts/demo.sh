@@ -17,4 +17,4 @@ for scene in cube icosphere triangles sphere10k; do
 done
 # What a 320x240 SPI panel would get: RGB565 with ordered dither.
 "$render" --scene cube --size 320x240 --format RGB565 --dither --out out/cube-rgb565.png
-echo "demo: wrote out/cube-rgb565.png
+echo "demo: wrote out/cube-rgb565.png"
