@@ -47,11 +47,7 @@ TEST(FrontEndAllocation, FramesAfterTheFirstAllocateNothing) {
     drawn += front.stats().drawn;
   };
   render(0);
-  // The counter sees allocations at all (the replacement operator new is linked in).
-  const long probe = test::allocation_count();
-  int* volatile probe_allocation = new int(7);  // volatile: not elided
-  delete probe_allocation;
-  ASSERT_EQ(test::allocation_count() - probe, 1);
+  ASSERT_TRUE(test::allocations_are_counted());
   const long before = test::allocation_count();
   for (int f = 1; f < 20; ++f) render(f);
   EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 2..20";

@@ -28,4 +28,11 @@ namespace facet::test {
 
 long allocation_count() { return g_allocations.load(std::memory_order_relaxed); }
 
+bool allocations_are_counted() {
+  const long before = allocation_count();
+  int* volatile probe = new int(7);  // volatile: the allocation cannot be elided
+  delete probe;
+  return allocation_count() - before == 1;
+}
+
 }  // namespace facet::test

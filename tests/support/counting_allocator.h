@@ -8,4 +8,8 @@ namespace facet::test {
 // Allocations made through operator new since the program started.
 long allocation_count();
 
+// True when the counter sees an allocation made here, i.e. the replacement
+// operator new is really linked in, so a count of zero means something.
+bool allocations_are_counted();
+
 }  // namespace facet::test
