@@ -1,7 +1,9 @@
 # facet's programs: the demo-scene library (facet_demo), facet-render,
-# facet-bench and an example of embedding facet in a device application.
+# facet-bench, facet-info and an example of embedding facet in a device
+# application.
 add_subdirectory(common)
 add_subdirectory(facet-bench)
+add_subdirectory(facet-info)
 # The others write PNG files.
 if(FACET_WITH_PNG)
   add_subdirectory(facet-render)

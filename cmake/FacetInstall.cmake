@@ -1,10 +1,10 @@
 # What `cmake --install` puts under the prefix, and the .deb CPack makes of it:
-#   lib/                       libfacet_runtime.a, libfacet_null.a, libfacet_soft.a, libfacet_png.a
+#   lib/                       libfacet_runtime.a, libfacet_null.a, libfacet_soft.a, libfacet_png.a, libfacet_gltf.a
 #   include/facet/runtime/...  headers, same tree as the sources, so a consumer writes
 #   include/facet/backends/... #include "runtime/render/backend.h" as facet itself does
 #   lib/cmake/facet/           facetConfig.cmake: find_package(facet) -> facet::runtime, ...
 #   lib/pkgconfig/facet.pc     for builds without CMake
-#   bin/                       facet-render, facet-bench
+#   bin/                       facet-render, facet-bench, facet-info
 # Build choices that change the API or the link (FACET_FIXED_POINT, FACET_SANITIZE,
 # FACET_WITH_PNG) travel with the package, so a consumer cannot mix them up.
 include(CMakePackageConfigHelpers)
@@ -13,7 +13,7 @@ set(FACET_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/facet)
 
 # Listed in link order (dependents before what they depend on) for facet.pc.
 set(facet_installed_libraries)
-foreach(library facet_png facet_soft facet_null facet_runtime)
+foreach(library facet_png facet_gltf facet_soft facet_null facet_runtime)
   if(TARGET ${library})
     list(APPEND facet_installed_libraries ${library})
   endif()
@@ -79,7 +79,7 @@ endif()
 configure_file(cmake/facet.pc.in ${PROJECT_BINARY_DIR}/facet.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/facet.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
-foreach(app facet-render facet-bench)
+foreach(app facet-render facet-bench facet-info)
   if(TARGET ${app})
     install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()

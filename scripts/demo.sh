@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Renders facet's built-in demo scenes on the software backend to PNG files in
-# out/: scripts/demo.sh. Installs missing Debian packages and builds facet-render
-# (release preset) first.
+# Renders facet's built-in demo scenes, and glTF sample models where the corpus is
+# beside the checkout (../shared, or FACET_GLTF_CORPUS), on the software backend to
+# PNG files in out/: scripts/demo.sh. Installs missing Debian packages and builds
+# facet-render (release preset) first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,3 +19,21 @@ done
 # What a 320x240 SPI panel would get: RGB565 with ordered dither.
 "$render" --scene cube --size 320x240 --format RGB565 --dither --out out/cube-rgb565.png
 echo "demo: wrote out/cube-rgb565.png"
+
+corpus=${FACET_GLTF_CORPUS:-../shared/gltf}
+if [[ ! -d $corpus/sample-assets ]]; then
+  echo "demo: no glTF corpus at $corpus (set FACET_GLTF_CORPUS); skipping the glTF models"
+  exit 0
+fi
+models=(Duck/glTF-Binary/Duck.glb BoxTextured/glTF/BoxTextured.gltf OrientationTest/glTF/OrientationTest.gltf
+        MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf)
+for model in "${models[@]}"; do
+  name=$(basename "${model%.*}")
+  "$render" "$corpus/sample-assets/$model" --size 640x480 --background 404040 --out "out/gltf-$name.png"
+  echo "demo: wrote out/gltf-$name.png"
+done
+bench=$corpus/../bench/sphere10k-textured.gltf
+if [[ -f $bench ]]; then
+  "$render" "$bench" --size 800x480 --out out/gltf-sphere10k-textured.png
+  echo "demo: wrote out/gltf-sphere10k-textured.png"
+fi

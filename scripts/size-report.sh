@@ -11,7 +11,7 @@
 #   - each installed library: the archive as built, after strip --strip-unneeded,
 #     and its code+data (text + data from size(1): what a program that linked every
 #     object of it would carry; bss takes RAM, not flash);
-#   - facet-render and facet-bench, stripped (they link libstdc++ and libpng
+#   - facet-render, facet-bench and facet-info, stripped (they link libstdc++ and libpng
 #     dynamically), where the variant builds them;
 #   - "consumer": tests/consumer/main.cpp (one triangle through facet::soft into
 #     an XRGB8888 surface) linked against the staged libraries and stripped: what
@@ -88,7 +88,7 @@ report_variant() {
       "$(code_and_data "${tools}size" "$library")"
   done
   local program
-  for program in "$stage"/usr/bin/facet-render "$stage"/usr/bin/facet-bench; do
+  for program in "$stage"/usr/bin/facet-render "$stage"/usr/bin/facet-bench "$stage"/usr/bin/facet-info; do
     [[ -e $program ]] || continue
     row "$(basename "$program")" "$(stat -c %s "$program")" "$(stripped_size "${tools}strip" "$program")" \
       "$(code_and_data "${tools}size" "$program")"

@@ -1,7 +1,10 @@
 # facet_demo: the built-in demo scenes and what every facet-* tool shares (exit
-# statuses, option parsing, backend creation). Used by the apps, tests and bench.
+# statuses, option parsing, backend creation, drawing a loaded glTF scene). Used by
+# the apps, tests and bench.
 add_library(facet_demo STATIC
+  color_option.cpp
   demo_registry.cpp
+  gltf_view.cpp
   scene_cube.cpp
   scene_fixture_f.cpp
   scene_icosphere.cpp

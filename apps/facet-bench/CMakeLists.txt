@@ -1,5 +1,5 @@
-# facet-bench: times a built-in scene, one key=value line on stdout.
+# facet-bench: times a glTF file or a built-in scene, one key=value line on stdout.
 find_package(CLI11 REQUIRED)
 add_executable(facet-bench main.cpp)
 facet_target_options(facet-bench)
-target_link_libraries(facet-bench PRIVATE facet_demo CLI11::CLI11)
+target_link_libraries(facet-bench PRIVATE facet_demo facet::gltf CLI11::CLI11)

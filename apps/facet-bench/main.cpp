@@ -1,16 +1,22 @@
-// facet-bench: renders a built-in scene for N frames and prints one line of
-// key=value timings, for scripts and for comparing with the peer study
+// facet-bench: renders a built-in scene or a glTF 2.0 file for N frames and prints
+// one line of key=value timings, for scripts and for comparing with the peer study
 // (SOFT-PEERS.md §1 times the SPHERE10K scene: 10 warm-up + 100 timed frames).
 //
 //   facet-bench [SCENE] [--backend soft] [--size WxH] [--frames N] [--format F] [--warmup K]
+//
+// SCENE is a glTF file when it ends in .gltf or .glb or names an existing file, and
+// a built-in scene otherwise. A file is drawn as facet-render draws it with no
+// --camera or --scene (apps/common/gltf_view.h: its default scene, its first camera
+// node or the framing camera, its lights or the headlight), and scene=<path>.
 //
 //   facet-bench scene=sphere10k backend=soft size=800x480 format=XRGB8888 frames=100
 //     warmup=10 load_ms=.. first_frame_ms=.. median_ms=.. min_ms=.. fps=..
 //     triangles=.. pixels=..
 //
-// load_ms: creating the backend and the scene's resources. first_frame_ms: the
-// first frame rendered (the first warm-up frame; the first timed one if there is
-// no warm-up), which includes sizing the backend's buffers. median_ms, min_ms and
+// load_ms: creating the backend and the scene's resources (for a file, loading it
+// too; its warnings go to stderr). first_frame_ms: the first frame rendered (the
+// first warm-up frame; the first timed one if there is no warm-up), which includes
+// sizing the backend's buffers. median_ms, min_ms and
 // fps (1000 / median) cover the timed frames only. triangles (rasterized, after
 // culling and clipping) and pixels (written) are the last frame's backend stats.
 // Exit statuses as for every facet-* tool (apps/common/exit_status.h).
@@ -18,13 +24,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "apps/common/demo_scene.h"
 #include "apps/common/exit_status.h"
+#include "apps/common/gltf_view.h"
 #include "apps/common/tool_options.h"
+#include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/render/image.h"
 
 namespace facet::apps {
@@ -57,15 +66,16 @@ struct Timings {
   BackendStats last_stats;
 };
 
-// Renders the warm-up and the timed frames; frame numbers restart at 0 for the
-// timed frames so that, with --frames 100, they are exactly one turn of sphere10k.
-Status run_frames(DemoInstance& scene, Backend& backend, const RenderTarget& target, const Options& o,
-                  Timings& timings) {
+// Renders the warm-up and the timed frames, each by render_frame(frame number);
+// frame numbers restart at 0 for the timed frames so that, with --frames 100, they
+// are exactly one turn of sphere10k.
+template <class RenderFrame>
+Status run_frames(RenderFrame&& render_frame, Backend& backend, const Options& o, Timings& timings) {
   timings.frame_ms.reserve(o.frames);
   for (std::uint32_t i = 0; i < o.warmup + o.frames; ++i) {
     const bool timed = i >= o.warmup;
     const Clock::time_point start = Clock::now();
-    if (Status s = scene.render(target, timed ? i - o.warmup : i); !s) return s;
+    if (Status s = render_frame(timed ? i - o.warmup : i); !s) return s;
     const double ms = ms_between(start, Clock::now());
     if (i == 0) timings.first_frame_ms = ms;
     if (timed) timings.frame_ms.push_back(ms);
@@ -92,53 +102,102 @@ void print_line(const Options& o, PixelFormat format, Size size, const Timings& 
       static_cast<unsigned long long>(t.last_stats.pixels_written));
 }
 
-int bench(const Options& o) {
-  const DemoScene* scene = find_demo_scene(o.scene);
-  if (!scene)
-    return fail(ExitStatus::bad_command_line, "unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");
+bool is_gltf_path(const std::string& scene) {
+  const std::filesystem::path path(scene);
+  std::error_code error;
+  return path.extension() == ".gltf" || path.extension() == ".glb" || std::filesystem::is_regular_file(path, error);
+}
+
+// What the command line asks for, once every value is checked.
+struct Request {
+  const DemoScene* demo = nullptr;  // nullptr: the glTF file o.scene
+  Size size;
+  PixelFormat format = PixelFormat::xrgb8888;
+};
+
+// The checks CLI11 does not do; an empty optional has already reported why.
+std::optional<Request> check(const Options& o, int& status) {
+  auto refuse = [&status](const std::string& message) {
+    status = fail(ExitStatus::bad_command_line, message);
+    return std::nullopt;
+  };
+  Request request;
+  if (!is_gltf_path(o.scene)) {
+    request.demo = find_demo_scene(o.scene);
+    if (!request.demo) return refuse("unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");
+  }
   const std::optional<Size> size = parse_size(o.size);
-  if (!size)
-    return fail(ExitStatus::bad_command_line, "--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
+  if (!size) return refuse("--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
+  request.size = *size;
   const std::optional<PixelFormat> format = parse_render_format(o.format);
-  if (!format)
-    return fail(ExitStatus::bad_command_line,
-                "unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
-  if (o.frames == 0) return fail(ExitStatus::bad_command_line, "--frames must be at least 1");
+  if (!format) return refuse("unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
+  request.format = *format;
+  if (o.frames == 0) return refuse("--frames must be at least 1");
+  return request;
+}
+
+// Loads, draws and times the frames of the built-in scene or of the file.
+Status time_scene(const Options& o, const Request& request, Backend& backend, const RenderTarget& target,
+                  Clock::time_point load_start, Timings& timings) {
+  if (request.demo) {
+    Result<std::unique_ptr<DemoInstance>> instance = request.demo->load(backend);
+    if (!instance) return make_error(instance.code(), "scene '" + o.scene + "': " + instance.error().message);
+    timings.load_ms = ms_between(load_start, Clock::now());
+    DemoInstance& scene = **instance;
+    return run_frames([&](std::uint32_t frame) { return scene.render(target, frame); }, backend, o, timings);
+  }
+  Result<LoadedScene> loaded = load_gltf(o.scene);
+  if (!loaded) return loaded.status();
+  for (const std::string& warning : loaded->warnings)
+    std::fprintf(stderr, "facet-bench: warning: %s\n", warning.c_str());
+  GltfView view(backend);
+  const float aspect = static_cast<float>(request.size.width) / static_cast<float>(request.size.height);
+  if (Status s = view.prepare(loaded->scene, {}, aspect); !s)
+    return make_error(s.code(), o.scene + ": " + s.message());
+  timings.load_ms = ms_between(load_start, Clock::now());
+  // The file has no animation yet: every frame is the same.
+  return run_frames([&](std::uint32_t) { return view.render(target); }, backend, o, timings);
+}
+
+int bench(const Options& o) {
+  int status = 0;
+  const std::optional<Request> request = check(o, status);
+  if (!request) return status;
+
+  Result<Image> image = Image::create(request->size.width, request->size.height, request->format);
+  if (!image) return fail(ExitStatus::unrenderable_input, image.error().message);
+  RenderTarget target;
+  target.color = image->surface();
 
   Timings timings;
   const Clock::time_point load_start = Clock::now();
   Result<std::unique_ptr<Backend>> backend = create_backend(o.backend);
   if (!backend) {
-    const ExitStatus status = backend.code() == ErrorCode::invalid_argument ? ExitStatus::bad_command_line
-                                                                            : ExitStatus::backend_unavailable;
-    return fail(status, backend.error().message);
+    const ExitStatus s = backend.code() == ErrorCode::invalid_argument ? ExitStatus::bad_command_line
+                                                                       : ExitStatus::backend_unavailable;
+    return fail(s, backend.error().message);
   }
-  Result<std::unique_ptr<DemoInstance>> instance = scene->load(**backend);
-  if (!instance) return fail(ExitStatus::unrenderable_input, "scene '" + o.scene + "': " + instance.error().message);
-  timings.load_ms = ms_between(load_start, Clock::now());
-
-  Result<Image> image = Image::create(size->width, size->height, *format);
-  if (!image) return fail(ExitStatus::unrenderable_input, image.error().message);
-  RenderTarget target;
-  target.color = image->surface();
-  if (Status s = run_frames(**instance, **backend, target, o, timings); !s)
-    return fail(exit_status_for(s.code()), "scene '" + o.scene + "': " + s.message());
-  print_line(o, *format, *size, timings);
+  if (Status s = time_scene(o, *request, **backend, target, load_start, timings); !s)
+    return fail(exit_status_for(s.code()), s.message());
+  print_line(o, request->format, request->size, timings);
   return exit_code(ExitStatus::success);
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"Times a built-in facet scene and prints one key=value line.", "facet-bench"};
+  CLI::App app{"Times a glTF file or a built-in facet scene and prints one key=value line.", "facet-bench"};
   Options o;
-  app.add_option("scene", o.scene, "built-in scene: " + demo_scene_names())->capture_default_str();
+  app.add_option("scene", o.scene, "glTF file (.gltf, .glb) or built-in scene: " + demo_scene_names())
+      ->capture_default_str();
   app.add_option("--backend", o.backend, "renderer: soft (gles2 comes later)")->capture_default_str();
   app.add_option("--size", o.size, "image size WIDTHxHEIGHT, each 1..8192")->capture_default_str();
   app.add_option("--frames", o.frames, "timed frames")->capture_default_str();
   app.add_option("--warmup", o.warmup, "untimed frames before them")->capture_default_str();
   app.add_option("--format", o.format, "pixel format: " + render_format_names())->capture_default_str();
   app.footer(
-      "Exit status: 0 success, 2 bad command line, 3 scene that cannot be rendered,\n"
-      "5 backend unavailable.");
+      "A SCENE ending in .gltf or .glb, or naming a file, is a glTF file, drawn with\n"
+      "facet-render's default camera and lights.\n"
+      "Exit status: 0 success, 2 bad command line, 3 scene that cannot be loaded or\n"
+      "rendered, 5 backend unavailable.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

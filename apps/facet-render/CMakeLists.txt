@@ -1,5 +1,5 @@
-# facet-render: one frame of a built-in scene to a PNG file.
+# facet-render: one frame of a glTF file or a built-in scene to a PNG file.
 find_package(CLI11 REQUIRED)
 add_executable(facet-render main.cpp)
 facet_target_options(facet-render)
-target_link_libraries(facet-render PRIVATE facet_demo facet::png CLI11::CLI11)
+target_link_libraries(facet-render PRIVATE facet_demo facet::gltf facet::png CLI11::CLI11)

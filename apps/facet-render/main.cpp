@@ -1,21 +1,39 @@
-// facet-render: renders one frame of a built-in demo scene to a PNG file.
+// facet-render: renders one frame of a glTF 2.0 file, or of a built-in demo scene,
+// to a PNG file.
 //
-//   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME]
-//                [--frame N] [--backend soft] [--dither]
+//   facet-render SCENE.gltf|SCENE.glb --out FILE.png [--size WxH] [--camera N] [--scene N]
+//                [--background RRGGBB[AA]] [--format NAME] [--backend soft] [--dither]
+//   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME] [--frame N]
+//                [--backend soft] [--dither]
 //
-// A positional argument is reserved for glTF files, which come later; today it is
-// refused with exit status 3. Exit statuses are those of every facet-* tool
-// (apps/common/exit_status.h); each failure names its cause on stderr.
+// With a file, --scene is a glTF scene index (default: the file's default scene),
+// --camera a glTF camera index, and the scene, camera and lights follow
+// apps/common/gltf_view.h: camera N at the first node carrying it (depth first),
+// else the scene's first camera node, else a camera framing everything the scene
+// draws from the front (+Z), 30 degrees to the right and 20 up; its directional lights, or a headlight
+// (ambient plus a light from the camera's upper left) when it has none. The
+// background (default opaque black) is written unchanged in the output's encoding.
+// The loader's warnings go to stderr as "facet-render: warning: ...". --frame and
+// --scene NAME are for built-in scenes, --camera and --background for files.
+//
+// Exit statuses are those of every facet-* tool (apps/common/exit_status.h): 2 for a
+// bad command line (a malformed --background included), 3 for a file that cannot be
+// loaded and for a --camera or --scene the file does not have; each failure names
+// its cause on stderr.
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "apps/common/color_option.h"
 #include "apps/common/demo_scene.h"
 #include "apps/common/exit_status.h"
+#include "apps/common/gltf_view.h"
 #include "apps/common/tool_options.h"
 #include "backends/display/png/png_io.h"
+#include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/render/image.h"
 
 namespace facet::apps {
@@ -28,13 +46,20 @@ struct Options {
   std::string size = "320x240";
   std::string format = "XRGB8888";
   std::uint32_t frame = 0;
+  std::uint32_t camera = 0;
+  std::string background = "000000";
   std::string backend = "soft";
   bool dither = false;
+  // Which of the options that depend on the kind of scene were given.
+  CLI::Option* frame_option = nullptr;
+  CLI::Option* camera_option = nullptr;
+  CLI::Option* background_option = nullptr;
 };
 
 // What the command line asks for, once every value is checked.
 struct Request {
-  const DemoScene* scene = nullptr;
+  const DemoScene* demo = nullptr;  // nullptr: the glTF file
+  GltfViewOptions view;
   Size size;
   PixelFormat format = PixelFormat::xrgb8888;
 };
@@ -44,52 +69,130 @@ int fail(ExitStatus status, const std::string& message) {
   return exit_code(status);
 }
 
+void warn(const std::string& message) { std::fprintf(stderr, "facet-render: warning: %s\n", message.c_str()); }
+
 std::string help_footer() {
-  std::string text = "Scenes:\n";
+  std::string text = "Scenes (--scene NAME, without a file):\n";
   for (const DemoScene& scene : demo_scenes()) text += "  " + std::string(scene.name) + ": " + scene.summary + "\n";
   text += "\nFormats: " + render_format_names() + "\n";
   text +=
-      "\nExit status: 0 success, 2 bad command line, 3 input that cannot be rendered,\n"
-      "4 output not writable, 5 backend unavailable.\n";
+      "\nglTF files: --scene N picks scene N (default: the file's default scene). Camera:\n"
+      "--camera N at the first node carrying it (depth first), else the scene's first\n"
+      "camera node, else a 45-degree camera framing the whole scene from the front\n"
+      "(+Z), 30 degrees to the right and 20 up. A perspective camera keeps its aspectRatio (else the image's). Lights:\n"
+      "the scene's directional lights (intensity clamped to 1); point and spot lights\n"
+      "are not drawn; a scene without directional lights gets a headlight (ambient\n"
+      "0.25 and 0.8 from the camera's upper left). --background is written unchanged.\n";
+  text +=
+      "\nExit status: 0 success, 2 bad command line, 3 input that cannot be rendered\n"
+      "(also a --camera or --scene the file lacks), 4 output not writable, 5 backend\n"
+      "unavailable.\n";
   return text;
 }
 
 void add_options(CLI::App& app, Options& o) {
-  app.add_option("gltf", o.gltf_path, "glTF file to render (reserved: not supported yet)");
-  app.add_option("--scene", o.scene, "built-in scene to render (listed below); required");
+  app.add_option("gltf", o.gltf_path, "glTF 2.0 file to render (.gltf or .glb)");
+  app.add_option("--scene", o.scene, "with a file: glTF scene index; without: built-in scene (listed below)");
   app.add_option("--out", o.out, "PNG file to write; required");
   app.add_option("--size", o.size, "image size WIDTHxHEIGHT, each 1..8192")->capture_default_str();
   app.add_option("--format", o.format, "pixel format to render in (listed below)")->capture_default_str();
-  app.add_option("--frame", o.frame, "frame number of the scene's animation")->capture_default_str();
+  o.frame_option = app.add_option("--frame", o.frame, "frame number of a built-in scene's animation");
+  o.camera_option = app.add_option("--camera", o.camera, "glTF camera index (cameras/N) to render from");
+  o.background_option =
+      app.add_option("--background", o.background, "clear colour RRGGBB or RRGGBBAA (hex), glTF only");
   app.add_option("--backend", o.backend, "renderer: soft (gles2 comes later)")->capture_default_str();
   app.add_flag("--dither", o.dither, "ordered dither when rendering to a 565 format");
   app.footer(help_footer());
 }
 
-// The checks CLI11 does not do; an empty optional has already reported why.
-std::optional<Request> check(const Options& o, int& status) {
-  auto refuse = [&status](ExitStatus s, const std::string& message) {
-    status = fail(s, message);
+std::optional<std::uint32_t> parse_index(const std::string& text) {
+  std::uint32_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+// The file's half of the checks; an empty optional has already reported why.
+std::optional<GltfViewOptions> check_gltf(const Options& o, int& status) {
+  auto refuse = [&status](const std::string& message) {
+    status = fail(ExitStatus::bad_command_line, message);
     return std::nullopt;
   };
-  if (!o.gltf_path.empty())
-    return refuse(ExitStatus::unrenderable_input, "'" + o.gltf_path + "': glTF input is not supported yet");
-  if (o.scene.empty()) return refuse(ExitStatus::bad_command_line, "--scene is required (try --help)");
-  if (o.out.empty()) return refuse(ExitStatus::bad_command_line, "--out is required (try --help)");
+  if (o.frame_option->count()) return refuse("--frame is for built-in scenes; a glTF file has no animation yet");
+  GltfViewOptions view;
+  if (!o.scene.empty()) {
+    view.scene = parse_index(o.scene);
+    if (!view.scene) return refuse("--scene '" + o.scene + "': with a glTF file --scene is a scene index");
+  }
+  if (o.camera_option->count()) view.camera = o.camera;
+  const std::optional<Rgba8> background = parse_hex_color(o.background);
+  if (!background) return refuse("--background '" + o.background + "' is not RRGGBB or RRGGBBAA in hex");
+  view.background = *background;
+  return view;
+}
+
+// The built-in scene's half of the checks.
+const DemoScene* check_demo(const Options& o, int& status) {
+  auto refuse = [&status](const std::string& message) {
+    status = fail(ExitStatus::bad_command_line, message);
+    return nullptr;
+  };
+  if (o.camera_option->count() || o.background_option->count())
+    return refuse("--camera and --background need a glTF file");
+  if (o.scene.empty()) return refuse("--scene or a glTF file is required (try --help)");
+  const DemoScene* demo = find_demo_scene(o.scene);
+  if (!demo) return refuse("unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");
+  return demo;
+}
+
+// The checks CLI11 does not do; an empty optional has already reported why.
+std::optional<Request> check(const Options& o, int& status) {
+  auto refuse = [&status](const std::string& message) {
+    status = fail(ExitStatus::bad_command_line, message);
+    return std::nullopt;
+  };
+  if (o.out.empty()) return refuse("--out is required (try --help)");
   Request request;
-  request.scene = find_demo_scene(o.scene);
-  if (!request.scene)
-    return refuse(ExitStatus::bad_command_line, "unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");
+  if (o.gltf_path.empty()) {
+    request.demo = check_demo(o, status);
+    if (!request.demo) return std::nullopt;
+  } else {
+    std::optional<GltfViewOptions> view = check_gltf(o, status);
+    if (!view) return std::nullopt;
+    request.view = *view;
+  }
   const std::optional<Size> size = parse_size(o.size);
-  if (!size)
-    return refuse(ExitStatus::bad_command_line, "--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
+  if (!size) return refuse("--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
   request.size = *size;
   const std::optional<PixelFormat> format = parse_render_format(o.format);
-  if (!format)
-    return refuse(ExitStatus::bad_command_line,
-                  "unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
+  if (!format) return refuse("unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
   request.format = *format;
   return request;
+}
+
+// One frame of the built-in scene into `target`.
+Status render_demo(const Options& o, const Request& request, Backend& backend, const RenderTarget& target) {
+  Result<std::unique_ptr<DemoInstance>> scene = request.demo->load(backend);
+  if (!scene) return make_error(scene.code(), "scene '" + o.scene + "': " + scene.error().message);
+  if (Status s = (*scene)->render(target, o.frame); !s)
+    return make_error(s.code(), "scene '" + o.scene + "': " + s.message());
+  return {};
+}
+
+// The file loaded, its warnings printed, and one frame of it into `target`.
+Status render_gltf(const Options& o, const Request& request, Backend& backend, const RenderTarget& target) {
+  Result<LoadedScene> loaded = load_gltf(o.gltf_path);
+  if (!loaded) return loaded.status();
+  for (const std::string& warning : loaded->warnings) warn(warning);
+  GltfView view(backend);
+  const float aspect = static_cast<float>(request.size.width) / static_cast<float>(request.size.height);
+  if (Status s = view.prepare(loaded->scene, request.view, aspect); !s)
+    return make_error(s.code(), o.gltf_path + ": " + s.message());
+  if (view.lighting().ignored > 0)
+    warn(o.gltf_path + ": " + std::to_string(view.lighting().ignored) +
+         " light(s) not drawn: only directional lights are, at most " + std::to_string(max_lights));
+  if (Status s = view.render(target); !s) return make_error(s.code(), o.gltf_path + ": " + s.message());
+  return {};
 }
 
 int render(const Options& o, const Request& request) {
@@ -99,22 +202,20 @@ int render(const Options& o, const Request& request) {
                                                                             : ExitStatus::backend_unavailable;
     return fail(status, backend.error().message);
   }
-  Result<std::unique_ptr<DemoInstance>> scene = request.scene->load(**backend);
-  if (!scene) return fail(ExitStatus::unrenderable_input, "scene '" + o.scene + "': " + scene.error().message);
   Result<Image> image = Image::create(request.size.width, request.size.height, request.format);
   if (!image) return fail(ExitStatus::unrenderable_input, image.error().message);
-
   RenderTarget target;
   target.color = image->surface();
   target.dither = o.dither;
-  if (Status s = (*scene)->render(target, o.frame); !s)
-    return fail(exit_status_for(s.code()), "scene '" + o.scene + "': " + s.message());
+  const Status rendered = request.demo ? render_demo(o, request, **backend, target)
+                                       : render_gltf(o, request, **backend, target);
+  if (!rendered) return fail(exit_status_for(rendered.code()), rendered.message());
   if (Status s = write_png(o.out, image->surface()); !s) return fail(exit_status_for(s.code()), s.message());
   return exit_code(ExitStatus::success);
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"Renders one frame of a built-in facet scene to a PNG file.", "facet-render"};
+  CLI::App app{"Renders one frame of a glTF 2.0 file or a built-in facet scene to a PNG file.", "facet-render"};
   Options options;
   add_options(app, options);
   try {

@@ -14,7 +14,7 @@ NullBackend::NullBackend(const NullBackendDesc& desc)
 Result<MeshHandle> NullBackend::create_mesh(const MeshDesc& desc) {
   if (Status s = validate_mesh_desc(desc); !s) return s.error();
   const bool indexed = desc.indices16 || desc.indices32;
-  auto id = meshes_.insert({desc.vertex_count, indexed ? desc.index_count : desc.vertex_count});
+  auto id = meshes_.insert({desc.vertex_count, indexed ? desc.index_count : desc.vertex_count, desc.topology});
   if (!id) return id.error();
   return MeshHandle{*id};
 }
@@ -67,9 +67,9 @@ void NullBackend::draw(const DrawDesc& draw) {
   const std::uint32_t count = resolved_index_count(draw, mesh->index_count);
   FACET_CHECK(draw.first_index <= mesh->index_count && count <= mesh->index_count - draw.first_index,
               "draw: index range outside the mesh");
-  FACET_CHECK(count % 3 == 0, "draw: index count is not a multiple of 3");
+  FACET_CHECK(count % indices_per_primitive(mesh->topology) == 0, "draw: index count is not whole primitives");
   ++stats_.draws;
-  stats_.triangles_submitted += count / 3;
+  if (mesh->topology == PrimitiveTopology::triangles) stats_.triangles_submitted += count / 3;
   if (draws_.size() < max_recorded_draws_) draws_.push_back(draw);
 }
 

@@ -23,6 +23,7 @@ class NullBackend final : public Backend {
   struct MeshInfo {
     std::uint32_t vertex_count = 0;
     std::uint32_t index_count = 0;
+    PrimitiveTopology topology = PrimitiveTopology::triangles;
   };
 
   explicit NullBackend(const NullBackendDesc& desc = {});
@@ -38,6 +39,7 @@ class NullBackend final : public Backend {
   Status begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
   void draw(const DrawDesc& draw) override;
   Status end_frame() override;
+  // As the soft backend counts: triangles_* count triangles only.
   BackendStats stats() const override { return stats_; }
 
   // What the last frame received, for tests.

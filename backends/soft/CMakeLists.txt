@@ -1,9 +1,12 @@
 # facet::soft: the software scanline renderer.
 add_library(facet_soft
   clipper.cpp
+  line_rasterizer.cpp
+  point_rasterizer.cpp
   snap.cpp
   soft_backend.cpp
   soft_mesh.cpp
+  soft_texture.cpp
   span_rasterizer.cpp
   triangle_setup.cpp
   vertex_stage.cpp)

@@ -1,5 +1,6 @@
 #include "backends/soft/clipper.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace facet::soft {
@@ -74,6 +75,25 @@ int clip_triangle(const ClipVertex* const in[3], const std::uint8_t outcodes[3],
   if (src != out)
     for (int i = 0; i < count; ++i) out[i] = src[i];
   return count;
+}
+
+bool clip_segment(const ClipVertex& a, const ClipVertex& b, const std::uint8_t outcodes[2], real guard,
+                  ClipVertex out[2]) {
+  // The part of a + t (b - a) inside every plane is t in [t_in, t_out].
+  real t_in = real(0), t_out = real(1);
+  const std::uint8_t crossed = outcodes[0] | outcodes[1];
+  for (std::uint8_t plane = clip_near; plane <= clip_top; plane = std::uint8_t(plane << 1)) {
+    if (!(crossed & plane)) continue;
+    const real da = plane_distance(a.position, plane, guard);
+    const real db = plane_distance(b.position, plane, guard);
+    if (da < real(0) && db < real(0)) return false;
+    if (da < real(0)) t_in = std::max(t_in, da / (da - db));
+    if (db < real(0)) t_out = std::min(t_out, da / (da - db));
+  }
+  if (!(t_in < t_out)) return false;
+  out[0] = outcodes[0] ? lerp(a, b, t_in) : a;
+  out[1] = outcodes[1] ? lerp(a, b, t_out) : b;
+  return true;
 }
 
 }  // namespace facet::soft

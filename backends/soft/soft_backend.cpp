@@ -5,10 +5,12 @@
 #include <vector>
 
 #include "backends/soft/clipper.h"
+#include "backends/soft/line_rasterizer.h"
+#include "backends/soft/point_rasterizer.h"
 #include "backends/soft/snap.h"
 #include "backends/soft/soft_mesh.h"
+#include "backends/soft/soft_texture.h"
 #include "backends/soft/span_rasterizer.h"
-#include "backends/soft/texture_sampler.h"
 #include "backends/soft/triangle_setup.h"
 #include "backends/soft/vertex_stage.h"
 #include "runtime/core/check.h"
@@ -33,6 +35,13 @@ real guard_band(const SnapViewport& vp) {
   const std::int32_t largest = std::max(vp.width, vp.height);
   const std::int32_t guard = std::clamp(max_screen_pixels / largest - 1, 1, 16);
   return real(guard);
+}
+
+// A mirroring model matrix turns counter-clockwise fronts clockwise on screen, so
+// the side to cull swaps (glTF 2.0, "Transformations").
+CullMode culled_faces(CullMode cull, bool mirrored) {
+  if (!mirrored || cull == CullMode::none) return cull;
+  return cull == CullMode::back ? CullMode::front : CullMode::back;
 }
 
 }  // namespace
@@ -60,8 +69,14 @@ struct SoftBackend::State {
       : meshes(or_default(d.max_meshes)), textures(or_default(d.max_textures)),
         materials(or_default(d.max_materials)) {}
 
+  void snap_unclipped(const std::uint32_t* idx, int count, SnappedVertex* out) const;
   void draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull);
   void raster_polygon(const SnappedVertex* poly, int count, const RasterState& raster, CullMode cull);
+  void draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
+                      RasterState& raster, CullMode cull);
+  void draw_line(const std::uint32_t idx[2], const RasterState& raster);
+  void draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster);
+  void draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const RasterState& raster);
 };
 
 SoftBackend::SoftBackend(const SoftBackendDesc& desc) : state_(std::make_unique<State>(desc)) {}
@@ -88,9 +103,7 @@ void SoftBackend::destroy_mesh(MeshHandle mesh) {
 
 Result<TextureHandle> SoftBackend::create_texture(const TextureDesc& desc) {
   if (Status s = validate_texture_desc(desc); !s) return s.error();
-  SoftTexture t{desc.width, desc.height, std::vector<Rgba8>(std::size_t(desc.width) * desc.height)};
-  std::memcpy(t.texels.data(), desc.pixels, t.texels.size() * sizeof(Rgba8));
-  Result<std::uint32_t> id = state_->textures.insert(std::move(t));
+  Result<std::uint32_t> id = state_->textures.insert(make_soft_texture(desc));
   if (!id) return id.error();
   return TextureHandle{*id};
 }
@@ -175,19 +188,25 @@ void SoftBackend::State::raster_polygon(const SnappedVertex* snapped, int count,
   }
 }
 
+// Vertices inside every plane were snapped once for the draw; only the
+// perspective weights depend on the primitive they belong to.
+void SoftBackend::State::snap_unclipped(const std::uint32_t* idx, int count, SnappedVertex* out) const {
+  real w[3] = {};
+  std::uint32_t q[3] = {};
+  for (int i = 0; i < count; ++i) {
+    out[i].screen = screen_vertices[idx[i]];
+    w[i] = clip_vertices[idx[i]].position.w;
+  }
+  perspective_weights(w, count, q);
+  for (int i = 0; i < count; ++i) out[i].q = q[i];
+}
+
 void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull) {
   const std::uint8_t codes[3] = {outcodes[idx[0]], outcodes[idx[1]], outcodes[idx[2]]};
   if (codes[0] & codes[1] & codes[2]) return;  // entirely outside one plane
   SnappedVertex snapped[max_clip_vertices];
   if (!(codes[0] | codes[1] | codes[2])) {
-    real w[3];
-    std::uint32_t q[3];
-    for (int i = 0; i < 3; ++i) {
-      snapped[i].screen = screen_vertices[idx[i]];
-      w[i] = clip_vertices[idx[i]].position.w;
-    }
-    perspective_weights(w, 3, q);
-    for (int i = 0; i < 3; ++i) snapped[i].q = q[i];
+    snap_unclipped(idx, 3, snapped);
     raster_polygon(snapped, 3, raster, cull);
     return;
   }
@@ -197,6 +216,58 @@ void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const RasterS
   if (count < 3) return;
   snap_polygon(clipped, count, viewport, snapped);
   raster_polygon(snapped, count, raster, cull);
+}
+
+void SoftBackend::State::draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
+                                        const DrawTransform& t, RasterState& raster, CullMode cull) {
+  stats.triangles_submitted += count / 3;
+  const rvec4 white(real(1), real(1), real(1), real(1));
+  for (std::uint32_t i = first; i < first + count; i += 3) {
+    const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
+    if (raster.flat) {
+      const rvec4& base = mesh.colors.empty() ? white : mesh.colors[idx[0]];
+      raster.flat_color = snap_color(light_color(t, lights, mesh.face_normals[i / 3], base));
+    }
+    draw_triangle(idx, raster, cull);
+  }
+}
+
+void SoftBackend::State::draw_line(const std::uint32_t idx[2], const RasterState& raster) {
+  const std::uint8_t codes[2] = {outcodes[idx[0]], outcodes[idx[1]]};
+  if (codes[0] & codes[1]) return;  // entirely outside one plane
+  SnappedVertex ends[2];
+  if (!(codes[0] | codes[1])) {
+    snap_unclipped(idx, 2, ends);
+  } else {
+    ClipVertex clipped[2];
+    if (!clip_segment(clip_vertices[idx[0]], clip_vertices[idx[1]], codes, guard, clipped)) return;
+    snap_polygon(clipped, 2, viewport, ends);
+  }
+  stats.pixels_written += rasterize_line(ends[0], ends[1], raster, target);
+}
+
+// Flat lines take the colour of their first vertex (the provoking vertex, first
+// as for flat triangles), computed per vertex like every line colour.
+void SoftBackend::State::draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
+                                    RasterState& raster) {
+  for (std::uint32_t i = first; i < first + count; i += 2) {
+    const std::uint32_t idx[2] = {mesh.index(i), mesh.index(i + 1)};
+    if (raster.flat) {
+      const real* c = clip_vertices[idx[0]].varyings;
+      raster.flat_color = snap_color(rvec4(c[varying_r], c[varying_g], c[varying_b], c[varying_a]));
+    }
+    draw_line(idx, raster);
+  }
+}
+
+// A point outside any plane is dropped whole: outside near or far it is not
+// drawn, and outside the guard band it is outside the viewport too.
+void SoftBackend::State::draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
+                                     const RasterState& raster) {
+  for (std::uint32_t i = first; i < first + count; ++i) {
+    const std::uint32_t v = mesh.index(i);
+    if (outcodes[v] == 0) stats.pixels_written += rasterize_point(screen_vertices[v], raster, target);
+  }
 }
 
 void SoftBackend::draw(const DrawDesc& draw) {
@@ -209,11 +280,18 @@ void SoftBackend::draw(const DrawDesc& draw) {
   const std::uint32_t count = resolved_index_count(draw, mesh->index_count);
   FACET_CHECK(draw.first_index <= mesh->index_count && count <= mesh->index_count - draw.first_index,
               "draw: index range outside the mesh");
-  FACET_CHECK(count % 3 == 0 && draw.first_index % 3 == 0, "draw: index range is not whole triangles");
+  const std::uint32_t per_primitive = indices_per_primitive(mesh->topology);
+  FACET_CHECK(count % per_primitive == 0 && draw.first_index % per_primitive == 0,
+              "draw: index range is not whole primitives");
 
   const DrawTransform t = prepare_draw(st.camera, draw.model, *material);
-  const bool flat = material->shading == Shading::flat || (t.lit && mesh->normals.empty());
-  transform_vertices(*mesh, t, st.lights, flat, st.clip_vertices.data());
+  const bool triangles = mesh->topology == PrimitiveTopology::triangles;
+  // Triangles drawn flat, or lit without normals, are lit per face. Lines and
+  // points have no face: their colour is per vertex, lit where the mesh has
+  // normals and unlit (base colour x vertex colour) where it has none, as glTF
+  // asks of points and lines without normals.
+  const bool lit_per_face = triangles && (material->shading == Shading::flat || (t.lit && mesh->normals.empty()));
+  transform_vertices(*mesh, t, st.lights, lit_per_face, st.clip_vertices.data());
   for (std::uint32_t v = 0; v < mesh->vertex_count(); ++v) {
     st.outcodes[v] = clip_outcode(st.clip_vertices[v].position, st.guard);
     if (st.outcodes[v] == 0) st.screen_vertices[v] = snap_vertex(st.clip_vertices[v], st.viewport);
@@ -223,19 +301,17 @@ void SoftBackend::draw(const DrawDesc& draw) {
   raster.depth_test = material->depth_test;
   raster.depth_write = material->depth_write;
   raster.depth_compare = material->depth_compare;
-  raster.flat = flat;
+  const bool flat_lines = mesh->topology == PrimitiveTopology::lines && material->shading == Shading::flat;
+  raster.flat = triangles ? lit_per_face : flat_lines;
   raster.texture = material->base_color_texture ? st.textures.get(material->base_color_texture.id) : nullptr;
   FACET_CHECK(!material->base_color_texture || raster.texture, "draw: the material's texture was destroyed");
   ++st.stats.draws;
-  st.stats.triangles_submitted += count / 3;
-  const rvec4 white(real(1), real(1), real(1), real(1));
-  for (std::uint32_t i = draw.first_index; i < draw.first_index + count; i += 3) {
-    const std::uint32_t idx[3] = {mesh->index(i), mesh->index(i + 1), mesh->index(i + 2)};
-    if (flat) {
-      const rvec4& base = mesh->colors.empty() ? white : mesh->colors[idx[0]];
-      raster.flat_color = snap_color(light_color(t, st.lights, mesh->face_normals[i / 3], base));
-    }
-    st.draw_triangle(idx, raster, material->cull);
+  switch (mesh->topology) {
+    case PrimitiveTopology::triangles:
+      st.draw_triangles(*mesh, draw.first_index, count, t, raster, culled_faces(material->cull, draw.mirrored));
+      break;
+    case PrimitiveTopology::lines: st.draw_lines(*mesh, draw.first_index, count, raster); break;
+    case PrimitiveTopology::points: st.draw_points(*mesh, draw.first_index, count, raster); break;
   }
 }
 

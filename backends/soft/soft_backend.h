@@ -1,7 +1,13 @@
 // facet::soft: the software scanline renderer behind the backend contract.
 // Integer per pixel from the snapped vertex on (book 4.2), facet::real per vertex.
+// Draws triangle lists, 1-pixel lines (line_rasterizer.h) and 1-pixel points
+// (point_rasterizer.h) through the same vertex stage, clipping and depth test.
 // Resources live in fixed-capacity pools sized here; rendering a frame allocates
 // nothing once the first frame has sized the internal depth buffer and scratch.
+//
+// Stats: `draws` counts every draw; `triangles_submitted` and
+// `triangles_rasterized` count triangles only (a line or point draw adds
+// nothing to them); `pixels_written` counts the pixels of every topology.
 #pragma once
 
 #include <cstdint>

@@ -72,7 +72,8 @@ Result<SoftMesh> make_soft_mesh(const MeshDesc& d) {
   if (d.indices16) m.indices16.assign(d.indices16, d.indices16 + d.index_count);
   if (d.indices32) m.indices32.assign(d.indices32, d.indices32 + d.index_count);
   m.index_count = (d.indices16 || d.indices32) ? d.index_count : n;
-  compute_face_normals(d, m.index_count, m);
+  m.topology = d.topology;
+  if (d.topology == PrimitiveTopology::triangles) compute_face_normals(d, m.index_count, m);
   return m;
 }
 

@@ -1,6 +1,7 @@
 // A mesh as the software backend keeps it: vertex attributes converted to
-// facet::real once at upload, indices as given (16- or 32-bit), and one face
-// normal per triangle for flat shading, computed in float at upload.
+// facet::real once at upload, indices as given (16- or 32-bit), its topology, and
+// for triangle lists one face normal per triangle for flat shading, computed in
+// float at upload.
 #pragma once
 
 #include <cstdint>
@@ -19,8 +20,9 @@ struct SoftMesh {
   std::vector<rvec2> texcoords;  // empty: (0, 0)
   std::vector<std::uint16_t> indices16;
   std::vector<std::uint32_t> indices32;  // used when the mesh came with 32-bit indices
-  std::vector<rvec3> face_normals;       // one per triangle, unit length
+  std::vector<rvec3> face_normals;       // one per triangle, unit length; empty for lines and points
   std::uint32_t index_count = 0;
+  PrimitiveTopology topology = PrimitiveTopology::triangles;
 
   std::uint32_t vertex_count() const { return std::uint32_t(positions.size()); }
   std::uint32_t index(std::uint32_t i) const {

@@ -2,15 +2,12 @@
 
 #include <algorithm>
 
-#include "backends/soft/depth_test.h"
+#include "backends/soft/fragment.h"
+#include "backends/soft/int_div.h"
 #include "runtime/render/pixel_codec.h"
 
 namespace facet::soft {
 namespace {
-
-// floor(n / d) and ceil(n / d) for d > 0.
-std::int64_t floor_div(std::int64_t n, std::int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
-std::int64_t ceil_div(std::int64_t n, std::int64_t d) { return n >= 0 ? (n + d - 1) / d : -((-n) / d); }
 
 // Narrows [x0, x1] to the pixels of row y inside one edge. With X = 16 px + 8,
 // the pixel is inside when E(X, Y) > 0, or == 0 on a top-left edge.
@@ -27,11 +24,6 @@ void clip_span_to_edge(const EdgeFunction& e, std::int64_t row_y, std::int32_t& 
   } else {
     x1 = std::int32_t(std::min<std::int64_t>(x1, floor_div(k, -step)));
   }
-}
-
-std::uint8_t to_channel(std::int64_t v) {
-  const std::int64_t c = (v + (1 << (varying_frac_bits - 1))) >> varying_frac_bits;
-  return std::uint8_t(std::clamp<std::int64_t>(c, 0, 255));
 }
 
 // Barycentric weights (0.28) of a covered pixel from its edge functions.
@@ -75,18 +67,9 @@ Rgba8 shade(const TriangleSetup& t, const RasterState& state, Weights w) {
                                          to_channel(interpolate_varying(t, pw, varying_b)),
                                          to_channel(interpolate_varying(t, pw, varying_a))};
   if (!state.texture) return color;
-  const Rgba8 texel = sample_nearest_repeat(*state.texture, interpolate_varying(t, pw, varying_u),
-                                            interpolate_varying(t, pw, varying_v));
+  const Rgba8 texel =
+      sample_nearest(*state.texture, interpolate_varying(t, pw, varying_u), interpolate_varying(t, pw, varying_v));
   return modulate(color, texel);
-}
-
-// Depth test and write for one pixel; true when the pixel is to be coloured.
-template <class Depth>
-bool depth_pass(const RasterState& state, Depth* d, std::uint32_t z) {
-  const auto stored_z = Depth(z >> (32 - 8 * sizeof(Depth)));
-  if (!depth_compare(state.depth_compare, stored_z, *d)) return false;
-  if (state.depth_write) *d = stored_z;
-  return true;
 }
 
 // One span, compiled per pixel format (Codec) and depth format (Depth): the

@@ -58,6 +58,7 @@ MeshDesc MeshData::desc(const char* label) const {
   d.indices16 = indices16.empty() ? nullptr : indices16.data();
   d.indices32 = indices32.empty() ? nullptr : indices32.data();
   d.index_count = indices16.empty() && indices32.empty() ? 0 : element_count();
+  d.topology = topology;
   d.label = label;
   return d;
 }

@@ -22,11 +22,15 @@ struct MeshData {
   // At most one of the two is filled; both empty: vertices 0, 1, 2, ... in order.
   std::vector<std::uint16_t> indices16;
   std::vector<std::uint32_t> indices32;
+  PrimitiveTopology topology = PrimitiveTopology::triangles;
 
   std::uint32_t vertex_count() const { return static_cast<std::uint32_t>(positions.size() / 3); }
   // Indices a draw walks: the index count, or the vertex count when unindexed.
   std::uint32_t element_count() const;
-  std::uint32_t triangle_count() const { return element_count() / 3; }
+  // Triangles of a triangle list; 0 for lines and points.
+  std::uint32_t triangle_count() const {
+    return topology == PrimitiveTopology::triangles ? element_count() / 3 : 0;
+  }
   // Index k of the triangle list (k itself when unindexed).
   std::uint32_t index(std::uint32_t k) const;
 

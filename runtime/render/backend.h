@@ -22,6 +22,15 @@ namespace facet {
 
 // ---- resources ------------------------------------------------------------
 
+// What the indices of a mesh make. Strips, fans and loops are expanded to these
+// lists by whoever builds the mesh (the glTF loader), so a backend draws three
+// kinds only.
+enum class PrimitiveTopology : std::uint8_t {
+  triangles = 0,  // every 3 indices a triangle
+  lines,          // every 2 indices a line segment, 1 pixel wide
+  points,         // every index a point, one pixel
+};
+
 // Vertex data is copied (and converted to facet::real) at creation; the pointers
 // need only live for the call. Triangles are counter-clockwise when front-facing,
 // as in glTF and OpenGL.
@@ -33,16 +42,24 @@ struct MeshDesc {
   std::uint32_t vertex_count = 0;
   const std::uint16_t* indices16 = nullptr;  // at most one of indices16/indices32;
   const std::uint32_t* indices32 = nullptr;  // neither: vertices 0, 1, 2, ... in order
-  std::uint32_t index_count = 0;             // a multiple of 3 (triangle lists)
+  std::uint32_t index_count = 0;             // a multiple of 3 (triangles) or 2 (lines)
+  PrimitiveTopology topology = PrimitiveTopology::triangles;
   const char* label = nullptr;               // named in error messages
 };
 
-enum class TextureFormat : std::uint8_t { rgba8 = 0 };
+enum class TextureFormat : std::uint8_t {
+  rgba8 = 0,  // 4 bytes a texel: r, g, b, a
+  rgb565,     // one native-endian uint16 a texel: r in bits 15..11, g 10..5, b 4..0; opaque
+};
+
+enum class TextureWrapMode : std::uint8_t { repeat = 0, clamp_to_edge, mirrored_repeat };
 
 struct TextureDesc {
   const void* pixels = nullptr;  // rows top to bottom; texcoord (0,0) is the first texel
   std::uint32_t width = 0, height = 0;
   TextureFormat format = TextureFormat::rgba8;
+  TextureWrapMode wrap_s = TextureWrapMode::repeat;  // along u (columns)
+  TextureWrapMode wrap_t = TextureWrapMode::repeat;  // along v (rows)
   const char* label = nullptr;
 };
 
@@ -105,8 +122,13 @@ struct DrawDesc {
   std::uint32_t index_count = 0;  // 0: to the end of the mesh
   MaterialHandle material;
   glm::mat4 model = glm::mat4(1.0f);  // object -> world
+  // The model matrix mirrors (negative determinant), so front faces wind
+  // clockwise: culling swaps back and front (glTF 2.0, "Transformations").
+  bool mirrored = false;
 };
 
+// The triangle counters count triangles only; line and point draws add to
+// draws and pixels_written.
 struct BackendStats {
   std::uint64_t draws = 0;
   std::uint64_t triangles_submitted = 0;

@@ -1,6 +1,7 @@
 #include "runtime/render/front_end.h"
 
 #include <algorithm>
+#include <glm/matrix.hpp>
 #include <string>
 
 #include "runtime/core/check.h"
@@ -42,7 +43,7 @@ Status RenderFrontEnd::upload(const Scene& scene, std::uint32_t scene_index) {
                                                        " is not one of the " + std::to_string(scene.scenes.size()) +
                                                        " scenes");
   if (Status s = validate_scene(scene); !s) return s;
-  for (auto step : {&RenderFrontEnd::upload_images, &RenderFrontEnd::upload_materials,
+  for (auto step : {&RenderFrontEnd::upload_textures, &RenderFrontEnd::upload_materials,
                     &RenderFrontEnd::upload_meshes}) {
     if (Status s = (this->*step)(scene); !s) {
       release();
@@ -55,18 +56,26 @@ Status RenderFrontEnd::upload(const Scene& scene, std::uint32_t scene_index) {
   return {};
 }
 
-Status RenderFrontEnd::upload_images(const Scene& scene) {
-  images_.reserve(scene.images.size());
-  for (std::size_t i = 0; i < scene.images.size(); ++i) {
-    const SceneImage& image = scene.images[i];
+// One backend texture per scene texture, not per image: the wrap modes belong to
+// the texture's sampler, and two textures may share an image with different ones.
+Status RenderFrontEnd::upload_textures(const Scene& scene) {
+  textures_.reserve(scene.textures.size());
+  for (std::size_t i = 0; i < scene.textures.size(); ++i) {
+    const SceneTexture& texture = scene.textures[i];
+    const SceneImage& image = scene.images[texture.image];
     TextureDesc desc;
-    desc.pixels = image.rgba8.data();
+    desc.pixels = image.pixels.data();
     desc.width = image.width;
     desc.height = image.height;
+    desc.format = image.format;
+    if (texture.sampler != scene_no_index) {
+      desc.wrap_s = scene.samplers[texture.sampler].wrap_s;
+      desc.wrap_t = scene.samplers[texture.sampler].wrap_t;
+    }
     desc.label = label_or_null(image.name);
-    Result<TextureHandle> texture = backend_.create_texture(desc);
-    if (!texture) return upload_error("image " + std::to_string(i), texture.error());
-    images_.push_back(*texture);
+    Result<TextureHandle> handle = backend_.create_texture(desc);
+    if (!handle) return upload_error("texture " + std::to_string(i), handle.error());
+    textures_.push_back(*handle);
   }
   return {};
 }
@@ -80,7 +89,7 @@ Status RenderFrontEnd::upload_materials(const Scene& scene) {
     const SceneMaterial& material = scene.materials[i];
     TextureHandle texture;
     if (material.base_color_texture != scene_no_index)
-      texture = images_[scene.textures[material.base_color_texture].image];
+      texture = textures_[material.base_color_texture];
     Result<MaterialHandle> handle = backend_.create_material(material_desc(material, texture));
     if (!handle) return upload_error("material " + std::to_string(i), handle.error());
     materials_.push_back(*handle);
@@ -133,12 +142,12 @@ void RenderFrontEnd::release() {
   for (const MeshHandle mesh : primitives_) backend_.destroy_mesh(mesh);
   for (const MaterialHandle m : materials_) backend_.destroy_material(m);  // before the textures they name
   if (default_material_) backend_.destroy_material(default_material_);
-  for (const TextureHandle texture : images_) backend_.destroy_texture(texture);
+  for (const TextureHandle texture : textures_) backend_.destroy_texture(texture);
   primitives_.clear();
   first_primitive_.clear();
   materials_.clear();
   default_material_ = {};
-  images_.clear();
+  textures_.clear();
   items_.clear();
   queue_.clear();
   scene_ = nullptr;
@@ -175,6 +184,7 @@ Status RenderFrontEnd::render(const RenderTarget& target, const FrameDesc& frame
     draw.mesh = item.mesh;
     draw.material = item.material;
     draw.model = scene_->nodes[item.node].world;
+    draw.mirrored = glm::determinant(glm::mat3(draw.model)) < 0.0f;
     backend_.draw(draw);
   }
   stats_.drawn = static_cast<std::uint32_t>(queue_.size());

@@ -1,5 +1,5 @@
 // The render front end: between a Scene (runtime/scene/) and a Backend. It uploads a
-// scene's meshes, materials and images once, and each frame walks the chosen
+// scene's meshes, materials and textures once, and each frame walks the chosen
 // scene's nodes, culls every primitive's world-space bounds against the view
 // frustum, orders the survivors and hands them to the backend as flat DrawDesc
 // records. Backends never see the scene graph.
@@ -36,7 +36,7 @@ class RenderFrontEnd {
   RenderFrontEnd(const RenderFrontEnd&) = delete;
   RenderFrontEnd& operator=(const RenderFrontEnd&) = delete;
 
-  // Uploads every mesh primitive, material and image of `scene` (releasing what was
+  // Uploads every mesh primitive, material and texture of `scene` (releasing what was
   // uploaded before) and sizes the draw list for scene `scene_index`. The scene must
   // have passed link_node_hierarchy and stays referenced: each frame reads its
   // nodes' world matrices, so it must outlive the upload and keep its structure,
@@ -76,7 +76,7 @@ class RenderFrontEnd {
     std::uint32_t item = 0;  // scene order
   };
 
-  Status upload_images(const Scene& scene);
+  Status upload_textures(const Scene& scene);
   Status upload_materials(const Scene& scene);
   Status upload_meshes(const Scene& scene);
   void collect_draw_items(const Scene& scene, std::uint32_t scene_index);
@@ -84,7 +84,7 @@ class RenderFrontEnd {
 
   Backend& backend_;
   const Scene* scene_ = nullptr;
-  std::vector<TextureHandle> images_;
+  std::vector<TextureHandle> textures_;  // per scene texture
   std::vector<MaterialHandle> materials_;
   MaterialHandle default_material_;
   std::vector<MeshHandle> primitives_;               // every mesh's primitives, mesh after mesh

@@ -13,18 +13,43 @@ Error invalid(const std::string& what, const std::string& why) {
   return make_error(ErrorCode::invalid_argument, what + ": " + why);
 }
 
+// An enum value outside the ones this version knows: a newer caller, or memory
+// that was never a descriptor. Refused like an unknown pixel format.
+Error unknown(const std::string& what, const char* field, unsigned value) {
+  return make_error(ErrorCode::unsupported, what + ": unknown " + field + " " + std::to_string(value));
+}
+
+const char* topology_name(PrimitiveTopology topology) {
+  switch (topology) {
+    case PrimitiveTopology::triangles: return "triangles";
+    case PrimitiveTopology::lines: return "lines";
+    case PrimitiveTopology::points: return "points";
+  }
+  return "unknown";
+}
+
+bool known_wrap(TextureWrapMode mode) {
+  return mode == TextureWrapMode::repeat || mode == TextureWrapMode::clamp_to_edge ||
+         mode == TextureWrapMode::mirrored_repeat;
+}
+
 }  // namespace
 
 Status validate_mesh_desc(const MeshDesc& desc) {
   const std::string what = label_of(desc.label, "mesh");
   if (!desc.positions) return invalid(what, "no positions");
   if (desc.vertex_count == 0) return invalid(what, "vertex_count is 0");
+  const std::uint32_t per_primitive = indices_per_primitive(desc.topology);
+  if (per_primitive == 0) return unknown(what, "topology", unsigned(desc.topology));
   if (desc.indices16 && desc.indices32) return invalid(what, "both 16- and 32-bit indices given");
   const bool indexed = desc.indices16 || desc.indices32;
   const std::uint32_t count = indexed ? desc.index_count : desc.vertex_count;
   if (indexed && desc.index_count == 0) return invalid(what, "indices given but index_count is 0");
   if (!indexed && desc.index_count != 0) return invalid(what, "index_count given without indices");
-  if (count % 3 != 0) return invalid(what, std::to_string(count) + " indices is not a multiple of 3");
+  // Points take any count: vertex_count and index_count are already known to be above 0.
+  if (count % per_primitive != 0)
+    return invalid(what, std::to_string(count) + " indices is not a multiple of " + std::to_string(per_primitive) +
+                             " (" + topology_name(desc.topology) + ")");
   for (std::uint32_t i = 0; indexed && i < desc.index_count; ++i) {
     const std::uint32_t index = desc.indices16 ? desc.indices16[i] : desc.indices32[i];
     if (index >= desc.vertex_count)
@@ -41,7 +66,10 @@ Status validate_texture_desc(const TextureDesc& desc) {
   if (desc.width == 0 || desc.height == 0) return invalid(what, "zero size");
   if (desc.width > 8192 || desc.height > 8192)
     return make_error(ErrorCode::out_of_range, what + ": larger than 8192 texels on a side");
-  if (desc.format != TextureFormat::rgba8) return make_error(ErrorCode::unsupported, what + ": unknown format");
+  if (desc.format != TextureFormat::rgba8 && desc.format != TextureFormat::rgb565)
+    return unknown(what, "format", unsigned(desc.format));
+  if (!known_wrap(desc.wrap_s)) return unknown(what, "wrap_s", unsigned(desc.wrap_s));
+  if (!known_wrap(desc.wrap_t)) return unknown(what, "wrap_t", unsigned(desc.wrap_t));
   return {};
 }
 
@@ -64,6 +92,15 @@ Status validate_render_target(const RenderTarget& target) {
       target.depth.stride_bytes < c.width * (target.depth.format == DepthFormat::d16 ? 2 : 4))
     return invalid("render target", "depth stride is shorter than a row");
   return {};
+}
+
+std::uint32_t indices_per_primitive(PrimitiveTopology topology) {
+  switch (topology) {
+    case PrimitiveTopology::triangles: return 3;
+    case PrimitiveTopology::lines: return 2;
+    case PrimitiveTopology::points: return 1;
+  }
+  return 0;
 }
 
 std::uint32_t resolved_index_count(const DrawDesc& draw, std::uint32_t mesh_index_count) {

@@ -1,7 +1,9 @@
-// The matrices use only + - * / and facet::math::tan (through math::perspective),
+// The matrices use only + - * /, sqrt and facet::math::tan (through math::perspective),
 // so they are the same bits on every CPU.
 #include "runtime/scene/camera.h"
 
+#include <cmath>
+#include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include "runtime/core/check.h"
@@ -27,7 +29,18 @@ glm::mat4 infinite_perspective(float yfov, float aspect, float znear) {
 
 }  // namespace
 
-glm::mat4 camera_view(const SceneNode& node) { return glm::inverse(node.world); }
+// glTF 2.0, "View Matrix": derived from the node's global transform with the
+// scaling ignored. Each basis column is brought to unit length (scale is what
+// lengthens them), so a camera under a scaled parent sees what an unscaled one at
+// the same place and orientation sees.
+glm::mat4 camera_view(const SceneNode& node) {
+  glm::mat4 unscaled = node.world;
+  for (int c = 0; c < 3; ++c) {
+    const glm::vec3 axis(unscaled[c]);
+    unscaled[c] = glm::vec4(axis / std::sqrt(glm::dot(axis, axis)), 0.0f);
+  }
+  return glm::inverse(unscaled);
+}
 
 glm::mat4 camera_projection(const SceneCamera& camera, float target_aspect) {
   FACET_CHECK(target_aspect > 0.0f, "camera_projection: target_aspect must be positive");

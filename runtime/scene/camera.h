@@ -1,7 +1,8 @@
 // Cameras in the scene: a camera node's view matrix and its camera's projection,
 // as the glTF 2.0 specification defines them ("Projection Matrices"). The
 // camera looks down its node's local -Z with +Y up; scale in the node's world
-// matrix is undone with the rest of it.
+// matrix (its own or a parent's) is ignored, as the specification's "View Matrix"
+// says.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +13,8 @@
 
 namespace facet {
 
-// World -> view: the inverse of the node's world matrix.
+// World -> view: the inverse of the node's world matrix with each of its three
+// axes scaled to unit length.
 glm::mat4 camera_view(const SceneNode& node);
 
 // View -> clip, GL conventions. Perspective: the camera's aspect ratio, or

@@ -30,24 +30,31 @@ inline constexpr std::uint32_t scene_no_index = 0xFFFFFFFFu;
 
 // ---- images, samplers, textures ---------------------------------------------
 
+// Decoded texels in the storage the device's texture policy chose (the glTF
+// loader's TexturePolicy): rgba8 is 4 bytes a texel, rgb565 one native-endian
+// uint16 a texel. Rows top to bottom; texcoord (0,0) is the first texel.
 struct SceneImage {
   std::string name;
   std::uint32_t width = 0, height = 0;
-  std::vector<std::uint8_t> rgba8;  // width * height * 4 bytes, rows top to bottom
+  TextureFormat format = TextureFormat::rgba8;
+  std::vector<std::uint8_t> pixels;  // width * height * texel_bytes(format)
+  std::uint32_t source_width = 0, source_height = 0;  // as encoded in the file, before downscaling
+  bool placeholder = false;  // the file's image could not be used; this stands in for it
 };
 
-// glTF's sampler enums. Backends sample nearest with repeat today (ARCHITECTURE.md,
-// Textures); the values are kept for the material model (issue 5).
+inline std::uint32_t texel_bytes(TextureFormat format) { return format == TextureFormat::rgb565 ? 2 : 4; }
+
+// glTF's sampler enums. Backends sample nearest today, with the wrap modes
+// (ARCHITECTURE.md, Textures); the filters are kept for the material model.
 enum class TextureFilter : std::uint8_t { nearest = 0, linear };
 enum class MipmapFilter : std::uint8_t { none = 0, nearest, linear };
-enum class TextureWrap : std::uint8_t { repeat = 0, clamp_to_edge, mirrored_repeat };
 
 struct SceneSampler {
   TextureFilter mag_filter = TextureFilter::linear;
   TextureFilter min_filter = TextureFilter::linear;
   MipmapFilter mipmap_filter = MipmapFilter::none;
-  TextureWrap wrap_s = TextureWrap::repeat;
-  TextureWrap wrap_t = TextureWrap::repeat;
+  TextureWrapMode wrap_s = TextureWrapMode::repeat;
+  TextureWrapMode wrap_t = TextureWrapMode::repeat;
 };
 
 struct SceneTexture {
@@ -71,9 +78,11 @@ struct SceneMaterial {
 
 // ---- meshes -----------------------------------------------------------------
 
-// One draw's worth of triangles. The vertex and index arrays are owned here, in
-// MeshDesc's layout (MeshData::desc()); indices are 16-bit where they fit
-// (narrow_indices, index_narrowing.h).
+// One draw's worth of triangles, lines or points (MeshData::topology). The vertex
+// and index arrays are owned here, in MeshDesc's layout (MeshData::desc()); indices
+// are 16-bit where they fit (narrow_indices, index_narrowing.h). A loader bakes a
+// texture transform (KHR_texture_transform) into the texcoords, since a primitive
+// has one material.
 struct ScenePrimitive {
   MeshData data;
   std::uint32_t material = scene_no_index;  // none: glTF's default material (white, opaque, single-sided)

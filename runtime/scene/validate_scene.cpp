@@ -74,8 +74,10 @@ Status validate_materials_and_textures(const Scene& scene) {
   for (std::size_t i = 0; i < scene.images.size(); ++i) {
     const SceneImage& image = scene.images[i];
     if (image.width == 0 || image.height == 0) return scene_error("image " + n(i) + ": empty");
-    if (image.rgba8.size() != std::size_t(image.width) * image.height * 4)
-      return scene_error("image " + n(i) + ": pixel data is not width * height RGBA8 texels");
+    if (image.format != TextureFormat::rgba8 && image.format != TextureFormat::rgb565)
+      return scene_error("image " + n(i) + ": unknown texel format");
+    if (image.pixels.size() != std::size_t(image.width) * image.height * texel_bytes(image.format))
+      return scene_error("image " + n(i) + ": pixel data is not width * height texels of its format");
   }
   return {};
 }

@@ -1,4 +1,5 @@
-# Tests of the procedural meshes, the demo scenes and the facet-* tools.
+# Tests of the procedural meshes, the demo scenes, the glTF view rules and the
+# facet-* tools.
 facet_add_test(facet_primitives_test SOURCES primitives_test.cpp LIBS facet::runtime LABELS apps)
 
 if(NOT TARGET facet_demo)
@@ -6,6 +7,27 @@ if(NOT TARGET facet_demo)
 endif()
 facet_add_test(facet_demo_scenes_test SOURCES demo_scenes_test.cpp LIBS facet_demo facet::null LABELS apps)
 facet_add_test(facet_tool_options_test SOURCES tool_options_test.cpp LIBS facet_demo LABELS apps)
+facet_add_test(facet_gltf_view_test SOURCES gltf_view_test.cpp color_option_test.cpp LIBS facet_demo facet::null
+  LABELS apps)
+
+# The glTF corpus (public sample files, ../shared/gltf beside the checkout): the
+# tests that draw its files are skipped where it is not there.
+set(FACET_GLTF_CORPUS "${PROJECT_SOURCE_DIR}/../shared/gltf" CACHE PATH "glTF test corpus (sample-assets/, validator/)")
+if(IS_DIRECTORY "${FACET_GLTF_CORPUS}/sample-assets")
+  set(corpus_found TRUE)
+  facet_add_test(facet_gltf_render_test SOURCES gltf_render_test.cpp LIBS facet_demo facet::gltf facet::png
+    LABELS apps gltf)
+  target_compile_definitions(facet_gltf_render_test PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}")
+  if(TARGET facet_golden_harness)
+    facet_add_test(facet_gltf_golden_test SOURCES gltf_golden_test.cpp LIBS facet_demo facet::gltf facet_golden_harness
+      LABELS apps gltf golden bitexact)
+    target_compile_definitions(facet_gltf_golden_test PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}")
+  endif()
+else()
+  set(corpus_found FALSE)
+  message(STATUS "glTF corpus not found at ${FACET_GLTF_CORPUS}: skipping the tests that render its files "
+                 "(set FACET_GLTF_CORPUS)")
+endif()
 
 # facet_tool_test(<name> TOOL <target> STATUS <exit status> [ARGS <args...>]
 #                 [STDOUT <regex>] [STDERR <regex>] [FILE <png it must write>])
@@ -46,13 +68,64 @@ if(TARGET facet-render)
     ARGS --scene cube --frame -1 --out ${out}/x.png)
   facet_tool_test(facet_render.unknown_backend TOOL facet-render STATUS 2
     ARGS --scene cube --backend vulkan --out ${out}/x.png STDERR "vulkan")
-  facet_tool_test(facet_render.gltf_not_supported TOOL facet-render STATUS 3
-    ARGS model.gltf --out ${out}/x.png STDERR "glTF input is not supported yet")
   facet_tool_test(facet_render.unwritable_output TOOL facet-render STATUS 4
     ARGS --scene cube --out ${out}/no-such-directory/x.png STDERR "no-such-directory")
   facet_tool_test(facet_render.gles2_unavailable TOOL facet-render STATUS 5
     ARGS --scene cube --backend gles2 --out ${out}/x.png STDERR "gles2")
+  facet_tool_test(facet_render.help_gltf TOOL facet-render STATUS 0 ARGS --help
+    STDOUT "gltf TEXT.*--camera UINT.*--background TEXT.*--scene N picks scene N.*headlight")
+  facet_tool_test(facet_render.camera_without_file TOOL facet-render STATUS 2
+    ARGS --scene cube --camera 0 --out ${out}/x.png STDERR "--camera and --background need a glTF file")
+  facet_tool_test(facet_render.missing_file TOOL facet-render STATUS 3
+    ARGS ${out}/no-such-model.gltf --out ${out}/x.png STDERR "no-such-model.gltf")
+  if(corpus_found)
+    set(models ${FACET_GLTF_CORPUS}/sample-assets)
+    set(box ${models}/Box/glTF/Box.gltf)
+    set(cameras ${models}/Cameras/glTF/Cameras.gltf)
+    facet_tool_test(facet_render.box_gltf TOOL facet-render STATUS 0
+      ARGS ${box} --size 64x48 --out ${out}/box.png FILE ${out}/box.png)
+    facet_tool_test(facet_render.box_glb TOOL facet-render STATUS 0
+      ARGS ${models}/Box/glTF-Binary/Box.glb --out ${out}/box_glb.png FILE ${out}/box_glb.png)
+    facet_tool_test(facet_render.camera_perspective TOOL facet-render STATUS 0
+      ARGS ${cameras} --camera 0 --size 64x64 --out ${out}/cameras0.png FILE ${out}/cameras0.png)
+    facet_tool_test(facet_render.camera_orthographic TOOL facet-render STATUS 0
+      ARGS ${cameras} --camera 1 --size 64x64 --out ${out}/cameras1.png FILE ${out}/cameras1.png)
+    facet_tool_test(facet_render.camera_not_in_file TOOL facet-render STATUS 3
+      ARGS ${cameras} --camera 5 --out ${out}/x.png STDERR "camera 5 is not a camera: the file has 2 cameras")
+    facet_tool_test(facet_render.second_scene TOOL facet-render STATUS 0
+      ARGS ${models}/MultipleScenes/glTF/MultipleScenes.gltf --scene 1 --size 64x48 --out ${out}/scene1.png
+      FILE ${out}/scene1.png)
+    facet_tool_test(facet_render.scene_not_in_file TOOL facet-render STATUS 3
+      ARGS ${models}/MultipleScenes/glTF/MultipleScenes.gltf --scene 2 --out ${out}/x.png
+      STDERR "scene 2 is not a scene: the file has 2 scenes")
+    facet_tool_test(facet_render.scene_name_with_file TOOL facet-render STATUS 2
+      ARGS ${box} --scene cube --out ${out}/x.png STDERR "--scene 'cube'")
+    facet_tool_test(facet_render.background TOOL facet-render STATUS 0
+      ARGS ${box} --background ff000080 --format ARGB8888 --out ${out}/box_bg.png FILE ${out}/box_bg.png)
+    facet_tool_test(facet_render.bad_background TOOL facet-render STATUS 2
+      ARGS ${box} --background ff00008 --out ${out}/x.png STDERR "--background 'ff00008'")
+    facet_tool_test(facet_render.malformed_file TOOL facet-render STATUS 3
+      ARGS ${FACET_GLTF_CORPUS}/validator/base/data/buffer_view/invalid_length.gltf --out ${out}/x.png
+      STDERR "invalid_length.gltf: /bufferViews/0/byteLength")
+  endif()
 endif()
+
+if(corpus_found)
+  facet_tool_test(facet_info.duck TOOL facet-info STATUS 0 ARGS ${FACET_GLTF_CORPUS}/sample-assets/Duck/glTF-Binary/Duck.glb
+    STDOUT "\nnodes: 3\nmeshes: 1\nprimitives: 1 triangles=1 lines=0 points=0\n.*\ntextures: 1\ntexture 0: size=512x512 source=512x512 storage=rgba8 .*\ncameras: 1\ncamera 0: type=perspective .*\nwarnings: 0\n$")
+  facet_tool_test(facet_info.small_rgb565_textures TOOL facet-info STATUS 0
+    ARGS ${FACET_GLTF_CORPUS}/sample-assets/Duck/glTF-Binary/Duck.glb --max-texture 100 --texture-storage rgb565
+    STDOUT "\ntexture 0: size=64x64 source=512x512 storage=rgb565 .*\nmemory: vertex=[0-9]+ index=[0-9]+ texture=8192 ")
+  facet_tool_test(facet_info.over_budget TOOL facet-info STATUS 3
+    ARGS ${FACET_GLTF_CORPUS}/sample-assets/Duck/glTF-Binary/Duck.glb --budget-mb 1 STDERR "Duck.glb")
+  facet_tool_test(facet_bench.gltf_one_line TOOL facet-bench STATUS 0
+    ARGS ${FACET_GLTF_CORPUS}/sample-assets/Box/glTF/Box.gltf --size 64x48 --frames 3 --warmup 1
+    STDOUT "^facet-bench scene=[^ ]*/Box.gltf backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[1-9][0-9]* pixels=[1-9][0-9]*\n$")
+endif()
+facet_tool_test(facet_info.missing_file TOOL facet-info STATUS 3 ARGS ${out}/no-such-model.glb STDERR "no-such-model.glb")
+facet_tool_test(facet_info.bad_storage TOOL facet-info STATUS 2 ARGS x.glb --texture-storage rgb888 STDERR "rgb888")
+facet_tool_test(facet_bench.missing_gltf TOOL facet-bench STATUS 3 ARGS ${out}/no-such-model.glb
+  STDERR "no-such-model.glb")
 
 facet_tool_test(facet_bench.one_line TOOL facet-bench STATUS 0 ARGS cube --size 64x48 --frames 3 --warmup 1
   STDOUT "^facet-bench scene=cube backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[0-9]+ pixels=[1-9][0-9]*\n$")

@@ -13,3 +13,9 @@ target_link_libraries(facet_consumer PRIVATE facet::soft)
 if(NOT FACET_EXPECT_FIXED_POINT STREQUAL "")
   target_compile_definitions(facet_consumer PRIVATE FACET_EXPECT_FIXED_POINT=${FACET_EXPECT_FIXED_POINT})
 endif()
+
+# The glTF loader, where the package has it (FACET_WITH_GLTF).
+if(TARGET facet::gltf)
+  add_executable(facet_consumer_gltf gltf_consumer.cpp)
+  target_link_libraries(facet_consumer_gltf PRIVATE facet::gltf facet::soft)
+endif()

@@ -4,20 +4,59 @@
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DFACET_FUZZ=ON
 #   cmake --build build/fuzz --target png_fuzz
 #   build/fuzz/tests/fuzz/png_fuzz -max_total_time=60 tests/fuzz/corpus/png
-if(NOT TARGET facet_png)
-  return()
+# The glTF target needs the loader itself instrumented for coverage, so its build
+# adds -fsanitize=fuzzer-no-link to every file: scripts/fuzz-gltf.sh.
+
+# facet_add_fuzz_target(<name> SOURCE <file> LIBS <targets...>): <name>_replay
+# always, <name> (libFuzzer) with FACET_FUZZ.
+function(facet_add_fuzz_target name)
+  cmake_parse_arguments(ARG "" "SOURCE" "LIBS" ${ARGN})
+  add_executable(${name}_replay ${ARG_SOURCE} replay_main.cpp)
+  facet_target_options(${name}_replay)
+  target_link_libraries(${name}_replay PRIVATE ${ARG_LIBS})
+  if(FACET_FUZZ)
+    add_executable(${name} ${ARG_SOURCE})
+    facet_target_options(${name})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  endif()
+endfunction()
+
+if(TARGET facet_png)
+  facet_add_fuzz_target(png_fuzz SOURCE png_decode_fuzz.cpp LIBS facet::png)
+  add_test(NAME fuzz.png_replay COMMAND png_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/png)
+  set_tests_properties(fuzz.png_replay PROPERTIES LABELS fuzz)
 endif()
 
-add_executable(png_fuzz_replay png_decode_fuzz.cpp replay_main.cpp)
-facet_target_options(png_fuzz_replay)
-target_link_libraries(png_fuzz_replay PRIVATE facet::png)
-add_test(NAME fuzz.png_replay COMMAND png_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/png)
-set_tests_properties(fuzz.png_replay PROPERTIES LABELS fuzz)
-
-if(FACET_FUZZ)
-  add_executable(png_fuzz png_decode_fuzz.cpp)
-  facet_target_options(png_fuzz)
-  target_compile_options(png_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(png_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(png_fuzz PRIVATE facet::png)
+if(TARGET facet_gltf)
+  facet_add_fuzz_target(gltf_fuzz SOURCE gltf_fuzz.cpp LIBS facet::gltf)
+  # Seeds from the glTF corpus (FACET_GLTF_CORPUS, tests/gltf/CMakeLists.txt):
+  # small files that reach every part of the loader (GLB, data URIs, sparse,
+  # every primitive mode, skins, cameras) and validator inputs with odd accessors.
+  # scripts/fuzz-gltf.sh starts libFuzzer from the same list (gltf_seeds.txt).
+  set(gltf_seeds
+    sample-assets/Box/glTF-Embedded/Box.gltf
+    sample-assets/Box/glTF-Binary/Box.glb
+    sample-assets/TriangleWithoutIndices/glTF-Embedded/TriangleWithoutIndices.gltf
+    sample-assets/SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf
+    sample-assets/MeshPrimitiveModes/glTF-Embedded/MeshPrimitiveModes.gltf
+    sample-assets/SimpleSkin/glTF-Embedded/SimpleSkin.gltf
+    sample-assets/Cameras/glTF-Embedded/Cameras.gltf
+    validator/base/data/accessor_data/get_elements_sparse.gltf
+    validator/base/data/accessor_data/get_elements_matrix.gltf
+    validator/base/data/root/named_objects.gltf
+    validator/base/data/mesh_data/joints_no_weights.gltf
+    validator/base/data/buffer_view/valid.gltf)
+  list(TRANSFORM gltf_seeds PREPEND "${FACET_GLTF_CORPUS}/")
+  list(JOIN gltf_seeds "\n" seed_lines)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/gltf_seeds.txt "${seed_lines}\n")
+  if(EXISTS "${FACET_GLTF_CORPUS}/sample-assets/Box/glTF-Binary/Box.glb")
+    add_test(NAME fuzz.gltf_replay COMMAND gltf_fuzz_replay ${gltf_seeds})
+  else()
+    # Reported as skipped, not passed: without seeds there is nothing to replay.
+    add_test(NAME fuzz.gltf_replay COMMAND ${CMAKE_COMMAND} -E echo "glTF corpus not found at ${FACET_GLTF_CORPUS}")
+    set_tests_properties(fuzz.gltf_replay PROPERTIES SKIP_REGULAR_EXPRESSION "glTF corpus not found")
+  endif()
+  set_tests_properties(fuzz.gltf_replay PROPERTIES LABELS fuzz)
 endif()

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/gtc/quaternion.hpp>
 
 #include "runtime/scene/hierarchy.h"
@@ -76,6 +77,93 @@ TEST(Camera, OrthographicMagnificationsAreHalfTheViewSize) {
   expected[2][2] = -1.0f;  // 2 / (n - f)
   expected[3][2] = -2.0f;  // (f + n) / (n - f)
   EXPECT_EQ(camera_projection(camera, 7.0f), expected);
+}
+
+// Cameras.gltf's perspective camera: yfov 0.7, where tan is no round number.
+TEST(Camera, PerspectiveEntriesAreTheSpecificationsForAnyFieldOfView) {
+  SceneCamera camera;
+  camera.yfov = 0.7f;
+  camera.znear = 0.01f;
+  camera.zfar = 100.0f;
+  const double focal = 1.0 / std::tan(0.5 * 0.7);
+  const double n = 0.01, f = 100.0;
+  for (const float aspect : {0.5f, 1.0f, 1.5f}) {
+    camera.aspect_ratio = 0.0f;
+    const glm::mat4 p = camera_projection(camera, aspect);  // the target's aspect
+    EXPECT_NEAR(p[0][0], focal / aspect, 1e-6 * focal / aspect);
+    EXPECT_NEAR(p[1][1], focal, 1e-6 * focal);
+    EXPECT_NEAR(p[2][2], (f + n) / (n - f), 1e-6);
+    EXPECT_EQ(p[2][3], -1.0f);
+    EXPECT_NEAR(p[3][2], 2 * f * n / (n - f), 1e-6);
+    EXPECT_EQ(p[3][3], 0.0f);
+    camera.aspect_ratio = aspect;  // the camera's own, whatever the target's
+    EXPECT_EQ(camera_projection(camera, 3.0f), p);
+  }
+  camera.zfar = 0.0f;
+  camera.aspect_ratio = 1.5f;
+  const glm::mat4 infinite = camera_projection(camera, 1.0f);
+  EXPECT_NEAR(infinite[0][0], focal / 1.5, 1e-6 * focal);
+  EXPECT_NEAR(infinite[1][1], focal, 1e-6 * focal);
+  EXPECT_EQ(infinite[2][2], -1.0f);
+  EXPECT_EQ(infinite[2][3], -1.0f);
+  EXPECT_EQ(infinite[3][2], -0.02f);  // -2 n
+  EXPECT_EQ(infinite[3][3], 0.0f);
+}
+
+TEST(Camera, OrthographicViewVolumeCornersMapToTheNdcCorners) {
+  SceneCamera camera;
+  camera.type = CameraType::orthographic;
+  camera.xmag = 3.0f;
+  camera.ymag = 1.5f;
+  camera.znear = 0.5f;
+  camera.zfar = 4.5f;
+  const glm::mat4 p = camera_projection(camera, 1.0f);  // the target's aspect plays no part
+  EXPECT_EQ(p * glm::vec4(3.0f, 1.5f, -0.5f, 1), glm::vec4(1, 1, -1, 1));
+  EXPECT_EQ(p * glm::vec4(-3.0f, -1.5f, -4.5f, 1), glm::vec4(-1, -1, 1, 1));
+  EXPECT_EQ(camera_projection(camera, 5.0f), p);
+}
+
+TEST(Camera, ViewFollowsTheNodesRotationAndTranslationThroughItsParent) {
+  Scene scene;
+  scene.cameras.push_back({});
+  const std::uint32_t parent = test::add_node(scene, {0, 2, 0});
+  const std::uint32_t node = test::add_node(scene, {3, 0, 0});
+  scene.nodes[parent].children = {node};
+  // A quarter turn about +Y: the camera's -Z (its view direction) becomes world -X.
+  scene.nodes[node].rotation = glm::angleAxis(1.5707963f, glm::vec3(0, 1, 0));
+  scene.nodes[node].camera = 0;
+  ASSERT_TRUE(link_node_hierarchy(scene).ok());
+  update_world_transforms(scene);
+  const CameraDesc camera = scene_camera(scene, node, 1.0f);
+  // The eye is at world (3, 2, 0): (1, 2, 0) is 2 in front of it, (3, 3, 0) 1 above,
+  // and (3, 2, -1) 1 to its right.
+  const glm::vec4 ahead = camera.view * glm::vec4(1, 2, 0, 1);
+  const glm::vec4 above = camera.view * glm::vec4(3, 3, 0, 1);
+  const glm::vec4 right = camera.view * glm::vec4(3, 2, -1, 1);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(ahead[i], glm::vec3(0, 0, -2)[i], 1e-6f) << i;
+    EXPECT_NEAR(above[i], glm::vec3(0, 1, 0)[i], 1e-6f) << i;
+    EXPECT_NEAR(right[i], glm::vec3(1, 0, 0)[i], 1e-6f) << i;
+  }
+}
+
+// glTF 2.0, "View Matrix": the view matrix is derived from the camera node's global
+// transform with the scaling ignored, so a scaled camera sees what an unscaled one
+// at the same place sees.
+TEST(Camera, ScaleOfTheCameraNodeAndItsParentsIsIgnored) {
+  Scene scene;
+  scene.cameras.push_back({});
+  const std::uint32_t parent = test::add_node(scene, {0, 0, 0});
+  scene.nodes[parent].scale = {2, 2, 2};
+  const std::uint32_t node = test::add_node(scene, {0, 0, 5});  // world (0, 0, 10)
+  scene.nodes[node].scale = {3, 0.5f, 4};
+  scene.nodes[node].camera = 0;
+  scene.nodes[parent].children = {node};
+  ASSERT_TRUE(link_node_hierarchy(scene).ok());
+  update_world_transforms(scene);
+  const CameraDesc camera = scene_camera(scene, node, 1.0f);
+  EXPECT_EQ(camera.view * glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, -10, 1));
+  EXPECT_EQ(camera.view * glm::vec4(1, 1, 0, 1), glm::vec4(1, 1, -10, 1));
 }
 
 }  // namespace

@@ -183,7 +183,7 @@ TEST_F(FrontEndTest, OnlyTheChosenScenesNodesAreDrawn) {
 
 TEST_F(FrontEndTest, MaterialsAndImagesAreUploadedAndReleased) {
   Scene scene;
-  scene.images.push_back({"checker", 2, 1, {255, 0, 0, 255, 0, 255, 0, 255}});
+  scene.images.push_back({"checker", 2, 1, TextureFormat::rgba8, {255, 0, 0, 255, 0, 255, 0, 255}});
   scene.textures.push_back({0, scene_no_index});
   const std::uint32_t textured = add_material(scene, AlphaMode::opaque);
   scene.materials[textured].base_color_texture = 0;

@@ -154,10 +154,18 @@ TEST(ValidateScene, RefusesIndicesThatNameNothing) {
 
 TEST(ValidateScene, RefusesAnImageWhoseDataIsNotItsSize) {
   Scene scene;
-  scene.images.push_back({"texels", 2, 2, std::vector<std::uint8_t>(15)});
+  scene.images.push_back({"texels", 2, 2, TextureFormat::rgba8, std::vector<std::uint8_t>(15)});
   const Status s = validate_scene(scene);
   EXPECT_EQ(s.code(), ErrorCode::bad_format);
-  EXPECT_EQ(s.message(), "image 0: pixel data is not width * height RGBA8 texels");
+  EXPECT_EQ(s.message(), "image 0: pixel data is not width * height texels of its format");
+}
+
+TEST(ValidateScene, AnRgb565ImageHoldsTwoBytesATexel) {
+  Scene scene;
+  scene.images.push_back({"texels", 2, 2, TextureFormat::rgb565, std::vector<std::uint8_t>(8)});
+  EXPECT_TRUE(validate_scene(scene).ok());
+  scene.images[0].pixels.resize(16);
+  EXPECT_EQ(validate_scene(scene).code(), ErrorCode::bad_format);
 }
 
 }  // namespace

@@ -2,8 +2,11 @@ facet_add_test(soft_raster_tests
   SOURCES
     raster_test_util.cpp
     coverage_test.cpp
+    line_point_test.cpp
     pipeline_test.cpp
-  LIBS facet::soft
+    texture_test.cpp
+    validation_test.cpp
+  LIBS facet::soft facet::null
   LABELS soft bitexact)
 
 # Its own binary: the counting allocator replaces the global operator new.

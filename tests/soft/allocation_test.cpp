@@ -1,5 +1,6 @@
 // After the first frame, rendering allocates nothing: a counting global operator
-// new watches frames 2..N of a scene that clips, culls, tests depth and dithers.
+// new watches frames 2..N of a scene that clips, culls, tests depth and dithers,
+// with lines (clipped by the near plane) and textured points beside the triangles.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -36,6 +37,34 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   lit.shading = Shading::flat;
   const MaterialHandle flat = *backend.create_material(lit);
 
+  // Lines on the ground from behind the eye to beyond the far plane, and points
+  // sampling an RGB565 texture with mirrored wrapping.
+  const float wire[] = {-e, -1, e, e, -1, -e, e, -1, e, -e, -1, -e, 0.5f, -1, 5, 0.5f, -1, -20};
+  MeshDesc wire_desc;
+  wire_desc.positions = wire;
+  wire_desc.vertex_count = 6;
+  wire_desc.topology = PrimitiveTopology::lines;
+  const MeshHandle lines = *backend.create_mesh(wire_desc);
+  const float dots[] = {0, 0, -2, 0.3f, 0.2f, -3, -0.4f, -0.1f, -1.5f, 0, 0, 3};
+  const float dot_uv[] = {-0.3f, 1.2f, 2.6f, -1.1f, 0.5f, 0.5f, 0, 0};
+  MeshDesc dots_desc;
+  dots_desc.positions = dots;
+  dots_desc.texcoords = dot_uv;
+  dots_desc.vertex_count = 4;
+  dots_desc.topology = PrimitiveTopology::points;
+  const MeshHandle points = *backend.create_mesh(dots_desc);
+  const std::uint16_t texels[4] = {0xF800, 0x07E0, 0x001F, 0xFFFF};
+  TextureDesc td;
+  td.pixels = texels;
+  td.width = td.height = 2;
+  td.format = TextureFormat::rgb565;
+  td.wrap_s = TextureWrapMode::mirrored_repeat;
+  td.wrap_t = TextureWrapMode::clamp_to_edge;
+  MaterialDesc textured;
+  textured.unlit = true;
+  textured.base_color_texture = *backend.create_texture(td);
+  const MaterialHandle dot_material = *backend.create_material(textured);
+
   std::vector<std::uint16_t> pixels(97 * 61);
   RenderTarget target;
   target.color = {pixels.data(), 97 * 2, 97, 61, PixelFormat::rgb565};
@@ -46,6 +75,7 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   frame.lights.lights[0] = {LightType::ambient, {0.2f, 0.2f, 0.2f}, {}};
   frame.lights.lights[1] = {LightType::directional, {0.8f, 0.7f, 0.6f}, {0.3f, -1.0f, -0.2f}};
 
+  std::uint64_t line_and_point_pixels = 0;
   auto render = [&](int f) {
     ASSERT_TRUE(backend.begin_frame(target, frame).ok());
     DrawDesc d;
@@ -54,6 +84,13 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
     d.model = glm::mat4(1.0f);
     d.model[3][0] = 0.1f * float(f);
     backend.draw(d);
+    const std::uint64_t before_lines = backend.stats().pixels_written;
+    d.mesh = lines;
+    backend.draw(d);
+    d.mesh = points;
+    d.material = dot_material;
+    backend.draw(d);
+    line_and_point_pixels = backend.stats().pixels_written - before_lines;
     ASSERT_TRUE(backend.end_frame().ok());
   };
   render(0);
@@ -62,6 +99,7 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   for (int f = 1; f < 20; ++f) render(f);
   EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 2..20";
   EXPECT_GT(backend.stats().pixels_written, 1000u) << "the frames drew something";
+  EXPECT_GT(line_and_point_pixels, 60u) << "lines and points drew something";
 }
 
 }  // namespace

@@ -87,6 +87,7 @@ cmake --build "$work/cmake" >/dev/null
 
 mapfile -t emulator < <(firmware_emulator "$work/cmake")
 "${emulator[@]}" "$work/cmake/facet_consumer"
+[[ ! -x $work/cmake/facet_consumer_gltf ]] || "${emulator[@]}" "$work/cmake/facet_consumer_gltf"
 
 # The toolchain file's compiler and target flags, with pkg-config's flags.
 compiler=$(firmware_tool_prefix "$target")g++

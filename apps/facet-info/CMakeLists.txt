@@ -1,0 +1,5 @@
+# facet-info: what a glTF file holds once loaded, one "key: value" line each.
+find_package(CLI11 REQUIRED)
+add_executable(facet-info main.cpp)
+facet_target_options(facet-info)
+target_link_libraries(facet-info PRIVATE facet::gltf CLI11::CLI11)

@@ -1,0 +1,237 @@
+// facet-info: loads a glTF 2.0 file as a device would (same loader, texture policy
+// and memory budget) and prints what came out, one "key: value" line each, for
+// people and for scripts:
+//
+//   facet-info SCENE.gltf|SCENE.glb [--max-texture N] [--texture-storage rgba8888|rgb565]
+//              [--budget-mb N]
+//
+//   file: Duck.glb
+//   nodes: 3
+//   meshes: 1
+//   primitives: 1 triangles=1 lines=0 points=0
+//   triangles: 4212
+//   lines: 0
+//   points: 0
+//   vertices: 2399
+//   materials: 1
+//   images: 1
+//   textures: 1
+//   texture 0: size=512x512 source=512x512 storage=rgba8 image=0 sampler=0
+//   samplers: 1
+//   cameras: 1
+//   camera 0: type=perspective yfov=0.660593 aspect=1.5 znear=1 zfar=10000
+//   lights: 0
+//   scenes: 1
+//   scene 0: roots=1 nodes=3
+//   default scene: 0
+//   animations: N (checked, not played yet)
+//   memory: vertex=.. index=.. texture=.. total=.. bytes
+//   peak load estimate: .. bytes
+//   warnings: 0
+//
+// The lines come in this order, always; a "texture N", "camera N", "light N" and
+// "scene N" line follows its count once per object. Counts are of the file's
+// objects (a mesh drawn by two nodes counts once). triangles, lines and points are
+// what the primitives hold after strips, loops and fans are expanded. A texture
+// whose image could not be used ends in " placeholder"; sampler=none is glTF's
+// default sampler; "default scene: none" when the file has no scene. Perspective
+// aspect=none uses the target's; zfar=infinite is glTF's infinite projection. A
+// light line: type=directional|point|spot color=R,G,B intensity=I, plus range=
+// (0: infinite) for point and spot lights. Then "warning: ..." once per loader
+// warning. Numbers are printed with %g. Animations are not loaded yet, so that
+// line always says 0.
+//
+// Exit statuses as for every facet-* tool (apps/common/exit_status.h): 2 for a bad
+// command line, 3 for a file that cannot be loaded (the message says why).
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "apps/common/exit_status.h"
+#include "runtime/assets/gltf/gltf_loader.h"
+
+namespace facet::apps {
+namespace {
+
+struct Options {
+  std::string path;
+  std::uint32_t max_texture = TexturePolicy{}.max_size;
+  std::string texture_storage = "rgba8888";
+  std::uint32_t budget_mb = static_cast<std::uint32_t>(GltfLoadOptions{}.memory_budget_bytes >> 20);
+};
+
+int fail(ExitStatus status, const std::string& message) {
+  std::fprintf(stderr, "facet-info: %s\n", message.c_str());
+  return exit_code(status);
+}
+
+// Control characters would break the one-line-per-item format.
+std::string one_line(const std::string& text) {
+  std::string line = text;
+  for (char& c : line)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) c = ' ';
+  return line;
+}
+
+const char* storage_name(TextureFormat format) { return format == TextureFormat::rgb565 ? "rgb565" : "rgba8"; }
+
+std::string number(float value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", static_cast<double>(value));
+  return text;
+}
+
+std::string index_or_none(std::uint32_t index) { return index == scene_no_index ? "none" : std::to_string(index); }
+
+struct GeometryCounts {
+  std::uint64_t primitives[3] = {0, 0, 0};  // by PrimitiveTopology
+  std::uint64_t elements[3] = {0, 0, 0};    // triangles, lines, points
+  std::uint64_t vertices = 0;
+};
+
+GeometryCounts count_geometry(const Scene& scene) {
+  GeometryCounts counts;
+  constexpr std::uint32_t indices_per_element[3] = {3, 2, 1};
+  for (const SceneMesh& mesh : scene.meshes) {
+    for (const ScenePrimitive& primitive : mesh.primitives) {
+      const auto t = static_cast<std::size_t>(primitive.data.topology);
+      ++counts.primitives[t];
+      counts.elements[t] += primitive.data.element_count() / indices_per_element[t];
+      counts.vertices += primitive.data.vertex_count();
+    }
+  }
+  return counts;
+}
+
+void print_geometry(const Scene& scene) {
+  const GeometryCounts g = count_geometry(scene);
+  const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  std::printf("nodes: %zu\nmeshes: %zu\n", scene.nodes.size(), scene.meshes.size());
+  std::printf("primitives: %llu triangles=%llu lines=%llu points=%llu\n",
+              u(g.primitives[0] + g.primitives[1] + g.primitives[2]), u(g.primitives[0]), u(g.primitives[1]),
+              u(g.primitives[2]));
+  std::printf("triangles: %llu\nlines: %llu\npoints: %llu\nvertices: %llu\n", u(g.elements[0]), u(g.elements[1]),
+              u(g.elements[2]), u(g.vertices));
+  std::printf("materials: %zu\n", scene.materials.size());
+}
+
+void print_textures(const Scene& scene) {
+  std::printf("images: %zu\ntextures: %zu\n", scene.images.size(), scene.textures.size());
+  for (std::size_t i = 0; i < scene.textures.size(); ++i) {
+    const SceneTexture& texture = scene.textures[i];
+    const SceneImage& image = scene.images[texture.image];
+    std::printf("texture %zu: size=%ux%u source=%ux%u storage=%s image=%u sampler=%s%s\n", i, image.width,
+                image.height, image.source_width, image.source_height, storage_name(image.format), texture.image,
+                index_or_none(texture.sampler).c_str(), image.placeholder ? " placeholder" : "");
+  }
+  std::printf("samplers: %zu\n", scene.samplers.size());
+}
+
+void print_cameras(const Scene& scene) {
+  std::printf("cameras: %zu\n", scene.cameras.size());
+  for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
+    const SceneCamera& c = scene.cameras[i];
+    if (c.type == CameraType::orthographic) {
+      std::printf("camera %zu: type=orthographic xmag=%s ymag=%s znear=%s zfar=%s\n", i, number(c.xmag).c_str(),
+                  number(c.ymag).c_str(), number(c.znear).c_str(), number(c.zfar).c_str());
+      continue;
+    }
+    std::printf("camera %zu: type=perspective yfov=%s aspect=%s znear=%s zfar=%s\n", i, number(c.yfov).c_str(),
+                c.aspect_ratio > 0.0f ? number(c.aspect_ratio).c_str() : "none", number(c.znear).c_str(),
+                c.zfar > 0.0f ? number(c.zfar).c_str() : "infinite");
+  }
+}
+
+void print_lights(const Scene& scene) {
+  static const char* const types[] = {"directional", "point", "spot"};
+  std::printf("lights: %zu\n", scene.lights.size());
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const SceneLight& l = scene.lights[i];
+    const std::string range = l.type == PunctualLightType::directional ? "" : " range=" + number(l.range);
+    std::printf("light %zu: type=%s color=%s,%s,%s intensity=%s%s\n", i, types[static_cast<int>(l.type)],
+                number(l.color.r).c_str(), number(l.color.g).c_str(), number(l.color.b).c_str(),
+                number(l.intensity).c_str(), range.c_str());
+  }
+}
+
+// Nodes a scene reaches: its roots and everything under them.
+std::size_t reachable_nodes(const Scene& scene, const SceneRoots& roots) {
+  std::size_t count = 0;
+  std::vector<std::uint32_t> pending(roots.nodes.begin(), roots.nodes.end());
+  while (!pending.empty()) {
+    const std::uint32_t n = pending.back();
+    pending.pop_back();
+    ++count;
+    pending.insert(pending.end(), scene.nodes[n].children.begin(), scene.nodes[n].children.end());
+  }
+  return count;
+}
+
+void print_scenes(const Scene& scene) {
+  std::printf("scenes: %zu\n", scene.scenes.size());
+  for (std::size_t i = 0; i < scene.scenes.size(); ++i)
+    std::printf("scene %zu: roots=%zu nodes=%zu\n", i, scene.scenes[i].nodes.size(),
+                reachable_nodes(scene, scene.scenes[i]));
+  const bool has_default = scene.default_scene < scene.scenes.size();
+  std::printf("default scene: %s\n", has_default ? std::to_string(scene.default_scene).c_str() : "none");
+}
+
+void print_summary(const std::string& path, const LoadedScene& loaded) {
+  const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  std::printf("file: %s\n", one_line(path).c_str());
+  print_geometry(loaded.scene);
+  print_textures(loaded.scene);
+  print_cameras(loaded.scene);
+  print_lights(loaded.scene);
+  print_scenes(loaded.scene);
+  std::printf("animations: %u (checked, not played yet)\n", loaded.animations_in_file);
+  const SceneMemory& m = loaded.memory;
+  std::printf("memory: vertex=%llu index=%llu texture=%llu total=%llu bytes\n", u(m.vertex_bytes), u(m.index_bytes),
+              u(m.texture_bytes), u(m.total()));
+  std::printf("peak load estimate: %llu bytes\n", u(loaded.peak_load_bytes));
+  std::printf("warnings: %zu\n", loaded.warnings.size());
+  for (const std::string& warning : loaded.warnings) std::printf("warning: %s\n", one_line(warning).c_str());
+}
+
+int info(const Options& o) {
+  GltfLoadOptions options;
+  options.textures.max_size = o.max_texture;
+  options.textures.storage = o.texture_storage == "rgb565" ? TextureFormat::rgb565 : TextureFormat::rgba8;
+  options.memory_budget_bytes = std::uint64_t(o.budget_mb) << 20;
+  const Result<LoadedScene> loaded = load_gltf(o.path, options);
+  if (!loaded) return fail(exit_status_for(loaded.code()), loaded.error().message);
+  print_summary(o.path, *loaded);
+  return exit_code(ExitStatus::success);
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"Loads a glTF 2.0 file as a device would and prints what it holds, one key: value a line.",
+               "facet-info"};
+  Options o;
+  app.add_option("scene", o.path, "glTF 2.0 file (.gltf or .glb)")->required();
+  app.add_option("--max-texture", o.max_texture, "largest texture edge kept; larger images are halved until they fit")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
+  app.add_option("--texture-storage", o.texture_storage, "how textures are stored on the device")
+      ->check(CLI::IsMember({"rgba8888", "rgb565"}))
+      ->capture_default_str();
+  app.add_option("--budget-mb", o.budget_mb, "memory budget of the load, in MiB")
+      ->check(CLI::Range(1, 1 << 20))
+      ->capture_default_str();
+  app.footer("Exit status: 0 success, 2 bad command line, 3 a file that cannot be loaded.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is a ParseError with exit code 0; every real parse error is a bad command line.
+    const int cli_status = app.exit(e);
+    return cli_status == 0 ? exit_code(ExitStatus::success) : exit_code(ExitStatus::bad_command_line);
+  }
+  return info(o);
+}
+
+}  // namespace
+}  // namespace facet::apps
+
+int main(int argc, char** argv) { return facet::apps::run(argc, argv); }

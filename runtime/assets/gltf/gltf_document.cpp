@@ -1,0 +1,180 @@
+#include "runtime/assets/gltf/gltf_document.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "runtime/assets/gltf/gltf_loader.h"
+
+namespace facet::gltf {
+namespace {
+
+using json = nlohmann::json;
+
+struct Version {
+  int major = -1, minor = -1;
+};
+
+// "<major>.<minor>", both plain decimal numbers (the schema's pattern).
+Version parse_version(const std::string& text) {
+  const std::size_t dot = text.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 >= text.size() || text.size() > 16) return {};
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (i != dot && (text[i] < '0' || text[i] > '9')) return {};
+  return {std::stoi(text.substr(0, dot)), std::stoi(text.substr(dot + 1))};
+}
+
+bool supported(const std::string& extension) {
+  const std::vector<std::string>& known = supported_gltf_extensions();
+  return std::find(known.begin(), known.end(), extension) != known.end();
+}
+
+std::string string_at(const json& object, const char* key) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+Status check_asset(const json& doc, const std::string& file) {
+  auto fail = [&](const std::string& at, const std::string& why, ErrorCode code) {
+    return make_error(code, file + ": " + at + ": " + why);
+  };
+  const auto asset = doc.find("asset");
+  if (asset == doc.end() || !asset->is_object()) return fail("/asset", "missing", ErrorCode::bad_format);
+  const std::string version = string_at(*asset, "version");
+  const Version v = parse_version(version);
+  if (v.major < 0) return fail("/asset/version", "'" + version + "' is not a version like 2.0", ErrorCode::bad_format);
+  if (v.major != 2)
+    return fail("/asset/version", "glTF " + version + " is not glTF 2 (facet reads 2.x)", ErrorCode::unsupported);
+  if (asset->contains("minVersion")) {
+    const std::string min = string_at(*asset, "minVersion");
+    const Version m = parse_version(min);
+    if (m.major < 0) return fail("/asset/minVersion", "'" + min + "' is not a version like 2.0", ErrorCode::bad_format);
+    if (m.major != 2 || m.minor > 0)
+      return fail("/asset/minVersion", "the file needs glTF " + min + "; facet reads glTF 2.0", ErrorCode::unsupported);
+  }
+  return {};
+}
+
+Status check_extensions(const json& doc, const std::string& file, std::vector<std::string>& warnings) {
+  auto names = [&](const char* key) {
+    std::vector<std::string> out;
+    const auto it = doc.find(key);
+    if (it != doc.end() && it->is_array())
+      for (const json& e : *it) out.push_back(e.is_string() ? e.get<std::string>() : std::string("(not a string)"));
+    return out;
+  };
+  const std::vector<std::string> required = names("extensionsRequired");
+  for (std::size_t i = 0; i < required.size(); ++i)
+    if (!supported(required[i]))
+      return make_error(ErrorCode::unsupported, file + ": /extensionsRequired/" + std::to_string(i) + ": extension " +
+                                                    required[i] + " is required and facet does not support it");
+  const std::vector<std::string> used = names("extensionsUsed");
+  for (std::size_t i = 0; i < used.size(); ++i)
+    if (!supported(used[i]))
+      warnings.push_back(file + ": /extensionsUsed/" + std::to_string(i) + ": extension " + used[i] +
+                         " is not supported; ignored");
+  return {};
+}
+
+// Buffers without a uri outside a GLB's first: given a one-byte data URI so that
+// tinygltf parses them, and filled with zeros afterwards.
+void fix_uriless_buffers(json& doc, bool glb, const std::string& file, DocumentFixups& fixups,
+                         std::vector<std::string>& warnings, bool& changed) {
+  auto buffers = doc.find("buffers");
+  if (buffers == doc.end() || !buffers->is_array()) return;
+  for (std::size_t i = glb ? 1 : 0; i < buffers->size(); ++i) {
+    json& b = (*buffers)[i];
+    if (!b.is_object() || b.contains("uri")) continue;
+    const auto length = b.find("byteLength");
+    if (length == b.end() || !length->is_number_unsigned() || length->get<std::uint64_t>() == 0) continue;
+    fixups.zero_buffers.push_back({i, length->get<std::uint64_t>()});
+    b["uri"] = "data:application/octet-stream;base64,AA==";
+    b["byteLength"] = 1;
+    warnings.push_back(file + ": /buffers/" + std::to_string(i) + ": no uri (and no GLB chunk); read as zeros");
+    changed = true;
+  }
+}
+
+// Indices accessors without a bufferView: taken off the primitive for tinygltf.
+Status fix_viewless_indices(json& doc, const std::string& file, DocumentFixups& fixups, bool& changed) {
+  const auto accessors = doc.find("accessors");
+  auto meshes = doc.find("meshes");
+  if (meshes == doc.end() || !meshes->is_array()) return {};
+  const std::size_t accessor_count = accessors != doc.end() && accessors->is_array() ? accessors->size() : 0;
+  for (std::size_t m = 0; m < meshes->size(); ++m) {
+    json& mesh = (*meshes)[m];
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+    json& primitives = mesh["primitives"];
+    for (std::size_t p = 0; p < primitives.size(); ++p) {
+      json& prim = primitives[p];
+      if (!prim.is_object() || !prim.contains("indices") || !prim["indices"].is_number_unsigned()) continue;
+      const std::uint64_t a = prim["indices"].get<std::uint64_t>();
+      if (a >= accessor_count)
+        return make_error(ErrorCode::bad_format, file + ": /meshes/" + std::to_string(m) + "/primitives/" +
+                                                     std::to_string(p) + "/indices: accessor " + std::to_string(a) +
+                                                     " does not exist");
+      if (!(*accessors)[a].is_object() || (*accessors)[a].contains("bufferView")) continue;
+      fixups.hidden_indices.push_back({m, p, int(a)});
+      prim.erase("indices");
+      changed = true;
+    }
+  }
+  return {};
+}
+
+void fix_unknown_types(json& doc, DocumentFixups& fixups, bool& changed) {
+  static const char* const types[] = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
+  auto accessors = doc.find("accessors");
+  if (accessors == doc.end() || !accessors->is_array()) return;
+  for (std::size_t i = 0; i < accessors->size(); ++i) {
+    json& a = (*accessors)[i];
+    if (!a.is_object() || !a.contains("type") || !a["type"].is_string()) continue;
+    const std::string type = a["type"].get<std::string>();
+    if (std::find(std::begin(types), std::end(types), type) != std::end(types)) continue;
+    fixups.unknown_type_accessors.push_back(i);
+    a["type"] = "SCALAR";
+    changed = true;
+  }
+}
+
+}  // namespace
+
+Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size, bool glb, const std::string& file,
+                                      std::vector<std::string>& warnings) {
+  json doc;
+  try {
+    doc = json::parse(text, text + size);
+  } catch (const json::exception& e) {
+    return make_error(ErrorCode::bad_format, file + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!doc.is_object()) return make_error(ErrorCode::bad_format, file + ": the JSON is not an object");
+  if (Status s = check_asset(doc, file); !s) return s.error();
+  if (Status s = check_extensions(doc, file, warnings); !s) return s.error();
+  DocumentFixups fixups;
+  bool changed = false;
+  fix_uriless_buffers(doc, glb, file, fixups, warnings, changed);
+  if (Status s = fix_viewless_indices(doc, file, fixups, changed); !s) return s.error();
+  fix_unknown_types(doc, fixups, changed);
+  if (changed) {
+    if (glb)
+      return make_error(ErrorCode::unsupported, file + ": this GLB needs a work-around facet applies to .gltf files only "
+                                                       "(a buffer without uri after the first, an indices accessor "
+                                                       "without bufferView, or an accessor of an unknown type)");
+    const std::string dumped = doc.dump();
+    fixups.rewritten_json.assign(dumped.begin(), dumped.end());
+  }
+  return fixups;
+}
+
+void restore_fixups(const DocumentFixups& fixups, tinygltf::Model& model) {
+  for (const auto& z : fixups.zero_buffers)
+    if (z.buffer < model.buffers.size()) model.buffers[z.buffer].data.assign(std::size_t(z.byte_length), 0);
+  for (std::size_t i : fixups.unknown_type_accessors)
+    if (i < model.accessors.size()) model.accessors[i].type = -1;
+  for (const auto& h : fixups.hidden_indices)
+    if (h.mesh < model.meshes.size() && h.primitive < model.meshes[h.mesh].primitives.size())
+      model.meshes[h.mesh].primitives[h.primitive].indices = h.accessor;
+}
+
+}  // namespace facet::gltf

@@ -1,0 +1,78 @@
+// Internal to the glTF loader: what every import step shares. The parsed
+// tinygltf document is read, never trusted; each step checks what it reads and
+// reports through ImportContext::fail, which names the file and the JSON pointer
+// of the object at fault ("Box.gltf: /accessors/3: ...").
+#pragma once
+
+#include <tiny_gltf.h>
+
+#include <cstdint>
+#include <glm/mat3x3.hpp>
+#include <string>
+#include <vector>
+
+#include "runtime/assets/gltf/gltf_loader.h"
+#include "runtime/core/error.h"
+
+namespace facet::gltf {
+
+// Bytes charged against GltfLoadOptions::memory_budget_bytes as the load goes.
+class MemoryBudget {
+ public:
+  explicit MemoryBudget(std::uint64_t limit) : limit_(limit) {}
+  // budget_exceeded naming `what` when `bytes` more would pass the limit.
+  Status charge(std::uint64_t bytes, const std::string& what);
+  std::uint64_t used() const { return used_; }
+  std::uint64_t limit() const { return limit_; }
+
+ private:
+  std::uint64_t limit_;
+  std::uint64_t used_ = 0;
+};
+
+// How a material's base colour texture maps: TEXCOORD_<set>, then the
+// KHR_texture_transform matrix (identity without one), baked into the texcoords of
+// every primitive that uses the material (gltf_meshes.cpp).
+struct UvMapping {
+  int set = 0;
+  glm::mat3 transform = glm::mat3(1.0f);
+};
+
+struct ImportContext {
+  const tinygltf::Model& model;
+  std::string file;  // as named in messages
+  const GltfLoadOptions& options;
+  MemoryBudget& budget;
+  LoadedScene& out;
+  std::vector<UvMapping> material_uv;  // per glTF material
+  std::vector<bool> zero_filled;       // per buffer: no data in the file, read as zeros (gltf_document.h)
+
+  Error fail(const std::string& pointer, const std::string& why, ErrorCode code = ErrorCode::bad_format) const {
+    return make_error(code, file + ": " + pointer + ": " + why);
+  }
+  void warn(const std::string& pointer, const std::string& why) {
+    out.warnings.push_back(file + ": " + pointer + ": " + why);
+  }
+};
+
+// Numbers of a JSON array member of `object` (an extension's), or `fallback` when
+// the member is absent; nullopt when it is there but not `count` finite numbers.
+bool read_numbers(const tinygltf::Value& object, const char* key, std::size_t count, double* out);
+
+inline std::string ptr(const char* array, std::size_t index) { return "/" + std::string(array) + "/" + std::to_string(index); }
+
+// True when `index` names one of `count` objects (tinygltf uses -1 for "none").
+inline bool names_one_of(int index, std::size_t count) { return index >= 0 && static_cast<std::size_t>(index) < count; }
+
+// Each step of the import, in the order gltf_loader.cpp runs them.
+Status check_buffer_views(const ImportContext& ctx);    // gltf_accessors.cpp
+Status check_accessors(const ImportContext& ctx);       // gltf_accessors.cpp
+Status import_samplers_textures(ImportContext& ctx);    // gltf_materials.cpp (images decoded already)
+Status import_materials(ImportContext& ctx);            // gltf_materials.cpp
+Status import_meshes(ImportContext& ctx);               // gltf_meshes.cpp
+Status import_cameras_lights(ImportContext& ctx);       // gltf_nodes.cpp
+Status import_nodes_scenes(ImportContext& ctx);         // gltf_nodes.cpp
+Status check_skins(const ImportContext& ctx);           // gltf_skins.cpp: joints against the skins
+Status check_animations(const ImportContext& ctx);      // gltf_skins.cpp: references only (played in a later issue)
+
+}  // namespace facet::gltf

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Fuzzes the glTF loader with libFuzzer: scripts/fuzz-gltf.sh [seconds] (default 600).
+# Builds build/fuzz-gltf (override with FACET_FUZZ_BUILD_DIR) with clang, ASan,
+# UBSan and -fsanitize=fuzzer-no-link on every file, so that coverage reaches
+# the loader, tinygltf and stb_image and not only the target; copies the seeds
+# (tests/fuzz/CMakeLists.txt, from the glTF corpus) to a scratch directory, since
+# libFuzzer writes into its corpus and the shared corpus is read-only to us; then
+# runs one process and prints libFuzzer's summary. Crash, timeout and OOM inputs
+# are written to FACET_FUZZ_ARTIFACTS (default: a scratch directory, printed).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-600}
+build=${FACET_FUZZ_BUILD_DIR:-build/fuzz-gltf}
+jobs=${FACET_FUZZ_BUILD_JOBS:-2}
+
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DFACET_FUZZ=ON -DFACET_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
+  -DFACET_BUILD_APPS=OFF -DFACET_BUILD_BENCH=OFF > "$build.configure.log"
+cmake --build "$build" -j "$jobs" --target gltf_fuzz
+
+scratch=$(mktemp -d /tmp/fuzz-gltf.XXXXXX)
+mkdir -p "$scratch/corpus"
+artifacts=${FACET_FUZZ_ARTIFACTS:-$scratch/artifacts}
+mkdir -p "$artifacts"
+while IFS= read -r seed; do
+  [ -n "$seed" ] || continue
+  [ -f "$seed" ] || { echo "fuzz-gltf: seed $seed not found (is the glTF corpus there?)" >&2; exit 1; }
+  cp "$seed" "$scratch/corpus/$(basename "$(dirname "$seed")")-$(basename "$seed")"
+done < "$build/tests/fuzz/gltf_seeds.txt"
+
+echo "fuzz-gltf: ${seconds}s, corpus $scratch/corpus, artifacts $artifacts"
+status=0
+"$build/tests/fuzz/gltf_fuzz" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+  -print_final_stats=1 -artifact_prefix="$artifacts/" "$scratch/corpus" 2> "$scratch/fuzz.log" || status=$?
+# The last status line (runs, cov, ft, corpus size), then libFuzzer's final stats.
+grep -E '^#[0-9]+' "$scratch/fuzz.log" | tail -n 1 || true
+grep -E '^(stat::|==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)' "$scratch/fuzz.log" || true
+echo "fuzz-gltf: exit $status; log $scratch/fuzz.log; artifacts: $(find "$artifacts" -type f | wc -l) file(s) in $artifacts"
+exit "$status"
