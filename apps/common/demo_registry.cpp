@@ -7,7 +7,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::array<DemoScene, 5> scenes = {{
+constexpr std::array<DemoScene, 6> scenes = {{
     {"cube", "a rotating cube, one colour per face, lit per vertex (Gouraud)", load_cube_scene},
     {"icosphere", "two rotating 320-triangle icospheres, lit flat (left) and Gouraud (right)", load_icosphere_scene},
     {"triangles", "200 seeded random triangles with vertex colours, overlapping in depth, unlit",
@@ -15,6 +15,8 @@ constexpr std::array<DemoScene, 5> scenes = {{
     {"sphere10k", "the SPHERE10K benchmark: a 10000-triangle sphere, Gouraud, no culling, one turn in 100 frames",
      load_sphere10k_scene},
     {"fixture_f", "a red 'F' on a blue quad, unlit and still: shows flips and swapped channels", load_fixture_f_scene},
+    {"procedural", "a rotating cube with a marble texture made of Perlin noise at load time, lit per vertex",
+     load_procedural_scene},
 }};
 
 }  // namespace

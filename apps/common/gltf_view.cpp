@@ -7,6 +7,7 @@
 #include <string>
 
 #include "apps/common/scene_resources.h"
+#include "runtime/math/trig.h"
 #include "runtime/scene/camera.h"
 #include "runtime/scene/scene_query.h"
 
@@ -44,13 +45,41 @@ Result<CameraDesc> framing(const Scene& scene, std::uint32_t scene_index, float 
   return framing_camera(bounds ? *bounds : Aabb{{-1, -1, -1}, {1, 1, 1}}, aspect);
 }
 
-// The direction a directional light travels in world space: its node's -Z. nullopt
+// The direction a directional or spot light travels in world space: its node's -Z. nullopt
 // when the node's transform squashes that axis to nothing.
 std::optional<glm::vec3> light_direction(const SceneNode& node) {
   const glm::vec3 d(node.world * glm::vec4(0, 0, -1, 0));
   const float length = std::sqrt(glm::dot(d, d));
   if (!(length > 0.0f) || !std::isfinite(length)) return std::nullopt;
   return d / length;
+}
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// A scene light as the backend takes it, or nullopt when its node gives it no
+// usable place or (directional, spot) direction. Colour x intensity is clamped to
+// [0, 1] for every type (see gltf_view.h); point and spot lights then fall off
+// with distance in the backend.
+std::optional<LightDesc> light_desc(const SceneLight& light, const SceneNode& node) {
+  LightDesc out;
+  const float strength = unit_clamp(light.intensity);
+  out.color = glm::vec3(unit_clamp(light.color.r), unit_clamp(light.color.g), unit_clamp(light.color.b)) * strength;
+  const std::optional<glm::vec3> direction = light_direction(node);
+  if (direction) out.direction = *direction;
+  switch (light.type) {
+    case PunctualLightType::directional: out.type = LightType::directional; break;
+    case PunctualLightType::point: out.type = LightType::point; break;
+    case PunctualLightType::spot: out.type = LightType::spot; break;
+  }
+  if (out.type != LightType::point && !direction) return std::nullopt;
+  if (out.type == LightType::directional) return out;
+  out.position = glm::vec3(node.world[3]);
+  if (!finite(out.position)) return std::nullopt;
+  out.range = light.range;
+  // facet's own cos, not libm's: the cone feeds pixels and must be the same bits everywhere.
+  out.inner_cone_cos = math::cos(light.inner_cone_angle);
+  out.outer_cone_cos = math::cos(light.outer_cone_angle);
+  return out;
 }
 
 void add_headlight(LightSet& lights, const CameraDesc& camera) {
@@ -94,15 +123,12 @@ SceneLighting choose_lights(const Scene& scene, std::uint32_t scene_index, const
   for (const std::uint32_t n : scene_node_order(scene, scene_index)) {
     const SceneNode& node = scene.nodes[n];
     if (node.light == scene_no_index) continue;
-    const SceneLight& light = scene.lights[node.light];
-    const std::optional<glm::vec3> direction = light_direction(node);
-    if (light.type != PunctualLightType::directional || !direction || lighting.lights.count == max_lights) {
+    const std::optional<LightDesc> light = light_desc(scene.lights[node.light], node);
+    if (!light || lighting.lights.count == max_lights) {
       ++lighting.ignored;
       continue;
     }
-    const float strength = unit_clamp(light.intensity);
-    const glm::vec3 color(unit_clamp(light.color.r), unit_clamp(light.color.g), unit_clamp(light.color.b));
-    add_light(lighting.lights, LightType::directional, color * strength, *direction);
+    lighting.lights.lights[lighting.lights.count++] = *light;
   }
   if (lighting.lights.count == 0) {
     lighting.headlight = true;

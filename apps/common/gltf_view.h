@@ -12,13 +12,18 @@
 // [-1, 1]^3 when it draws nothing. A perspective camera uses its own
 // aspectRatio, or the target's when it has none; the viewport is the whole target.
 //
-// Lights: the scene's KHR_lights_punctual directional lights, each on its node,
-// shining down the node's local -Z (direction = normalize(world * (0, 0, -1, 0))),
-// in scene order, at most max_lights. facet lights with colour x intensity in [0, 1]
-// and has no exposure, while the extension gives lux (sunlight is ~100000), so the
-// intensity is clamped to [0, 1]: 1 lux or more is a full-strength light. Point and
-// spot lights are not drawn yet (the backend has directional and ambient only) and
-// are counted as ignored. A scene with no directional light gets the headlight
+// Lights: the scene's KHR_lights_punctual lights, each on its node, in scene
+// order, at most max_lights. Directional and spot lights shine down the node's
+// local -Z (direction = normalize(world * (0, 0, -1, 0))); point and spot lights
+// stand at the node's world translation, with the light's range and the cosines
+// of its cone angles (facet::math::cos). facet lights with colour x intensity in
+// [0, 1] and has no exposure, while the extension gives lux for directional
+// lights (sunlight is ~100000) and candela for point and spot lights, so the
+// intensity is clamped to [0, 1] for every type: 1 lux, or 1 candela seen from 1
+// unit away, or more is a full-strength light, and point and spot lights then fall
+// off as intensity / d^2 in the backend. A light whose node squashes its direction
+// (directional, spot) or has no finite position is ignored, as are lights past
+// max_lights. A scene with no light drawn gets the headlight
 // instead: ambient 0.25 plus a white directional light of 0.8 from the camera's
 // upper left, behind it (view-space direction (1, -1, -1) / sqrt 3), so models
 // that bring no lights, as most glTF samples do, are seen with shape.
@@ -58,8 +63,8 @@ Result<CameraDesc> choose_camera(const Scene& scene, std::uint32_t scene_index, 
 
 struct SceneLighting {
   LightSet lights;
-  std::uint32_t ignored = 0;  // lights on the scene's nodes not drawn: point, spot, degenerate, past max_lights
-  bool headlight = false;     // no directional light in the scene: the headlight is used
+  std::uint32_t ignored = 0;  // lights on the scene's nodes not drawn: degenerate, past max_lights
+  bool headlight = false;     // no light of the scene drawn: the headlight is used
 };
 
 // The lights by the rules above; `camera` places the headlight. Needs up-to-date

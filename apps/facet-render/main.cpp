@@ -10,8 +10,9 @@
 // --camera a glTF camera index, and the scene, camera and lights follow
 // apps/common/gltf_view.h: camera N at the first node carrying it (depth first),
 // else the scene's first camera node, else a camera framing everything the scene
-// draws from the front (+Z), 30 degrees to the right and 20 up; its directional lights, or a headlight
-// (ambient plus a light from the camera's upper left) when it has none. The
+// draws from the front (+Z), 30 degrees to the right and 20 up; its
+// KHR_lights_punctual lights, or a headlight (ambient plus a light from the
+// camera's upper left) when it has none. The
 // background (default opaque black) is written unchanged in the output's encoding.
 // The loader's warnings go to stderr as "facet-render: warning: ...". --frame and
 // --scene NAME are for built-in scenes, --camera and --background for files.
@@ -79,10 +80,11 @@ std::string help_footer() {
       "\nglTF files: --scene N picks scene N (default: the file's default scene). Camera:\n"
       "--camera N at the first node carrying it (depth first), else the scene's first\n"
       "camera node, else a 45-degree camera framing the whole scene from the front\n"
-      "(+Z), 30 degrees to the right and 20 up. A perspective camera keeps its aspectRatio (else the image's). Lights:\n"
-      "the scene's directional lights (intensity clamped to 1); point and spot lights\n"
-      "are not drawn; a scene without directional lights gets a headlight (ambient\n"
-      "0.25 and 0.8 from the camera's upper left). --background is written unchanged.\n";
+      "(+Z), 30 degrees to the right and 20 up. A perspective camera keeps its\n"
+      "aspectRatio (else the image's). Lights: the scene's directional, point and spot\n"
+      "lights (intensity clamped to 1); a scene without lights gets a headlight\n"
+      "(ambient 0.25 and 0.8 from the camera's upper left). --background is written\n"
+      "unchanged.\n";
   text +=
       "\nExit status: 0 success, 2 bad command line, 3 input that cannot be rendered\n"
       "(also a --camera or --scene the file lacks), 4 output not writable, 5 backend\n"
@@ -190,7 +192,7 @@ Status render_gltf(const Options& o, const Request& request, Backend& backend, c
     return make_error(s.code(), o.gltf_path + ": " + s.message());
   if (view.lighting().ignored > 0)
     warn(o.gltf_path + ": " + std::to_string(view.lighting().ignored) +
-         " light(s) not drawn: only directional lights are, at most " + std::to_string(max_lights));
+         " light(s) not drawn: degenerate, or past the " + std::to_string(max_lights) + " a frame takes");
   if (Status s = view.render(target); !s) return make_error(s.code(), o.gltf_path + ": " + s.message());
   return {};
 }

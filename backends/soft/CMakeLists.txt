@@ -8,6 +8,7 @@ add_library(facet_soft
   soft_mesh.cpp
   soft_texture.cpp
   span_rasterizer.cpp
+  texture_lod.cpp
   triangle_setup.cpp
   vertex_stage.cpp)
 add_library(facet::soft ALIAS facet_soft)

@@ -31,6 +31,11 @@ bool depth_pass(const RasterState& state, Depth* d, std::uint32_t z) {
   return true;
 }
 
+// The texel at 16.16 texcoords (u, v) of the state's texture, at its level of detail.
+inline Rgba8 texel_at(const RasterState& state, std::int64_t u, std::int64_t v) {
+  return sample_texture(*state.texture, state.texture_lod, u, v);
+}
+
 // The colour of a fragment from its 16.16 varyings (raster_types.h's order):
 // the flat colour or the interpolated one, times the texel at (u, v).
 inline Rgba8 fragment_color(const RasterState& state, const std::int64_t varyings[max_varyings]) {
@@ -38,7 +43,7 @@ inline Rgba8 fragment_color(const RasterState& state, const std::int64_t varying
                                  : Rgba8{to_channel(varyings[varying_r]), to_channel(varyings[varying_g]),
                                          to_channel(varyings[varying_b]), to_channel(varyings[varying_a])};
   if (!state.texture) return color;
-  return modulate(color, sample_nearest(*state.texture, varyings[varying_u], varyings[varying_v]));
+  return modulate(color, texel_at(state, varyings[varying_u], varyings[varying_v]));
 }
 
 // Tests and writes one fragment at logical pixel (px, py), which must lie inside

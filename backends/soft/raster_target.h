@@ -32,6 +32,7 @@ struct RasterState {
   bool flat = false;  // every fragment takes flat_color instead of the interpolated colour
   Rgba8 flat_color;
   const SoftTexture* texture = nullptr;  // modulates the colour when set
+  std::int32_t texture_lod = 0;          // lambda, 8.8 (texture_lod.h); set per triangle, 0 for lines and points
 };
 
 }  // namespace facet::soft

@@ -226,7 +226,8 @@ void SoftBackend::State::draw_triangles(const SoftMesh& mesh, std::uint32_t firs
     const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
     if (raster.flat) {
       const rvec4& base = mesh.colors.empty() ? white : mesh.colors[idx[0]];
-      raster.flat_color = snap_color(light_color(t, lights, mesh.face_normals[i / 3], base));
+      // A flat face is lit once, at its first vertex (as GL's provoking vertex).
+      raster.flat_color = snap_color(light_color(t, lights, mesh.positions[idx[0]], mesh.face_normals[i / 3], base));
     }
     draw_triangle(idx, raster, cull);
   }

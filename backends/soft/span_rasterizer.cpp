@@ -4,6 +4,7 @@
 
 #include "backends/soft/fragment.h"
 #include "backends/soft/int_div.h"
+#include "backends/soft/texture_lod.h"
 #include "runtime/render/pixel_codec.h"
 
 namespace facet::soft {
@@ -68,7 +69,7 @@ Rgba8 shade(const TriangleSetup& t, const RasterState& state, Weights w) {
                                          to_channel(interpolate_varying(t, pw, varying_a))};
   if (!state.texture) return color;
   const Rgba8 texel =
-      sample_nearest(*state.texture, interpolate_varying(t, pw, varying_u), interpolate_varying(t, pw, varying_v));
+      texel_at(state, interpolate_varying(t, pw, varying_u), interpolate_varying(t, pw, varying_v));
   return modulate(color, texel);
 }
 
@@ -124,11 +125,15 @@ std::uint64_t rasterize_rows(const TriangleSetup& t, const RasterState& state, c
 
 }  // namespace
 
+// A filtered or mipmapped texture is sampled at the triangle's level of detail
+// (texture_lod.h: chosen per triangle, not per pixel).
 std::uint64_t rasterize_triangle(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
+  RasterState s = state;
+  if (s.texture && !s.texture->nearest_only) s.texture_lod = triangle_lod(*s.texture, t);
   return pixel_codec::with_pixel_codec(target.format, [&](auto codec) {
     using Codec = decltype(codec);
-    return target.depth_format == DepthFormat::d16 ? rasterize_rows<Codec, std::uint16_t>(t, state, target)
-                                                   : rasterize_rows<Codec, std::uint32_t>(t, state, target);
+    return target.depth_format == DepthFormat::d16 ? rasterize_rows<Codec, std::uint16_t>(t, s, target)
+                                                   : rasterize_rows<Codec, std::uint32_t>(t, s, target);
   });
 }
 

@@ -50,9 +50,18 @@ struct MeshDesc {
 enum class TextureFormat : std::uint8_t {
   rgba8 = 0,  // 4 bytes a texel: r, g, b, a
   rgb565,     // one native-endian uint16 a texel: r in bits 15..11, g 10..5, b 4..0; opaque
+  l8,         // 1 byte a texel: luminance, sampled as (l, l, l, 255)
+  la88,       // 2 bytes a texel: luminance, alpha, sampled as (l, l, l, a)
 };
 
 enum class TextureWrapMode : std::uint8_t { repeat = 0, clamp_to_edge, mirrored_repeat };
+// glTF's (and GL's) sampler filters.
+enum class TextureFilter : std::uint8_t { nearest = 0, linear };
+enum class MipmapFilter : std::uint8_t {
+  none = 0,  // no mipmaps: the base level only
+  nearest,   // the nearest level
+  linear,    // between the two nearest levels (with min_filter linear: trilinear)
+};
 
 struct TextureDesc {
   const void* pixels = nullptr;  // rows top to bottom; texcoord (0,0) is the first texel
@@ -60,6 +69,9 @@ struct TextureDesc {
   TextureFormat format = TextureFormat::rgba8;
   TextureWrapMode wrap_s = TextureWrapMode::repeat;  // along u (columns)
   TextureWrapMode wrap_t = TextureWrapMode::repeat;  // along v (rows)
+  TextureFilter mag_filter = TextureFilter::nearest;
+  TextureFilter min_filter = TextureFilter::nearest;
+  MipmapFilter mipmap_filter = MipmapFilter::none;  // not none: the backend builds the mipmaps at creation
   const char* label = nullptr;
 };
 
@@ -74,6 +86,10 @@ struct MaterialDesc {
   glm::vec4 base_color = {1, 1, 1, 1};  // linear rgba, multiplies vertex colours
   Shading shading = Shading::gouraud;
   bool unlit = false;  // true: base colour x vertex colour, no lights
+  // Linear light the surface gives off, added to the lit colour (after the lights,
+  // before the final clamp to [0, 1]), as glTF's emissiveFactor; unlit materials
+  // ignore it (KHR_materials_unlit has no emission).
+  glm::vec3 emissive = {0, 0, 0};
   CullMode cull = CullMode::back;
   CompareFunc depth_compare = CompareFunc::less;
   bool depth_test = true;
@@ -89,12 +105,19 @@ struct CameraDesc {
   glm::mat4 projection = glm::mat4(1.0f);  // view -> clip, OpenGL conventions (NDC z in [-1,1])
 };
 
-enum class LightType : std::uint8_t { directional = 0, ambient };
+enum class LightType : std::uint8_t { directional = 0, ambient, point, spot };
 
+// Point and spot lights fall off as glTF's KHR_lights_punctual says: intensity /
+// d^2, times the window clamp(1 - (d / range)^4, 0, 1) when range > 0; a spot
+// also by its cone, smoothly from inner to outer.
 struct LightDesc {
   LightType type = LightType::directional;
   glm::vec3 color = {1, 1, 1};       // linear, already multiplied by intensity
-  glm::vec3 direction = {0, 0, -1};  // world space, the direction the light travels
+  glm::vec3 direction = {0, 0, -1};  // world space, the direction the light travels (directional, spot)
+  glm::vec3 position = {0, 0, 0};    // world space (point, spot)
+  float range = 0.0f;                // point, spot: 0 is infinite
+  float inner_cone_cos = 1.0f;       // spot: cosines of the inner and outer cone angles,
+  float outer_cone_cos = 0.70710678f;  // inner > outer; full light inside inner, none outside outer
 };
 
 constexpr std::uint32_t max_lights = 8;

@@ -20,6 +20,7 @@ MaterialDesc material_desc(const SceneMaterial& material, TextureHandle base_col
   MaterialDesc desc;
   desc.base_color = material.base_color;
   desc.unlit = material.unlit;
+  desc.emissive = material.emissive;
   desc.cull = material.double_sided ? CullMode::none : CullMode::back;
   desc.depth_write = material.alpha_mode != AlphaMode::blend;  // blended surfaces do not hide what follows
   desc.base_color_texture = base_color_texture;

@@ -33,6 +33,12 @@ bool known_wrap(TextureWrapMode mode) {
          mode == TextureWrapMode::mirrored_repeat;
 }
 
+bool known_filter(TextureFilter filter) { return filter == TextureFilter::nearest || filter == TextureFilter::linear; }
+
+bool known_mipmap_filter(MipmapFilter filter) {
+  return filter == MipmapFilter::none || filter == MipmapFilter::nearest || filter == MipmapFilter::linear;
+}
+
 }  // namespace
 
 Status validate_mesh_desc(const MeshDesc& desc) {
@@ -66,11 +72,23 @@ Status validate_texture_desc(const TextureDesc& desc) {
   if (desc.width == 0 || desc.height == 0) return invalid(what, "zero size");
   if (desc.width > 8192 || desc.height > 8192)
     return make_error(ErrorCode::out_of_range, what + ": larger than 8192 texels on a side");
-  if (desc.format != TextureFormat::rgba8 && desc.format != TextureFormat::rgb565)
-    return unknown(what, "format", unsigned(desc.format));
+  if (texture_bytes_per_texel(desc.format) == 0) return unknown(what, "format", unsigned(desc.format));
   if (!known_wrap(desc.wrap_s)) return unknown(what, "wrap_s", unsigned(desc.wrap_s));
   if (!known_wrap(desc.wrap_t)) return unknown(what, "wrap_t", unsigned(desc.wrap_t));
+  if (!known_filter(desc.mag_filter)) return unknown(what, "mag_filter", unsigned(desc.mag_filter));
+  if (!known_filter(desc.min_filter)) return unknown(what, "min_filter", unsigned(desc.min_filter));
+  if (!known_mipmap_filter(desc.mipmap_filter)) return unknown(what, "mipmap_filter", unsigned(desc.mipmap_filter));
   return {};
+}
+
+std::uint32_t texture_bytes_per_texel(TextureFormat format) {
+  switch (format) {
+    case TextureFormat::rgba8: return 4;
+    case TextureFormat::rgb565: return 2;
+    case TextureFormat::l8: return 1;
+    case TextureFormat::la88: return 2;
+  }
+  return 0;
 }
 
 Status validate_render_target(const RenderTarget& target) {

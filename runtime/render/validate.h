@@ -10,7 +10,7 @@ namespace facet {
 // Positions present, a known topology, counts consistent (whole triangles or
 // lines), every index below vertex_count.
 Status validate_mesh_desc(const MeshDesc& desc);
-// Pixels present, a size within the limits, a known format and wrap modes.
+// Pixels present, a size within the limits, a known format, wrap modes and filters.
 Status validate_texture_desc(const TextureDesc& desc);
 // A surface with pixels, a known format, a stride that holds a row, a viewport
 // of positive size within the limits of the rasterizer's coordinates.
@@ -19,6 +19,10 @@ Status validate_render_target(const RenderTarget& target);
 // Indices per primitive: 3 for triangles, 2 for lines, 1 for points; 0 for a
 // value that is no PrimitiveTopology.
 std::uint32_t indices_per_primitive(PrimitiveTopology topology);
+
+// Bytes a texel of the format takes in TextureDesc::pixels: 4 (rgba8), 2 (rgb565,
+// la88), 1 (l8); 0 for a value that is no TextureFormat.
+std::uint32_t texture_bytes_per_texel(TextureFormat format);
 
 // The index count a draw covers once 0 ("to the end") is resolved.
 std::uint32_t resolved_index_count(const DrawDesc& draw, std::uint32_t mesh_index_count);

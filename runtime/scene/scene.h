@@ -44,11 +44,8 @@ struct SceneImage {
 
 inline std::uint32_t texel_bytes(TextureFormat format) { return format == TextureFormat::rgb565 ? 2 : 4; }
 
-// glTF's sampler enums. Backends sample nearest today, with the wrap modes
-// (ARCHITECTURE.md, Textures); the filters are kept for the material model.
-enum class TextureFilter : std::uint8_t { nearest = 0, linear };
-enum class MipmapFilter : std::uint8_t { none = 0, nearest, linear };
-
+// glTF's sampler (the enums are the backend contract's, runtime/render/backend.h).
+// The front end passes the wrap modes on; the filters wait for the material model.
 struct SceneSampler {
   TextureFilter mag_filter = TextureFilter::linear;
   TextureFilter min_filter = TextureFilter::linear;
@@ -74,6 +71,7 @@ struct SceneMaterial {
   float alpha_cutoff = 0.5f;  // used with AlphaMode::mask
   bool double_sided = false;
   bool unlit = false;  // KHR_materials_unlit
+  glm::vec3 emissive = {0, 0, 0};  // linear (glTF emissiveFactor); KHR_materials_emissive_strength is not read
 };
 
 // ---- meshes -----------------------------------------------------------------

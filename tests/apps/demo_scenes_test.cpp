@@ -38,15 +38,15 @@ class DemoScenesTest : public ::testing::Test {
 };
 
 TEST(DemoRegistry, ListsEveryScene) {
-  const char* expected[] = {"cube", "icosphere", "triangles", "sphere10k", "fixture_f"};
+  const char* expected[] = {"cube", "icosphere", "triangles", "sphere10k", "fixture_f", "procedural"};
   ASSERT_EQ(demo_scenes().size(), std::size(expected));
   for (std::size_t i = 0; i < std::size(expected); ++i) {
     EXPECT_STREQ(demo_scenes()[i].name, expected[i]);
     EXPECT_EQ(find_demo_scene(expected[i]), &demo_scenes()[i]);
     EXPECT_NE(std::string(demo_scenes()[i].summary), "");
   }
-  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f");
-  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f");
+  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f, procedural");
+  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f|procedural");
 }
 
 TEST(DemoRegistry, UnknownNamesAreNotFound) {
@@ -86,7 +86,7 @@ TEST_F(DemoScenesTest, ARefusedTargetIsReported) {
 
 TEST_F(DemoScenesTest, TriangleCounts) {
   const std::pair<const char*, std::uint64_t> expected[] = {
-      {"cube", 12}, {"icosphere", 640}, {"triangles", 200}, {"sphere10k", 10000}, {"fixture_f", 8}};
+      {"cube", 12}, {"icosphere", 640}, {"triangles", 200}, {"sphere10k", 10000}, {"fixture_f", 8}, {"procedural", 12}};
   for (const auto& [name, triangles] : expected) {
     std::unique_ptr<DemoInstance> instance = load(name);
     ASSERT_NE(instance, nullptr);
@@ -97,7 +97,7 @@ TEST_F(DemoScenesTest, TriangleCounts) {
 
 TEST_F(DemoScenesTest, AnimationIsAFunctionOfTheFrameNumber) {
   const std::pair<const char*, std::uint32_t> turns[] = {
-      {"cube", 120}, {"icosphere", 180}, {"triangles", 360}, {"sphere10k", 100}};
+      {"cube", 120}, {"icosphere", 180}, {"triangles", 360}, {"sphere10k", 100}, {"procedural", 150}};
   for (const auto& [name, frames_per_turn] : turns) {
     std::unique_ptr<DemoInstance> instance = load(name);
     ASSERT_NE(instance, nullptr);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -114,13 +115,69 @@ TEST(GltfView, DirectionalLightsShineDownTheirNodesMinusZWithIntensityClamped) {
 
   const SceneLighting lighting = choose_lights(scene, 0, CameraDesc{});
   EXPECT_FALSE(lighting.headlight);
-  EXPECT_EQ(lighting.ignored, 1u);  // the point light
-  ASSERT_EQ(lighting.lights.count, 2u);
+  EXPECT_EQ(lighting.ignored, 0u);
+  ASSERT_EQ(lighting.lights.count, 3u);
   EXPECT_EQ(lighting.lights.lights[0].type, LightType::directional);
   expect_vec3_near(lighting.lights.lights[0].direction, {0, -1, 0});
   EXPECT_EQ(lighting.lights.lights[0].color, glm::vec3(1, 0.5f, 0.25f));  // 100000 lux: full strength
   expect_vec3_near(lighting.lights.lights[1].direction, {0, 0, -1});
   EXPECT_EQ(lighting.lights.lights[1].color, glm::vec3(0.5f));
+  EXPECT_EQ(lighting.lights.lights[2].type, LightType::point);
+}
+
+TEST(GltfView, PointAndSpotLightsStandAtTheirNodes) {
+  Scene scene = box_scene();
+  const std::uint32_t parent = add_node(scene, {1, 2, 3});
+  const std::uint32_t bulb = add_node(scene, {0, 0, 4});  // a child: world (1, 2, 7)
+  scene.nodes[parent].children.push_back(bulb);
+  scene.nodes[bulb].light = add_light(scene, PunctualLightType::point, {1, 0.5f, 0.25f}, 1000.0f);
+  scene.lights.back().range = 12.5f;
+  const std::uint32_t spot = add_node(scene, {-2, 5, 0});
+  scene.nodes[spot].rotation = glm::angleAxis(1.5707963f, glm::vec3(-1, 0, 0));  // -Z to world -Y
+  scene.nodes[spot].light = add_light(scene, PunctualLightType::spot, {1, 1, 1}, 0.25f);
+  scene.lights.back().inner_cone_angle = 0.3f;
+  scene.lights.back().outer_cone_angle = 0.6f;
+  scene.scenes[0].nodes.insert(scene.scenes[0].nodes.end(), {parent, spot});
+  link_and_update(scene);
+
+  const SceneLighting lighting = choose_lights(scene, 0, CameraDesc{});
+  EXPECT_FALSE(lighting.headlight);
+  EXPECT_EQ(lighting.ignored, 0u);
+  ASSERT_EQ(lighting.lights.count, 2u);
+  const LightDesc& p = lighting.lights.lights[0];
+  EXPECT_EQ(p.type, LightType::point);
+  expect_vec3_near(p.position, {1, 2, 7});
+  EXPECT_EQ(p.color, glm::vec3(1, 0.5f, 0.25f));  // 1000 candela: clamped to full strength
+  EXPECT_EQ(p.range, 12.5f);
+  const LightDesc& s = lighting.lights.lights[1];
+  EXPECT_EQ(s.type, LightType::spot);
+  expect_vec3_near(s.position, {-2, 5, 0});
+  expect_vec3_near(s.direction, {0, -1, 0});
+  EXPECT_EQ(s.color, glm::vec3(0.25f));
+  EXPECT_EQ(s.range, 0.0f);  // infinite
+  // facet's cos, bit for bit, and within its stated accuracy of the true value.
+  EXPECT_EQ(s.inner_cone_cos, math::cos(0.3f));
+  EXPECT_EQ(s.outer_cone_cos, math::cos(0.6f));
+  EXPECT_NEAR(s.inner_cone_cos, 0.955336489, 2e-7);
+  EXPECT_NEAR(s.outer_cone_cos, 0.825335615, 2e-7);
+}
+
+TEST(GltfView, LightsWithoutAPlaceOrDirectionAreIgnored) {
+  Scene scene = box_scene();
+  const std::uint32_t flat_spot = add_node(scene, {0, 0, 0});
+  scene.nodes[flat_spot].scale = {1, 1, 0};  // squashes -Z: no direction
+  scene.nodes[flat_spot].light = add_light(scene, PunctualLightType::spot, {1, 1, 1}, 1.0f);
+  const std::uint32_t flat_bulb = add_node(scene, {0, 0, 0});
+  scene.nodes[flat_bulb].scale = {1, 1, 0};  // a point light needs no direction: drawn
+  scene.nodes[flat_bulb].light = add_light(scene, PunctualLightType::point, {1, 1, 1}, 1.0f);
+  const std::uint32_t far_bulb = add_node(scene, {std::numeric_limits<float>::infinity(), 0, 0});
+  scene.nodes[far_bulb].light = scene.nodes[flat_bulb].light;
+  scene.scenes[0].nodes.insert(scene.scenes[0].nodes.end(), {flat_spot, flat_bulb, far_bulb});
+  link_and_update(scene);
+  const SceneLighting lighting = choose_lights(scene, 0, CameraDesc{});
+  EXPECT_EQ(lighting.ignored, 2u);
+  ASSERT_EQ(lighting.lights.count, 1u);
+  EXPECT_EQ(lighting.lights.lights[0].type, LightType::point);
 }
 
 TEST(GltfView, LightsPastTheBackendsLimitAreIgnored) {
@@ -137,9 +194,10 @@ TEST(GltfView, LightsPastTheBackendsLimitAreIgnored) {
   EXPECT_EQ(lighting.ignored, 2u);
 }
 
-TEST(GltfView, ASceneWithoutDirectionalLightsGetsTheHeadlight) {
+TEST(GltfView, ASceneWithNoLightDrawnGetsTheHeadlight) {
   Scene scene = box_scene();
   const std::uint32_t bulb = add_node(scene, {0, 0, 0});
+  scene.nodes[bulb].scale = {0, 0, 0};  // a spot with no direction: not drawn
   scene.nodes[bulb].light = add_light(scene, PunctualLightType::spot, {1, 1, 1}, 1.0f);
   scene.scenes[0].nodes.push_back(bulb);
   link_and_update(scene);

@@ -34,6 +34,7 @@ constexpr SceneCase scene_cases[] = {
     {"cube", 161, 121, 2},
     {"icosphere", 201, 113, 11},
     {"triangles", 177, 99, 13},
+    {"procedural", 163, 119, 9},
 };
 
 // Every target format, each compared in its own bytes with the one reference.

@@ -1025,6 +1025,32 @@ TEST(GltfLights, PunctualLightsHaveTheFilesValues) {
   EXPECT_EQ(loaded->scene.nodes.at(0).light, scene_no_index);
 }
 
+// ---- emissive -----------------------------------------------------------------------
+
+TEST(GltfMaterials, EmissiveFactorIsReadAndItsStrengthExtensionWarned) {
+  GltfBuilder b = triangle();
+  b.doc()["materials"] = {{{"emissiveFactor", {0.25, 0.5, 1.0}}},
+                          {{"emissiveFactor", {1.0, 1.0, 1.0}},
+                           {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}}};
+  b.use_extension("KHR_materials_emissive_strength", false);
+  Result<LoadedScene> loaded = load_text(b.text());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->scene.materials.at(0).emissive, glm::vec3(0.25f, 0.5f, 1.0f));
+  EXPECT_EQ(loaded->scene.materials.at(1).emissive, glm::vec3(1.0f));
+  EXPECT_TRUE(any_contains(loaded->warnings, "/materials/1")) << joined(loaded->warnings);
+  EXPECT_TRUE(any_contains(loaded->warnings, "KHR_materials_emissive_strength")) << joined(loaded->warnings);
+}
+
+TEST(GltfMaterials, AnEmissiveFactorOfTwoNumbersIsRefused) {
+  GltfBuilder b = triangle();
+  b.doc()["materials"] = {{{"emissiveFactor", {0.25, 0.5}}}};
+  Result<LoadedScene> loaded = load_invalid(b, "emissive.gltf");
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.code(), ErrorCode::bad_format);
+  // tinygltf refuses this one itself, in its words (no JSON pointer).
+  EXPECT_TRUE(contains(loaded.error().message, "emissiveFactor")) << loaded.error().message;
+}
+
 TEST(GltfCameras, YfovBeyondPiIsClampedWithAWarning) {
   GltfBuilder b = triangle();
   b.doc()["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 3.5}, {"znear", 0.1}}}}};

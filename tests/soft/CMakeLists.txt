@@ -2,8 +2,10 @@ facet_add_test(soft_raster_tests
   SOURCES
     raster_test_util.cpp
     coverage_test.cpp
+    lighting_test.cpp
     line_point_test.cpp
     pipeline_test.cpp
+    texture_filter_test.cpp
     texture_test.cpp
     validation_test.cpp
   LIBS facet::soft facet::null

@@ -1,6 +1,8 @@
 // After the first frame, rendering allocates nothing: a counting global operator
 // new watches frames 2..N of a scene that clips, culls, tests depth and dithers,
-// with lines (clipped by the near plane) and textured points beside the triangles.
+// lit by ambient, directional, point and spot lights on an emissive material,
+// with lines (clipped by the near plane) and textured points beside the triangles,
+// and a quad sampled trilinearly from a mipmapped LA88 texture.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -33,6 +35,7 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   const MeshHandle plane = *backend.create_mesh(md);
   MaterialDesc lit;
   lit.cull = CullMode::none;
+  lit.emissive = {0.05f, 0.1f, 0};
   const MaterialHandle gouraud = *backend.create_material(lit);
   lit.shading = Shading::flat;
   const MaterialHandle flat = *backend.create_material(lit);
@@ -65,17 +68,51 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   textured.base_color_texture = *backend.create_texture(td);
   const MaterialHandle dot_material = *backend.create_material(textured);
 
+  // A quad across the ground's far part, trilinear on a 7x5 LA88 texture (three
+  // levels built at creation, not per frame), its texcoords repeating 9 times.
+  const float quad[] = {-3, -1, -6, 3, -1, -6, 3, 2, -9, -3, -1, -6, 3, 2, -9, -3, 2, -9};
+  const float quad_uv[] = {0, 0, 9, 0, 9, 9, 0, 0, 9, 9, 0, 9};
+  MeshDesc quad_desc;
+  quad_desc.positions = quad;
+  quad_desc.texcoords = quad_uv;
+  quad_desc.vertex_count = 6;
+  const MeshHandle quad_mesh = *backend.create_mesh(quad_desc);
+  std::uint8_t la88[7 * 5 * 2];
+  for (std::uint8_t i = 0; i < sizeof la88; ++i) la88[i] = std::uint8_t(i * 37);
+  TextureDesc trilinear;
+  trilinear.pixels = la88;
+  trilinear.width = 7;
+  trilinear.height = 5;
+  trilinear.format = TextureFormat::la88;
+  trilinear.mag_filter = trilinear.min_filter = TextureFilter::linear;
+  trilinear.mipmap_filter = MipmapFilter::linear;
+  textured.cull = CullMode::none;
+  textured.base_color_texture = *backend.create_texture(trilinear);
+  const MaterialHandle quad_material = *backend.create_material(textured);
+
   std::vector<std::uint16_t> pixels(97 * 61);
   RenderTarget target;
   target.color = {pixels.data(), 97 * 2, 97, 61, PixelFormat::rgb565};
   target.dither = true;
   FrameDesc frame;
   frame.camera.projection = frustum(0.1f, 30.0f);
-  frame.lights.count = 2;
+  frame.lights.count = 4;
   frame.lights.lights[0] = {LightType::ambient, {0.2f, 0.2f, 0.2f}, {}};
   frame.lights.lights[1] = {LightType::directional, {0.8f, 0.7f, 0.6f}, {0.3f, -1.0f, -0.2f}};
+  LightDesc& bulb = frame.lights.lights[2];  // a point light just above the ground, within range of it
+  bulb.type = LightType::point;
+  bulb.color = {2, 1, 0.5f};
+  bulb.position = {0, 0, -3};
+  bulb.range = 10;
+  LightDesc& spot = frame.lights.lights[3];  // a spot shining down and forward
+  spot.type = LightType::spot;
+  spot.color = {1, 2, 4};
+  spot.position = {1, 1, -4};
+  spot.direction = {0, -1, -0.5f};
+  spot.inner_cone_cos = 0.95f;
+  spot.outer_cone_cos = 0.8f;
 
-  std::uint64_t line_and_point_pixels = 0;
+  std::uint64_t line_and_point_pixels = 0, quad_pixels = 0;
   auto render = [&](int f) {
     ASSERT_TRUE(backend.begin_frame(target, frame).ok());
     DrawDesc d;
@@ -91,6 +128,11 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
     d.material = dot_material;
     backend.draw(d);
     line_and_point_pixels = backend.stats().pixels_written - before_lines;
+    const std::uint64_t before_quad = backend.stats().pixels_written;
+    d.mesh = quad_mesh;
+    d.material = quad_material;
+    backend.draw(d);
+    quad_pixels = backend.stats().pixels_written - before_quad;
     ASSERT_TRUE(backend.end_frame().ok());
   };
   render(0);
@@ -100,6 +142,7 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 2..20";
   EXPECT_GT(backend.stats().pixels_written, 1000u) << "the frames drew something";
   EXPECT_GT(line_and_point_pixels, 60u) << "lines and points drew something";
+  EXPECT_GT(quad_pixels, 200u) << "the trilinear quad drew something";
 }
 
 }  // namespace

@@ -64,9 +64,9 @@ TEST(Validation, UnknownEnumValuesAreRefused) {
   d.label = "sky";
   d.format = TextureFormat::rgb565;
   EXPECT_TRUE(validate_texture_desc(d).ok());
-  d.format = TextureFormat(2);
+  d.format = TextureFormat(4);
   EXPECT_EQ(validate_texture_desc(d).code(), ErrorCode::unsupported);
-  EXPECT_TRUE(mentions(validate_texture_desc(d), "texture 'sky': unknown format 2"));
+  EXPECT_TRUE(mentions(validate_texture_desc(d), "texture 'sky': unknown format 4"));
   d.format = TextureFormat::rgba8;
   for (TextureWrapMode mode :
        {TextureWrapMode::repeat, TextureWrapMode::clamp_to_edge, TextureWrapMode::mirrored_repeat}) {

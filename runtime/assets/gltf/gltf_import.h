@@ -59,7 +59,15 @@ struct ImportContext {
 // the member is absent; nullopt when it is there but not `count` finite numbers.
 bool read_numbers(const tinygltf::Value& object, const char* key, std::size_t count, double* out);
 
-inline std::string ptr(const char* array, std::size_t index) { return "/" + std::string(array) + "/" + std::to_string(index); }
+// Appended piece by piece: "/" + std::string(...) trips GCC 12's -Wrestrict
+// false positive at -O3 (GCC bug 105651).
+inline std::string ptr(const char* array, std::size_t index) {
+  std::string out = "/";
+  out += array;
+  out += '/';
+  out += std::to_string(index);
+  return out;
+}
 
 // True when `index` names one of `count` objects (tinygltf uses -1 for "none").
 inline bool names_one_of(int index, std::size_t count) { return index >= 0 && static_cast<std::size_t>(index) < count; }

@@ -1,5 +1,5 @@
 // Samplers, textures and materials (glTF 2.0 "Materials", "Textures"), with
-// KHR_materials_unlit and KHR_texture_transform. Every texture reference is
+// emissiveFactor, KHR_materials_unlit and KHR_texture_transform. Every texture reference is
 // checked, used or not, so a broken file is refused whichever parts facet draws.
 #include <cmath>
 
@@ -84,6 +84,21 @@ Status check_other_textures(const ImportContext& ctx, const tinygltf::Material& 
   return {};
 }
 
+// emissiveFactor: 3 finite numbers (tinygltf fills in the default [0, 0, 0]).
+// KHR_materials_emissive_strength, which scales it past 1, is not read: facet has
+// no exposure to bring such light back into [0, 1], so the factor is used alone.
+Status read_emissive(ImportContext& ctx, const tinygltf::Material& m, const std::string& at, glm::vec3& out) {
+  const std::vector<double>& e = m.emissiveFactor;
+  if (e.size() != 3) return ctx.fail(at + "/emissiveFactor", "needs 3 numbers");
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(e[std::size_t(i)])) return ctx.fail(at + "/emissiveFactor", "not finite");
+    out[i] = float(e[std::size_t(i)]);
+  }
+  if (m.extensions.count("KHR_materials_emissive_strength") != 0)
+    ctx.warn(at + "/extensions/KHR_materials_emissive_strength", "not supported; emissiveFactor is used alone");
+  return {};
+}
+
 Result<SceneMaterial> material(ImportContext& ctx, const tinygltf::Material& m, const std::string& at) {
   SceneMaterial out;
   out.name = m.name;
@@ -94,6 +109,7 @@ Result<SceneMaterial> material(ImportContext& ctx, const tinygltf::Material& m, 
       return ctx.fail(at + "/pbrMetallicRoughness/baseColorFactor", "not finite");
     out.base_color[i] = float(f[std::size_t(i)]);
   }
+  if (Status s = read_emissive(ctx, m, at, out.emissive); !s) return s.error();
   const tinygltf::TextureInfo& base = m.pbrMetallicRoughness.baseColorTexture;
   const std::string base_at = at + "/pbrMetallicRoughness/baseColorTexture";
   if (Status s = check_texture_index(ctx, base.index, base_at); !s) return s.error();
