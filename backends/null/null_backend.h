@@ -50,6 +50,9 @@ class NullBackend final : public Backend {
   std::uint32_t live_meshes() const { return meshes_.size(); }
   std::uint32_t live_textures() const { return textures_.size(); }
   std::uint32_t live_materials() const { return materials_.size(); }
+  // The descriptor a live material was created with, or nullptr (its label
+  // pointer is the caller's and may be gone).
+  const MaterialDesc* material_desc(MaterialHandle material) const { return materials_.get(material.id); }
 
  private:
   HandlePool<MeshInfo> meshes_;

@@ -1,12 +1,14 @@
 // One fragment's way into the target, shared by the triangle, line and point
 // rasterizers: 16.16 colour to 8-bit channels, the depth test and write (book
 // 4.2.3's Z-buffer with GL's compare functions), the texel that modulates the
-// colour, dither and encoding. Integer arithmetic only.
+// colour, the alpha test and blending (blend.h), dither and encoding. Integer
+// arithmetic only.
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
 
+#include "backends/soft/blend.h"
 #include "backends/soft/depth_test.h"
 #include "backends/soft/raster_target.h"
 #include "backends/soft/raster_types.h"
@@ -21,11 +23,16 @@ inline std::uint8_t to_channel(std::int64_t v) {
   return std::uint8_t(std::clamp<std::int64_t>(c, 0, 255));
 }
 
+// A 0.32 depth as the buffer keeps it: a 16-bit buffer keeps its top 16 bits.
+template <class Depth>
+Depth stored_depth(std::uint32_t z) {
+  return Depth(z >> (32 - 8 * sizeof(Depth)));
+}
+
 // Depth test and write for one pixel; true when the pixel is to be coloured.
-// z is 0.32; a 16-bit buffer keeps its top 16 bits.
 template <class Depth>
 bool depth_pass(const RasterState& state, Depth* d, std::uint32_t z) {
-  const auto stored_z = Depth(z >> (32 - 8 * sizeof(Depth)));
+  const Depth stored_z = stored_depth<Depth>(z);
   if (!depth_compare(state.depth_compare, stored_z, *d)) return false;
   if (state.depth_write) *d = stored_z;
   return true;
@@ -46,6 +53,30 @@ inline Rgba8 fragment_color(const RasterState& state, const std::int64_t varying
   return modulate(color, texel_at(state, varyings[varying_u], varyings[varying_v]));
 }
 
+// Whether a draw's fragments take the blended path: alpha-tested or blended.
+// Opaque draws keep the path that tests and writes depth before shading.
+inline bool blends(const RasterState& state) { return state.blend != BlendMode::opaque || state.alpha_threshold != 0; }
+
+// A blended or alpha-tested fragment at logical pixel (px, py), colour pixel p
+// and depth d (nullptr: no depth test). The depth test comes first, but depth
+// is written only once the alpha test has kept the fragment, so a discarded
+// fragment leaves the pixel as it was and hides nothing drawn later. The blend
+// reads the stored pixel decoded to 8 bits (565 by bit replication); dither
+// follows the blend, as part of the encoding.
+template <class Codec, class Depth, class Shade>
+bool write_blended_fragment(const RasterState& state, const RasterTarget& target, std::int32_t px, std::int32_t py,
+                            std::uint8_t* p, Depth* d, std::uint32_t z, Shade&& shade) {
+  const Depth stored_z = stored_depth<Depth>(z);
+  if (d && !depth_compare(state.depth_compare, stored_z, *d)) return false;
+  Rgba8 c = shade();
+  if (c.a < state.alpha_threshold) return false;
+  if (d && state.depth_write) *d = stored_z;
+  if (state.blend != BlendMode::opaque) c = blend(state.blend, c, Codec::decode(p));
+  if (target.dither) c = pixel_codec::dither_565(c, px, py);
+  Codec::encode(c, p);
+  return true;
+}
+
 // Tests and writes one fragment at logical pixel (px, py), which must lie inside
 // target.bounds; shade() gives its colour and is called only when the depth test
 // passes. Returns whether the pixel was written. For primitives of a few pixels
@@ -54,13 +85,15 @@ template <class Codec, class Depth, class Shade>
 bool write_fragment(const RasterState& state, const RasterTarget& target, std::int32_t px, std::int32_t py,
                     std::uint32_t z, Shade&& shade) {
   const std::int64_t sx = px - target.origin_x, sy = py - target.origin_y;
-  if (target.depth && state.depth_test) {
-    Depth* d = reinterpret_cast<Depth*>(target.depth + sy * target.depth_stride) + sx;
-    if (!depth_pass(state, d, z)) return false;
-  }
+  std::uint8_t* p = target.color + sy * target.color_stride + sx * Codec::bytes;
+  Depth* d = target.depth && state.depth_test
+                 ? reinterpret_cast<Depth*>(target.depth + sy * target.depth_stride) + sx
+                 : nullptr;
+  if (blends(state)) return write_blended_fragment<Codec>(state, target, px, py, p, d, z, shade);
+  if (d && !depth_pass(state, d, z)) return false;
   Rgba8 c = shade();
   if (target.dither) c = pixel_codec::dither_565(c, px, py);
-  Codec::encode(c, target.color + sy * target.color_stride + sx * Codec::bytes);
+  Codec::encode(c, p);
   return true;
 }
 

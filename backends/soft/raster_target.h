@@ -33,6 +33,10 @@ struct RasterState {
   Rgba8 flat_color;
   const SoftTexture* texture = nullptr;  // modulates the colour when set
   std::int32_t texture_lod = 0;          // lambda, 8.8 (texture_lod.h); set per triangle, 0 for lines and points
+  BlendMode blend = BlendMode::opaque;
+  // The alpha test: a fragment is kept when its 8-bit alpha >= this. 0 keeps
+  // every fragment, 256 none (soft_backend.cpp derives it from alpha_cutoff).
+  std::uint16_t alpha_threshold = 0;
 };
 
 }  // namespace facet::soft

@@ -44,6 +44,24 @@ CullMode culled_faces(CullMode cull, bool mirrored) {
   return cull == CullMode::back ? CullMode::front : CullMode::back;
 }
 
+// The alpha test's 8-bit threshold: the least a8 whose float a8 / 255 is not
+// below the cutoff, so a fragment is kept exactly when a GPU comparing the
+// same 8-bit alpha as a float would keep it (a cutoff of 0.5 keeps 128 and up,
+// 0.2f keeps 51, the float it rounds to). Float division is correctly rounded
+// on every CPU, so the threshold is too; 0 for a cutoff of 0, 256 above 1.
+std::uint16_t alpha_threshold(float cutoff) {
+  std::uint16_t a = 0;
+  while (a <= 255 && float(a) / 255.0f < cutoff) ++a;
+  return a;
+}
+
+Status validate_material(const MaterialDesc& desc) {
+  if (!(desc.alpha_cutoff >= 0.0f))
+    return make_error(ErrorCode::invalid_argument, "material: alpha_cutoff must be 0 or more (and not NaN)");
+  if (desc.blend > BlendMode::additive) return make_error(ErrorCode::invalid_argument, "material: unknown blend mode");
+  return {};
+}
+
 }  // namespace
 
 struct SoftBackend::State {
@@ -113,6 +131,7 @@ void SoftBackend::destroy_texture(TextureHandle texture) {
 }
 
 Result<MaterialHandle> SoftBackend::create_material(const MaterialDesc& desc) {
+  if (Status s = validate_material(desc); !s) return s.error();
   if (desc.base_color_texture && !state_->textures.get(desc.base_color_texture.id))
     return make_error(ErrorCode::invalid_handle, "material: base_color_texture is not a live texture");
   Result<std::uint32_t> id = state_->materials.insert(desc);
@@ -302,6 +321,8 @@ void SoftBackend::draw(const DrawDesc& draw) {
   raster.depth_test = material->depth_test;
   raster.depth_write = material->depth_write;
   raster.depth_compare = material->depth_compare;
+  raster.blend = material->blend;
+  raster.alpha_threshold = alpha_threshold(material->alpha_cutoff);
   const bool flat_lines = mesh->topology == PrimitiveTopology::lines && material->shading == Shading::flat;
   raster.flat = triangles ? lit_per_face : flat_lines;
   raster.texture = material->base_color_texture ? st.textures.get(material->base_color_texture.id) : nullptr;

@@ -73,9 +73,11 @@ Rgba8 shade(const TriangleSetup& t, const RasterState& state, Weights w) {
   return modulate(color, texel);
 }
 
-// One span, compiled per pixel format (Codec) and depth format (Depth): the
-// innermost loop of the renderer, with no per-pixel switch on either.
-template <class Codec, class Depth>
+// One span, compiled per pixel format (Codec), depth format (Depth) and whether
+// the draw blends or tests alpha (fragment.h's blends()): the innermost loop of
+// the renderer, with no per-pixel switch on any of them, and the opaque loop as
+// it was before blending existed.
+template <class Codec, class Depth, bool Blended>
 std::uint64_t rasterize_span(const TriangleSetup& t, const RasterState& state, const RasterTarget& target,
                              std::int32_t py, std::int32_t x0, std::int32_t x1) {
   const std::int64_t row_y = std::int64_t(py) * subpixel_one + subpixel_one / 2;
@@ -94,6 +96,12 @@ std::uint64_t rasterize_span(const TriangleSetup& t, const RasterState& state, c
   std::uint64_t written = 0;
   for (std::int32_t px = x0; px <= x1; ++px, e1 += step1, e2 += step2, color += Codec::bytes) {
     const Weights w = barycentrics(t, e1, e2);
+    if constexpr (Blended) {
+      const std::uint32_t z = depth ? interpolate_depth(t, w) : 0;
+      written += write_blended_fragment<Codec>(state, target, px, py, color, depth, z, [&] { return shade(t, state, w); });
+      if (depth) ++depth;
+      continue;
+    }
     if (depth) {
       const bool pass = depth_pass(state, depth, interpolate_depth(t, w));
       ++depth;
@@ -107,7 +115,7 @@ std::uint64_t rasterize_span(const TriangleSetup& t, const RasterState& state, c
   return written;
 }
 
-template <class Codec, class Depth>
+template <class Codec, class Depth, bool Blended>
 std::uint64_t rasterize_rows(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
   const Rect& b = target.bounds;
   const std::int32_t y0 = std::max(t.min_y, b.y);
@@ -118,9 +126,18 @@ std::uint64_t rasterize_rows(const TriangleSetup& t, const RasterState& state, c
     std::int32_t x0 = std::max(t.min_x, b.x);
     std::int32_t x1 = std::min(t.max_x, b.x + b.width - 1);
     for (const EdgeFunction& e : t.edge) clip_span_to_edge(e, row_y, x0, x1);
-    if (x0 <= x1) written += rasterize_span<Codec, Depth>(t, state, target, py, x0, x1);
+    if (x0 <= x1) written += rasterize_span<Codec, Depth, Blended>(t, state, target, py, x0, x1);
   }
   return written;
+}
+
+template <bool Blended>
+std::uint64_t rasterize_formats(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
+  return pixel_codec::with_pixel_codec(target.format, [&](auto codec) {
+    using Codec = decltype(codec);
+    return target.depth_format == DepthFormat::d16 ? rasterize_rows<Codec, std::uint16_t, Blended>(t, state, target)
+                                                   : rasterize_rows<Codec, std::uint32_t, Blended>(t, state, target);
+  });
 }
 
 }  // namespace
@@ -130,11 +147,7 @@ std::uint64_t rasterize_rows(const TriangleSetup& t, const RasterState& state, c
 std::uint64_t rasterize_triangle(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
   RasterState s = state;
   if (s.texture && !s.texture->nearest_only) s.texture_lod = triangle_lod(*s.texture, t);
-  return pixel_codec::with_pixel_codec(target.format, [&](auto codec) {
-    using Codec = decltype(codec);
-    return target.depth_format == DepthFormat::d16 ? rasterize_rows<Codec, std::uint16_t>(t, s, target)
-                                                   : rasterize_rows<Codec, std::uint32_t>(t, s, target);
-  });
+  return blends(s) ? rasterize_formats<true>(t, s, target) : rasterize_formats<false>(t, s, target);
 }
 
 }  // namespace facet::soft

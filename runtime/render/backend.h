@@ -82,8 +82,19 @@ enum class Shading : std::uint8_t {
   flat,         // one colour per triangle, lit with the face normal
 };
 
+// How a fragment's colour meets the target's (straight alpha, on stored values).
+enum class BlendMode : std::uint8_t {
+  opaque = 0,  // written as computed (alpha included)
+  alpha,       // src * a + dst * (1 - a); the target's alpha becomes a + dst_a * (1 - a)
+  additive,    // src * a + dst, saturating (effects, particles); target alpha as for alpha
+};
+
 struct MaterialDesc {
   glm::vec4 base_color = {1, 1, 1, 1};  // linear rgba, multiplies vertex colours
+  BlendMode blend = BlendMode::opaque;
+  // Alpha test (glTF MASK): fragments whose alpha is below the cutoff are
+  // discarded, colour and depth. 0 disables it.
+  float alpha_cutoff = 0.0f;
   Shading shading = Shading::gouraud;
   bool unlit = false;  // true: base colour x vertex colour, no lights
   // Linear light the surface gives off, added to the lit colour (after the lights,

@@ -23,6 +23,10 @@ MaterialDesc material_desc(const SceneMaterial& material, TextureHandle base_col
   desc.emissive = material.emissive;
   desc.cull = material.double_sided ? CullMode::none : CullMode::back;
   desc.depth_write = material.alpha_mode != AlphaMode::blend;  // blended surfaces do not hide what follows
+  // glTF 3.9.4: MASK keeps a fragment when its alpha >= alphaCutoff, BLEND composes
+  // it over what is behind ("over", straight alpha).
+  if (material.alpha_mode == AlphaMode::mask) desc.alpha_cutoff = material.alpha_cutoff;
+  if (material.alpha_mode == AlphaMode::blend) desc.blend = BlendMode::alpha;
   desc.base_color_texture = base_color_texture;
   desc.label = label_or_null(material.name);
   return desc;

@@ -181,6 +181,30 @@ TEST_F(FrontEndTest, OnlyTheChosenScenesNodesAreDrawn) {
   EXPECT_EQ(drawn_positions(), (std::vector<glm::vec3>{{1, 0, -5}, {2, 0, -5}}));
 }
 
+TEST_F(FrontEndTest, AlphaModesBecomeTheAlphaTestAndBlending) {
+  Scene scene;
+  const std::uint32_t opaque = add_material(scene, AlphaMode::opaque);
+  const std::uint32_t mask = add_material(scene, AlphaMode::mask);
+  const std::uint32_t blend = add_material(scene, AlphaMode::blend);
+  scene.materials[mask].alpha_cutoff = 0.25f;
+  scene.materials[opaque].alpha_cutoff = 0.75f;  // ignored outside MASK
+  scene.scenes.push_back({"", {add_node(scene, {0, 0, -5}, add_mesh(scene, {opaque}))}});
+  render(scene);
+  const MaterialDesc* o = backend.material_desc(front.material(opaque));
+  const MaterialDesc* m = backend.material_desc(front.material(mask));
+  const MaterialDesc* b = backend.material_desc(front.material(blend));
+  ASSERT_TRUE(o && m && b);
+  EXPECT_EQ(o->blend, BlendMode::opaque);
+  EXPECT_EQ(o->alpha_cutoff, 0.0f);
+  EXPECT_TRUE(o->depth_write);
+  EXPECT_EQ(m->blend, BlendMode::opaque);
+  EXPECT_EQ(m->alpha_cutoff, 0.25f);
+  EXPECT_TRUE(m->depth_write);
+  EXPECT_EQ(b->blend, BlendMode::alpha);
+  EXPECT_EQ(b->alpha_cutoff, 0.0f);
+  EXPECT_FALSE(b->depth_write);
+}
+
 TEST_F(FrontEndTest, MaterialsAndImagesAreUploadedAndReleased) {
   Scene scene;
   scene.images.push_back({"checker", 2, 1, TextureFormat::rgba8, {255, 0, 0, 255, 0, 255, 0, 255}});

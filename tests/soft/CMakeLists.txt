@@ -1,6 +1,7 @@
 facet_add_test(soft_raster_tests
   SOURCES
     raster_test_util.cpp
+    blend_test.cpp
     coverage_test.cpp
     lighting_test.cpp
     line_point_test.cpp

@@ -2,7 +2,9 @@
 // new watches frames 2..N of a scene that clips, culls, tests depth and dithers,
 // lit by ambient, directional, point and spot lights on an emissive material,
 // with lines (clipped by the near plane) and textured points beside the triangles,
-// and a quad sampled trilinearly from a mipmapped LA88 texture.
+// a quad sampled trilinearly from a mipmapped LA88 texture, and the quad again
+// alpha-blended and additively blended over it (reading the target back), with
+// the lines redrawn alpha-tested.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -90,6 +92,22 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   textured.base_color_texture = *backend.create_texture(trilinear);
   const MaterialHandle quad_material = *backend.create_material(textured);
 
+  MaterialDesc blended;
+  blended.unlit = true;
+  blended.cull = CullMode::none;
+  blended.base_color = {1, 0.5f, 0.25f, 0.5f};
+  blended.blend = BlendMode::alpha;
+  blended.depth_write = false;
+  blended.depth_compare = CompareFunc::lequal;
+  const MaterialHandle alpha_material = *backend.create_material(blended);
+  blended.blend = BlendMode::additive;
+  const MaterialHandle additive_material = *backend.create_material(blended);
+  MaterialDesc masked = lit;
+  masked.base_color.a = 0.6f;
+  masked.alpha_cutoff = 0.5f;
+  masked.depth_compare = CompareFunc::lequal;  // over the ground they lie on
+  const MaterialHandle masked_material = *backend.create_material(masked);
+
   std::vector<std::uint16_t> pixels(97 * 61);
   RenderTarget target;
   target.color = {pixels.data(), 97 * 2, 97, 61, PixelFormat::rgb565};
@@ -112,7 +130,7 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   spot.inner_cone_cos = 0.95f;
   spot.outer_cone_cos = 0.8f;
 
-  std::uint64_t line_and_point_pixels = 0, quad_pixels = 0;
+  std::uint64_t line_and_point_pixels = 0, quad_pixels = 0, blended_pixels = 0;
   auto render = [&](int f) {
     ASSERT_TRUE(backend.begin_frame(target, frame).ok());
     DrawDesc d;
@@ -133,6 +151,15 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
     d.material = quad_material;
     backend.draw(d);
     quad_pixels = backend.stats().pixels_written - before_quad;
+    const std::uint64_t before_blend = backend.stats().pixels_written;
+    d.material = alpha_material;
+    backend.draw(d);
+    d.material = additive_material;
+    backend.draw(d);
+    d.mesh = lines;
+    d.material = masked_material;
+    backend.draw(d);
+    blended_pixels = backend.stats().pixels_written - before_blend;
     ASSERT_TRUE(backend.end_frame().ok());
   };
   render(0);
@@ -143,6 +170,7 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   EXPECT_GT(backend.stats().pixels_written, 1000u) << "the frames drew something";
   EXPECT_GT(line_and_point_pixels, 60u) << "lines and points drew something";
   EXPECT_GT(quad_pixels, 200u) << "the trilinear quad drew something";
+  EXPECT_GT(blended_pixels, 2 * quad_pixels) << "the blended quads and masked lines drew something";
 }
 
 }  // namespace
