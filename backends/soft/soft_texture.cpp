@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "backends/soft/texture_sampler.h"
 #include "runtime/render/validate.h"
 
 namespace facet::soft {
@@ -105,6 +106,22 @@ SoftTexture make_soft_texture(const TextureDesc& desc) {
   std::memcpy(base, desc.pixels, base_bytes);
   build_mipmaps(t);
   return t;
+}
+
+Rgba8 sample_filtered(const SoftTexture& t, std::int32_t lambda, std::int64_t u, std::int64_t v) {
+  if (lambda <= 0) return sample_level(t, t.mag_filter, 0, u, v);
+  const std::uint32_t last = t.level_count - 1;
+  const std::int32_t half = 1 << (lod_frac_bits - 1);
+  switch (t.mipmap_filter) {
+    case MipmapFilter::none: return sample_level(t, t.min_filter, 0, u, v);
+    case MipmapFilter::nearest:
+      return sample_level(t, t.min_filter, std::min(std::uint32_t((lambda + half - 1) >> lod_frac_bits), last), u, v);
+    case MipmapFilter::linear: break;
+  }
+  const auto d = std::uint32_t(lambda >> lod_frac_bits);
+  if (d >= last) return sample_level(t, t.min_filter, last, u, v);
+  const auto f = std::uint32_t(lambda & ((1 << lod_frac_bits) - 1));
+  return lerp_texels(sample_level(t, t.min_filter, d, u, v), sample_level(t, t.min_filter, d + 1, u, v), f);
 }
 
 }  // namespace facet::soft

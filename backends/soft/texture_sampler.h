@@ -122,22 +122,17 @@ inline Rgba8 lerp_texels(Rgba8 a, Rgba8 b, std::uint32_t f) {
   return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.a, b.a)};
 }
 
+// The filtered texel at (u, v) (16.16 texture units) for level of detail lambda
+// (8.8): magnification, the mipmap filters. Out of line (soft_texture.cpp), so
+// that sample_texture's nearest path stays small enough to inline into the span
+// loops.
+Rgba8 sample_filtered(const SoftTexture& t, std::int32_t lambda, std::int64_t u, std::int64_t v);
+
 // The texel at (u, v) (16.16 texture units) for level of detail lambda (8.8).
-inline Rgba8 sample_texture(const SoftTexture& t, std::int32_t lambda, std::int64_t u, std::int64_t v) {
+[[gnu::always_inline]] inline Rgba8 sample_texture(const SoftTexture& t, std::int32_t lambda, std::int64_t u,
+                                                   std::int64_t v) {
   if (t.nearest_only) return sample_nearest(t, u, v);
-  if (lambda <= 0) return sample_level(t, t.mag_filter, 0, u, v);
-  const std::uint32_t last = t.level_count - 1;
-  const std::int32_t half = 1 << (lod_frac_bits - 1);
-  switch (t.mipmap_filter) {
-    case MipmapFilter::none: return sample_level(t, t.min_filter, 0, u, v);
-    case MipmapFilter::nearest:
-      return sample_level(t, t.min_filter, std::min(std::uint32_t((lambda + half - 1) >> lod_frac_bits), last), u, v);
-    case MipmapFilter::linear: break;
-  }
-  const auto d = std::uint32_t(lambda >> lod_frac_bits);
-  if (d >= last) return sample_level(t, t.min_filter, last, u, v);
-  const auto f = std::uint32_t(lambda & ((1 << lod_frac_bits) - 1));
-  return lerp_texels(sample_level(t, t.min_filter, d, u, v), sample_level(t, t.min_filter, d + 1, u, v), f);
+  return sample_filtered(t, lambda, u, v);
 }
 
 // a * b / 255, rounded, for 8-bit channels.
