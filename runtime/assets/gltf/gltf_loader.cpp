@@ -80,10 +80,10 @@ Status parse(tinygltf::Model& model, const std::uint8_t* data, std::size_t size,
   return {};
 }
 
+// After check_buffer_views, which load() runs before the images are trusted.
 Status convert(ImportContext& ctx) {
   using Step = Status (*)(ImportContext&);
   const Step steps[] = {
-      [](ImportContext& c) { return check_buffer_views(c); },
       [](ImportContext& c) { return check_accessors(c); },
       &import_samplers_textures,
       &import_materials,
