@@ -24,6 +24,7 @@ option(FACET_BUILD_APPS "Build facet-render, facet-bench and the examples" ON)
 option(FACET_BUILD_TESTS "Build the test suite" ON)
 option(FACET_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(FACET_FUZZ "Also build libFuzzer targets (needs clang)" OFF)
+set(FACET_BUILD_MESA_REFERENCE AUTO CACHE STRING "Build bench/mesa_reference, the Mesa EGL+GLES2 peer: ON, OFF, or AUTO (ON where pkg-config finds egl and glesv2)")
 
 include(GNUInstallDirs)
 include(cmake/FacetCompileOptions.cmake)

@@ -9,6 +9,7 @@ packages=(
   libglm-dev libpng-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   valgrind
+  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
 )
 
 if ! command -v dpkg-query >/dev/null; then

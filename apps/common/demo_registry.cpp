@@ -9,7 +9,7 @@ namespace {
 
 constexpr std::array<DemoScene, 6> scenes = {{
     {"cube", "a rotating cube, one colour per face, lit per vertex (Gouraud)", load_cube_scene},
-    {"icosphere", "two rotating 320-triangle icospheres, lit flat (left) and Gouraud (right)", load_icosphere_scene},
+    {"icosphere", "three rotating 320-triangle icospheres, lit flat, Gouraud and Phong (left to right)", load_icosphere_scene},
     {"triangles", "200 seeded random triangles with vertex colours, overlapping in depth, unlit",
      load_triangles_scene},
     {"sphere10k", "the SPHERE10K benchmark: a 10000-triangle sphere, Gouraud, no culling, one turn in 100 frames",

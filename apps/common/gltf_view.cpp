@@ -149,6 +149,7 @@ Status GltfView::prepare(const Scene& scene, const GltfViewOptions& options, flo
   scene_index_ = *index;
   frame_ = FrameDesc{};
   frame_.clear.color_value = options.background;
+  frame_.shading_override = options.shading;
   frame_.camera = *camera;
   lighting_ = choose_lights(scene, *index, *camera);
   frame_.lights = lighting_.lights;

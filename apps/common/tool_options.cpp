@@ -50,6 +50,13 @@ std::optional<PixelFormat> parse_render_format(std::string_view name) {
   return format;
 }
 
+std::optional<ShadingOverride> parse_shading(std::string_view name) {
+  if (name == "material") return ShadingOverride::none;
+  if (name == "gouraud") return ShadingOverride::gouraud;
+  if (name == "phong") return ShadingOverride::phong;
+  return std::nullopt;
+}
+
 std::span<const char* const> backend_names() { return backends; }
 
 Result<std::unique_ptr<Backend>> create_backend(std::string_view name) {

@@ -30,6 +30,10 @@ std::string render_format_names(std::string_view separator = ", ");
 // A format of render_formats() by its name, case-insensitive.
 std::optional<PixelFormat> parse_render_format(std::string_view name);
 
+// --shading: "material" (each material's own), "gouraud" or "phong" (every lit,
+// non-flat material), as FrameDesc::shading_override. nullopt for anything else.
+std::optional<ShadingOverride> parse_shading(std::string_view name);
+
 // Backend names a tool accepts on its command line; only "soft" exists today.
 std::span<const char* const> backend_names();
 // backend_unavailable for a known backend this build lacks (gles2),

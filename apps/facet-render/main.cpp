@@ -2,7 +2,8 @@
 // to a PNG file.
 //
 //   facet-render SCENE.gltf|SCENE.glb --out FILE.png [--size WxH] [--camera N] [--scene N]
-//                [--background RRGGBB[AA]] [--format NAME] [--backend soft] [--dither]
+//                [--background RRGGBB[AA]] [--shading material|gouraud|phong] [--format NAME]
+//                [--backend soft] [--dither]
 //   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME] [--frame N]
 //                [--backend soft] [--dither]
 //
@@ -15,7 +16,10 @@
 // camera's upper left) when it has none. The
 // background (default opaque black) is written unchanged in the output's encoding.
 // The loader's warnings go to stderr as "facet-render: warning: ...". --frame and
-// --scene NAME are for built-in scenes, --camera and --background for files.
+// --scene NAME are for built-in scenes, --camera, --background and --shading for
+// files. --shading gouraud or phong lights every lit, non-flat material per vertex
+// or per pixel (FrameDesc::shading_override); material (the default) keeps each
+// material's own.
 //
 // Exit statuses are those of every facet-* tool (apps/common/exit_status.h): 2 for a
 // bad command line (a malformed --background included), 3 for a file that cannot be
@@ -49,12 +53,14 @@ struct Options {
   std::uint32_t frame = 0;
   std::uint32_t camera = 0;
   std::string background = "000000";
+  std::string shading = "material";
   std::string backend = "soft";
   bool dither = false;
   // Which of the options that depend on the kind of scene were given.
   CLI::Option* frame_option = nullptr;
   CLI::Option* camera_option = nullptr;
   CLI::Option* background_option = nullptr;
+  CLI::Option* shading_option = nullptr;
 };
 
 // What the command line asks for, once every value is checked.
@@ -102,6 +108,10 @@ void add_options(CLI::App& app, Options& o) {
   o.camera_option = app.add_option("--camera", o.camera, "glTF camera index (cameras/N) to render from");
   o.background_option =
       app.add_option("--background", o.background, "clear colour RRGGBB or RRGGBBAA (hex), glTF only");
+  o.shading_option = app.add_option("--shading", o.shading,
+                                    "material, gouraud or phong: per-vertex or per-pixel lighting for every "
+                                    "lit material, glTF only")
+                         ->capture_default_str();
   app.add_option("--backend", o.backend, "renderer: soft (gles2 comes later)")->capture_default_str();
   app.add_flag("--dither", o.dither, "ordered dither when rendering to a 565 format");
   app.footer(help_footer());
@@ -130,6 +140,9 @@ std::optional<GltfViewOptions> check_gltf(const Options& o, int& status) {
   const std::optional<Rgba8> background = parse_hex_color(o.background);
   if (!background) return refuse("--background '" + o.background + "' is not RRGGBB or RRGGBBAA in hex");
   view.background = *background;
+  const std::optional<ShadingOverride> shading = parse_shading(o.shading);
+  if (!shading) return refuse("--shading '" + o.shading + "' is not material, gouraud or phong");
+  view.shading = *shading;
   return view;
 }
 
@@ -141,6 +154,7 @@ const DemoScene* check_demo(const Options& o, int& status) {
   };
   if (o.camera_option->count() || o.background_option->count())
     return refuse("--camera and --background need a glTF file");
+  if (o.shading_option->count()) return refuse("--shading needs a glTF file");
   if (o.scene.empty()) return refuse("--scene or a glTF file is required (try --help)");
   const DemoScene* demo = find_demo_scene(o.scene);
   if (!demo) return refuse("unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");

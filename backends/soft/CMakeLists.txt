@@ -1,12 +1,16 @@
 # facet::soft: the software scanline renderer.
 add_library(facet_soft
   clipper.cpp
+  color_pipeline.cpp
   line_rasterizer.cpp
+  pixel_lighting.cpp
   point_rasterizer.cpp
   snap.cpp
   soft_backend.cpp
   soft_mesh.cpp
   soft_texture.cpp
+  specular_power.cpp
+  span_interpolation.cpp
   span_rasterizer.cpp
   texture_lod.cpp
   triangle_setup.cpp

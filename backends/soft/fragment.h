@@ -1,8 +1,8 @@
 // One fragment's way into the target, shared by the triangle, line and point
-// rasterizers: 16.16 colour to 8-bit channels, the depth test and write (book
-// 4.2.3's Z-buffer with GL's compare functions), the texel that modulates the
-// colour, the alpha test and blending (blend.h), dither and encoding. Integer
-// arithmetic only.
+// rasterizers: the depth test and write (book 4.2.3's Z-buffer with GL's compare
+// functions), the linear 16.16 colour times the decoded texel, encoded to sRGB
+// (color_pipeline.h), the alpha test and blending on stored values (blend.h),
+// dither and the pixel format's encoding. Integer arithmetic only.
 #pragma once
 
 #include <algorithm>
@@ -17,10 +17,12 @@
 
 namespace facet::soft {
 
-// A 16.16 colour varying (0..255) as an 8-bit channel, rounded to nearest.
+// A 16.16 alpha varying (0..255) as an 8-bit channel, rounded to nearest.
 inline std::uint8_t to_channel(std::int64_t v) {
   const std::int64_t c = (v + (1 << (varying_frac_bits - 1))) >> varying_frac_bits;
-  return std::uint8_t(std::clamp<std::int64_t>(c, 0, 255));
+  if (std::uint64_t(c) > 255u) [[unlikely]]
+    return c < 0 ? 0 : 255;  // as linear_from_varying: a compare for the in-range value
+  return std::uint8_t(c);
 }
 
 // A 0.32 depth as the buffer keeps it: a 16-bit buffer keeps its top 16 bits.
@@ -43,14 +45,41 @@ inline Rgba8 texel_at(const RasterState& state, std::int64_t u, std::int64_t v) 
   return sample_texture(*state.texture, state.texture_lod, u, v);
 }
 
+// Linear colour from 16.16 colour varyings (0..255, linear).
+inline LinearColor linear_color(std::int64_t r, std::int64_t g, std::int64_t b, std::int64_t a) {
+  return {linear_from_varying(r), linear_from_varying(g), linear_from_varying(b), to_channel(a)};
+}
+
+// The stored colour of a fragment of linear colour c with texcoords (u, v): c
+// times the texel, filtered on its stored values and decoded after filtering
+// (the texture's decode table: sRGB or linear), encoded to sRGB; alpha times
+// the texel's alpha, which is linear.
+inline Rgba8 textured_color(const RasterState& state, const LinearColor& c, Rgba8 t) {
+  const std::uint32_t* decode = state.texture->decode;
+  return {encode_srgb(modulate_linear(c.r, decode[t.r])), encode_srgb(modulate_linear(c.g, decode[t.g])),
+          encode_srgb(modulate_linear(c.b, decode[t.b])), modulate(c.a, t.a)};
+}
+
+inline Rgba8 textured_color(const RasterState& state, const LinearColor& c, std::int64_t u, std::int64_t v) {
+  return textured_color(state, c, texel_at(state, u, v));
+}
+
 // The colour of a fragment from its 16.16 varyings (raster_types.h's order):
-// the flat colour or the interpolated one, times the texel at (u, v).
+// the flat colour or the interpolated one, times the texel sample(u, v) gives:
+// texel_at's, or that of a sampler a rasterizer chose for the draw (the span
+// loop's nearest fast path, texture_sampler.h), which must return the same texel.
+template <class Sample>
+inline Rgba8 fragment_color(const RasterState& state, const std::int64_t varyings[max_varyings], Sample&& sample) {
+  if (state.flat && !state.texture) return state.flat_color;
+  const LinearColor c = state.flat ? state.flat_linear
+                                   : linear_color(varyings[varying_r], varyings[varying_g], varyings[varying_b],
+                                                  varyings[varying_a]);
+  if (!state.texture) return encode_srgb(c);
+  return textured_color(state, c, sample(varyings[varying_u], varyings[varying_v]));
+}
+
 inline Rgba8 fragment_color(const RasterState& state, const std::int64_t varyings[max_varyings]) {
-  const Rgba8 color = state.flat ? state.flat_color
-                                 : Rgba8{to_channel(varyings[varying_r]), to_channel(varyings[varying_g]),
-                                         to_channel(varyings[varying_b]), to_channel(varyings[varying_a])};
-  if (!state.texture) return color;
-  return modulate(color, texel_at(state, varyings[varying_u], varyings[varying_v]));
+  return fragment_color(state, varyings, [&](std::int64_t u, std::int64_t v) { return texel_at(state, u, v); });
 }
 
 // Whether a draw's fragments take the blended path: alpha-tested or blended.

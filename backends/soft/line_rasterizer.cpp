@@ -118,7 +118,8 @@ std::uint64_t walk_line(const SnappedVertex& from, const SnappedVertex& to, Line
       const auto shade = [&] {
         const std::int64_t tp = perspective_parameter(from, to, t);
         std::int64_t varyings[max_varyings];
-        for (int i = 0; i < max_varyings; ++i) varyings[i] = lerp(from.screen.varyings[i], to.screen.varyings[i], tp);
+        for (int i = 0; i < vertex_lit_varyings; ++i)
+          varyings[i] = lerp(from.screen.varyings[i], to.screen.varyings[i], tp);
         return fragment_color(state, varyings);
       };
       const std::int32_t px = std::int32_t(w.steep ? minor : c), py = std::int32_t(w.steep ? c : minor);

@@ -12,7 +12,7 @@ std::uint64_t rasterize_point(const ScreenVertex& point, const RasterState& stat
   if (px < b.x || px >= b.x + b.width || py < b.y || py >= b.y + b.height) return 0;
   const auto shade = [&] {
     std::int64_t varyings[max_varyings];
-    for (int i = 0; i < max_varyings; ++i) varyings[i] = point.varyings[i];
+    for (int i = 0; i < vertex_lit_varyings; ++i) varyings[i] = point.varyings[i];
     return fragment_color(state, varyings);
   };
   return pixel_codec::with_pixel_codec(target.format, [&](auto codec) -> std::uint64_t {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "backends/soft/color_pipeline.h"
 #include "backends/soft/soft_texture.h"
 #include "runtime/render/backend.h"
 #include "runtime/render/target.h"
@@ -25,18 +26,30 @@ struct RasterTarget {
   bool dither = false;
 };
 
+struct PixelLighting;  // pixel_lighting.h
+
 struct RasterState {
   bool depth_test = true;
   bool depth_write = true;
   CompareFunc depth_compare = CompareFunc::less;
-  bool flat = false;  // every fragment takes flat_color instead of the interpolated colour
-  Rgba8 flat_color;
+  bool flat = false;  // every fragment takes the flat colour instead of the interpolated one
+  LinearColor flat_linear;  // the flat colour, linear (color_pipeline.h)
+  Rgba8 flat_color;         // flat_linear encoded: the whole fragment when there is no texture
   const SoftTexture* texture = nullptr;  // modulates the colour when set
   std::int32_t texture_lod = 0;          // lambda, 8.8 (texture_lod.h); set per triangle, 0 for lines and points
   BlendMode blend = BlendMode::opaque;
   // The alpha test: a fragment is kept when its 8-bit alpha >= this. 0 keeps
   // every fragment, 256 none (soft_backend.cpp derives it from alpha_cutoff).
   std::uint16_t alpha_threshold = 0;
+  // Per-pixel (Phong) lighting of a triangle draw (pixel_lighting.h); null for
+  // every other draw, whose colour is per vertex or flat.
+  const PixelLighting* lighting = nullptr;
+  bool lighting_back = false;  // per triangle: the face shows its back, lit with the normal reversed
 };
+
+inline void set_flat_color(RasterState& s, const LinearColor& c) {
+  s.flat_linear = c;
+  s.flat_color = encode_srgb(c);
+}
 
 }  // namespace facet::soft

@@ -10,9 +10,14 @@
 
 namespace facet::soft {
 
-// Varyings interpolated per pixel: linear rgba colour, then texture uv.
+// Varyings interpolated per pixel: linear rgba colour, then texture uv, then, for
+// per-pixel (Phong) lighting only, the unit view-space normal and the view-space
+// position (pixel_lighting.h); other draws leave those unused.
 constexpr int varying_r = 0, varying_g = 1, varying_b = 2, varying_a = 3, varying_u = 4, varying_v = 5;
-constexpr int max_varyings = 6;
+constexpr int varying_nx = 6, varying_ny = 7, varying_nz = 8, varying_px = 9, varying_py = 10, varying_pz = 11;
+constexpr int max_varyings = 12;
+// Lines and points are lit per vertex: they read the colour and texcoords only.
+constexpr int vertex_lit_varyings = varying_nx;
 
 struct ClipVertex {
   rvec4 position;               // clip space, OpenGL conventions

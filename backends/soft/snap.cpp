@@ -1,7 +1,6 @@
 #include "backends/soft/snap.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace facet::soft {
 namespace {
@@ -30,8 +29,19 @@ std::uint32_t perspective_weight(real w_min, real w) {
 std::uint8_t snap_channel(real v) {
   return std::uint8_t(std::clamp<std::int64_t>((std::int64_t(v.raw()) * 255 + (1 << 15)) >> 16, 0, 255));
 }
+
+std::int32_t snap_linear(real v) {
+  return std::int32_t(std::clamp<std::int64_t>((std::int64_t(v.raw()) * linear_one + (1 << 15)) >> 16, 0, linear_one));
+}
 #else
-std::int64_t round_to_int(double v) { return std::int64_t(std::floor(v + 0.5)); }
+// floor(v + 0.5), as truncation corrected by one below zero: the same integer as
+// std::floor for every v whose result fits, without a call into libm (GCC inlines
+// std::floor only with SSE4.1), at several calls per vertex and per triangle.
+std::int64_t round_to_int(double v) {
+  const double x = v + 0.5;
+  const auto t = std::int64_t(x);
+  return double(t) > x ? t - 1 : t;
+}
 
 std::uint32_t perspective_weight(real w_min, real w) {
   return clamp_weight(round_to_int(double(w_min) / double(w) * double(1 << perspective_bits)));
@@ -40,13 +50,21 @@ std::uint32_t perspective_weight(real w_min, real w) {
 std::uint8_t snap_channel(real v) {
   return std::uint8_t(std::clamp<std::int64_t>(round_to_int(double(v) * 255.0), 0, 255));
 }
+
+std::int32_t snap_linear(real v) {
+  return std::int32_t(std::clamp<std::int64_t>(round_to_int(double(v) * linear_one), 0, linear_one));
+}
 #endif
 
 }  // namespace
 
 #if FACET_FIXED_POINT
+void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
+  for (int i = first; i < last; ++i) s.varyings[i] = i < varying_u ? v.varyings[i].raw() * 255 : v.varyings[i].raw();
+}
+
 // All raw Q16.16 integers: x/w is formed as one 64-bit division per coordinate.
-ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
+ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {
   const std::int64_t w = v.position.w.raw();
   ScreenVertex s;
   const std::int64_t half_w = std::int64_t(vp.width) * (subpixel_one / 2);
@@ -54,14 +72,21 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
   s.x = std::int32_t(vp.x * subpixel_one + half_w + div_round(v.position.x.raw() * half_w, w));
   s.y = std::int32_t(vp.y * subpixel_one + half_h - div_round(v.position.y.raw() * half_h, w));
   s.z = clamp_depth((std::int64_t(1) << 31) + div_round(std::int64_t(v.position.z.raw()) * (std::int64_t(1) << 31), w));
-  for (int i = 0; i < varying_u; ++i) s.varyings[i] = v.varyings[i].raw() * 255;
-  for (int i = varying_u; i < max_varyings; ++i) s.varyings[i] = v.varyings[i].raw();
+  snap_varyings(v, 0, varyings, s);
   return s;
 }
 #else
+void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
+  for (int i = first; i < last; ++i) {
+    s.varyings[i] = i < varying_u ? std::int32_t(round_to_int(double(v.varyings[i]) * 255.0 * 65536.0))
+                                  : std::int32_t(std::clamp(round_to_int(double(v.varyings[i]) * 65536.0),
+                                                            std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
+  }
+}
+
 // Double precision for the divide and the depth, so that a float build's depth
 // keeps more than float's 24 bits; rounding is explicit and deterministic.
-ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
+ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {
   const double w = v.position.w;
   const double half_w = double(vp.width) * (subpixel_one / 2);
   const double half_h = double(vp.height) * (subpixel_one / 2);
@@ -69,10 +94,7 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
   s.x = std::int32_t(vp.x * subpixel_one + round_to_int(half_w + double(v.position.x) / w * half_w));
   s.y = std::int32_t(vp.y * subpixel_one + round_to_int(half_h - double(v.position.y) / w * half_h));
   s.z = clamp_depth(round_to_int((double(v.position.z) / w + 1.0) * 2147483648.0));
-  for (int i = 0; i < varying_u; ++i) s.varyings[i] = std::int32_t(round_to_int(double(v.varyings[i]) * 255.0 * 65536.0));
-  for (int i = varying_u; i < max_varyings; ++i)
-    s.varyings[i] = std::int32_t(std::clamp(round_to_int(double(v.varyings[i]) * 65536.0),
-                                            std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
+  snap_varyings(v, 0, varyings, s);
   return s;
 }
 #endif
@@ -80,7 +102,8 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp) {
 void perspective_weights(const real* w, int count, std::uint32_t* q) {
   real w_min = w[0];
   for (int i = 1; i < count; ++i) w_min = std::min(w_min, w[i]);
-  for (int i = 0; i < count; ++i) q[i] = perspective_weight(w_min, w[i]);
+  // The nearest vertex's weight is exactly 1 (2^16) either way; no division for it.
+  for (int i = 0; i < count; ++i) q[i] = w[i] == w_min ? 1u << perspective_bits : perspective_weight(w_min, w[i]);
 }
 
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out) {
@@ -94,6 +117,8 @@ void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport,
   for (int i = 0; i < count; ++i) out[i].q = q[i];
 }
 
-Rgba8 snap_color(const rvec4& c) { return {snap_channel(c.x), snap_channel(c.y), snap_channel(c.z), snap_channel(c.w)}; }
+LinearColor snap_color(const rvec4& c) {
+  return {snap_linear(c.x), snap_linear(c.y), snap_linear(c.z), snap_channel(c.w)};
+}
 
 }  // namespace facet::soft

@@ -4,6 +4,7 @@
 // (raster_types.h). Everything after this is integer in every build.
 #pragma once
 
+#include "backends/soft/color_pipeline.h"
 #include "backends/soft/raster_types.h"
 #include "runtime/render/target.h"
 
@@ -22,7 +23,13 @@ struct SnappedVertex {
 };
 
 // Snaps one vertex with w > 0 (clipping against the near plane guarantees it).
-ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& viewport);
+// Only varyings [0, varyings) are snapped, the rest left 0: a draw whose
+// fragments read none of the later ones (raster_types.h's order) skips them.
+ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& viewport, int varyings = max_varyings);
+
+// Snaps varyings [first, last) of v into s: e.g. a two-sided draw's back colours
+// (varying_r .. varying_a) into a copy of the front side's snapped vertex.
+void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s);
 
 // The perspective weights q_i = w_min / w_i of one polygon's vertices.
 void perspective_weights(const real* w, int count, std::uint32_t* q);
@@ -30,7 +37,8 @@ void perspective_weights(const real* w, int count, std::uint32_t* q);
 // Snaps count (at most max_polygon_vertices) vertices of one clipped polygon.
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out);
 
-// A colour in [0, 1] as 8-bit channels, rounded to nearest (for flat shading).
-Rgba8 snap_color(const rvec4& c);
+// A linear colour in [0, 1] as linear 8.4 rgb and 8-bit alpha, rounded to
+// nearest (flat shading: color_pipeline.h encodes it).
+LinearColor snap_color(const rvec4& c);
 
 }  // namespace facet::soft

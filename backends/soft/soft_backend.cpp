@@ -1,11 +1,13 @@
 #include "backends/soft/soft_backend.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <vector>
 
 #include "backends/soft/clipper.h"
 #include "backends/soft/line_rasterizer.h"
+#include "backends/soft/pixel_lighting.h"
 #include "backends/soft/point_rasterizer.h"
 #include "backends/soft/snap.h"
 #include "backends/soft/soft_mesh.h"
@@ -55,12 +57,82 @@ std::uint16_t alpha_threshold(float cutoff) {
   return a;
 }
 
+// Fills count pixels of `bytes` bytes each at row with copies of `pixel`, by
+// copying the filled part onto the rest, in pieces of at most 1 KiB: memcpy's
+// wide moves, not a store per pixel. A clear of both planes (colour, depth).
+void fill_repeated(std::uint8_t* row, std::int32_t count, const std::uint8_t* pixel, int bytes) {
+  if (count <= 0) return;
+  constexpr std::size_t piece = 1024;  // a whole number of pixels of every size (2 or 4 bytes)
+  const std::size_t total = std::size_t(count) * std::size_t(bytes);
+  std::memcpy(row, pixel, std::size_t(bytes));
+  for (std::size_t done = std::size_t(bytes); done < total;) {
+    const std::size_t n = std::min({done, total - done, piece});
+    std::memcpy(row + done, row, n);
+    done += n;
+  }
+}
+
 Status validate_material(const MaterialDesc& desc) {
   if (!(desc.alpha_cutoff >= 0.0f))
     return make_error(ErrorCode::invalid_argument, "material: alpha_cutoff must be 0 or more (and not NaN)");
   if (desc.blend > BlendMode::additive) return make_error(ErrorCode::invalid_argument, "material: unknown blend mode");
+  if (desc.shading > Shading::phong) return make_error(ErrorCode::invalid_argument, "material: unknown shading");
+  if (!(desc.specular.r >= 0.0f && desc.specular.g >= 0.0f && desc.specular.b >= 0.0f))
+    return make_error(ErrorCode::invalid_argument, "material: specular must be 0 or more (and not NaN)");
+  if (!(desc.shininess >= 0.0f))
+    return make_error(ErrorCode::invalid_argument, "material: shininess must be 0 or more (and not NaN)");
   return {};
 }
+
+// The frame's override over the material's shading; flat stays flat.
+Shading effective_shading(Shading material, ShadingOverride frame) {
+  if (material == Shading::flat || frame == ShadingOverride::none) return material;
+  return frame == ShadingOverride::phong ? Shading::phong : Shading::gouraud;
+}
+
+// Whether a triangle is counter-clockwise in NDC (front-facing unless mirrored),
+// from its clip-space vertices before clipping: the sign of det(x, y, w), which
+// is w0 w1 w2 times the NDC area and keeps its meaning when a vertex is behind
+// the eye. Each row may be scaled by any positive number, so in Q16.16 each is
+// shifted to 20 bits and the determinant stays within 64 bits.
+#if FACET_FIXED_POINT
+bool counter_clockwise(const rvec4& a, const rvec4& b, const rvec4& c) {
+  std::int64_t m[3][3];
+  const rvec4* rows[3] = {&a, &b, &c};
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t x = rows[i]->x.raw(), y = rows[i]->y.raw(), w = rows[i]->w.raw();
+    const std::int64_t largest = std::max({x < 0 ? -x : x, y < 0 ? -y : y, w < 0 ? -w : w});
+    const int shift = std::max(0, int(std::bit_width(std::uint64_t(largest))) - 20);
+    m[i][0] = x >> shift, m[i][1] = y >> shift, m[i][2] = w >> shift;
+  }
+  const std::int64_t det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  return det > 0;
+}
+#else
+bool counter_clockwise(const rvec4& a, const rvec4& b, const rvec4& c) {
+  const double det = double(a.x) * (double(b.y) * c.w - double(b.w) * c.y) -
+                     double(a.y) * (double(b.x) * c.w - double(b.w) * c.x) +
+                     double(a.w) * (double(b.x) * c.y - double(b.y) * c.x);
+  return det > 0;
+}
+#endif
+
+// v with colour c in place of its own.
+ClipVertex with_color(const ClipVertex& v, const rvec4& c) {
+  ClipVertex out = v;
+  out.varyings[varying_r] = c.x, out.varyings[varying_g] = c.y, out.varyings[varying_b] = c.z;
+  out.varyings[varying_a] = c.w;
+  return out;
+}
+
+// A draw's two-sided lighting (MaterialDesc::two_sided_lighting).
+struct Sides {
+  bool two_sided = false;    // back faces are lit with the normal reversed
+  bool mirrored = false;     // front faces wind clockwise (DrawDesc::mirrored)
+  bool back_colors = false;  // Gouraud: State::back_colors holds each vertex's back colour
+};
 
 }  // namespace
 
@@ -73,11 +145,15 @@ struct SoftBackend::State {
   std::vector<ClipVertex> clip_vertices;
   std::vector<std::uint8_t> outcodes;
   std::vector<ScreenVertex> screen_vertices;  // snapped once per draw, for vertices that need no clipping
+  std::vector<rvec4> back_colors;  // Gouraud two-sided lighting: each vertex's colour on back faces
+  std::vector<ScreenVertex> back_screen_vertices;  // the same snapped once per draw, for unclipped vertices
   std::vector<std::uint8_t> own_depth;  // grows on the first frame of a larger target
 
   bool in_frame = false;
   CameraDesc camera;
   FrameLights lights;
+  ShadingOverride shading_override = ShadingOverride::none;
+  PixelLighting pixel_lighting;  // the current draw's, when it is lit per pixel
   RasterTarget target;
   SnapViewport viewport;
   real guard = real(1);
@@ -87,11 +163,13 @@ struct SoftBackend::State {
       : meshes(or_default(d.max_meshes)), textures(or_default(d.max_textures)),
         materials(or_default(d.max_materials)) {}
 
-  void snap_unclipped(const std::uint32_t* idx, int count, SnappedVertex* out) const;
-  void draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull);
+  void snap_unclipped(const std::uint32_t* idx, int count, const std::vector<ScreenVertex>& from,
+                      SnappedVertex* out) const;
+  bool shows_back(const std::uint32_t idx[3], const Sides& sides) const;
+  void draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull, bool back);
   void raster_polygon(const SnappedVertex* poly, int count, const RasterState& raster, CullMode cull);
   void draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
-                      RasterState& raster, CullMode cull);
+                      RasterState& raster, CullMode cull, const Sides& sides);
   void draw_line(const std::uint32_t idx[2], const RasterState& raster);
   void draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster);
   void draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const RasterState& raster);
@@ -111,6 +189,8 @@ Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
     state_->clip_vertices.resize(vertices);
     state_->outcodes.resize(vertices);
     state_->screen_vertices.resize(vertices);
+    state_->back_colors.resize(vertices);
+    state_->back_screen_vertices.resize(vertices);
   }
   return MeshHandle{*id};
 }
@@ -178,20 +258,25 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   st.guard = guard_band(st.viewport);
   st.camera = frame.camera;
   st.lights = prepare_lights(frame.lights, frame.camera.view);
+  st.shading_override = frame.shading_override;
   st.stats = {};
   st.in_frame = true;
 
-  // Clears cover the scissor, not the viewport, as in GL.
+  // Clears cover the scissor, not the viewport, as in GL: the far depth (all
+  // ones) and the clear colour, encoded once.
+  std::uint8_t clear_pixel[4] = {};
+  encode_row(c.format, &frame.clear.color_value, 1, clear_pixel);
+  const std::uint8_t far_depth[4] = {0xFF, 0xFF, 0xFF, 0xFF};
   for (std::int32_t y = scissored.y; y < scissored.y + scissored.height; ++y) {
     const std::int32_t sy = y - target.origin_y;
     const std::int32_t sx = scissored.x - target.origin_x;
     if (frame.clear.color) {
       std::uint8_t* row = rt.color + std::int64_t(sy) * rt.color_stride + std::int64_t(sx) * bpp;
-      fill_row(c.format, row, scissored.width, frame.clear.color_value);
+      fill_repeated(row, scissored.width, clear_pixel, bpp);
     }
     if (frame.clear.depth) {
       std::uint8_t* row = rt.depth + std::int64_t(sy) * rt.depth_stride + std::int64_t(sx) * depth_bytes;
-      std::memset(row, 0xFF, std::size_t(scissored.width) * depth_bytes);
+      fill_repeated(row, scissored.width, far_depth, depth_bytes);
     }
   }
   return {};
@@ -209,46 +294,73 @@ void SoftBackend::State::raster_polygon(const SnappedVertex* snapped, int count,
 
 // Vertices inside every plane were snapped once for the draw; only the
 // perspective weights depend on the primitive they belong to.
-void SoftBackend::State::snap_unclipped(const std::uint32_t* idx, int count, SnappedVertex* out) const {
+void SoftBackend::State::snap_unclipped(const std::uint32_t* idx, int count, const std::vector<ScreenVertex>& from,
+                                        SnappedVertex* out) const {
   real w[3] = {};
   std::uint32_t q[3] = {};
   for (int i = 0; i < count; ++i) {
-    out[i].screen = screen_vertices[idx[i]];
+    out[i].screen = from[idx[i]];
     w[i] = clip_vertices[idx[i]].position.w;
   }
   perspective_weights(w, count, q);
   for (int i = 0; i < count; ++i) out[i].q = q[i];
 }
 
-void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull) {
+// Whether the viewer sees the back of a two-sided draw's triangle (the side its
+// normals point away from): counter-clockwise is the front unless mirrored.
+bool SoftBackend::State::shows_back(const std::uint32_t idx[3], const Sides& sides) const {
+  const bool ccw = counter_clockwise(clip_vertices[idx[0]].position, clip_vertices[idx[1]].position,
+                                     clip_vertices[idx[2]].position);
+  return ccw == sides.mirrored;
+}
+
+// back: the triangle takes its vertices' back colours (two-sided Gouraud), so
+// it is snapped from copies that carry them.
+void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull,
+                                       bool back) {
   const std::uint8_t codes[3] = {outcodes[idx[0]], outcodes[idx[1]], outcodes[idx[2]]};
   if (codes[0] & codes[1] & codes[2]) return;  // entirely outside one plane
-  SnappedVertex snapped[max_clip_vertices];
-  if (!(codes[0] | codes[1] | codes[2])) {
-    snap_unclipped(idx, 3, snapped);
-    raster_polygon(snapped, 3, raster, cull);
+  if (!(codes[0] | codes[1] | codes[2])) {  // unclipped: snapped once per draw, back colours too
+    // Straight into the setup's vertices, set up in place: no copy of a vertex.
+    TriangleSetup tri;
+    snap_unclipped(idx, 3, back ? back_screen_vertices : screen_vertices, tri.v);
+    if (!setup_triangle(cull, tri)) return;
+    ++stats.triangles_rasterized;
+    stats.pixels_written += rasterize_triangle(tri, raster, target);
     return;
   }
   const ClipVertex* v[3] = {&clip_vertices[idx[0]], &clip_vertices[idx[1]], &clip_vertices[idx[2]]};
+  ClipVertex back_sides[3];
+  for (int i = 0; back && i < 3; ++i) {
+    back_sides[i] = with_color(clip_vertices[idx[i]], back_colors[idx[i]]);
+    v[i] = &back_sides[i];
+  }
   ClipVertex clipped[max_clip_vertices];
   const int count = clip_triangle(v, codes, guard, clipped);
   if (count < 3) return;
+  SnappedVertex snapped[max_clip_vertices];
   snap_polygon(clipped, count, viewport, snapped);
   raster_polygon(snapped, count, raster, cull);
 }
 
 void SoftBackend::State::draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
-                                        const DrawTransform& t, RasterState& raster, CullMode cull) {
+                                        const DrawTransform& t, RasterState& raster, CullMode cull,
+                                        const Sides& sides) {
   stats.triangles_submitted += count / 3;
   const rvec4 white(real(1), real(1), real(1), real(1));
+  // Facing is decided before clipping, where a flat or Gouraud colour is chosen;
+  // Phong flips its normal per set-up triangle instead (pixel_lighting.h).
+  const bool sided = sides.two_sided && (raster.flat || sides.back_colors);
   for (std::uint32_t i = first; i < first + count; i += 3) {
     const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
+    const bool back = sided && shows_back(idx, sides);
     if (raster.flat) {
       const rvec4& base = mesh.colors.empty() ? white : mesh.colors[idx[0]];
+      const rvec3& n = mesh.face_normals[i / 3];
       // A flat face is lit once, at its first vertex (as GL's provoking vertex).
-      raster.flat_color = snap_color(light_color(t, lights, mesh.positions[idx[0]], mesh.face_normals[i / 3], base));
+      set_flat_color(raster, snap_color(light_color(t, lights, mesh.positions[idx[0]], back ? -n : n, base)));
     }
-    draw_triangle(idx, raster, cull);
+    draw_triangle(idx, raster, cull, back && !raster.flat);
   }
 }
 
@@ -257,7 +369,7 @@ void SoftBackend::State::draw_line(const std::uint32_t idx[2], const RasterState
   if (codes[0] & codes[1]) return;  // entirely outside one plane
   SnappedVertex ends[2];
   if (!(codes[0] | codes[1])) {
-    snap_unclipped(idx, 2, ends);
+    snap_unclipped(idx, 2, screen_vertices, ends);
   } else {
     ClipVertex clipped[2];
     if (!clip_segment(clip_vertices[idx[0]], clip_vertices[idx[1]], codes, guard, clipped)) return;
@@ -274,7 +386,7 @@ void SoftBackend::State::draw_lines(const SoftMesh& mesh, std::uint32_t first, s
     const std::uint32_t idx[2] = {mesh.index(i), mesh.index(i + 1)};
     if (raster.flat) {
       const real* c = clip_vertices[idx[0]].varyings;
-      raster.flat_color = snap_color(rvec4(c[varying_r], c[varying_g], c[varying_b], c[varying_a]));
+      set_flat_color(raster, snap_color(rvec4(c[varying_r], c[varying_g], c[varying_b], c[varying_a])));
     }
     draw_line(idx, raster);
   }
@@ -306,15 +418,37 @@ void SoftBackend::draw(const DrawDesc& draw) {
 
   const DrawTransform t = prepare_draw(st.camera, draw.model, *material);
   const bool triangles = mesh->topology == PrimitiveTopology::triangles;
-  // Triangles drawn flat, or lit without normals, are lit per face. Lines and
-  // points have no face: their colour is per vertex, lit where the mesh has
-  // normals and unlit (base colour x vertex colour) where it has none, as glTF
-  // asks of points and lines without normals.
-  const bool lit_per_face = triangles && (material->shading == Shading::flat || (t.lit && mesh->normals.empty()));
-  transform_vertices(*mesh, t, st.lights, lit_per_face, st.clip_vertices.data());
+  const Shading shading = effective_shading(material->shading, st.shading_override);
+  // Triangles drawn flat, or lit without normals, are lit per face; lit Phong
+  // triangles with normals per pixel. Lines and points have no face: their
+  // colour is per vertex (Phong too), lit where the mesh has normals and unlit
+  // (base colour x vertex colour) where it has none, as glTF asks of points and
+  // lines without normals.
+  const bool lit_per_face = triangles && (shading == Shading::flat || (t.lit && mesh->normals.empty()));
+  const bool lit_per_pixel = triangles && !lit_per_face && t.lit && shading == Shading::phong;
+  const VertexLighting lighting = lit_per_face    ? VertexLighting::per_face
+                                  : lit_per_pixel ? VertexLighting::per_pixel
+                                                  : VertexLighting::per_vertex;
+  Sides sides;
+  sides.two_sided = material->two_sided_lighting && t.lit;
+  sides.mirrored = draw.mirrored;
+  sides.back_colors = sides.two_sided && triangles && lighting == VertexLighting::per_vertex;
+  transform_vertices(*mesh, t, st.lights, lighting, st.clip_vertices.data(),
+                     sides.back_colors ? st.back_colors.data() : nullptr);
+  // Unclipped vertices are snapped with only the varyings the draw's fragments
+  // read (colour; texcoords with a texture; all lit per pixel), and their back
+  // sides share the front's snap but for the colour.
+  const int read_varyings = lit_per_pixel                   ? max_varyings
+                            : material->base_color_texture ? varying_v + 1
+                                                           : varying_a + 1;
   for (std::uint32_t v = 0; v < mesh->vertex_count(); ++v) {
     st.outcodes[v] = clip_outcode(st.clip_vertices[v].position, st.guard);
-    if (st.outcodes[v] == 0) st.screen_vertices[v] = snap_vertex(st.clip_vertices[v], st.viewport);
+    if (st.outcodes[v] != 0) continue;
+    st.screen_vertices[v] = snap_vertex(st.clip_vertices[v], st.viewport, read_varyings);
+    if (!sides.back_colors) continue;
+    st.back_screen_vertices[v] = st.screen_vertices[v];
+    snap_varyings(with_color(st.clip_vertices[v], st.back_colors[v]), varying_r, varying_a + 1,
+                  st.back_screen_vertices[v]);
   }
 
   RasterState raster;
@@ -327,10 +461,14 @@ void SoftBackend::draw(const DrawDesc& draw) {
   raster.flat = triangles ? lit_per_face : flat_lines;
   raster.texture = material->base_color_texture ? st.textures.get(material->base_color_texture.id) : nullptr;
   FACET_CHECK(!material->base_color_texture || raster.texture, "draw: the material's texture was destroyed");
+  if (lit_per_pixel) {
+    st.pixel_lighting = prepare_pixel_lighting(st.lights, t, sides.two_sided, draw.mirrored);
+    raster.lighting = &st.pixel_lighting;
+  }
   ++st.stats.draws;
   switch (mesh->topology) {
     case PrimitiveTopology::triangles:
-      st.draw_triangles(*mesh, draw.first_index, count, t, raster, culled_faces(material->cull, draw.mirrored));
+      st.draw_triangles(*mesh, draw.first_index, count, t, raster, culled_faces(material->cull, draw.mirrored), sides);
       break;
     case PrimitiveTopology::lines: st.draw_lines(*mesh, draw.first_index, count, raster); break;
     case PrimitiveTopology::points: st.draw_points(*mesh, draw.first_index, count, raster); break;

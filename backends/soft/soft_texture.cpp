@@ -91,6 +91,7 @@ SoftTexture make_soft_texture(const TextureDesc& desc) {
   t.mag_filter = desc.mag_filter;
   t.min_filter = desc.min_filter;
   t.mipmap_filter = desc.mipmap_filter;
+  t.decode = desc.color_space == TextureColorSpace::linear ? linear_decode_table.data() : srgb_decode_table.data();
   t.nearest_only = desc.mag_filter == TextureFilter::nearest && desc.min_filter == TextureFilter::nearest &&
                    desc.mipmap_filter == MipmapFilter::none;
   const std::size_t total = lay_out_levels(t, desc.mipmap_filter != MipmapFilter::none);

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "backends/soft/color_pipeline.h"
 #include "runtime/render/backend.h"
 #include "runtime/render/pixel_format.h"
 
@@ -41,6 +42,8 @@ struct SoftTexture {
   // True when every lookup is nearest on level 0 (the defaults): the rasterizers
   // then skip level selection and take the nearest sampler directly.
   bool nearest_only = true;
+  // Stored 8-bit value -> linear 0.16 (color_pipeline.h), by the colour space.
+  const std::uint32_t* decode = nullptr;
   MipLevel levels[max_mip_levels];
   std::uint32_t level_count = 1;  // 1 without a mipmap filter
   // Exactly one of these holds texels, every level one after the other.

@@ -1,142 +1,277 @@
 #include "backends/soft/span_rasterizer.h"
 
 #include <algorithm>
+#include <climits>
+#include <utility>
 
+#include "backends/soft/edge_stepper.h"
 #include "backends/soft/fragment.h"
 #include "backends/soft/int_div.h"
+#include "backends/soft/pixel_lighting.h"
+#include "backends/soft/span_interpolation.h"
 #include "backends/soft/texture_lod.h"
 #include "runtime/render/pixel_codec.h"
 
 namespace facet::soft {
 namespace {
 
-// Narrows [x0, x1] to the pixels of row y inside one edge. With X = 16 px + 8,
-// the pixel is inside when E(X, Y) > 0, or == 0 on a top-left edge.
-void clip_span_to_edge(const EdgeFunction& e, std::int64_t row_y, std::int32_t& x0, std::int32_t& x1) {
-  const std::int64_t bias = e.top_left ? 0 : 1;  // E - bias >= 0 is the test
-  const std::int64_t k = e.a * (subpixel_one / 2) + e.b * row_y + e.c - bias;
-  const std::int64_t step = e.a * subpixel_one;  // change of E per pixel in x
-  if (step == 0) {
-    if (k < 0) x1 = x0 - 1;
-    return;
+// The rows a triangle covers and each row's span, exactly as the edge functions
+// decide it. With X = 16 px + 8 and Y = 16 py + 8, pixel (px, py) is inside an
+// edge when E(X, Y) - bias >= 0 (bias 1 off a top-left edge), that is when
+// 16 a px + k >= 0 with k = 8 a + b Y + c - bias. For a > 0 (a left edge) that is
+// px >= -floor(k / 16a); for a < 0 (a right edge), px <= floor(k / -16a); k grows
+// by 16 b a row, so each bound is a FloorStepper. A horizontal edge (a == 0)
+// bounds the rows instead, the same way in y.
+//
+// A triangle has one or two left edges and one or two right ones. Of two on one
+// side, the upper one binds on every row down to their shared vertex and the
+// lower one below it (the triangle is convex, and each bound is monotonic in its
+// edge's x at the row, so the bound of the binding edge is the larger, or
+// smaller, of the two bounds): a row steps only one edge per side, and the lower
+// edge takes over on the first row whose centre is below the shared vertex.
+class RowWalker {
+ public:
+  RowWalker(const TriangleSetup& t, const Rect& bounds) {
+    y0_ = std::max(t.min_y, bounds.y);
+    y1_ = std::min(t.max_y, bounds.y + bounds.height - 1);
+    x0_ = std::max(t.min_x, bounds.x);
+    x1_ = std::min(t.max_x, bounds.x + bounds.width - 1);
+    for (const EdgeFunction& e : t.edge) {
+      if (e.a == 0) limit_rows(e.b, subpixel_one / 2 * e.b + e.c - bias_of(e));
+    }
+    int left[2] = {}, right[2] = {}, lefts = 0, rights = 0;
+    for (int i = 0; i < 3; ++i) {
+      if (t.edge[i].a > 0) left[lefts++] = i;
+      if (t.edge[i].a < 0) right[rights++] = i;
+    }
+    if (lefts == 2) {
+      order_by_height(t, left);
+      second_ = left[1], second_left_ = true;
+    }
+    if (rights == 2) {
+      order_by_height(t, right);
+      second_ = right[1], second_left_ = false;
+    }
+    left_ = stepper(t.edge[left[0]], y0_);
+    right_ = stepper(t.edge[right[0]], y0_);
+    if (second_ >= 0) {
+      // The first row with 16 py + 8 > y of the shared vertex (the upper edge's lower end).
+      const std::int64_t shared_y = lower_end_y(t, second_left_ ? left[0] : right[0]);
+      switch_row_ = std::int32_t(std::clamp<std::int64_t>(floor_div(shared_y - subpixel_one / 2, subpixel_one) + 1,
+                                                          y0_, std::int64_t(y1_) + 1));
+    }
   }
-  if (step > 0) {
-    x0 = std::int32_t(std::max<std::int64_t>(x0, ceil_div(-k, step)));
-  } else {
-    x1 = std::int32_t(std::min<std::int64_t>(x1, floor_div(k, -step)));
-  }
-}
 
-// Barycentric weights (0.28) of a covered pixel from its edge functions.
-struct Weights {
-  std::int64_t b1, b2;
+  std::int32_t first_row() const { return y0_; }
+  std::int32_t last_row() const { return y1_; }
+
+  // Row py's span [x0, x1] (empty when x0 > x1), for py = first_row(), first_row() + 1, ...
+  void next_span(const TriangleSetup& t, std::int32_t py, std::int32_t& x0, std::int32_t& x1) {
+    if (py == switch_row_) (second_left_ ? left_ : right_) = stepper(t.edge[second_], py);
+    const std::int64_t lo = std::max<std::int64_t>(x0_, -left_.value());
+    const std::int64_t hi = std::min<std::int64_t>(x1_, right_.value());
+    left_.step();
+    right_.step();
+    // Within [x0_, x1_] whenever lo <= hi, so the narrowing is exact.
+    x0 = lo <= hi ? std::int32_t(lo) : 1;
+    x1 = lo <= hi ? std::int32_t(hi) : 0;
+  }
+
+ private:
+  static std::int64_t bias_of(const EdgeFunction& e) { return e.top_left ? 0 : 1; }
+
+  // The bound of edge e from row py on.
+  static FloorStepper stepper(const EdgeFunction& e, std::int32_t py) {
+    const std::int64_t row_y = std::int64_t(py) * subpixel_one + subpixel_one / 2;
+    const std::int64_t k = e.a * (subpixel_one / 2) + e.b * row_y + e.c - bias_of(e);
+    return FloorStepper(k, e.b * subpixel_one, e.a > 0 ? e.a * subpixel_one : -e.a * subpixel_one);
+  }
+
+  // The larger y of edge i's ends (edge i joins v[i + 1] and v[i + 2], mod 3,
+  // looked up rather than divided).
+  static std::int64_t lower_end_y(const TriangleSetup& t, int i) {
+    static constexpr int next[3] = {1, 2, 0}, after_next[3] = {2, 0, 1};
+    return std::max(t.v[next[i]].screen.y, t.v[after_next[i]].screen.y);
+  }
+
+  // Two edges of one side, the upper first.
+  static void order_by_height(const TriangleSetup& t, int edges[2]) {
+    if (lower_end_y(t, edges[1]) < lower_end_y(t, edges[0])) std::swap(edges[0], edges[1]);
+  }
+
+  // Rows py with 16 b py + k >= 0 (b != 0).
+  void limit_rows(std::int64_t b, std::int64_t k) {
+    const std::int64_t f = floor_div(k, b > 0 ? b * subpixel_one : -b * subpixel_one);
+    if (b > 0) y0_ = std::int32_t(std::clamp<std::int64_t>(-f, y0_, std::int64_t(y1_) + 1));
+    if (b < 0) y1_ = std::int32_t(std::clamp<std::int64_t>(f, std::int64_t(y0_) - 1, y1_));
+  }
+
+  std::int32_t y0_, y1_, x0_, x1_;
+  FloorStepper left_, right_;
+  int second_ = -1;  // the lower edge of the side with two, if any
+  bool second_left_ = false;
+  std::int32_t switch_row_ = INT32_MIN;  // the row it takes over on (never, without one)
 };
 
-Weights barycentrics(const TriangleSetup& t, std::int64_t e1, std::int64_t e2) {
-  return {std::int64_t((std::uint64_t(e1) * t.inv_area) >> 32), std::int64_t((std::uint64_t(e2) * t.inv_area) >> 32)};
+// The varying groups a draw's fragments read (fragment.h's fragment_color, and
+// pixel_lighting.h's light_pixel for a draw lit per pixel).
+std::uint32_t varying_groups(const RasterState& state) {
+  return (state.flat ? 0u : std::uint32_t(varyings_color | varyings_alpha)) |
+         (state.texture ? std::uint32_t(varyings_texcoord) : 0u) |
+         (state.lighting ? std::uint32_t(varyings_lighting) : 0u);
 }
 
-// Perspective correction: b'_i = b_i q_i / sum_j b_j q_j.
-Weights perspective_correct(const TriangleSetup& t, Weights w) {
-  const std::int64_t b0 = (std::int64_t(1) << barycentric_bits) - w.b1 - w.b2;
-  const std::int64_t l0 = std::max<std::int64_t>(b0, 0) * t.v[0].q;
-  const std::int64_t l1 = w.b1 * t.v[1].q;
-  const std::int64_t l2 = w.b2 * t.v[2].q;
-  const std::int64_t sum = (l0 + l1 + l2) >> 12;
-  if (sum == 0) return w;
-  return {(l1 << 16) / sum, (l2 << 16) / sum};
+// A fragment lit per pixel: the unlit colour lit from the interpolated normal
+// and position, on a copy, since the span keeps the constant varyings of the
+// triangle in `varyings` from pixel to pixel.
+[[gnu::noinline]] Rgba8 shade_lit(const RasterState& state, const std::int64_t varyings[max_varyings]) {
+  std::int64_t lit[max_varyings];
+  std::copy(varyings, varyings + max_varyings, lit);
+  light_pixel(*state.lighting, state.lighting_back, lit);
+  return fragment_color(state, lit);
 }
 
-std::uint32_t interpolate_depth(const TriangleSetup& t, Weights w) {
-  const std::int64_t z0 = t.v[0].screen.z;
-  const std::int64_t dz = w.b1 * (std::int64_t(t.v[1].screen.z) - z0) + w.b2 * (std::int64_t(t.v[2].screen.z) - z0);
-  return std::uint32_t(std::clamp<std::int64_t>(z0 + (dz >> barycentric_bits), 0, 0xFFFFFFFFll));
+// Where interpolated varyings become a colour, only for fragments that passed
+// the depth test (or are about to be blended): the fragment's 16.16 varyings
+// (raster_types.h's order; those of groups the draw does not read undefined)
+// through fragment.h's colour assembly. Draws lit per pixel take only loops
+// compiled with MayLight, so that the others keep the call out of theirs.
+template <bool MayLight>
+[[gnu::always_inline]] inline Rgba8 shade(const TriangleInterpolants& ip, const RasterState& state,
+                                          const SpanCursor& at, std::int64_t varyings[max_varyings],
+                                          const RepeatPow2Nearest* fast_texels) {
+  if (!ip.groups) return state.flat_color;
+  // The two common kinds, Gouraud colour with or without a (fast) texture, are
+  // known by the groups alone (varying_groups()), so they skip fragment_color's
+  // tests of the state: the same colour, fewer branches per pixel.
+  constexpr std::uint32_t gouraud = varyings_color | varyings_alpha;
+  const auto interpolated = [&] {
+    return linear_color(varyings[varying_r], varyings[varying_g], varyings[varying_b], varyings[varying_a]);
+  };
+  if (ip.groups == gouraud) {
+    // With a constant alpha, the commonest case of all, the colour goes from the
+    // weights to the encode table without storing its varyings.
+    if (ip.varying_groups == varyings_color) {
+      const PixelWeights w = at.weights(ip);
+      return encode_srgb(linear_color(interpolate_varying(ip, w, varying_r), interpolate_varying(ip, w, varying_g),
+                                      interpolate_varying(ip, w, varying_b), ip.base[varying_a]));
+    }
+    interpolate_varyings(ip, at.weights(ip), varyings);
+    return encode_srgb(interpolated());
+  }
+  constexpr std::uint32_t textured = varyings_color | varyings_texcoord;
+  if (ip.groups == (gouraud | varyings_texcoord) && fast_texels && ip.varying_groups == textured) {
+    // The same for a textured Gouraud colour.
+    const PixelWeights w = at.weights(ip);
+    const LinearColor c = linear_color(interpolate_varying(ip, w, varying_r), interpolate_varying(ip, w, varying_g),
+                                       interpolate_varying(ip, w, varying_b), ip.base[varying_a]);
+    const Rgba8 texel = (*fast_texels)(interpolate_varying(ip, w, varying_u), interpolate_varying(ip, w, varying_v));
+    return textured_color(state, c, texel);
+  }
+  interpolate_varyings(ip, at.weights(ip), varyings);
+  if (ip.groups == (gouraud | varyings_texcoord) && fast_texels)
+    return textured_color(state, interpolated(), (*fast_texels)(varyings[varying_u], varyings[varying_v]));
+  if constexpr (MayLight) {
+    if (state.lighting) return shade_lit(state, varyings);
+  }
+  if (fast_texels) return fragment_color(state, varyings, *fast_texels);
+  return fragment_color(state, varyings);
 }
 
-std::int64_t interpolate_varying(const TriangleSetup& t, Weights w, int i) {
-  const std::int64_t v0 = t.v[0].screen.varyings[i];
-  const std::int64_t dv = w.b1 * (t.v[1].screen.varyings[i] - v0) + w.b2 * (t.v[2].screen.varyings[i] - v0);
-  return v0 + (dv >> barycentric_bits);
+// How a span tests depth: the default material's `less` with depth writes,
+// specialised because it is nearly every draw; anything else, or no depth test.
+enum class DepthMode { less_write, general };
+
+// The depth test and write of an opaque fragment; true when it is to be coloured.
+template <DepthMode Mode, class Depth>
+[[gnu::always_inline]] inline bool depth_passes(const RasterState& state, Depth* depth, const SpanCursor& at) {
+  if constexpr (Mode == DepthMode::less_write) {
+    const Depth z = stored_depth<Depth>(at.depth());
+    if (!(z < *depth)) return false;
+    *depth = z;
+    return true;
+  }
+  return !depth || depth_pass(state, depth, at.depth());
 }
 
-Rgba8 shade(const TriangleSetup& t, const RasterState& state, Weights w) {
-  if (state.flat && !state.texture) return state.flat_color;
-  const Weights pw = t.perspective ? perspective_correct(t, w) : w;
-  const Rgba8 color = state.flat ? state.flat_color
-                                 : Rgba8{to_channel(interpolate_varying(t, pw, varying_r)),
-                                         to_channel(interpolate_varying(t, pw, varying_g)),
-                                         to_channel(interpolate_varying(t, pw, varying_b)),
-                                         to_channel(interpolate_varying(t, pw, varying_a))};
-  if (!state.texture) return color;
-  const Rgba8 texel =
-      texel_at(state, interpolate_varying(t, pw, varying_u), interpolate_varying(t, pw, varying_v));
-  return modulate(color, texel);
-}
-
-// One span, compiled per pixel format (Codec), depth format (Depth) and whether
-// the draw blends or tests alpha (fragment.h's blends()): the innermost loop of
-// the renderer, with no per-pixel switch on any of them, and the opaque loop as
-// it was before blending existed.
-template <class Codec, class Depth, bool Blended>
-std::uint64_t rasterize_span(const TriangleSetup& t, const RasterState& state, const RasterTarget& target,
-                             std::int32_t py, std::int32_t x0, std::int32_t x1) {
-  const std::int64_t row_y = std::int64_t(py) * subpixel_one + subpixel_one / 2;
-  const std::int64_t start_x = std::int64_t(x0) * subpixel_one + subpixel_one / 2;
-  std::int64_t e1 = t.edge[1].at(start_x, row_y);
-  std::int64_t e2 = t.edge[2].at(start_x, row_y);
-  const std::int64_t step1 = t.edge[1].a * subpixel_one;
-  const std::int64_t step2 = t.edge[2].a * subpixel_one;
+// One span, compiled per pixel format (Codec), depth format (Depth), depth test
+// (Mode) and whether the draw blends or tests alpha (fragment.h's blends()):
+// the innermost loop of the renderer, with no per-pixel switch on any of them.
+// An opaque draw tests depth before any colour work, so a hidden pixel costs a
+// depth step and compare; only a visible one computes its weights and varyings.
+template <class Codec, class Depth, DepthMode Mode, bool Blended>
+[[gnu::always_inline]] inline std::uint64_t rasterize_span(const TriangleSetup& t, const TriangleInterpolants& ip,
+                                                           const RasterState& state, const RasterTarget& target,
+                                                           std::int32_t py, std::int32_t x0, std::int32_t x1,
+                                                           std::int64_t varyings[max_varyings],
+                                                           const RepeatPow2Nearest* fast_texels) {
+  SpanCursor at = SpanCursor::at_centre(t, ip, std::int64_t(x0) * subpixel_one + subpixel_one / 2,
+                                        std::int64_t(py) * subpixel_one + subpixel_one / 2);
   const std::int32_t sy = py - target.origin_y;
   std::uint8_t* color = target.color + std::int64_t(sy) * target.color_stride +
                         std::int64_t(x0 - target.origin_x) * Codec::bytes;
-  Depth* depth = target.depth && state.depth_test
+  // less_write always has a depth buffer (rasterize_modes), so its pointer is
+  // set and steps unconditionally.
+  constexpr bool has_depth = Mode == DepthMode::less_write;
+  Depth* depth = has_depth || (target.depth && state.depth_test)
                      ? reinterpret_cast<Depth*>(target.depth + std::int64_t(sy) * target.depth_stride) +
                            (x0 - target.origin_x)
                      : nullptr;
   std::uint64_t written = 0;
-  for (std::int32_t px = x0; px <= x1; ++px, e1 += step1, e2 += step2, color += Codec::bytes) {
-    const Weights w = barycentrics(t, e1, e2);
+  for (std::int32_t px = x0; px <= x1; ++px, at.step(ip), color += Codec::bytes, depth += has_depth || depth ? 1 : 0) {
+    constexpr bool may_light = Mode == DepthMode::general;
     if constexpr (Blended) {
-      const std::uint32_t z = depth ? interpolate_depth(t, w) : 0;
-      written += write_blended_fragment<Codec>(state, target, px, py, color, depth, z, [&] { return shade(t, state, w); });
-      if (depth) ++depth;
-      continue;
+      const std::uint32_t z = depth ? at.depth() : 0;
+      written += write_blended_fragment<Codec>(state, target, px, py, color, depth, z, [&] {
+        return shade<may_light>(ip, state, at, varyings, fast_texels);
+      });
+    } else {
+      if (!depth_passes<Mode>(state, depth, at)) continue;
+      Rgba8 c = shade<may_light>(ip, state, at, varyings, fast_texels);
+      if constexpr (Codec::bytes == 2) {
+        if (target.dither) c = pixel_codec::dither_565(c, px, py);  // only 565 targets dither
+      }
+      Codec::encode(c, color);
+      ++written;
     }
-    if (depth) {
-      const bool pass = depth_pass(state, depth, interpolate_depth(t, w));
-      ++depth;
-      if (!pass) continue;
-    }
-    Rgba8 c = shade(t, state, w);
-    if (target.dither) c = pixel_codec::dither_565(c, px, py);
-    Codec::encode(c, color);
-    ++written;
   }
   return written;
 }
 
-template <class Codec, class Depth, bool Blended>
-std::uint64_t rasterize_rows(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
-  const Rect& b = target.bounds;
-  const std::int32_t y0 = std::max(t.min_y, b.y);
-  const std::int32_t y1 = std::min(t.max_y, b.y + b.height - 1);
+template <class Codec, class Depth, DepthMode Mode, bool Blended>
+[[gnu::flatten]] std::uint64_t rasterize_rows(const TriangleSetup& t, const TriangleInterpolants& ip,
+                                              const RasterState& state, const RasterTarget& target,
+                                              const RepeatPow2Nearest* fast_texels) {
+  RowWalker rows(t, target.bounds);
+  std::int64_t varyings[max_varyings];
+  start_varyings(ip, varyings);
   std::uint64_t written = 0;
-  for (std::int32_t py = y0; py <= y1; ++py) {
-    const std::int64_t row_y = std::int64_t(py) * subpixel_one + subpixel_one / 2;
-    std::int32_t x0 = std::max(t.min_x, b.x);
-    std::int32_t x1 = std::min(t.max_x, b.x + b.width - 1);
-    for (const EdgeFunction& e : t.edge) clip_span_to_edge(e, row_y, x0, x1);
-    if (x0 <= x1) written += rasterize_span<Codec, Depth, Blended>(t, state, target, py, x0, x1);
+  for (std::int32_t py = rows.first_row(); py <= rows.last_row(); ++py) {
+    std::int32_t x0 = 0, x1 = 0;
+    rows.next_span(t, py, x0, x1);
+    if (x0 <= x1)
+      written += rasterize_span<Codec, Depth, Mode, Blended>(t, ip, state, target, py, x0, x1, varyings, fast_texels);
   }
   return written;
 }
 
-template <bool Blended>
-std::uint64_t rasterize_formats(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
+template <class Codec, class Depth>
+std::uint64_t rasterize_modes(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
+                              const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
+  if (blends(state)) return rasterize_rows<Codec, Depth, DepthMode::general, true>(t, ip, state, target, fast_texels);
+  const bool less_write = target.depth && state.depth_test && state.depth_write &&
+                          state.depth_compare == CompareFunc::less && !state.lighting;
+  return less_write ? rasterize_rows<Codec, Depth, DepthMode::less_write, false>(t, ip, state, target, fast_texels)
+                    : rasterize_rows<Codec, Depth, DepthMode::general, false>(t, ip, state, target, fast_texels);
+}
+
+std::uint64_t rasterize_formats(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
+                                const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
   return pixel_codec::with_pixel_codec(target.format, [&](auto codec) {
     using Codec = decltype(codec);
-    return target.depth_format == DepthFormat::d16 ? rasterize_rows<Codec, std::uint16_t, Blended>(t, state, target)
-                                                   : rasterize_rows<Codec, std::uint32_t, Blended>(t, state, target);
+    return target.depth_format == DepthFormat::d16
+               ? rasterize_modes<Codec, std::uint16_t>(t, ip, state, target, fast_texels)
+               : rasterize_modes<Codec, std::uint32_t>(t, ip, state, target, fast_texels);
   });
 }
 
@@ -147,7 +282,13 @@ std::uint64_t rasterize_formats(const TriangleSetup& t, const RasterState& state
 std::uint64_t rasterize_triangle(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
   RasterState s = state;
   if (s.texture && !s.texture->nearest_only) s.texture_lod = triangle_lod(*s.texture, t);
-  return blends(s) ? rasterize_formats<true>(t, s, target) : rasterize_formats<false>(t, s, target);
+  if (s.lighting) s.lighting_back = shows_back(*s.lighting, t.front_facing);
+  const TriangleInterpolants ip = setup_interpolants(t, varying_groups(s));
+  if (s.texture && RepeatPow2Nearest::applies(*s.texture)) {
+    const RepeatPow2Nearest fast_texels(*s.texture);
+    return rasterize_formats(t, ip, s, target, &fast_texels);
+  }
+  return rasterize_formats(t, ip, s, target, nullptr);
 }
 
 }  // namespace facet::soft

@@ -87,6 +87,31 @@ inline Rgba8 sample_nearest(const SoftTexture& t, std::int64_t u, std::int64_t v
   return sample_nearest(t, t.levels[0], u, v);
 }
 
+// The nearest sampler's fast path, chosen once per draw instead of switching on
+// the wrap modes per texel: an RGBA8 texture sampled nearest on level 0 with
+// both axes repeating and power-of-two sizes, where i mod size is i & (size - 1)
+// (two's complement, so negative texcoords wrap as positive_mod does). It gives
+// exactly sample_nearest's texel.
+struct RepeatPow2Nearest {
+  const Rgba8* texels = nullptr;  // level 0
+  std::int64_t width = 1, height = 1;
+
+  static bool applies(const SoftTexture& t) {
+    const auto pow2 = [](std::uint32_t n) { return n != 0 && (n & (n - 1)) == 0; };
+    return t.nearest_only && t.format == TextureFormat::rgba8 && t.wrap_s == TextureWrapMode::repeat &&
+           t.wrap_t == TextureWrapMode::repeat && pow2(t.levels[0].width) && pow2(t.levels[0].height);
+  }
+  explicit RepeatPow2Nearest(const SoftTexture& t)
+      : texels(t.rgba8.data() + t.levels[0].offset), width(t.levels[0].width), height(t.levels[0].height) {}
+
+  // u, v in 16.16 texture units.
+  Rgba8 operator()(std::int64_t u, std::int64_t v) const {
+    const std::int64_t x = ((u * width) >> varying_frac_bits) & (width - 1);
+    const std::int64_t y = ((v * height) >> varying_frac_bits) & (height - 1);
+    return texels[y * width + x];
+  }
+};
+
 // One channel of four taps weighed by 8-bit fractions fx, fy.
 inline std::uint8_t bilinear_channel(std::uint32_t c00, std::uint32_t c10, std::uint32_t c01, std::uint32_t c11,
                                      std::uint32_t fx, std::uint32_t fy) {

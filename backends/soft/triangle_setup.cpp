@@ -1,6 +1,7 @@
 #include "backends/soft/triangle_setup.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace facet::soft {
 namespace {
@@ -28,11 +29,10 @@ std::int32_t last_pixel_at_or_before(std::int64_t hi) {
 
 }  // namespace
 
-bool setup_triangle(const SnappedVertex& v0, const SnappedVertex& v1, const SnappedVertex& v2, CullMode cull,
-                    TriangleSetup& out) {
-  const ScreenVertex& s0 = v0.screen;
-  const ScreenVertex& s1 = v1.screen;
-  const ScreenVertex& s2 = v2.screen;
+bool setup_triangle(CullMode cull, TriangleSetup& t) {
+  const ScreenVertex& s0 = t.v[0].screen;
+  const ScreenVertex& s1 = t.v[1].screen;
+  const ScreenVertex& s2 = t.v[2].screen;
   const std::int64_t area2 =
       (std::int64_t(s1.x) - s0.x) * (std::int64_t(s2.y) - s0.y) - (std::int64_t(s2.x) - s0.x) * (std::int64_t(s1.y) - s0.y);
   if (area2 == 0) return false;
@@ -41,22 +41,30 @@ bool setup_triangle(const SnappedVertex& v0, const SnappedVertex& v1, const Snap
   if ((cull == CullMode::back && !front) || (cull == CullMode::front && front)) return false;
 
   // From here on every triangle has a positive area: edge functions are positive inside.
-  const bool swap = area2 < 0;
-  out.v[0] = v0;
-  out.v[1] = swap ? v2 : v1;
-  out.v[2] = swap ? v1 : v2;
-  out.area2 = swap ? -area2 : area2;
-  for (int i = 0; i < 3; ++i) out.edge[i] = make_edge(out.v[(i + 1) % 3].screen, out.v[(i + 2) % 3].screen);
-  out.inv_area = (std::uint64_t(1) << (barycentric_bits + 32)) / std::uint64_t(out.area2);
-  out.perspective = !(v0.q == v1.q && v1.q == v2.q);
+  if (area2 < 0) std::swap(t.v[1], t.v[2]);
+  t.area2 = area2 < 0 ? -area2 : area2;
+  // Edge i joins v[i + 1] and v[i + 2] (mod 3).
+  t.edge[0] = make_edge(s1, s2);
+  t.edge[1] = make_edge(s2, s0);
+  t.edge[2] = make_edge(s0, s1);
+  t.inv_area = (std::uint64_t(1) << (barycentric_bits + 32)) / std::uint64_t(t.area2);
+  t.front_facing = front;
 
   const std::int32_t xs[3] = {s0.x, s1.x, s2.x};
   const std::int32_t ys[3] = {s0.y, s1.y, s2.y};
-  out.min_x = first_pixel_at_or_after(*std::min_element(xs, xs + 3));
-  out.max_x = last_pixel_at_or_before(*std::max_element(xs, xs + 3));
-  out.min_y = first_pixel_at_or_after(*std::min_element(ys, ys + 3));
-  out.max_y = last_pixel_at_or_before(*std::max_element(ys, ys + 3));
-  return out.min_x <= out.max_x && out.min_y <= out.max_y;
+  t.min_x = first_pixel_at_or_after(*std::min_element(xs, xs + 3));
+  t.max_x = last_pixel_at_or_before(*std::max_element(xs, xs + 3));
+  t.min_y = first_pixel_at_or_after(*std::min_element(ys, ys + 3));
+  t.max_y = last_pixel_at_or_before(*std::max_element(ys, ys + 3));
+  return t.min_x <= t.max_x && t.min_y <= t.max_y;
+}
+
+bool setup_triangle(const SnappedVertex& v0, const SnappedVertex& v1, const SnappedVertex& v2, CullMode cull,
+                    TriangleSetup& out) {
+  out.v[0] = v0;
+  out.v[1] = v1;
+  out.v[2] = v2;
+  return setup_triangle(cull, out);
 }
 
 }  // namespace facet::soft

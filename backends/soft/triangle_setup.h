@@ -36,12 +36,17 @@ struct TriangleSetup {
   std::int64_t area2 = 0;
   std::uint64_t inv_area = 0;  // 2^(28 + 32) / area2, so b_i = (E_i * inv_area) >> 32
   std::int32_t min_x = 0, max_x = 0, min_y = 0, max_y = 0;  // covered pixel bounds (inclusive), unclipped
-  bool perspective = false;  // false when every q is equal: barycentrics need no correction
+  bool front_facing = true;  // counter-clockwise in NDC, as drawn (before any mirror swap of the cull side)
 };
 
 // Sets up v0 v1 v2. Returns false when the triangle is degenerate (zero area),
 // culled, or covers no pixel centre.
 bool setup_triangle(const SnappedVertex& v0, const SnappedVertex& v1, const SnappedVertex& v2, CullMode cull,
                     TriangleSetup& out);
+
+// The same for the vertices already in t.v, set up in place (v[1] and v[2]
+// exchanged where the area is negative): a caller that snaps straight into t
+// copies no vertex.
+bool setup_triangle(CullMode cull, TriangleSetup& t);
 
 }  // namespace facet::soft

@@ -1,8 +1,11 @@
 #include "backends/soft/vertex_stage.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/matrix.hpp>
+
+#include "backends/soft/pixel_lighting.h"
 
 namespace facet::soft {
 namespace {
@@ -31,21 +34,71 @@ LocalLight local_light(const LightDesc& l, const glm::mat4& view) {
   return out;
 }
 
-// Ambient plus every directional light on a unit view-space normal n.
-rvec3 directional_intensity(const FrameLights& lights, const rvec3& n) {
-  rvec3 intensity = lights.ambient;
-  for (std::uint32_t i = 0; i < lights.directional_count; ++i) {
-    const real lambert = std::max(dot(n, lights.direction[i]), real(0));
-    intensity = intensity + lights.color[i] * lambert;
-  }
-  return intensity;
+rvec3 unit_or_zero_real(const rvec3& v) {
+  const real len = length(v);
+  return len > real(0) ? v / len : rvec3(real(0));
 }
 
-// The lit colour: c times the clamped light, then emissive on top (glTF adds it
-// to the lit result), clamped again. With emissive zero this is c x light exactly.
-rvec4 finish(const DrawTransform& t, const rvec4& c, const rvec3& intensity) {
-  return rvec4(clamp01(c.x * clamp01(intensity.x) + t.emissive.x), clamp01(c.y * clamp01(intensity.y) + t.emissive.y),
-               clamp01(c.z * clamp01(intensity.z) + t.emissive.z), c.w);
+// The light a surface receives: diffuse (times its colour) and the highlight.
+struct Received {
+  rvec3 diffuse;
+  rvec3 specular = rvec3(real(0));
+};
+
+// Ambient plus every directional light on a unit view-space normal n, seen from
+// unit direction v (used only with a highlight).
+Received directional_light(const DrawTransform& t, const FrameLights& lights, const rvec3& n, const rvec3& v) {
+  Received r{lights.ambient};
+  for (std::uint32_t i = 0; i < lights.directional_count; ++i) {
+    const real lambert = std::max(dot(n, lights.direction[i]), real(0));
+    r.diffuse = r.diffuse + lights.color[i] * lambert;
+    if (t.has_specular && lambert > real(0))
+      r.specular = r.specular + lights.color[i] * specular_factor(t, n, lights.direction[i], v);
+  }
+  return r;
+}
+
+// The colour of a point or spot light reaching a point at distance d (at least
+// min_light_distance) in direction l from it, times factor (Lambert or highlight):
+// the range window and the cone scale the factor in that order, and colour / d / d
+// comes last (vertex_stage.h).
+rvec3 reaching(const LocalLight& light, real d, const rvec3& l, real factor) {
+  const rvec3 none(real(0));
+  if (light.windowed) {
+    const real r = d / light.range;
+    if (r >= real(1)) return none;
+    const real r2 = r * r;
+    factor = factor * (real(1) - r2 * r2);
+  }
+  if (light.spot) {
+    const real cone = clamp01((dot(light.toward, l) - light.cone_outer) * light.cone_scale);
+    factor = factor * (cone * cone);
+  }
+  if (!(factor > real(0))) return none;
+  return light.color / d / d * factor;
+}
+
+// The highlight of one point or spot light: its colour reaching p (falloff, window
+// and cone, as local_light_color), times the power; none where n.l <= 0.
+rvec3 local_highlight(const DrawTransform& t, const LocalLight& light, const rvec3& p, const rvec3& n, const rvec3& v) {
+  const rvec3 none(real(0));
+  const rvec3 to_light = light.position - p;
+  const real distance = length(to_light);
+  if (!(distance > real(0))) return none;
+  const rvec3 l = to_light / distance;
+  if (!(dot(n, l) > real(0))) return none;
+  const real d = std::max(distance, real(min_light_distance));
+  return reaching(light, d, l, specular_factor(t, n, l, v));
+}
+
+// The lit colour: c times the clamped light, the highlight and emissive on top
+// (glTF adds emission to the lit result), clamped again. With no highlight and
+// emissive zero this is c x light exactly.
+rvec4 finish(const DrawTransform& t, const rvec4& c, const Received& r) {
+  const rvec3 i = r.diffuse;
+  rvec3 lit(c.x * clamp01(i.x) + t.emissive.x, c.y * clamp01(i.y) + t.emissive.y, c.z * clamp01(i.z) + t.emissive.z);
+  if (t.has_specular) lit = lit + t.specular * r.specular;
+  return rvec4(clamp01(lit.x), clamp01(lit.y), clamp01(lit.z), c.w);
 }
 
 }  // namespace
@@ -79,6 +132,9 @@ DrawTransform prepare_draw(const CameraDesc& camera, const glm::mat4& model, con
   t.base_color = to_real(material.base_color);
   t.lit = !material.unlit;
   t.emissive = t.lit ? to_real(material.emissive) : rvec3(real(0));
+  t.specular = t.lit ? to_real(glm::clamp(material.specular, glm::vec3(0.0f), glm::vec3(1.0f))) : rvec3(real(0));
+  t.shininess = shininess_8_8(material.shininess);
+  t.has_specular = t.specular.x > real(0) || t.specular.y > real(0) || t.specular.z > real(0);
   return t;
 }
 
@@ -95,20 +151,13 @@ rvec3 local_light_color(const LocalLight& light, const rvec3& p, const rvec3& n)
   const real distance = length(to_light);
   if (!(distance > real(0))) return none;  // at the light: no direction to light from
   const rvec3 l = to_light / distance;
-  real factor = std::max(dot(n, l), real(0));
   const real d = std::max(distance, real(min_light_distance));
-  if (light.windowed) {
-    const real r = d / light.range;
-    if (r >= real(1)) return none;
-    const real r2 = r * r;
-    factor = factor * (real(1) - r2 * r2);
-  }
-  if (light.spot) {
-    const real cone = clamp01((dot(light.toward, l) - light.cone_outer) * light.cone_scale);
-    factor = factor * (cone * cone);
-  }
-  if (!(factor > real(0))) return none;
-  return light.color / d / d * factor;
+  return reaching(light, d, l, std::max(dot(n, l), real(0)));
+}
+
+real specular_factor(const DrawTransform& t, const rvec3& n, const rvec3& l, const rvec3& v) {
+  const rvec3 h = unit_or_zero_real(l + v);
+  return from_q16(specular_power(to_q16(dot(n, h)), t.shininess));
 }
 
 rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3& position, const rvec3& normal,
@@ -116,26 +165,52 @@ rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3
   const rvec4 c = unlit_color(t, color);
   if (!t.lit) return c;
   const rvec3 n = normalize(t.normal_to_view * normal);
-  rvec3 intensity = directional_intensity(lights, n);
-  if (lights.local_count > 0) {
-    const rvec3 p(t.model_view * rvec4(position.x, position.y, position.z, real(1)));
-    for (std::uint32_t i = 0; i < lights.local_count; ++i) intensity = intensity + local_light_color(lights.local[i], p, n);
+  const bool needs_position = lights.local_count > 0 || t.has_specular;
+  const rvec3 p = needs_position ? rvec3(t.model_view * rvec4(position.x, position.y, position.z, real(1)))
+                                 : rvec3(real(0));
+  const rvec3 v = t.has_specular ? unit_or_zero_real(-p) : rvec3(real(0));
+  Received r = directional_light(t, lights, n, v);
+  for (std::uint32_t i = 0; i < lights.local_count; ++i) {
+    r.diffuse = r.diffuse + local_light_color(lights.local[i], p, n);
+    if (t.has_specular) r.specular = r.specular + local_highlight(t, lights.local[i], p, n, v);
   }
-  return finish(t, c, intensity);
+  return finish(t, c, r);
 }
 
-void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights, bool flat,
-                        ClipVertex* out) {
+namespace {
+
+// Phong's varyings: the unit view-space normal and the view-space position.
+void store_surface(const DrawTransform& t, const rvec3& p, const rvec3& normal, ClipVertex& o) {
+  const rvec3 n = unit_or_zero_real(t.normal_to_view * normal);
+  const rvec4 q = t.model_view * rvec4(p.x, p.y, p.z, real(1));
+  o.varyings[varying_nx] = n.x;
+  o.varyings[varying_ny] = n.y;
+  o.varyings[varying_nz] = n.z;
+  o.varyings[varying_px] = q.x;
+  o.varyings[varying_py] = q.y;
+  o.varyings[varying_pz] = q.z;
+}
+
+}  // namespace
+
+void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights,
+                        VertexLighting lighting, ClipVertex* out, rvec4* back_colors) {
   const rvec4 white(real(1), real(1), real(1), real(1));
-  const bool has_normals = !mesh.normals.empty();
+  const bool lit = t.lit && !mesh.normals.empty();
   for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
     ClipVertex& o = out[v];
     const rvec3& p = mesh.positions[v];
     o.position = t.model_view_projection * rvec4(p.x, p.y, p.z, real(1));
     const rvec4 base = mesh.colors.empty() ? white : mesh.colors[v];
-    // Flat shading lights each face later, from its face normal.
+    // Flat shading lights each face later, from its face normal; Phong each pixel.
     rvec4 c = base;
-    if (!flat) c = (t.lit && has_normals) ? light_color(t, lights, p, mesh.normals[v], base) : unlit_color(t, base);
+    if (lighting == VertexLighting::per_pixel) {
+      c = unlit_color(t, base);
+      store_surface(t, p, mesh.normals[v], o);
+    } else if (lighting == VertexLighting::per_vertex) {
+      c = lit ? light_color(t, lights, p, mesh.normals[v], base) : unlit_color(t, base);
+      if (back_colors) back_colors[v] = lit ? light_color(t, lights, p, -mesh.normals[v], base) : c;
+    }
     o.varyings[varying_r] = c.x;
     o.varyings[varying_g] = c.y;
     o.varyings[varying_b] = c.z;

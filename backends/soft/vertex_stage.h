@@ -2,7 +2,13 @@
 // object -> clip space through one model-view-projection matrix, and vertex
 // lighting in view space: ambient, Lambert-lit directional lights, and point and
 // spot lights with glTF KHR_lights_punctual's falloff, summed and clamped to
-// [0, 1] (book 4.4 on several lights), then the material's emissive added.
+// [0, 1] (book 4.4 on several lights), then the material's Blinn-Phong specular
+// and emissive added: c x clamp(diffuse) + specular x sum(light x (n.h)^s) +
+// emissive, clamped. The highlight is part of the one vertex colour (GL's
+// single-colour model), so a texture modulates it too. h is the half vector of
+// the light and the viewer, who sits at the view-space origin; a light with
+// n.l <= 0 gives no highlight. The power comes from specular_power.h's integer
+// tables in both builds, the same function the per-pixel stage uses.
 //
 // Point and spot lights in facet::real (Q16.16 in fixed-point builds: range
 // +-32767, step 1.5e-5). The falloff colour / d^2 is computed per channel as
@@ -27,6 +33,7 @@
 
 #include "backends/soft/raster_types.h"
 #include "backends/soft/soft_mesh.h"
+#include "backends/soft/specular_power.h"
 #include "runtime/render/backend.h"
 
 namespace facet::soft {
@@ -67,6 +74,9 @@ struct DrawTransform {
   rmat3 normal_to_view;  // inverse transpose of the model-view's upper 3x3
   rvec4 base_color;
   rvec3 emissive;        // added after lighting; unlit materials have none
+  rvec3 specular;        // Blinn-Phong highlight colour; unlit materials have none
+  std::uint32_t shininess = 256;  // 8.8 (specular_power.h)
+  bool has_specular = false;      // specular is not zero: the highlight is computed
   bool lit = true;
 };
 
@@ -82,10 +92,22 @@ rvec3 local_light_color(const LocalLight& light, const rvec3& p, const rvec3& n)
 rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3& position, const rvec3& normal,
                   const rvec4& color);
 
+// (n.h)^shininess for unit n, l (towards the light) and v (towards the viewer);
+// 0 where l + v is zero.
+real specular_factor(const DrawTransform& t, const rvec3& n, const rvec3& l, const rvec3& v);
+
+// Where a vertex's colour is lit.
+enum class VertexLighting : std::uint8_t {
+  per_vertex,  // Gouraud: the lit colour (and, for two-sided lighting, the back colour)
+  per_face,    // flat: the unlit colour; the face is lit later
+  per_pixel,   // Phong: the unlit colour, the unit view-space normal and the view-space position
+};
+
 // Transforms and lights every vertex of the mesh into out (vertex_count entries).
-// With flat set, varyings keep the unlit vertex colour: the face is lit later. A
-// lit Gouraud draw needs normals: the backend draws meshes without them flat.
-void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights, bool flat,
-                        ClipVertex* out);
+// A lit Gouraud or Phong draw needs normals: the backend draws meshes without
+// them flat. back_colors (per_vertex only, may be null): the colour each vertex
+// has on the back of a face, lit with the normal reversed (two-sided lighting).
+void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights,
+                        VertexLighting lighting, ClipVertex* out, rvec4* back_colors = nullptr);
 
 }  // namespace facet::soft

@@ -63,6 +63,12 @@ enum class MipmapFilter : std::uint8_t {
   linear,    // between the two nearest levels (with min_filter linear: trilinear)
 };
 
+// What a texture's stored values mean (docs/MATERIALS.md, "Colour pipeline").
+enum class TextureColorSpace : std::uint8_t {
+  srgb = 0,  // sRGB-encoded colour (glTF's base colour textures): filtered as stored, then decoded to linear
+  linear,    // linear values, used as stored
+};
+
 struct TextureDesc {
   const void* pixels = nullptr;  // rows top to bottom; texcoord (0,0) is the first texel
   std::uint32_t width = 0, height = 0;
@@ -72,6 +78,7 @@ struct TextureDesc {
   TextureFilter mag_filter = TextureFilter::nearest;
   TextureFilter min_filter = TextureFilter::nearest;
   MipmapFilter mipmap_filter = MipmapFilter::none;  // not none: the backend builds the mipmaps at creation
+  TextureColorSpace color_space = TextureColorSpace::srgb;
   const char* label = nullptr;
 };
 
@@ -80,6 +87,7 @@ enum class CompareFunc : std::uint8_t { less = 0, lequal, equal, gequal, greater
 enum class Shading : std::uint8_t {
   gouraud = 0,  // colour computed per vertex, interpolated per pixel
   flat,         // one colour per triangle, lit with the face normal
+  phong,        // lit per pixel from the interpolated normal and position (soft: pixel_lighting.h)
 };
 
 // How a fragment's colour meets the target's (straight alpha, on stored values).
@@ -107,6 +115,16 @@ struct MaterialDesc {
   bool depth_write = true;
   TextureHandle base_color_texture;  // optional
   const char* label = nullptr;
+  // Blinn-Phong specular (book 4.4): per light, specular x (n.h)^shininess, h the
+  // half vector between the light and the viewer (at the view-space origin); none
+  // where n.l <= 0 and none from ambient light. GL's single-colour model: it is
+  // added to the lit colour before the texture modulates it. Specular 0 is no
+  // highlight at all. Specular is clamped to [0, 1], shininess to [1, 2048].
+  glm::vec3 specular = {0, 0, 0};  // linear rgb
+  float shininess = 32.0f;
+  // glTF doubleSided: a back face is lit with its normal reversed. Off, back faces
+  // (drawn when cull allows) are lit as the front.
+  bool two_sided_lighting = false;
 };
 
 // ---- frames ---------------------------------------------------------------
@@ -144,10 +162,19 @@ struct ClearDesc {
   bool depth = true;
 };
 
+// Shading chosen for the whole frame, over each material's: flat materials stay
+// flat, unlit ones unlit.
+enum class ShadingOverride : std::uint8_t {
+  none = 0,  // each material's shading
+  gouraud,   // every lit non-flat material per vertex
+  phong,     // every lit non-flat material per pixel
+};
+
 struct FrameDesc {
   ClearDesc clear;
   CameraDesc camera;
   LightSet lights;
+  ShadingOverride shading_override = ShadingOverride::none;
 };
 
 struct DrawDesc {

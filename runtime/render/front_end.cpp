@@ -1,6 +1,7 @@
 #include "runtime/render/front_end.h"
 
 #include <algorithm>
+#include <glm/common.hpp>
 #include <glm/matrix.hpp>
 #include <string>
 
@@ -16,12 +17,33 @@ Error upload_error(const std::string& what, const Error& error) {
   return make_error(error.code, what + ": " + error.message);
 }
 
+// glTF metallic-roughness as the backends' Blinn-Phong model. facet has no
+// environment light, so the PBR split (diffuse = base x (1 - metallic)) would
+// paint every metal, glTF's default with metallicFactor 1, black but for a
+// highlight; the diffuse colour stays the base colour instead. The highlight
+// takes PBR's reflectance at normal incidence, F0 = mix(0.04, base, metallic),
+// scaled by (1 - roughness)^2 so that rough surfaces (the default roughness 1
+// included) get none and do not turn chalky; its sharpness follows the usual
+// Blinn-Phong match of a microfacet lobe, shininess = 2 / alpha^2 - 2 with
+// alpha = roughness^2, which the backend clamps to [1, 2048] (roughness below
+// about 0.18 is as sharp as 2048).
+void map_metallic_roughness(const SceneMaterial& material, MaterialDesc& desc) {
+  const float metallic = std::clamp(material.metallic, 0.0f, 1.0f);
+  const float roughness = std::clamp(material.roughness, 0.0f, 1.0f);
+  const float smooth = (1.0f - roughness) * (1.0f - roughness);
+  desc.specular = glm::mix(glm::vec3(0.04f), glm::vec3(material.base_color), metallic) * smooth;
+  const float alpha = roughness * roughness;
+  desc.shininess = alpha > 0.0f ? 2.0f / (alpha * alpha) - 2.0f : 2048.0f;
+}
+
 MaterialDesc material_desc(const SceneMaterial& material, TextureHandle base_color_texture) {
   MaterialDesc desc;
   desc.base_color = material.base_color;
   desc.unlit = material.unlit;
   desc.emissive = material.emissive;
+  map_metallic_roughness(material, desc);
   desc.cull = material.double_sided ? CullMode::none : CullMode::back;
+  desc.two_sided_lighting = material.double_sided;  // glTF: back faces lit with the normal reversed
   desc.depth_write = material.alpha_mode != AlphaMode::blend;  // blended surfaces do not hide what follows
   // glTF 3.9.4: MASK keeps a fragment when its alpha >= alphaCutoff, BLEND composes
   // it over what is behind ("over", straight alpha).
@@ -61,8 +83,9 @@ Status RenderFrontEnd::upload(const Scene& scene, std::uint32_t scene_index) {
   return {};
 }
 
-// One backend texture per scene texture, not per image: the wrap modes belong to
-// the texture's sampler, and two textures may share an image with different ones.
+// One backend texture per scene texture, not per image: the wrap modes and
+// filters belong to the texture's sampler, and two textures may share an image
+// with different ones. Scene textures are base colour textures: sRGB.
 Status RenderFrontEnd::upload_textures(const Scene& scene) {
   textures_.reserve(scene.textures.size());
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
@@ -73,10 +96,12 @@ Status RenderFrontEnd::upload_textures(const Scene& scene) {
     desc.width = image.width;
     desc.height = image.height;
     desc.format = image.format;
-    if (texture.sampler != scene_no_index) {
-      desc.wrap_s = scene.samplers[texture.sampler].wrap_s;
-      desc.wrap_t = scene.samplers[texture.sampler].wrap_t;
-    }
+    const SceneSampler sampler = texture.sampler != scene_no_index ? scene.samplers[texture.sampler] : SceneSampler{};
+    desc.wrap_s = sampler.wrap_s;
+    desc.wrap_t = sampler.wrap_t;
+    desc.mag_filter = sampler.mag_filter;
+    desc.min_filter = sampler.min_filter;
+    desc.mipmap_filter = sampler.mipmap_filter;
     desc.label = label_or_null(image.name);
     Result<TextureHandle> handle = backend_.create_texture(desc);
     if (!handle) return upload_error("texture " + std::to_string(i), handle.error());

@@ -78,6 +78,7 @@ Status validate_texture_desc(const TextureDesc& desc) {
   if (!known_filter(desc.mag_filter)) return unknown(what, "mag_filter", unsigned(desc.mag_filter));
   if (!known_filter(desc.min_filter)) return unknown(what, "min_filter", unsigned(desc.min_filter));
   if (!known_mipmap_filter(desc.mipmap_filter)) return unknown(what, "mipmap_filter", unsigned(desc.mipmap_filter));
+  if (desc.color_space > TextureColorSpace::linear) return unknown(what, "color_space", unsigned(desc.color_space));
   return {};
 }
 

@@ -44,12 +44,14 @@ struct SceneImage {
 
 inline std::uint32_t texel_bytes(TextureFormat format) { return format == TextureFormat::rgb565 ? 2 : 4; }
 
-// glTF's sampler (the enums are the backend contract's, runtime/render/backend.h).
-// The front end passes the wrap modes on; the filters wait for the material model.
+// glTF's sampler (the enums are the backend contract's, runtime/render/backend.h),
+// passed on to the backend whole. glTF leaves undefined filters to the renderer:
+// facet's choice is these defaults, bilinear magnification and trilinear
+// minification (mipmaps built by the backend), also for a texture with no sampler.
 struct SceneSampler {
   TextureFilter mag_filter = TextureFilter::linear;
   TextureFilter min_filter = TextureFilter::linear;
-  MipmapFilter mipmap_filter = MipmapFilter::none;
+  MipmapFilter mipmap_filter = MipmapFilter::linear;
   TextureWrapMode wrap_s = TextureWrapMode::repeat;
   TextureWrapMode wrap_t = TextureWrapMode::repeat;
 };
@@ -72,6 +74,10 @@ struct SceneMaterial {
   bool double_sided = false;
   bool unlit = false;  // KHR_materials_unlit
   glm::vec3 emissive = {0, 0, 0};  // linear (glTF emissiveFactor); KHR_materials_emissive_strength is not read
+  // glTF pbrMetallicRoughness factors, in [0, 1]; the front end maps them to a
+  // Blinn-Phong highlight (front_end.cpp). Their texture is not sampled.
+  float metallic = 1.0f;
+  float roughness = 1.0f;
 };
 
 // ---- meshes -----------------------------------------------------------------

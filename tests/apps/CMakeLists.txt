@@ -76,6 +76,10 @@ if(TARGET facet-render)
     STDOUT "gltf TEXT.*--camera UINT.*--background TEXT.*--scene N picks scene N.*headlight")
   facet_tool_test(facet_render.camera_without_file TOOL facet-render STATUS 2
     ARGS --scene cube --camera 0 --out ${out}/x.png STDERR "--camera and --background need a glTF file")
+  facet_tool_test(facet_render.bad_shading TOOL facet-render STATUS 2
+    ARGS ${out}/no-such-model.gltf --shading wobbly --out ${out}/x.png STDERR "--shading 'wobbly'")
+  facet_tool_test(facet_render.shading_without_file TOOL facet-render STATUS 2
+    ARGS --scene cube --shading phong --out ${out}/x.png STDERR "--shading needs a glTF file")
   facet_tool_test(facet_render.missing_file TOOL facet-render STATUS 3
     ARGS ${out}/no-such-model.gltf --out ${out}/x.png STDERR "no-such-model.gltf")
   if(corpus_found)
@@ -84,6 +88,8 @@ if(TARGET facet-render)
     set(cameras ${models}/Cameras/glTF/Cameras.gltf)
     facet_tool_test(facet_render.box_gltf TOOL facet-render STATUS 0
       ARGS ${box} --size 64x48 --out ${out}/box.png FILE ${out}/box.png)
+    facet_tool_test(facet_render.box_phong TOOL facet-render STATUS 0
+      ARGS ${box} --shading phong --size 64x48 --out ${out}/box_phong.png FILE ${out}/box_phong.png)
     facet_tool_test(facet_render.box_glb TOOL facet-render STATUS 0
       ARGS ${models}/Box/glTF-Binary/Box.glb --out ${out}/box_glb.png FILE ${out}/box_glb.png)
     facet_tool_test(facet_render.camera_perspective TOOL facet-render STATUS 0

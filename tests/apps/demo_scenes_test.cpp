@@ -86,7 +86,7 @@ TEST_F(DemoScenesTest, ARefusedTargetIsReported) {
 
 TEST_F(DemoScenesTest, TriangleCounts) {
   const std::pair<const char*, std::uint64_t> expected[] = {
-      {"cube", 12}, {"icosphere", 640}, {"triangles", 200}, {"sphere10k", 10000}, {"fixture_f", 8}, {"procedural", 12}};
+      {"cube", 12}, {"icosphere", 960}, {"triangles", 200}, {"sphere10k", 10000}, {"fixture_f", 8}, {"procedural", 12}};
   for (const auto& [name, triangles] : expected) {
     std::unique_ptr<DemoInstance> instance = load(name);
     ASSERT_NE(instance, nullptr);

@@ -44,6 +44,10 @@ const ModelCase model_cases[] = {
     {"two_sided_plane", "sample-assets/TwoSidedPlane/glTF/TwoSidedPlane.gltf", {}, {}},
     {"unlit", "sample-assets/UnlitTest/glTF-Binary/UnlitTest.glb", {}, {}},
     {"vertex_color", "sample-assets/VertexColorTest/glTF/VertexColorTest.gltf", {}, {}},
+    // glTF BLEND: alpha from the factor; from vertex colour times texture; from all three.
+    {"alpha_blend_factor", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_02.gltf", {}, {}},
+    {"alpha_blend_vertex_texture", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_03.gltf", {}, {}},
+    {"alpha_blend_all", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_06.gltf", {}, {}},
     // Its camera's aspect ratio is 5:3 (the peers' 800x480), which the image keeps.
     {"sphere10k_textured", "../bench/sphere10k-textured.gltf", {}, {}, 205, 123},
 };

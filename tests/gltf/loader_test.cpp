@@ -11,6 +11,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -839,6 +840,56 @@ TEST(GltfNormals, AnUnlitMaterialKeepsNoNormals) {
   EXPECT_EQ(d.vertex_count(), 5u);
   EXPECT_EQ(d.indices16, (std::vector<std::uint16_t>{0, 1, 2, 1, 2, 3, 0, 1, 4}));
   EXPECT_TRUE(loaded->scene.materials.at(0).unlit);
+}
+
+// ---- metallic-roughness ------------------------------------------------------------
+
+std::size_t count_containing(const std::vector<std::string>& lines, const std::string& part) {
+  return std::size_t(std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return contains(l, part); }));
+}
+
+TEST(GltfMaterials, MetallicRoughnessFactorsLoadAndUnsampledMapsAreWarnedOfOnce) {
+  GltfBuilder b = textured_triangle(json::object());
+  b.doc()["images"][0] = embedded_image(b, png_bytes(2, 2, [](int, int) { return Rgba8{255, 255, 255, 255}; }));
+  json& m = b.doc()["materials"][0];
+  m["name"] = "brass";
+  m["pbrMetallicRoughness"]["metallicFactor"] = 0.25;
+  m["pbrMetallicRoughness"]["roughnessFactor"] = 0.5;
+  m["normalTexture"] = {{"index", 0}};
+  m["occlusionTexture"] = {{"index", 0}};
+  const std::string text = b.text();
+  b.dump("metallic_roughness.gltf", text, Validity::valid);
+  Result<LoadedScene> loaded = load_text(text);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const SceneMaterial& brass = loaded->scene.materials.at(0);
+  EXPECT_EQ(brass.metallic, 0.25f);
+  EXPECT_EQ(brass.roughness, 0.5f);
+  const std::vector<std::string>& w = loaded->warnings;
+  EXPECT_EQ(count_containing(w, "'brass': normalTexture is not sampled"), 1u) << joined(w);
+  EXPECT_EQ(count_containing(w, "'brass': occlusionTexture is not sampled"), 1u) << joined(w);
+  EXPECT_EQ(count_containing(w, "/materials/0/normalTexture"), 1u) << joined(w);
+  EXPECT_EQ(count_containing(w, "emissiveTexture"), 0u) << joined(w);
+  EXPECT_EQ(count_containing(w, "metallicRoughnessTexture"), 0u) << joined(w);
+}
+
+TEST(GltfMaterials, FactorsDefaultToOneAndAreClampedIntoRange) {
+  GltfBuilder b = textured_triangle(json::object());
+  b.doc()["images"][0] = embedded_image(b, png_bytes(2, 2, [](int, int) { return Rgba8{255, 255, 255, 255}; }));
+  const std::string plain = b.text();
+  Result<LoadedScene> loaded = load_text(plain);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->scene.materials.at(0).metallic, 1.0f);
+  EXPECT_EQ(loaded->scene.materials.at(0).roughness, 1.0f);
+  EXPECT_EQ(count_containing(loaded->warnings, "not sampled"), 0u) << joined(loaded->warnings);
+  b.doc()["materials"][0]["pbrMetallicRoughness"]["roughnessFactor"] = 1.5;
+  b.doc()["materials"][0]["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 0}};
+  loaded = load_text(b.text());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->scene.materials.at(0).roughness, 1.0f);
+  EXPECT_EQ(count_containing(loaded->warnings, "roughnessFactor: outside [0, 1], clamped"), 1u)
+      << joined(loaded->warnings);
+  EXPECT_EQ(count_containing(loaded->warnings, "metallicRoughnessTexture is not sampled"), 1u)
+      << joined(loaded->warnings);
 }
 
 // ---- KHR_texture_transform ----------------------------------------------------------

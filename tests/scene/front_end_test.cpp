@@ -205,6 +205,40 @@ TEST_F(FrontEndTest, AlphaModesBecomeTheAlphaTestAndBlending) {
   EXPECT_FALSE(b->depth_write);
 }
 
+// front_end.cpp's mapping: diffuse stays the base colour, specular is
+// mix(0.04, base, metallic) x (1 - roughness)^2, shininess 2 / roughness^4 - 2.
+TEST_F(FrontEndTest, MetallicRoughnessBecomesABlinnPhongHighlight) {
+  Scene scene;
+  const std::uint32_t fallback = add_material(scene, AlphaMode::opaque);  // glTF defaults: metallic 1, roughness 1
+  const std::uint32_t metal = add_material(scene, AlphaMode::opaque);
+  const std::uint32_t plastic = add_material(scene, AlphaMode::opaque);
+  scene.materials[metal].base_color = {0.8f, 0.4f, 0.2f, 1};
+  scene.materials[metal].roughness = 0.5f;  // (1 - 0.5)^2 = 1/4; alpha^2 = 1/16: shininess 30
+  scene.materials[metal].double_sided = true;
+  scene.materials[plastic].base_color = {0.5f, 0.5f, 0.5f, 1};
+  scene.materials[plastic].metallic = 0.0f;
+  scene.materials[plastic].roughness = 0.0f;  // F0 0.04 in full, as sharp as the backend allows
+  scene.scenes.push_back({"", {add_node(scene, {0, 0, -5}, add_mesh(scene, {fallback}))}});
+  render(scene);
+  const MaterialDesc* f = backend.material_desc(front.material(fallback));
+  const MaterialDesc* m = backend.material_desc(front.material(metal));
+  const MaterialDesc* p = backend.material_desc(front.material(plastic));
+  ASSERT_TRUE(f && m && p);
+  EXPECT_EQ(f->specular, glm::vec3(0.0f)) << "rough by default: today's pictures";
+  EXPECT_EQ(f->base_color, glm::vec4(1.0f)) << "a metal is not darkened";
+  EXPECT_FALSE(f->two_sided_lighting);
+  EXPECT_EQ(m->base_color, glm::vec4(0.8f, 0.4f, 0.2f, 1.0f));
+  EXPECT_FLOAT_EQ(m->specular.r, 0.2f);
+  EXPECT_FLOAT_EQ(m->specular.g, 0.1f);
+  EXPECT_FLOAT_EQ(m->specular.b, 0.05f);
+  EXPECT_FLOAT_EQ(m->shininess, 30.0f);
+  EXPECT_TRUE(m->two_sided_lighting);
+  EXPECT_EQ(m->cull, CullMode::none);
+  EXPECT_FLOAT_EQ(p->specular.r, 0.04f);
+  EXPECT_FLOAT_EQ(p->specular.b, 0.04f);
+  EXPECT_GE(p->shininess, 2048.0f);
+}
+
 TEST_F(FrontEndTest, MaterialsAndImagesAreUploadedAndReleased) {
   Scene scene;
   scene.images.push_back({"checker", 2, 1, TextureFormat::rgba8, {255, 0, 0, 255, 0, 255, 0, 255}});

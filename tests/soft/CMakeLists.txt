@@ -2,12 +2,19 @@ facet_add_test(soft_raster_tests
   SOURCES
     raster_test_util.cpp
     blend_test.cpp
+    clear_test.cpp
+    color_pipeline_test.cpp
     coverage_test.cpp
+    edge_stepper_test.cpp
     lighting_test.cpp
     line_point_test.cpp
+    perspective_test.cpp
     pipeline_test.cpp
+    pixel_lighting_test.cpp
+    snap_test.cpp
     texture_filter_test.cpp
     texture_test.cpp
+    triangle_setup_test.cpp
     validation_test.cpp
   LIBS facet::soft facet::null
   LABELS soft bitexact)

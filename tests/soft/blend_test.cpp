@@ -1,6 +1,8 @@
 // Blending and the alpha test (BlendMode, alpha_cutoff): every expected pixel is
 // worked out by hand below from the documented formulas (blend.h), x / 255
-// rounded to nearest; 565 destinations decode by bit replication.
+// rounded to nearest; 565 destinations decode by bit replication. Blending works
+// on stored values: each layer's material colour is the linear value that the
+// colour pipeline encodes to the layer's 8-bit colour.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +11,7 @@
 
 #include "backends/soft/blend.h"
 #include "backends/soft/soft_backend.h"
+#include "tests/support/srgb.h"
 
 namespace facet {
 namespace {
@@ -17,7 +20,7 @@ constexpr std::int32_t size = 4;
 
 // One draw: an unlit flat-coloured primitive at NDC depth z.
 struct Layer {
-  Rgba8 color;  // the fragment's 8-bit colour and alpha
+  Rgba8 color;  // the fragment's 8-bit stored (sRGB-encoded) colour and alpha
   float z = 0;
   BlendMode blend = BlendMode::opaque;
   float alpha_cutoff = 0;
@@ -55,7 +58,9 @@ void draw_layers(void* pixels, PixelFormat format, int bytes, const std::vector<
     mat.unlit = true;
     mat.shading = Shading::flat;
     mat.cull = CullMode::none;
-    mat.base_color = {layer.color.r / 255.0f, layer.color.g / 255.0f, layer.color.b / 255.0f, layer.color.a / 255.0f};
+    // The colour as stored: its linear value, which the pipeline encodes back to it.
+    mat.base_color = {test::linear_of_stored(layer.color.r), test::linear_of_stored(layer.color.g),
+                      test::linear_of_stored(layer.color.b), layer.color.a / 255.0f};
     mat.blend = layer.blend;
     mat.alpha_cutoff = layer.alpha_cutoff;
     mat.depth_write = layer.depth_write;

@@ -11,38 +11,20 @@
 
 #include "backends/soft/soft_backend.h"
 #include "backends/soft/vertex_stage.h"
+#include "light_test_util.h"
 #include "runtime/math/real.h"
+#include "tests/support/srgb.h"
 
 namespace facet::soft {
 namespace {
 
+using test::point_light;
+using test::set_of;
+using test::spot_light;
+
 // Both builds stay this close to the exact value on every [0, 1] channel (the
 // float build is far closer; the bound is Q16.16's, vertex_stage.h).
 constexpr float tolerance = 5e-4f;
-
-LightDesc point_light(glm::vec3 position, glm::vec3 color, float range = 0.0f) {
-  LightDesc l;
-  l.type = LightType::point;
-  l.position = position;
-  l.color = color;
-  l.range = range;
-  return l;
-}
-
-LightDesc spot_light(glm::vec3 position, glm::vec3 direction, glm::vec3 color, float inner_cos, float outer_cos) {
-  LightDesc l = point_light(position, color);
-  l.type = LightType::spot;
-  l.direction = direction;
-  l.inner_cone_cos = inner_cos;
-  l.outer_cone_cos = outer_cos;
-  return l;
-}
-
-LightSet set_of(std::initializer_list<LightDesc> lights) {
-  LightSet set;
-  for (const LightDesc& l : lights) set.lights[set.count++] = l;
-  return set;
-}
 
 // The lit colour of a white vertex at `position` with normal `normal` (object
 // space), for a camera at the origin looking down -Z unless `view` says otherwise.
@@ -165,6 +147,32 @@ TEST(Lighting, EmissiveAddsAfterLightingAndSaturates) {
   expect_rgb(lit(ambient, {0, 0, 0}, {0, 0, 1}, m), {0.5f, 0.5f, 0.5f});
 }
 
+// Blinn-Phong per vertex: the viewer at the view-space origin, h halfway
+// between it and the light; GL's single colour, so it adds to the lit colour.
+TEST(Lighting, SpecularPerVertexIsTheBlinnPhongHighlight) {
+  MaterialDesc m;
+  m.base_color = {0.5f, 0.5f, 0.5f, 1};
+  m.specular = {1.0f, 0.5f, 0.0f};
+  m.shininess = 16;
+  // Light 60 degrees off the normal, viewer on it (vertex at z = -2): n.l = 1/2,
+  // h 30 degrees off, so 0.5 x 0.5 + specular x (cos 30)^16.
+  const LightDesc sun{LightType::directional, glm::vec3(1), -glm::vec3(std::sqrt(3.0f) / 2, 0, 0.5f)};
+  const float highlight = float(std::pow(std::cos(M_PI / 6), 16.0));
+  expect_rgb(lit(set_of({sun}), {0, 0, -2}, {0, 0, 1}, m), {0.25f + highlight, 0.25f + highlight / 2, 0.25f});
+  // At the mirror direction (the light on the viewer's axis) the highlight is full.
+  const LightDesc head{LightType::directional, glm::vec3(0.5f), {0, 0, -1}};
+  expect_rgb(lit(set_of({head}), {0, 0, -2}, {0, 0, 1}, m), {0.75f, 0.5f, 0.25f});
+  // A point light at the viewer, 2 away: 2 / 4 reaches, diffuse and highlight alike.
+  expect_rgb(lit(set_of({point_light({0, 0, 0}, glm::vec3(2))}), {0, 0, -2}, {0, 0, 1}, m), {0.75f, 0.5f, 0.25f});
+  // Light from behind: no diffuse and no highlight; ambient: no highlight.
+  const LightDesc behind{LightType::directional, glm::vec3(1), glm::normalize(glm::vec3(-1, 0, 0.05f))};
+  expect_rgb(lit(set_of({behind}), {0, 0, -2}, {0, 0, 1}, m), {0, 0, 0});
+  expect_rgb(lit(set_of({{LightType::ambient, glm::vec3(0.5f), {}}}), {0, 0, -2}, {0, 0, 1}, m), {0.25f, 0.25f, 0.25f});
+  // Specular 0 (the default) is exactly the diffuse colour.
+  m.specular = glm::vec3(0);
+  expect_rgb(lit(set_of({head}), {0, 0, -2}, {0, 0, 1}, m), {0.25f, 0.25f, 0.25f});
+}
+
 TEST(Lighting, LightsAndVerticesArePlacedByTheViewAndModel) {
   // World: a vertex at (10, 0, -5) facing +X, a point light 2 along +X of it, a
   // spot 2 above it shining down. Camera and model move it around; the answer stays.
@@ -234,7 +242,8 @@ TEST(Lighting, LitQuadDrawnEndToEnd) {
   ASSERT_TRUE(backend.end_frame().ok());
 
   const double falloff = (2.0 / std::sqrt(4.5)) / 4.5;  // Lambert / d^2
-  const auto level = [](double v) { return int(std::lround(std::min(v, 1.0) * 255.0)); };
+  // The stored value of linear v: the pipeline encodes the lit colour to sRGB.
+  const auto level = [](double v) { return int(std::lround(test::stored_level(std::min(v, 1.0) * 255.0))); };
   const std::uint32_t centre = pixels[4 * 8 + 4];
   EXPECT_NEAR(int((centre >> 16) & 0xFF), level(2.25 * falloff), 1);
   EXPECT_NEAR(int((centre >> 8) & 0xFF), level(1.125 * falloff), 1);

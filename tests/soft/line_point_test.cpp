@@ -17,6 +17,7 @@
 #include "backends/soft/soft_backend.h"
 #include "raster_test_util.h"
 #include "runtime/core/random.h"
+#include "tests/support/srgb.h"
 
 namespace facet::test {
 namespace {
@@ -401,7 +402,7 @@ TEST(Lines, DepthTestAgainstATriangle) {
 // ---- interpolation -------------------------------------------------------------
 
 // Red from 0 at pixel 0's centre to 1 at pixel 255's: pixel k is at t = k / 255,
-// so its red is exactly k; the other way round the same, with the end pixels
+// so its linear red is exactly k / 255, stored as its sRGB encoding; the other way round the same, with the end pixels
 // swapped. Depth starts at the first vertex's, exactly.
 TEST(Lines, ColourAndDepthAreExactAtTheEnds) {
   for (bool backwards : {false, true}) {
@@ -410,7 +411,7 @@ TEST(Lines, ColourAndDepthAreExactAtTheEnds) {
     if (backwards) std::swap(a, b);
     l.render({{l.mesh({a, b}, PrimitiveTopology::lines), l.material(unlit(true))}});
     const int first = backwards ? 1 : 0, last = backwards ? 255 : 254;
-    for (int k = first; k <= last; ++k) ASSERT_EQ(l.red(k, 1), k) << "pixel " << k;
+    for (int k = first; k <= last; ++k) ASSERT_EQ(l.red(k, 1), std::lround(test::stored_level(k))) << "pixel " << k;
     EXPECT_EQ(l.depth_at(backwards ? 255 : 0, 1), backwards ? 3u << 30 : 1u << 30);  // (z + 1) / 2, 0.32
     for (int k = first; k <= last; ++k) {
       const double z = (-0.5 + double(k) / 255.0 + 1.0) / 2.0 * 4294967296.0;
@@ -440,7 +441,8 @@ TEST(Lines, ColourIsPerspectiveCorrect) {
     const double ndc_y = 1.0 - (y + 0.5) / 32.0;
     const double depth = 1.0 / -ndc_y;
     if (depth < 1.01 || depth > 39.99) continue;
-    EXPECT_NEAR(l.red(32, y), (depth - 1.0) / 39.0 * 255.0, 1.5) << "row " << y << " depth " << depth;
+    EXPECT_TRUE(test::stored_matches_linear(l.red(32, y), (depth - 1.0) / 39.0 * 255.0, 1.5))
+        << "row " << y << " depth " << depth;
     ++checked;
   }
   EXPECT_GT(checked, 20);
@@ -468,7 +470,7 @@ TEST(Lines, LightingIsPerVertex) {
   lit.base_color = {0.5f, 1, 1, 1};
   const std::vector<LineVertex> vs = {{centre(0, 1)}, {centre(15, 1)}};
   l.render({{l.mesh(vs, PrimitiveTopology::lines), l.material(lit)}});
-  EXPECT_EQ(l.at(4, 1), 0x80FFFFu) << "no normals: base colour x vertex colour";
+  EXPECT_EQ(l.at(4, 1), 0xBCFFFFu) << "no normals: base colour x vertex colour, linear 0.5 stored as 188";
 
   const float p[] = {ndc_x(centre(0, 1).x, 16),  ndc_y(centre(0, 1).y, 4),  0,
                      ndc_x(centre(15, 1).x, 16), ndc_y(centre(15, 1).y, 4), 0};
@@ -481,7 +483,7 @@ TEST(Lines, LightingIsPerVertex) {
   Lines with_normals(16, 4);
   with_normals.frame = l.frame;
   with_normals.render({{*with_normals.backend.create_mesh(d), with_normals.material(lit)}});
-  EXPECT_EQ(with_normals.at(4, 1), 0x408080u) << "lit: 0.5 x (0.5, 1, 1)";
+  EXPECT_EQ(with_normals.at(4, 1), 0x89BCBCu) << "lit: 0.5 x (0.5, 1, 1), linear 0.25 stored as 137";
 }
 
 // ---- points ------------------------------------------------------------------------

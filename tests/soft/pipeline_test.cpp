@@ -12,6 +12,7 @@
 
 #include "backends/soft/soft_backend.h"
 #include "runtime/math/real.h"
+#include "tests/support/srgb.h"
 
 namespace facet::test {
 namespace {
@@ -220,7 +221,7 @@ TEST(Interpolation, PerspectiveCorrectAlongAGrazingPlane) {
     if (depth < -z0 + 0.01 || depth > -z1 - 0.01) continue;
     const double expected = (depth - -z0) / (-z1 - -z0) * 255.0;
     const Rgba8 c = s.at(s.width / 2, y);
-    EXPECT_NEAR(c.r, expected, 1.5) << "row " << y << " depth " << depth;
+    EXPECT_TRUE(test::stored_matches_linear(c.r, expected, 1.5)) << "row " << y << " depth " << depth;
     ++checked;
   }
   EXPECT_GT(checked, 20);
@@ -235,9 +236,10 @@ TEST(Interpolation, GouraudBlendsAndFlatDoesNot) {
   EXPECT_GT(gouraud.at(61, 62).g, 230);
   EXPECT_GT(gouraud.at(1, 4).b, 230);
   const Rgba8 mid = gouraud.at(21, 42);
-  EXPECT_NEAR(mid.r, 85, 6);
-  EXPECT_NEAR(mid.g, 85, 6);
-  EXPECT_NEAR(mid.b, 85, 6);
+  // Linear one third each, stored sRGB-encoded.
+  EXPECT_TRUE(test::stored_matches_linear(mid.r, 85, 6));
+  EXPECT_TRUE(test::stored_matches_linear(mid.g, 85, 6));
+  EXPECT_TRUE(test::stored_matches_linear(mid.b, 85, 6));
 
   Scene flat(64, 64);
   MaterialDesc m;

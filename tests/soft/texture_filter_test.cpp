@@ -271,7 +271,7 @@ std::vector<Rgba8> draw_square(const soft::SoftTexture& t, std::int32_t side, st
   soft::RasterState state;
   state.depth_test = false;
   state.flat = true;
-  state.flat_color = {255, 255, 255, 255};
+  soft::set_flat_color(state, {soft::linear_one, soft::linear_one, soft::linear_one, 255});
   state.texture = &t;
   const soft::SnappedVertex a = vertex(0, 0, 0, 0), b = vertex(side, 0, 1, 0), c = vertex(side, side, 1, 1),
                             d = vertex(0, side, 0, 1);

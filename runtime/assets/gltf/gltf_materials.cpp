@@ -1,6 +1,8 @@
 // Samplers, textures and materials (glTF 2.0 "Materials", "Textures"), with
-// emissiveFactor, KHR_materials_unlit and KHR_texture_transform. Every texture reference is
+// emissiveFactor, metallicFactor and roughnessFactor, KHR_materials_unlit and
+// KHR_texture_transform. Every texture reference is
 // checked, used or not, so a broken file is refused whichever parts facet draws.
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/assets/gltf/gltf_images.h"
@@ -24,7 +26,11 @@ SceneSampler sampler(ImportContext& ctx, const tinygltf::Sampler& s, const std::
   SceneSampler out;
   out.mag_filter = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? TextureFilter::nearest : TextureFilter::linear;
   switch (s.minFilter) {
-    case TINYGLTF_TEXTURE_FILTER_NEAREST: out.min_filter = TextureFilter::nearest; break;
+    // NEAREST and LINEAR sample the base level only: no mipmaps.
+    case TINYGLTF_TEXTURE_FILTER_NEAREST:
+      out.min_filter = TextureFilter::nearest, out.mipmap_filter = MipmapFilter::none;
+      break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR: out.mipmap_filter = MipmapFilter::none; break;
     case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
       out.min_filter = TextureFilter::nearest, out.mipmap_filter = MipmapFilter::nearest;
       break;
@@ -33,7 +39,7 @@ SceneSampler sampler(ImportContext& ctx, const tinygltf::Sampler& s, const std::
       break;
     case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: out.mipmap_filter = MipmapFilter::nearest; break;
     case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR: out.mipmap_filter = MipmapFilter::linear; break;
-    default: break;
+    default: break;  // undefined: the renderer's choice, SceneSampler's trilinear
   }
   out.wrap_s = wrap_mode(ctx, s.wrapS, at + "/wrapS");
   out.wrap_t = wrap_mode(ctx, s.wrapT, at + "/wrapT");
@@ -99,6 +105,27 @@ Status read_emissive(ImportContext& ctx, const tinygltf::Material& m, const std:
   return {};
 }
 
+// The maps facet does not sample: a warning for each one a material names.
+void warn_unsampled_maps(ImportContext& ctx, const tinygltf::Material& m, const std::string& at) {
+  const std::pair<int, const char*> maps[] = {
+      {m.pbrMetallicRoughness.metallicRoughnessTexture.index, "pbrMetallicRoughness/metallicRoughnessTexture"},
+      {m.normalTexture.index, "normalTexture"},
+      {m.occlusionTexture.index, "occlusionTexture"},
+      {m.emissiveTexture.index, "emissiveTexture"}};
+  for (const auto& [index, map] : maps)
+    if (index >= 0)
+      ctx.warn(at + "/" + map, "material '" + m.name + "': " + map + " is not sampled; the factors alone are used");
+}
+
+// metallicFactor, roughnessFactor: finite (tinygltf fills in the default 1);
+// outside [0, 1] clamped into it with a warning.
+Status read_factor(ImportContext& ctx, double value, const std::string& at, float& out) {
+  if (!std::isfinite(value)) return ctx.fail(at, "not finite");
+  if (value < 0.0 || value > 1.0) ctx.warn(at, "outside [0, 1], clamped");
+  out = float(std::clamp(value, 0.0, 1.0));
+  return {};
+}
+
 Result<SceneMaterial> material(ImportContext& ctx, const tinygltf::Material& m, const std::string& at) {
   SceneMaterial out;
   out.name = m.name;
@@ -110,10 +137,17 @@ Result<SceneMaterial> material(ImportContext& ctx, const tinygltf::Material& m, 
     out.base_color[i] = float(f[std::size_t(i)]);
   }
   if (Status s = read_emissive(ctx, m, at, out.emissive); !s) return s.error();
+  const std::string pbr_at = at + "/pbrMetallicRoughness";
+  if (Status s = read_factor(ctx, m.pbrMetallicRoughness.metallicFactor, pbr_at + "/metallicFactor", out.metallic); !s)
+    return s.error();
+  if (Status s = read_factor(ctx, m.pbrMetallicRoughness.roughnessFactor, pbr_at + "/roughnessFactor", out.roughness);
+      !s)
+    return s.error();
   const tinygltf::TextureInfo& base = m.pbrMetallicRoughness.baseColorTexture;
   const std::string base_at = at + "/pbrMetallicRoughness/baseColorTexture";
   if (Status s = check_texture_index(ctx, base.index, base_at); !s) return s.error();
   if (Status s = check_other_textures(ctx, m, at); !s) return s.error();
+  warn_unsampled_maps(ctx, m, at);
   out.base_color_texture = base.index >= 0 ? std::uint32_t(base.index) : scene_no_index;
   if (m.alphaMode == "MASK") {
     out.alpha_mode = AlphaMode::mask;
