@@ -65,18 +65,21 @@ add_test(NAME facet_mesa_reference.missing_file
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:facet-mesa-reference>
     "-DARGS=${CMAKE_CURRENT_BINARY_DIR}/no-such-model.gltf" -DEXPECT_STATUS=3 "-DEXPECT_STDERR=no-such-model.gltf"
     -P ${run_tool})
-# No EGL vendor for glvnd to load: a clear error naming the EGL call, exit 5.
-add_test(NAME facet_mesa_reference.no_driver
-  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:facet-mesa-reference>
-    "-DARGS=${FACET_BENCH_SCENES}/sphere10k-gouraud.gltf|--frames|1" -DEXPECT_STATUS=5
-    "-DEXPECT_STDERR=no OpenGL ES 2.0 through EGL: eglGetPlatformDisplayEXT/eglGetDisplay failed" -P ${run_tool})
-set_tests_properties(facet_mesa_reference.no_driver PROPERTIES
-  ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${CMAKE_CURRENT_BINARY_DIR}/no-such-vendor.json")
-set_tests_properties(facet_mesa_reference.bad_size facet_mesa_reference.missing_file facet_mesa_reference.no_driver
-  PROPERTIES LABELS bench)
+set_tests_properties(facet_mesa_reference.bad_size facet_mesa_reference.missing_file PROPERTIES LABELS bench)
 
 # Issue 5's bar: both SPHERE10K scenes within 1 % of Mesa llvmpipe's picture
 # (pixels off by more than 24 levels). Skipped (77) where EGL cannot start.
+if(EXISTS "${FACET_BENCH_SCENES}/sphere10k-gouraud.gltf")
+  # No EGL vendor for glvnd to load: a clear error naming the EGL call, exit 5. The
+  # scene is loaded before EGL is asked for, so this needs the bench scenes.
+  add_test(NAME facet_mesa_reference.no_driver
+    COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:facet-mesa-reference>
+      "-DARGS=${FACET_BENCH_SCENES}/sphere10k-gouraud.gltf|--frames|1" -DEXPECT_STATUS=5
+      "-DEXPECT_STDERR=no OpenGL ES 2.0 through EGL: eglGetPlatformDisplayEXT/eglGetDisplay failed" -P ${run_tool})
+  set_tests_properties(facet_mesa_reference.no_driver PROPERTIES
+    ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${CMAKE_CURRENT_BINARY_DIR}/no-such-vendor.json")
+  set_tests_properties(facet_mesa_reference.no_driver PROPERTIES LABELS bench)
+endif()
 if(TARGET facet-render AND EXISTS "${FACET_BENCH_SCENES}/sphere10k-gouraud.gltf")
   add_test(NAME facet_mesa_reference.sphere10k_within_bar
     COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/compare-mesa.sh --check 1 --frames 1 --warmup 0
