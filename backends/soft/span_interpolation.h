@@ -20,7 +20,11 @@
 // barycentrics give there and steps by a per-pixel slope with 16 extra fraction
 // bits, so a span of n pixels drifts by under n 2^-16 of a depth unit (under a
 // quarter unit across the largest span, 2^14 px); the slope is rounded towards
-// zero.
+// zero. The start is a convex combination of the vertices' depths (its 0.28
+// weights are never above the exact ones, whose sum is 1) within 8225 units of
+// the exact depth there (each weight is off by under 257 units of 2^-28, times
+// depth differences under 2^33), so a stepped depth strays outside the range
+// of the vertices' depths by under 2^14 units.
 //
 // Varyings come in groups (colour, texcoords); a draw interpolates only the
 // groups its fragments read (VaryingGroup), and of those only the ones whose
@@ -105,9 +109,14 @@ class SpanCursor {
   // Clamped, since rounding can step it just past the range at a triangle on the
   // near or far plane; one test of the bits above the depth's passes every other
   // pixel (z_ >> 16 is in [0, 2^32) exactly when z_ is in [0, 2^48)).
+  // A triangle whose stepped depth cannot leave the range (span_shaders.h's
+  // in_range()) skips the test.
+  template <bool Clamp = true>
   std::uint32_t depth() const {
-    if (std::uint64_t(z_) >> 48 != 0) [[unlikely]]
-      return z_ < 0 ? 0u : 0xFFFFFFFFu;
+    if constexpr (Clamp) {
+      if (std::uint64_t(z_) >> 48 != 0) [[unlikely]]
+        return z_ < 0 ? 0u : 0xFFFFFFFFu;
+    }
     return std::uint32_t(std::uint64_t(z_) >> 16);
   }
 

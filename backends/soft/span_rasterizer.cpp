@@ -9,6 +9,7 @@
 #include "backends/soft/int_div.h"
 #include "backends/soft/pixel_lighting.h"
 #include "backends/soft/span_interpolation.h"
+#include "backends/soft/span_shaders.h"
 #include "backends/soft/texture_lod.h"
 #include "runtime/render/pixel_codec.h"
 
@@ -121,90 +122,34 @@ std::uint32_t varying_groups(const RasterState& state) {
          (state.lighting ? std::uint32_t(varyings_lighting) : 0u);
 }
 
-// A fragment lit per pixel: the unlit colour lit from the interpolated normal
-// and position, on a copy, since the span keeps the constant varyings of the
-// triangle in `varyings` from pixel to pixel.
-[[gnu::noinline]] Rgba8 shade_lit(const RasterState& state, const std::int64_t varyings[max_varyings]) {
-  std::int64_t lit[max_varyings];
-  std::copy(varyings, varyings + max_varyings, lit);
-  light_pixel(*state.lighting, state.lighting_back, lit);
-  return fragment_color(state, lit);
-}
-
-// Where interpolated varyings become a colour, only for fragments that passed
-// the depth test (or are about to be blended): the fragment's 16.16 varyings
-// (raster_types.h's order; those of groups the draw does not read undefined)
-// through fragment.h's colour assembly. Draws lit per pixel take only loops
-// compiled with MayLight, so that the others keep the call out of theirs.
-template <bool MayLight>
-[[gnu::always_inline]] inline Rgba8 shade(const TriangleInterpolants& ip, const RasterState& state,
-                                          const SpanCursor& at, std::int64_t varyings[max_varyings],
-                                          const RepeatPow2Nearest* fast_texels) {
-  if (!ip.groups) return state.flat_color;
-  // The two common kinds, Gouraud colour with or without a (fast) texture, are
-  // known by the groups alone (varying_groups()), so they skip fragment_color's
-  // tests of the state: the same colour, fewer branches per pixel.
-  constexpr std::uint32_t gouraud = varyings_color | varyings_alpha;
-  const auto interpolated = [&] {
-    return linear_color(varyings[varying_r], varyings[varying_g], varyings[varying_b], varyings[varying_a]);
-  };
-  if (ip.groups == gouraud) {
-    // With a constant alpha, the commonest case of all, the colour goes from the
-    // weights to the encode table without storing its varyings.
-    if (ip.varying_groups == varyings_color) {
-      const PixelWeights w = at.weights(ip);
-      return encode_srgb(linear_color(interpolate_varying(ip, w, varying_r), interpolate_varying(ip, w, varying_g),
-                                      interpolate_varying(ip, w, varying_b), ip.base[varying_a]));
-    }
-    interpolate_varyings(ip, at.weights(ip), varyings);
-    return encode_srgb(interpolated());
-  }
-  constexpr std::uint32_t textured = varyings_color | varyings_texcoord;
-  if (ip.groups == (gouraud | varyings_texcoord) && fast_texels && ip.varying_groups == textured) {
-    // The same for a textured Gouraud colour.
-    const PixelWeights w = at.weights(ip);
-    const LinearColor c = linear_color(interpolate_varying(ip, w, varying_r), interpolate_varying(ip, w, varying_g),
-                                       interpolate_varying(ip, w, varying_b), ip.base[varying_a]);
-    const Rgba8 texel = (*fast_texels)(interpolate_varying(ip, w, varying_u), interpolate_varying(ip, w, varying_v));
-    return textured_color(state, c, texel);
-  }
-  interpolate_varyings(ip, at.weights(ip), varyings);
-  if (ip.groups == (gouraud | varyings_texcoord) && fast_texels)
-    return textured_color(state, interpolated(), (*fast_texels)(varyings[varying_u], varyings[varying_v]));
-  if constexpr (MayLight) {
-    if (state.lighting) return shade_lit(state, varyings);
-  }
-  if (fast_texels) return fragment_color(state, varyings, *fast_texels);
-  return fragment_color(state, varyings);
-}
-
 // How a span tests depth: the default material's `less` with depth writes,
 // specialised because it is nearly every draw; anything else, or no depth test.
 enum class DepthMode { less_write, general };
 
 // The depth test and write of an opaque fragment; true when it is to be coloured.
-template <DepthMode Mode, class Depth>
+template <DepthMode Mode, bool Clamp, class Depth>
 [[gnu::always_inline]] inline bool depth_passes(const RasterState& state, Depth* depth, const SpanCursor& at) {
   if constexpr (Mode == DepthMode::less_write) {
-    const Depth z = stored_depth<Depth>(at.depth());
+    const Depth z = stored_depth<Depth>(at.depth<Clamp>());
     if (!(z < *depth)) return false;
     *depth = z;
     return true;
   }
-  return !depth || depth_pass(state, depth, at.depth());
+  return !depth || depth_pass(state, depth, at.depth<Clamp>());
 }
 
 // One span, compiled per pixel format (Codec), depth format (Depth), depth test
-// (Mode) and whether the draw blends or tests alpha (fragment.h's blends()):
-// the innermost loop of the renderer, with no per-pixel switch on any of them.
-// An opaque draw tests depth before any colour work, so a hidden pixel costs a
-// depth step and compare; only a visible one computes its weights and varyings.
-template <class Codec, class Depth, DepthMode Mode, bool Blended>
+// (Mode), whether the draw blends or tests alpha (fragment.h's blends()) and
+// how its fragments are coloured (span_shaders.h): the innermost loop of the
+// renderer, with no per-pixel switch on any of them. An opaque draw tests depth
+// before any colour work, so a hidden pixel costs a depth step and compare;
+// only a visible one computes its weights and varyings.
+template <class Codec, class Depth, DepthMode Mode, bool Blended, class Shader>
 [[gnu::always_inline]] inline std::uint64_t rasterize_span(const TriangleSetup& t, const TriangleInterpolants& ip,
                                                            const RasterState& state, const RasterTarget& target,
                                                            std::int32_t py, std::int32_t x0, std::int32_t x1,
-                                                           std::int64_t varyings[max_varyings],
-                                                           const RepeatPow2Nearest* fast_texels) {
+                                                           const Shader& shader) {
+  constexpr bool clamp = Shader::clamps_depth;
   SpanCursor at = SpanCursor::at_centre(t, ip, std::int64_t(x0) * subpixel_one + subpixel_one / 2,
                                         std::int64_t(py) * subpixel_one + subpixel_one / 2);
   const std::int32_t sy = py - target.origin_y;
@@ -219,15 +164,13 @@ template <class Codec, class Depth, DepthMode Mode, bool Blended>
                      : nullptr;
   std::uint64_t written = 0;
   for (std::int32_t px = x0; px <= x1; ++px, at.step(ip), color += Codec::bytes, depth += has_depth || depth ? 1 : 0) {
-    constexpr bool may_light = Mode == DepthMode::general;
     if constexpr (Blended) {
-      const std::uint32_t z = depth ? at.depth() : 0;
-      written += write_blended_fragment<Codec>(state, target, px, py, color, depth, z, [&] {
-        return shade<may_light>(ip, state, at, varyings, fast_texels);
-      });
+      const std::uint32_t z = depth ? at.depth<clamp>() : 0;
+      written += write_blended_fragment<Codec>(state, target, px, py, color, depth, z,
+                                               [&] { return shader(ip, at); });
     } else {
-      if (!depth_passes<Mode>(state, depth, at)) continue;
-      Rgba8 c = shade<may_light>(ip, state, at, varyings, fast_texels);
+      if (!depth_passes<Mode, clamp>(state, depth, at)) continue;
+      Rgba8 c = shader(ip, at);
       if constexpr (Codec::bytes == 2) {
         if (target.dither) c = pixel_codec::dither_565(c, px, py);  // only 565 targets dither
       }
@@ -238,31 +181,63 @@ template <class Codec, class Depth, DepthMode Mode, bool Blended>
   return written;
 }
 
-template <class Codec, class Depth, DepthMode Mode, bool Blended>
+template <class Codec, class Depth, DepthMode Mode, bool Blended, class Shader>
 [[gnu::flatten]] std::uint64_t rasterize_rows(const TriangleSetup& t, const TriangleInterpolants& ip,
                                               const RasterState& state, const RasterTarget& target,
-                                              const RepeatPow2Nearest* fast_texels) {
+                                              const Shader& shader) {
   RowWalker rows(t, target.bounds);
-  std::int64_t varyings[max_varyings];
-  start_varyings(ip, varyings);
   std::uint64_t written = 0;
   for (std::int32_t py = rows.first_row(); py <= rows.last_row(); ++py) {
     std::int32_t x0 = 0, x1 = 0;
     rows.next_span(t, py, x0, x1);
-    if (x0 <= x1)
-      written += rasterize_span<Codec, Depth, Mode, Blended>(t, ip, state, target, py, x0, x1, varyings, fast_texels);
+    if (x0 <= x1) written += rasterize_span<Codec, Depth, Mode, Blended>(t, ip, state, target, py, x0, x1, shader);
   }
   return written;
+}
+
+// The general shader, for any draw: its fragments' varyings start from the
+// triangle's constant values.
+template <class Codec, class Depth, DepthMode Mode, bool Blended>
+std::uint64_t rasterize_general(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
+                                const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
+  std::int64_t varyings[max_varyings];
+  start_varyings(ip, varyings);
+  const GeneralShader<Mode == DepthMode::general> shader{state, varyings, fast_texels};
+  return rasterize_rows<Codec, Depth, Mode, Blended>(t, ip, state, target, shader);
+}
+
+// The default material's opaque `less` draws take a shader written out for
+// their kind where the triangle's values need no clamp (span_shaders.h).
+template <class Codec, class Depth>
+std::uint64_t rasterize_less_write(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
+                                   const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
+  constexpr DepthMode mode = DepthMode::less_write;
+  constexpr std::uint32_t gouraud = varyings_color | varyings_alpha, textured = gouraud | varyings_texcoord;
+  const bool constant_alpha = !(ip.varying_groups & varyings_alpha);
+  if (!ip.groups && in_range<0>(t))
+    return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target, FlatShader{state.flat_color});
+  if (ip.groups == gouraud && constant_alpha && in_range<3>(t)) {
+    if (!ip.varying_groups) {
+      const Rgba8 c = encode_srgb(linear_color(ip.base[varying_r], ip.base[varying_g], ip.base[varying_b],
+                                               ip.base[varying_a]));
+      return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target, FlatShader{c});
+    }
+    return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target, GouraudShader(ip));
+  }
+  if (ip.groups == textured && fast_texels && constant_alpha && in_range<3>(t))
+    return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target,
+                                                     TexturedShader(ip, *fast_texels, *state.texture));
+  return rasterize_general<Codec, Depth, mode, false>(t, ip, state, target, fast_texels);
 }
 
 template <class Codec, class Depth>
 std::uint64_t rasterize_modes(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
                               const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
-  if (blends(state)) return rasterize_rows<Codec, Depth, DepthMode::general, true>(t, ip, state, target, fast_texels);
+  if (blends(state)) return rasterize_general<Codec, Depth, DepthMode::general, true>(t, ip, state, target, fast_texels);
   const bool less_write = target.depth && state.depth_test && state.depth_write &&
                           state.depth_compare == CompareFunc::less && !state.lighting;
-  return less_write ? rasterize_rows<Codec, Depth, DepthMode::less_write, false>(t, ip, state, target, fast_texels)
-                    : rasterize_rows<Codec, Depth, DepthMode::general, false>(t, ip, state, target, fast_texels);
+  return less_write ? rasterize_less_write<Codec, Depth>(t, ip, state, target, fast_texels)
+                    : rasterize_general<Codec, Depth, DepthMode::general, false>(t, ip, state, target, fast_texels);
 }
 
 std::uint64_t rasterize_formats(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
