@@ -158,6 +158,7 @@ struct SoftBackend::State {
   SnapViewport viewport;
   real guard = real(1);
   BackendStats stats;
+  TriangleSetup triangle;  // draw_triangle's, reused
 
   explicit State(const SoftBackendDesc& d)
       : meshes(or_default(d.max_meshes)), textures(or_default(d.max_textures)),
@@ -321,8 +322,10 @@ void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const RasterS
   const std::uint8_t codes[3] = {outcodes[idx[0]], outcodes[idx[1]], outcodes[idx[2]]};
   if (codes[0] & codes[1] & codes[2]) return;  // entirely outside one plane
   if (!(codes[0] | codes[1] | codes[2])) {  // unclipped: snapped once per draw, back colours too
-    // Straight into the setup's vertices, set up in place: no copy of a vertex.
-    TriangleSetup tri;
+    // Straight into the setup's vertices, set up in place: no copy of a vertex,
+    // and into the state's setup, which every field of is set here, rather
+    // than a new one each triangle would clear first.
+    TriangleSetup& tri = triangle;
     snap_unclipped(idx, 3, back ? back_screen_vertices : screen_vertices, tri.v);
     if (!setup_triangle(cull, tri)) return;
     ++stats.triangles_rasterized;

@@ -14,6 +14,20 @@ std::int64_t slope_q16(std::int64_t n, std::int64_t d) {
   return whole * (std::int64_t(1) << 16) + ((n % d) * (std::int64_t(1) << 16)) / d;  // |n % d| < d < 2^40
 }
 
+// The differences of one group's varyings [First, Last); whether any is nonzero.
+template <int First, int Last>
+bool set_group(const TriangleSetup& t, TriangleInterpolants& ip) {
+  std::int64_t differences = 0;
+#pragma GCC unroll 8
+  for (int i = First; i < Last; ++i) {
+    ip.base[i] = t.v[0].screen.varyings[i];
+    ip.d1[i] = std::int64_t(t.v[1].screen.varyings[i]) - ip.base[i];
+    ip.d2[i] = std::int64_t(t.v[2].screen.varyings[i]) - ip.base[i];
+    differences |= ip.d1[i] | ip.d2[i];
+  }
+  return differences != 0;
+}
+
 }  // namespace
 
 TriangleInterpolants setup_interpolants(const TriangleSetup& t, std::uint32_t groups) {
@@ -36,21 +50,24 @@ TriangleInterpolants setup_interpolants(const TriangleSetup& t, std::uint32_t gr
   ip.dz2 = std::int64_t(t.v[2].screen.z) - ip.z0;
   ip.z_step = slope_q16(a1 * ip.dz1 + a2 * ip.dz2, t.area2);  // |a_i| < 2^24, |dz| < 2^32
 
+  // Only the draw's groups; a group varies when any of its differences is nonzero.
   ip.groups = groups;
-  // Only the draw's groups, one set bit at a time; a group varies when any of its
-  // differences is nonzero, tested once per group.
-  for (std::uint32_t rest = groups; rest != 0; rest &= rest - 1) {
-    const int g = std::countr_zero(rest);
-    std::int64_t differences = 0;
-    for (int i = varying_group_ranges[g].first; i < varying_group_ranges[g].last; ++i) {
-      ip.base[i] = t.v[0].screen.varyings[i];
-      ip.d1[i] = std::int64_t(t.v[1].screen.varyings[i]) - ip.base[i];
-      ip.d2[i] = std::int64_t(t.v[2].screen.varyings[i]) - ip.base[i];
-      differences |= ip.d1[i] | ip.d2[i];
-    }
-    if (differences != 0) ip.varying_groups |= 1u << g;
-  }
+  ip.varying_groups = 0;
+  if ((groups & varyings_color) && set_group<varying_r, varying_b + 1>(t, ip)) ip.varying_groups |= varyings_color;
+  if ((groups & varyings_alpha) && set_group<varying_a, varying_a + 1>(t, ip)) ip.varying_groups |= varyings_alpha;
+  if ((groups & varyings_texcoord) && set_group<varying_u, varying_v + 1>(t, ip))
+    ip.varying_groups |= varyings_texcoord;
+  if ((groups & varyings_lighting) && set_group<varying_nx, varying_pz + 1>(t, ip))
+    ip.varying_groups |= varyings_lighting;
   return ip;
+}
+
+void start_varyings(const TriangleInterpolants& ip, std::int64_t out[max_varyings]) {
+  std::fill(out, out + max_varyings, 0);
+  for (std::uint32_t rest = ip.groups; rest != 0; rest &= rest - 1) {
+    const VaryingRange& range = varying_group_ranges[std::countr_zero(rest)];
+    std::copy(ip.base + range.first, ip.base + range.last, out + range.first);
+  }
 }
 
 }  // namespace facet::soft

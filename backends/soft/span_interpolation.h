@@ -63,18 +63,17 @@ struct PixelWeights {
 };
 
 // Per-triangle constants of the interpolation.
+// All set by setup_interpolants (no default values: it is built per triangle).
 struct TriangleInterpolants {
-  std::int64_t q[3] = {};             // the vertices' perspective weights, 0.16
-  std::int64_t m_step[3] = {};        // per pixel in x: M_1, M_2 and S
-  int shift = 0;                      // S >> shift < 2^31 over the whole triangle
-  std::int64_t z0 = 0, dz1 = 0, dz2 = 0;  // depth at v0, v1 - v0, v2 - v0 (0.32)
-  std::int64_t z_step = 0;            // depth per pixel in x, 0.32 with 16 more fraction bits
-  std::uint32_t groups = 0;           // VaryingGroup bits: the varyings fragments read
-  std::uint32_t varying_groups = 0;   // those of them whose varyings differ between the vertices
-  // f_0, f_1 - f_0, f_2 - f_0: base holds the draw's groups (zero elsewhere, so
-  // that it copies whole), d1 and d2 only the groups that vary.
-  std::int64_t base[max_varyings] = {};
-  std::int64_t d1[max_varyings], d2[max_varyings];
+  std::int64_t q[3];                // the vertices' perspective weights, 0.16
+  std::int64_t m_step[3];           // per pixel in x: M_1, M_2 and S
+  int shift;                        // S >> shift < 2^31 over the whole triangle
+  std::int64_t z0, dz1, dz2;        // depth at v0, v1 - v0, v2 - v0 (0.32)
+  std::int64_t z_step;              // depth per pixel in x, 0.32 with 16 more fraction bits
+  std::uint32_t groups;             // VaryingGroup bits: the varyings fragments read
+  std::uint32_t varying_groups;     // those of them whose varyings differ between the vertices
+  // f_0, f_1 - f_0, f_2 - f_0 of the draw's groups (those of the others unset).
+  std::int64_t base[max_varyings], d1[max_varyings], d2[max_varyings];
 };
 
 TriangleInterpolants setup_interpolants(const TriangleSetup& t, std::uint32_t groups);
@@ -141,11 +140,8 @@ inline std::int64_t interpolate_varying(const TriangleInterpolants& ip, PixelWei
 }
 
 // A pixel's varyings before interpolation: the base values of the draw's groups
-// (the constant groups' values for the whole triangle). One fixed-size copy, no
-// loop over the groups.
-inline void start_varyings(const TriangleInterpolants& ip, std::int64_t out[max_varyings]) {
-  std::copy(ip.base, ip.base + max_varyings, out);
-}
+// (the constant groups' values for the whole triangle), zero elsewhere.
+void start_varyings(const TriangleInterpolants& ip, std::int64_t out[max_varyings]);
 
 template <int First, int Last>
 void interpolate_group(const TriangleInterpolants& ip, PixelWeights w, std::int64_t out[max_varyings]) {

@@ -14,6 +14,7 @@
 // enough from the ends of the range that the stepped depth cannot leave it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "backends/soft/fragment.h"
@@ -33,8 +34,9 @@ struct LinearChannel {
   LinearChannel(const TriangleInterpolants& ip, int i)
       : base((ip.base[i] + (1 << 11)) * (std::int64_t(1) << barycentric_bits)), d1(ip.d1[i]), d2(ip.d2[i]) {}
 
-  [[gnu::always_inline]] std::int32_t at(PixelWeights w) const {
-    return std::int32_t((base + w.t1 * d1 + w.t2 * d2) >> (barycentric_bits + varying_frac_bits - linear_frac_bits));
+  // As an index (into the encode table): no 32-bit value to widen per pixel.
+  [[gnu::always_inline]] std::size_t at(PixelWeights w) const {
+    return std::size_t((base + w.t1 * d1 + w.t2 * d2) >> (barycentric_bits + varying_frac_bits - linear_frac_bits));
   }
 };
 
@@ -75,7 +77,7 @@ struct GouraudShader {
 
   [[gnu::always_inline]] Rgba8 operator()(const TriangleInterpolants& ip, const SpanCursor& at) const {
     const PixelWeights w = at.weights(ip);
-    return {encode_srgb(r.at(w)), encode_srgb(g.at(w)), encode_srgb(b.at(w)), alpha};
+    return {srgb_encode_table[r.at(w)], srgb_encode_table[g.at(w)], srgb_encode_table[b.at(w)], alpha};
   }
 };
 
@@ -91,9 +93,9 @@ struct TexturedShader {
   [[gnu::always_inline]] Rgba8 operator()(const TriangleInterpolants& ip, const SpanCursor& at) const {
     const PixelWeights w = at.weights(ip);
     const Rgba8 t = texels(interpolate_varying(ip, w, varying_u), interpolate_varying(ip, w, varying_v));
-    return {encode_srgb(modulate_linear(color.r.at(w), decode[t.r])),
-            encode_srgb(modulate_linear(color.g.at(w), decode[t.g])),
-            encode_srgb(modulate_linear(color.b.at(w), decode[t.b])), modulate(color.alpha, t.a)};
+    return {encode_srgb(modulate_linear(std::int32_t(color.r.at(w)), decode[t.r])),
+            encode_srgb(modulate_linear(std::int32_t(color.g.at(w)), decode[t.g])),
+            encode_srgb(modulate_linear(std::int32_t(color.b.at(w)), decode[t.b])), modulate(color.alpha, t.a)};
   }
 };
 

@@ -17,15 +17,13 @@ EdgeFunction make_edge(const ScreenVertex& from, const ScreenVertex& to) {
   return e;
 }
 
-// Smallest pixel index p with 16 p + 8 >= lo (sub-pixel lo), and largest with <= hi.
-std::int32_t first_pixel_at_or_after(std::int64_t lo) {
-  const std::int64_t n = lo - subpixel_one / 2;
-  return std::int32_t(n >= 0 ? (n + subpixel_one - 1) / subpixel_one : -((-n) / subpixel_one));
+// Smallest pixel index p with 16 p + 8 >= lo (sub-pixel lo), and largest with
+// <= hi: ceil((lo - 8) / 16) and floor((hi - 8) / 16), as arithmetic shifts
+// (>> floors, for negative values too, in C++20).
+std::int32_t first_pixel_at_or_after(std::int32_t lo) {
+  return (lo - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits;
 }
-std::int32_t last_pixel_at_or_before(std::int64_t hi) {
-  const std::int64_t n = hi - subpixel_one / 2;
-  return std::int32_t(n >= 0 ? n / subpixel_one : -((-n + subpixel_one - 1) / subpixel_one));
-}
+std::int32_t last_pixel_at_or_before(std::int32_t hi) { return (hi - subpixel_one / 2) >> subpixel_bits; }
 
 }  // namespace
 
