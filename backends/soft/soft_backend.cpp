@@ -59,9 +59,8 @@ std::uint16_t alpha_threshold(float cutoff) {
 
 // Fills count pixels of `bytes` bytes each at row with copies of `pixel`, by
 // copying the filled part onto the rest, in pieces of at most 1 KiB: memcpy's
-// wide moves, not a store per pixel. A clear of both planes (colour, depth).
+// wide moves, not a store per pixel.
 void fill_repeated(std::uint8_t* row, std::int32_t count, const std::uint8_t* pixel, int bytes) {
-  if (count <= 0) return;
   constexpr std::size_t piece = 1024;  // a whole number of pixels of every size (2 or 4 bytes)
   const std::size_t total = std::size_t(count) * std::size_t(bytes);
   std::memcpy(row, pixel, std::size_t(bytes));
@@ -70,6 +69,18 @@ void fill_repeated(std::uint8_t* row, std::int32_t count, const std::uint8_t* pi
     std::memcpy(row + done, row, n);
     done += n;
   }
+}
+
+// Fills `rows` rows of count pixels (at least one of each), the first at
+// first_row and each `stride` bytes after the last, with copies of `pixel`: a
+// clear of one plane (colour or depth). Only the first row is filled piece by
+// piece; the others are copies of it, one memcpy per row (rows never overlap: a
+// stride is at least a row).
+void fill_rect(std::uint8_t* first_row, std::int64_t stride, std::int32_t rows, std::int32_t count,
+               const std::uint8_t* pixel, int bytes) {
+  fill_repeated(first_row, count, pixel, bytes);
+  const std::size_t row_bytes = std::size_t(count) * std::size_t(bytes);
+  for (std::int32_t y = 1; y < rows; ++y) std::memcpy(first_row + y * stride, first_row, row_bytes);
 }
 
 Status validate_material(const MaterialDesc& desc) {
@@ -267,17 +278,16 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   std::uint8_t clear_pixel[4] = {};
   encode_row(c.format, &frame.clear.color_value, 1, clear_pixel);
   const std::uint8_t far_depth[4] = {0xFF, 0xFF, 0xFF, 0xFF};
-  for (std::int32_t y = scissored.y; y < scissored.y + scissored.height; ++y) {
-    const std::int32_t sy = y - target.origin_y;
-    const std::int32_t sx = scissored.x - target.origin_x;
-    if (frame.clear.color) {
-      std::uint8_t* row = rt.color + std::int64_t(sy) * rt.color_stride + std::int64_t(sx) * bpp;
-      fill_repeated(row, scissored.width, clear_pixel, bpp);
-    }
-    if (frame.clear.depth) {
-      std::uint8_t* row = rt.depth + std::int64_t(sy) * rt.depth_stride + std::int64_t(sx) * depth_bytes;
-      fill_repeated(row, scissored.width, far_depth, depth_bytes);
-    }
+  if (scissored.width == 0 || scissored.height == 0) return {};  // an empty scissor clears nothing
+  const std::int32_t sy = scissored.y - target.origin_y;
+  const std::int32_t sx = scissored.x - target.origin_x;
+  if (frame.clear.color) {
+    std::uint8_t* row = rt.color + std::int64_t(sy) * rt.color_stride + std::int64_t(sx) * bpp;
+    fill_rect(row, rt.color_stride, scissored.height, scissored.width, clear_pixel, bpp);
+  }
+  if (frame.clear.depth) {
+    std::uint8_t* row = rt.depth + std::int64_t(sy) * rt.depth_stride + std::int64_t(sx) * depth_bytes;
+    fill_rect(row, rt.depth_stride, scissored.height, scissored.width, far_depth, depth_bytes);
   }
   return {};
 }
