@@ -51,11 +51,13 @@ int clip_against(std::uint8_t plane, real guard, const ClipVertex* in, int count
 
 }  // namespace
 
+// Once per vertex: plane_distance's six expressions, straight, with guard * w
+// formed once (the same value each time) instead of a switch per plane.
 std::uint8_t clip_outcode(const rvec4& p, real guard) {
-  std::uint8_t code = 0;
-  for (std::uint8_t plane = clip_near; plane <= clip_top; plane = std::uint8_t(plane << 1))
-    if (plane_distance(p, plane, guard) < real(0)) code |= plane;
-  return code;
+  const real gw = guard * p.w;
+  const auto outside = [](real distance, ClipPlaneBit plane) { return distance < real(0) ? int(plane) : 0; };
+  return std::uint8_t(outside(p.z + p.w, clip_near) | outside(p.w - p.z, clip_far) | outside(p.x + gw, clip_left) |
+                      outside(gw - p.x, clip_right) | outside(p.y + gw, clip_bottom) | outside(gw - p.y, clip_top));
 }
 
 int clip_triangle(const ClipVertex* const in[3], const std::uint8_t outcodes[3], real guard,
