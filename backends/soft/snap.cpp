@@ -33,6 +33,9 @@ std::uint8_t snap_channel(real v) {
 std::int32_t snap_linear(real v) {
   return std::int32_t(std::clamp<std::int64_t>((std::int64_t(v.raw()) * linear_one + (1 << 15)) >> 16, 0, linear_one));
 }
+
+std::int32_t snap_color_varying(real v) { return v.raw() * 255; }
+std::int32_t snap_other_varying(real v) { return v.raw(); }
 #else
 // floor(v + 0.5), as truncation corrected by one below zero: the same integer as
 // std::floor for every v whose result fits, without a call into libm (GCC inlines
@@ -54,15 +57,31 @@ std::uint8_t snap_channel(real v) {
 std::int32_t snap_linear(real v) {
   return std::int32_t(std::clamp<std::int64_t>(round_to_int(double(v) * linear_one), 0, linear_one));
 }
+
+std::int32_t snap_color_varying(real v) { return std::int32_t(round_to_int(double(v) * 255.0 * 65536.0)); }
+
+std::int32_t snap_other_varying(real v) {
+  return std::int32_t(std::clamp(round_to_int(double(v) * 65536.0), std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
+}
 #endif
 
 }  // namespace
 
-#if FACET_FIXED_POINT
+// Colours first, then the rest: two loops, not a test per varying.
 void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
-  for (int i = first; i < last; ++i) s.varyings[i] = i < varying_u ? v.varyings[i].raw() * 255 : v.varyings[i].raw();
+  const int colors_end = std::min(last, varying_u);
+  for (int i = first; i < colors_end; ++i) s.varyings[i] = snap_color_varying(v.varyings[i]);
+  for (int i = std::max(first, varying_u); i < last; ++i) s.varyings[i] = snap_other_varying(v.varyings[i]);
 }
 
+void snap_colors(const rvec4& c, ScreenVertex& s) {
+  s.varyings[varying_r] = snap_color_varying(c.x);
+  s.varyings[varying_g] = snap_color_varying(c.y);
+  s.varyings[varying_b] = snap_color_varying(c.z);
+  s.varyings[varying_a] = snap_color_varying(c.w);
+}
+
+#if FACET_FIXED_POINT
 // All raw Q16.16 integers: x/w is formed as one 64-bit division per coordinate.
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {
   const std::int64_t w = v.position.w.raw();
@@ -76,14 +95,6 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
   return s;
 }
 #else
-void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
-  for (int i = first; i < last; ++i) {
-    s.varyings[i] = i < varying_u ? std::int32_t(round_to_int(double(v.varyings[i]) * 255.0 * 65536.0))
-                                  : std::int32_t(std::clamp(round_to_int(double(v.varyings[i]) * 65536.0),
-                                                            std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
-  }
-}
-
 // Double precision for the divide and the depth, so that a float build's depth
 // keeps more than float's 24 bits; rounding is explicit and deterministic.
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {

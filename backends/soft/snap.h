@@ -27,9 +27,12 @@ struct SnappedVertex {
 // fragments read none of the later ones (raster_types.h's order) skips them.
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& viewport, int varyings = max_varyings);
 
-// Snaps varyings [first, last) of v into s: e.g. a two-sided draw's back colours
-// (varying_r .. varying_a) into a copy of the front side's snapped vertex.
+// Snaps varyings [first, last) of v into s.
 void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s);
+// Snaps colour c into s's colour varyings (varying_r .. varying_a) as snap_vertex
+// snaps a vertex's: e.g. a two-sided draw's back colour into a copy of the front
+// side's snapped vertex, with no copy of the vertex to carry it.
+void snap_colors(const rvec4& c, ScreenVertex& s);
 
 // The perspective weights q_i = w_min / w_i of one polygon's vertices.
 void perspective_weights(const real* w, int count, std::uint32_t* q);

@@ -457,8 +457,7 @@ void SoftBackend::draw(const DrawDesc& draw) {
     st.screen_vertices[v] = snap_vertex(st.clip_vertices[v], st.viewport, read_varyings);
     if (!sides.back_colors) continue;
     st.back_screen_vertices[v] = st.screen_vertices[v];
-    snap_varyings(with_color(st.clip_vertices[v], st.back_colors[v]), varying_r, varying_a + 1,
-                  st.back_screen_vertices[v]);
+    snap_colors(st.back_colors[v], st.back_screen_vertices[v]);
   }
 
   RasterState raster;
