@@ -46,8 +46,11 @@ std::int64_t round_to_int(double v) {
   return double(t) > x ? t - 1 : t;
 }
 
+// round(w_min / w x 2^16), as (w_min x 2^16) / w: scaling by a power of two is
+// exact, so the quotient is the same double. Truncating is flooring for every
+// quotient the clamp to at least 1 keeps (a negative one clamps to 1 either way).
 std::uint32_t perspective_weight(real w_min, real w) {
-  return clamp_weight(round_to_int(double(w_min) / double(w) * double(1 << perspective_bits)));
+  return clamp_weight(std::int64_t(double(w_min) * double(1 << perspective_bits) / double(w) + 0.5));
 }
 
 std::uint8_t snap_channel(real v) {
