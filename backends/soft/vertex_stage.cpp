@@ -160,21 +160,78 @@ real specular_factor(const DrawTransform& t, const rvec3& n, const rvec3& l, con
   return from_q16(specular_power(to_q16(dot(n, h)), t.shininess));
 }
 
-rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3& position, const rvec3& normal,
-                  const rvec4& color) {
+namespace {
+
+// A vertex in view space, as its lighting sees it: the unit normal n, the
+// position p (only where a point or spot light or a highlight needs it) and the
+// unit direction v towards the viewer (only with a highlight).
+struct Surface {
+  rvec3 n;
+  rvec3 p;
+  rvec3 v;
+};
+
+Surface view_surface(const DrawTransform& t, const FrameLights& lights, const rvec3& position, const rvec3& to_view) {
+  Surface s;
+  s.n = normalize(to_view);
+  const bool needs_position = lights.local_count > 0 || t.has_specular;
+  s.p = needs_position ? rvec3(t.model_view * rvec4(position.x, position.y, position.z, real(1))) : rvec3(real(0));
+  s.v = t.has_specular ? unit_or_zero_real(-s.p) : rvec3(real(0));
+  return s;
+}
+
+// Every light's diffuse and highlight on surface s.
+Received received(const DrawTransform& t, const FrameLights& lights, const Surface& s) {
+  Received r = directional_light(t, lights, s.n, s.v);
+  for (std::uint32_t i = 0; i < lights.local_count; ++i) {
+    r.diffuse = r.diffuse + local_light_color(lights.local[i], s.p, s.n);
+    if (t.has_specular) r.specular = r.specular + local_highlight(t, lights.local[i], s.p, s.n, s.v);
+  }
+  return r;
+}
+
+// Whether normalize(normal_to_view * -normal) is exactly -n, for to_view =
+// normal_to_view * normal and n = normalize(to_view). Float rounding is symmetric
+// in sign, so always (but for the sign of a zero or a NaN, which no later step
+// can tell apart). Q16.16 rounds ties away from zero, symmetric too, but
+// saturates asymmetrically (-min_value() is max_value()): exact as long as
+// neither normal nor to_view has a component at either end of the range, so that
+// nothing saturated (a sum of products saturates only to an end).
+#if FACET_FIXED_POINT
+bool negates_exactly(const rvec3& normal, const rvec3& to_view) {
+  const auto inside = [](real x) { return x > real::min_value() && x < real::max_value(); };
+  return inside(normal.x) && inside(normal.y) && inside(normal.z) && inside(to_view.x) && inside(to_view.y) &&
+         inside(to_view.z);
+}
+#else
+bool negates_exactly(const rvec3&, const rvec3&) { return true; }
+#endif
+
+}  // namespace
+
+// Both lighting functions are flattened: the helpers they share are inlined into
+// each (per vertex, as before they were shared).
+[[gnu::flatten]] rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3& position,
+                                   const rvec3& normal, const rvec4& color) {
   const rvec4 c = unlit_color(t, color);
   if (!t.lit) return c;
-  const rvec3 n = normalize(t.normal_to_view * normal);
-  const bool needs_position = lights.local_count > 0 || t.has_specular;
-  const rvec3 p = needs_position ? rvec3(t.model_view * rvec4(position.x, position.y, position.z, real(1)))
-                                 : rvec3(real(0));
-  const rvec3 v = t.has_specular ? unit_or_zero_real(-p) : rvec3(real(0));
-  Received r = directional_light(t, lights, n, v);
-  for (std::uint32_t i = 0; i < lights.local_count; ++i) {
-    r.diffuse = r.diffuse + local_light_color(lights.local[i], p, n);
-    if (t.has_specular) r.specular = r.specular + local_highlight(t, lights.local[i], p, n, v);
-  }
-  return finish(t, c, r);
+  return finish(t, c, received(t, lights, view_surface(t, lights, position, t.normal_to_view * normal)));
+}
+
+// One surface, lit on both sides: the normal's transform, the position and the
+// view direction are shared, and the back's normal is the front's negated where
+// that gives the same bits as transforming the reversed normal.
+[[gnu::flatten]] TwoSidedColor light_two_sided(const DrawTransform& t, const FrameLights& lights,
+                                               const rvec3& position, const rvec3& normal, const rvec4& color) {
+  const rvec4 c = unlit_color(t, color);
+  if (!t.lit) return {c, c};
+  const rvec3 to_view = t.normal_to_view * normal;
+  Surface s = view_surface(t, lights, position, to_view);
+  TwoSidedColor out;
+  out.front = finish(t, c, received(t, lights, s));
+  s.n = negates_exactly(normal, to_view) ? -s.n : normalize(t.normal_to_view * -normal);
+  out.back = finish(t, c, received(t, lights, s));
+  return out;
 }
 
 namespace {
@@ -191,12 +248,25 @@ void store_surface(const DrawTransform& t, const rvec3& p, const rvec3& normal, 
   o.varyings[varying_pz] = q.z;
 }
 
+// Vertex v's Gouraud colour, and its back colour into back_colors[v] where given.
+rvec4 gouraud_color(const SoftMesh& mesh, std::uint32_t v, const DrawTransform& t, const FrameLights& lights,
+                    const rvec4& base, rvec4* back_colors) {
+  if (!t.lit || mesh.normals.empty()) {
+    const rvec4 c = unlit_color(t, base);
+    if (back_colors) back_colors[v] = c;
+    return c;
+  }
+  if (!back_colors) return light_color(t, lights, mesh.positions[v], mesh.normals[v], base);
+  const TwoSidedColor both = light_two_sided(t, lights, mesh.positions[v], mesh.normals[v], base);
+  back_colors[v] = both.back;
+  return both.front;
+}
+
 }  // namespace
 
 void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights,
                         VertexLighting lighting, ClipVertex* out, rvec4* back_colors) {
   const rvec4 white(real(1), real(1), real(1), real(1));
-  const bool lit = t.lit && !mesh.normals.empty();
   for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
     ClipVertex& o = out[v];
     const rvec3& p = mesh.positions[v];
@@ -208,8 +278,7 @@ void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const Fram
       c = unlit_color(t, base);
       store_surface(t, p, mesh.normals[v], o);
     } else if (lighting == VertexLighting::per_vertex) {
-      c = lit ? light_color(t, lights, p, mesh.normals[v], base) : unlit_color(t, base);
-      if (back_colors) back_colors[v] = lit ? light_color(t, lights, p, -mesh.normals[v], base) : c;
+      c = gouraud_color(mesh, v, t, lights, base, back_colors);
     }
     o.varyings[varying_r] = c.x;
     o.varyings[varying_g] = c.y;

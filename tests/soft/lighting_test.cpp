@@ -9,6 +9,9 @@
 #include <cmath>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "backends/soft/snap.h"
 #include "backends/soft/soft_backend.h"
 #include "backends/soft/vertex_stage.h"
 #include "light_test_util.h"
@@ -171,6 +174,54 @@ TEST(Lighting, SpecularPerVertexIsTheBlinnPhongHighlight) {
   // Specular 0 (the default) is exactly the diffuse colour.
   m.specular = glm::vec3(0);
   expect_rgb(lit(set_of({head}), {0, 0, -2}, {0, 0, 1}, m), {0.25f, 0.25f, 0.25f});
+}
+
+// A colour as the rasterizer reads it: snapped (where the sign of a zero or a NaN,
+// which lighting a side in a different order may change, no longer shows).
+ScreenVertex snapped(const rvec4& c) {
+  ScreenVertex s;
+  snap_colors(c, s);
+  return s;
+}
+
+void expect_same_snapped(const rvec4& got, const rvec4& want) {
+  const ScreenVertex a = snapped(got), b = snapped(want);
+  for (int i = varying_r; i <= varying_a; ++i) EXPECT_EQ(a.varyings[i], b.varyings[i]) << "channel " << i;
+}
+
+// Two-sided Gouraud lights both sides of a vertex in one pass: each colour must be
+// the one light_color gives that side on its own, bit for bit once snapped, for
+// every kind of light, a highlight, a scaled and turned model, and normals of any
+// length: zero, tiny, and (Q16.16) at the ends of the range, where negating or
+// transforming one saturates.
+TEST(Lighting, TwoSidedLightsEachSideAsOnItsOwn) {
+  const LightSet lights = set_of({test::directional({0.3f, 0.8f, 0.5f}, {0.7f, 0.6f, 0.5f}),
+                                  point_light({1, 2, 2}, {0.8f, 0.4f, 2.0f}, 10.0f),
+                                  spot_light({0, 3, 1}, {0, -1, -0.2f}, {2, 2, 2}, 0.95f, 0.8f),
+                                  {LightType::ambient, glm::vec3(0.1f), {}}});
+  MaterialDesc m;
+  m.base_color = {0.9f, 0.7f, 0.5f, 0.8f};
+  m.specular = {0.5f, 0.5f, 0.5f};
+  m.shininess = 20;
+  m.emissive = {0.05f, 0.0f, 0.1f};
+  CameraDesc camera;
+  camera.view = glm::lookAt(glm::vec3(1, 2, 6), glm::vec3(0), glm::vec3(0, 1, 0));
+  const glm::mat4 model = glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(0, 1, 1)), glm::vec3(3, 1, 0.5f));
+  const DrawTransform t = prepare_draw(camera, model, m);
+  const FrameLights frame = prepare_lights(lights, camera.view);
+  const float big = 32768.0f;  // saturates to Q16.16's largest value; its negation is the smallest
+  const glm::vec3 normals[] = {{0, 0, 1}, {0.3f, -0.9f, 0.1f}, {-1, -1, -1}, {2e-5f, 0, 0}, {0, 0, 0},
+                               {big, 0, 0}, {-big, 1, 0}, {0, -big, -big}, {1000, -3000, 2}};
+  const rvec4 color(real(1), real(0.5f), real(0.25f), real(1));
+  for (const glm::vec3& n : normals) {
+    const rvec3 normal = to_real(n);
+    for (const glm::vec3& p : {glm::vec3(0.5f, -0.2f, 0.3f), glm::vec3(0, 2.5f, 0.5f)}) {
+      SCOPED_TRACE(testing::Message() << "normal " << n.x << " " << n.y << " " << n.z << ", position " << p.x);
+      const TwoSidedColor both = light_two_sided(t, frame, to_real(p), normal, color);
+      expect_same_snapped(both.front, light_color(t, frame, to_real(p), normal, color));
+      expect_same_snapped(both.back, light_color(t, frame, to_real(p), -normal, color));
+    }
+  }
 }
 
 TEST(Lighting, LightsAndVerticesArePlacedByTheViewAndModel) {
