@@ -207,23 +207,27 @@ bool negates_exactly(const rvec3& normal, const rvec3& to_view) {
 bool negates_exactly(const rvec3&, const rvec3&) { return true; }
 #endif
 
+// light_color of a lit material's surface whose unlit colour c is known. It and
+// light_two_sided are flattened: the helpers they share are inlined into each.
+[[gnu::flatten]] rvec4 lit_color(const DrawTransform& t, const FrameLights& lights, const rvec3& position,
+                                 const rvec3& normal, const rvec4& c) {
+  return finish(t, c, received(t, lights, view_surface(t, lights, position, t.normal_to_view * normal)));
+}
+
 }  // namespace
 
-// Both lighting functions are flattened: the helpers they share are inlined into
-// each (per vertex, as before they were shared).
-[[gnu::flatten]] rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3& position,
-                                   const rvec3& normal, const rvec4& color) {
+rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3& position, const rvec3& normal,
+                  const rvec4& color) {
   const rvec4 c = unlit_color(t, color);
   if (!t.lit) return c;
-  return finish(t, c, received(t, lights, view_surface(t, lights, position, t.normal_to_view * normal)));
+  return lit_color(t, lights, position, normal, c);
 }
 
 // One surface, lit on both sides: the normal's transform, the position and the
 // view direction are shared, and the back's normal is the front's negated where
 // that gives the same bits as transforming the reversed normal.
 [[gnu::flatten]] TwoSidedColor light_two_sided(const DrawTransform& t, const FrameLights& lights,
-                                               const rvec3& position, const rvec3& normal, const rvec4& color) {
-  const rvec4 c = unlit_color(t, color);
+                                               const rvec3& position, const rvec3& normal, const rvec4& c) {
   if (!t.lit) return {c, c};
   const rvec3 to_view = t.normal_to_view * normal;
   Surface s = view_surface(t, lights, position, to_view);
@@ -248,16 +252,16 @@ void store_surface(const DrawTransform& t, const rvec3& p, const rvec3& normal, 
   o.varyings[varying_pz] = q.z;
 }
 
-// Vertex v's Gouraud colour, and its back colour into back_colors[v] where given.
+// Vertex v's Gouraud colour from its unlit colour, and its back colour into
+// back_colors[v] where given.
 rvec4 gouraud_color(const SoftMesh& mesh, std::uint32_t v, const DrawTransform& t, const FrameLights& lights,
-                    const rvec4& base, rvec4* back_colors) {
+                    const rvec4& unlit, rvec4* back_colors) {
   if (!t.lit || mesh.normals.empty()) {
-    const rvec4 c = unlit_color(t, base);
-    if (back_colors) back_colors[v] = c;
-    return c;
+    if (back_colors) back_colors[v] = unlit;
+    return unlit;
   }
-  if (!back_colors) return light_color(t, lights, mesh.positions[v], mesh.normals[v], base);
-  const TwoSidedColor both = light_two_sided(t, lights, mesh.positions[v], mesh.normals[v], base);
+  if (!back_colors) return lit_color(t, lights, mesh.positions[v], mesh.normals[v], unlit);
+  const TwoSidedColor both = light_two_sided(t, lights, mesh.positions[v], mesh.normals[v], unlit);
   back_colors[v] = both.back;
   return both.front;
 }
@@ -267,18 +271,20 @@ rvec4 gouraud_color(const SoftMesh& mesh, std::uint32_t v, const DrawTransform& 
 void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights,
                         VertexLighting lighting, ClipVertex* out, rvec4* back_colors) {
   const rvec4 white(real(1), real(1), real(1), real(1));
+  const rvec4 unlit_white = unlit_color(t, white);  // every vertex's, in a mesh without colours
   for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
     ClipVertex& o = out[v];
     const rvec3& p = mesh.positions[v];
     o.position = t.model_view_projection * rvec4(p.x, p.y, p.z, real(1));
     const rvec4 base = mesh.colors.empty() ? white : mesh.colors[v];
+    const auto unlit = [&] { return mesh.colors.empty() ? unlit_white : unlit_color(t, base); };
     // Flat shading lights each face later, from its face normal; Phong each pixel.
     rvec4 c = base;
     if (lighting == VertexLighting::per_pixel) {
-      c = unlit_color(t, base);
+      c = unlit();
       store_surface(t, p, mesh.normals[v], o);
     } else if (lighting == VertexLighting::per_vertex) {
-      c = gouraud_color(mesh, v, t, lights, base, back_colors);
+      c = gouraud_color(mesh, v, t, lights, unlit(), back_colors);
     }
     o.varyings[varying_r] = c.x;
     o.varyings[varying_g] = c.y;

@@ -91,14 +91,15 @@ rvec3 local_light_color(const LocalLight& light, const rvec3& p, const rvec3& n)
 // and colour c, plus emissive; unlit_color when the material is unlit.
 rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3& position, const rvec3& normal,
                   const rvec4& color);
-// The colours of both sides of such a surface: front as light_color, back as
-// light_color with the normal reversed (two-sided lighting), bit for bit.
+// The colours of both sides of such a surface, from its unlit colour c (unlit_color
+// of its own): front as light_color, back as light_color with the normal reversed
+// (two-sided lighting), bit for bit.
 struct TwoSidedColor {
   rvec4 front;
   rvec4 back;
 };
 TwoSidedColor light_two_sided(const DrawTransform& t, const FrameLights& lights, const rvec3& position,
-                              const rvec3& normal, const rvec4& color);
+                              const rvec3& normal, const rvec4& c);
 
 // (n.h)^shininess for unit n, l (towards the light) and v (towards the viewer);
 // 0 where l + v is zero.

@@ -217,7 +217,7 @@ TEST(Lighting, TwoSidedLightsEachSideAsOnItsOwn) {
     const rvec3 normal = to_real(n);
     for (const glm::vec3& p : {glm::vec3(0.5f, -0.2f, 0.3f), glm::vec3(0, 2.5f, 0.5f)}) {
       SCOPED_TRACE(testing::Message() << "normal " << n.x << " " << n.y << " " << n.z << ", position " << p.x);
-      const TwoSidedColor both = light_two_sided(t, frame, to_real(p), normal, color);
+      const TwoSidedColor both = light_two_sided(t, frame, to_real(p), normal, unlit_color(t, color));
       expect_same_snapped(both.front, light_color(t, frame, to_real(p), normal, color));
       expect_same_snapped(both.back, light_color(t, frame, to_real(p), -normal, color));
     }
