@@ -22,9 +22,10 @@ std::int64_t div_round(std::int64_t n, std::int64_t d) {
   return (num % den != 0 && num < 0) ? q - 1 : q;  // floor division
 }
 
-std::uint32_t perspective_weight(real w_min, real w) {
-  return clamp_weight((std::int64_t(w_min.raw()) << perspective_bits) / w.raw());
-}
+// w_min x 2^16, the numerator of every weight of a polygon, formed once for it.
+std::int64_t weight_numerator(real w_min) { return std::int64_t(w_min.raw()) << perspective_bits; }
+
+std::uint32_t perspective_weight(std::int64_t numerator, real w) { return clamp_weight(numerator / w.raw()); }
 
 std::uint8_t snap_channel(real v) {
   return std::uint8_t(std::clamp<std::int64_t>((std::int64_t(v.raw()) * 255 + (1 << 15)) >> 16, 0, 255));
@@ -46,11 +47,14 @@ std::int64_t round_to_int(double v) {
   return double(t) > x ? t - 1 : t;
 }
 
+// w_min x 2^16, the numerator of every weight of a polygon, formed once for it.
+double weight_numerator(real w_min) { return double(w_min) * double(1 << perspective_bits); }
+
 // round(w_min / w x 2^16), as (w_min x 2^16) / w: scaling by a power of two is
 // exact, so the quotient is the same double. Truncating is flooring for every
 // quotient the clamp to at least 1 keeps (a negative one clamps to 1 either way).
-std::uint32_t perspective_weight(real w_min, real w) {
-  return clamp_weight(std::int64_t(double(w_min) * double(1 << perspective_bits) / double(w) + 0.5));
+std::uint32_t perspective_weight(double numerator, real w) {
+  return clamp_weight(std::int64_t(numerator / double(w) + 0.5));
 }
 
 std::uint8_t snap_channel(real v) {
@@ -61,7 +65,9 @@ std::int32_t snap_linear(real v) {
   return std::int32_t(std::clamp<std::int64_t>(round_to_int(double(v) * linear_one), 0, linear_one));
 }
 
-std::int32_t snap_color_varying(real v) { return std::int32_t(round_to_int(double(v) * 255.0 * 65536.0)); }
+// v x 255 x 2^16 in one multiply: a float times 255 x 2^16 needs at most 32
+// significant bits, so the product is exact, the same double as in two steps.
+std::int32_t snap_color_varying(real v) { return std::int32_t(round_to_int(double(v) * (255.0 * 65536.0))); }
 
 std::int32_t snap_other_varying(real v) {
   return std::int32_t(std::clamp(round_to_int(double(v) * 65536.0), std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
@@ -116,8 +122,9 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
 void perspective_weights(const real* w, int count, std::uint32_t* q) {
   real w_min = w[0];
   for (int i = 1; i < count; ++i) w_min = std::min(w_min, w[i]);
+  const auto numerator = weight_numerator(w_min);
   // The nearest vertex's weight is exactly 1 (2^16) either way; no division for it.
-  for (int i = 0; i < count; ++i) q[i] = w[i] == w_min ? 1u << perspective_bits : perspective_weight(w_min, w[i]);
+  for (int i = 0; i < count; ++i) q[i] = w[i] == w_min ? 1u << perspective_bits : perspective_weight(numerator, w[i]);
 }
 
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out) {
