@@ -23,9 +23,10 @@ std::int64_t div_round(std::int64_t n, std::int64_t d) {
 }
 
 // w_min x 2^16, the numerator of every weight of a polygon, formed once for it.
-std::int64_t weight_numerator(real w_min) { return std::int64_t(w_min.raw()) << perspective_bits; }
+using Numerator = std::int64_t;
+Numerator weight_numerator(real w_min) { return Numerator(w_min.raw()) << perspective_bits; }
 
-std::uint32_t perspective_weight(std::int64_t numerator, real w) { return clamp_weight(numerator / w.raw()); }
+std::uint32_t perspective_weight(Numerator numerator, real w) { return clamp_weight(numerator / w.raw()); }
 
 std::uint8_t snap_channel(real v) {
   return std::uint8_t(std::clamp<std::int64_t>((std::int64_t(v.raw()) * 255 + (1 << 15)) >> 16, 0, 255));
@@ -48,12 +49,13 @@ std::int64_t round_to_int(double v) {
 }
 
 // w_min x 2^16, the numerator of every weight of a polygon, formed once for it.
-double weight_numerator(real w_min) { return double(w_min) * double(1 << perspective_bits); }
+using Numerator = double;
+Numerator weight_numerator(real w_min) { return double(w_min) * double(1 << perspective_bits); }
 
 // round(w_min / w x 2^16), as (w_min x 2^16) / w: scaling by a power of two is
 // exact, so the quotient is the same double. Truncating is flooring for every
 // quotient the clamp to at least 1 keeps (a negative one clamps to 1 either way).
-std::uint32_t perspective_weight(double numerator, real w) {
+std::uint32_t perspective_weight(Numerator numerator, real w) {
   return clamp_weight(std::int64_t(numerator / double(w) + 0.5));
 }
 
@@ -73,6 +75,11 @@ std::int32_t snap_other_varying(real v) {
   return std::int32_t(std::clamp(round_to_int(double(v) * 65536.0), std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
 }
 #endif
+
+// The nearest vertex's weight is exactly 1 (2^16) either way; no division for it.
+std::uint32_t vertex_weight(real w, real w_min, Numerator numerator) {
+  return w == w_min ? 1u << perspective_bits : perspective_weight(numerator, w);
+}
 
 }  // namespace
 
@@ -120,11 +127,18 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
 #endif
 
 void perspective_weights(const real* w, int count, std::uint32_t* q) {
+  if (count == 3) {  // a triangle, nearly every call: the same steps, without the loops
+    const real w_min = std::min(std::min(w[0], w[1]), w[2]);
+    const Numerator numerator = weight_numerator(w_min);
+    q[0] = vertex_weight(w[0], w_min, numerator);
+    q[1] = vertex_weight(w[1], w_min, numerator);
+    q[2] = vertex_weight(w[2], w_min, numerator);
+    return;
+  }
   real w_min = w[0];
   for (int i = 1; i < count; ++i) w_min = std::min(w_min, w[i]);
-  const auto numerator = weight_numerator(w_min);
-  // The nearest vertex's weight is exactly 1 (2^16) either way; no division for it.
-  for (int i = 0; i < count; ++i) q[i] = w[i] == w_min ? 1u << perspective_bits : perspective_weight(numerator, w[i]);
+  const Numerator numerator = weight_numerator(w_min);
+  for (int i = 0; i < count; ++i) q[i] = vertex_weight(w[i], w_min, numerator);
 }
 
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out) {
