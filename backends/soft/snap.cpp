@@ -83,8 +83,16 @@ std::uint32_t vertex_weight(real w, real w_min, Numerator numerator) {
 
 }  // namespace
 
-// Colours first, then the rest: two loops, not a test per varying.
+// Colours first, then the rest: two loops, not a test per varying. The whole
+// colour, which nearly every snap_vertex asks for, is written out.
 void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
+  if (first == varying_r && last >= varying_u) {
+    s.varyings[varying_r] = snap_color_varying(v.varyings[varying_r]);
+    s.varyings[varying_g] = snap_color_varying(v.varyings[varying_g]);
+    s.varyings[varying_b] = snap_color_varying(v.varyings[varying_b]);
+    s.varyings[varying_a] = snap_color_varying(v.varyings[varying_a]);
+    first = varying_u;
+  }
   const int colors_end = std::min(last, varying_u);
   for (int i = first; i < colors_end; ++i) s.varyings[i] = snap_color_varying(v.varyings[i]);
   for (int i = std::max(first, varying_u); i < last; ++i) s.varyings[i] = snap_other_varying(v.varyings[i]);
