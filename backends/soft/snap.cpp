@@ -22,9 +22,11 @@ std::int64_t div_round(std::int64_t n, std::int64_t d) {
   return (num % den != 0 && num < 0) ? q - 1 : q;  // floor division
 }
 
-std::uint32_t perspective_weight(real w_min, real w) {
-  return clamp_weight((std::int64_t(w_min.raw()) << perspective_bits) / w.raw());
-}
+// w_min x 2^16, the numerator of every weight of a polygon, formed once for it.
+using Numerator = std::int64_t;
+Numerator weight_numerator(real w_min) { return Numerator(w_min.raw()) << perspective_bits; }
+
+std::uint32_t perspective_weight(Numerator numerator, real w) { return clamp_weight(numerator / w.raw()); }
 
 std::uint8_t snap_channel(real v) {
   return std::uint8_t(std::clamp<std::int64_t>((std::int64_t(v.raw()) * 255 + (1 << 15)) >> 16, 0, 255));
@@ -33,6 +35,9 @@ std::uint8_t snap_channel(real v) {
 std::int32_t snap_linear(real v) {
   return std::int32_t(std::clamp<std::int64_t>((std::int64_t(v.raw()) * linear_one + (1 << 15)) >> 16, 0, linear_one));
 }
+
+std::int32_t snap_color_varying(real v) { return v.raw() * 255; }
+std::int32_t snap_other_varying(real v) { return v.raw(); }
 #else
 // floor(v + 0.5), as truncation corrected by one below zero: the same integer as
 // std::floor for every v whose result fits, without a call into libm (GCC inlines
@@ -43,8 +48,15 @@ std::int64_t round_to_int(double v) {
   return double(t) > x ? t - 1 : t;
 }
 
-std::uint32_t perspective_weight(real w_min, real w) {
-  return clamp_weight(round_to_int(double(w_min) / double(w) * double(1 << perspective_bits)));
+// w_min x 2^16, the numerator of every weight of a polygon, formed once for it.
+using Numerator = double;
+Numerator weight_numerator(real w_min) { return double(w_min) * double(1 << perspective_bits); }
+
+// round(w_min / w x 2^16), as (w_min x 2^16) / w: scaling by a power of two is
+// exact, so the quotient is the same double. Truncating is flooring for every
+// quotient the clamp to at least 1 keeps (a negative one clamps to 1 either way).
+std::uint32_t perspective_weight(Numerator numerator, real w) {
+  return clamp_weight(std::int64_t(numerator / double(w) + 0.5));
 }
 
 std::uint8_t snap_channel(real v) {
@@ -54,15 +66,46 @@ std::uint8_t snap_channel(real v) {
 std::int32_t snap_linear(real v) {
   return std::int32_t(std::clamp<std::int64_t>(round_to_int(double(v) * linear_one), 0, linear_one));
 }
+
+// v x 255 x 2^16 in one multiply: a float times 255 x 2^16 needs at most 32
+// significant bits, so the product is exact, the same double as in two steps.
+std::int32_t snap_color_varying(real v) { return std::int32_t(round_to_int(double(v) * (255.0 * 65536.0))); }
+
+std::int32_t snap_other_varying(real v) {
+  return std::int32_t(std::clamp(round_to_int(double(v) * 65536.0), std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
+}
 #endif
+
+// The nearest vertex's weight is exactly 1 (2^16) either way; no division for it.
+std::uint32_t vertex_weight(real w, real w_min, Numerator numerator) {
+  return w == w_min ? 1u << perspective_bits : perspective_weight(numerator, w);
+}
 
 }  // namespace
 
-#if FACET_FIXED_POINT
+// Colours first, then the rest: two loops, not a test per varying. The whole
+// colour, which nearly every snap_vertex asks for, is written out.
 void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
-  for (int i = first; i < last; ++i) s.varyings[i] = i < varying_u ? v.varyings[i].raw() * 255 : v.varyings[i].raw();
+  if (first == varying_r && last >= varying_u) {
+    s.varyings[varying_r] = snap_color_varying(v.varyings[varying_r]);
+    s.varyings[varying_g] = snap_color_varying(v.varyings[varying_g]);
+    s.varyings[varying_b] = snap_color_varying(v.varyings[varying_b]);
+    s.varyings[varying_a] = snap_color_varying(v.varyings[varying_a]);
+    first = varying_u;
+  }
+  const int colors_end = std::min(last, varying_u);
+  for (int i = first; i < colors_end; ++i) s.varyings[i] = snap_color_varying(v.varyings[i]);
+  for (int i = std::max(first, varying_u); i < last; ++i) s.varyings[i] = snap_other_varying(v.varyings[i]);
 }
 
+void snap_colors(const rvec4& c, ScreenVertex& s) {
+  s.varyings[varying_r] = snap_color_varying(c.x);
+  s.varyings[varying_g] = snap_color_varying(c.y);
+  s.varyings[varying_b] = snap_color_varying(c.z);
+  s.varyings[varying_a] = snap_color_varying(c.w);
+}
+
+#if FACET_FIXED_POINT
 // All raw Q16.16 integers: x/w is formed as one 64-bit division per coordinate.
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {
   const std::int64_t w = v.position.w.raw();
@@ -76,14 +119,6 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
   return s;
 }
 #else
-void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
-  for (int i = first; i < last; ++i) {
-    s.varyings[i] = i < varying_u ? std::int32_t(round_to_int(double(v.varyings[i]) * 255.0 * 65536.0))
-                                  : std::int32_t(std::clamp(round_to_int(double(v.varyings[i]) * 65536.0),
-                                                            std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
-  }
-}
-
 // Double precision for the divide and the depth, so that a float build's depth
 // keeps more than float's 24 bits; rounding is explicit and deterministic.
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {
@@ -100,10 +135,18 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
 #endif
 
 void perspective_weights(const real* w, int count, std::uint32_t* q) {
+  if (count == 3) {  // a triangle, nearly every call: the same steps, without the loops
+    const real w_min = std::min(std::min(w[0], w[1]), w[2]);
+    const Numerator numerator = weight_numerator(w_min);
+    q[0] = vertex_weight(w[0], w_min, numerator);
+    q[1] = vertex_weight(w[1], w_min, numerator);
+    q[2] = vertex_weight(w[2], w_min, numerator);
+    return;
+  }
   real w_min = w[0];
   for (int i = 1; i < count; ++i) w_min = std::min(w_min, w[i]);
-  // The nearest vertex's weight is exactly 1 (2^16) either way; no division for it.
-  for (int i = 0; i < count; ++i) q[i] = w[i] == w_min ? 1u << perspective_bits : perspective_weight(w_min, w[i]);
+  const Numerator numerator = weight_numerator(w_min);
+  for (int i = 0; i < count; ++i) q[i] = vertex_weight(w[i], w_min, numerator);
 }
 
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out) {
