@@ -17,9 +17,10 @@ namespace facet::soft {
 class FloorStepper {
  public:
   FloorStepper() = default;
-  FloorStepper(std::int64_t k0, std::int64_t dk, std::int64_t d)
-      : quotient_(floor_div(k0, d)), remainder_(k0 - quotient_ * d), dq_(floor_div(dk, d)), dr_(dk - dq_ * d),
-        d_(d) {}
+  FloorStepper(std::int64_t k0, std::int64_t dk, std::int64_t d) : d_(d) {
+    floor_div_mod(k0, d, quotient_, remainder_);
+    floor_div_mod(dk, d, dq_, dr_);
+  }
 
   std::int64_t value() const { return quotient_; }
 

@@ -178,8 +178,10 @@ struct SoftBackend::State {
   void snap_unclipped(const std::uint32_t* idx, int count, const std::vector<ScreenVertex>& from,
                       SnappedVertex* out) const;
   bool shows_back(const std::uint32_t idx[3], const Sides& sides) const;
-  void draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull, bool back);
-  void raster_polygon(const SnappedVertex* poly, int count, const RasterState& raster, CullMode cull);
+  void draw_triangle(const std::uint32_t idx[3], const TriangleRasterizer& rasterize, const RasterState& raster,
+                     CullMode cull, bool back);
+  void raster_polygon(const SnappedVertex* poly, int count, const TriangleRasterizer& rasterize,
+                      const RasterState& raster, CullMode cull);
   void draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
                       RasterState& raster, CullMode cull, const Sides& sides);
   void draw_line(const std::uint32_t idx[2], const RasterState& raster);
@@ -293,13 +295,13 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   return {};
 }
 
-void SoftBackend::State::raster_polygon(const SnappedVertex* snapped, int count, const RasterState& raster,
-                                        CullMode cull) {
+void SoftBackend::State::raster_polygon(const SnappedVertex* snapped, int count, const TriangleRasterizer& rasterize,
+                                        const RasterState& raster, CullMode cull) {
   for (int k = 1; k + 1 < count; ++k) {
     TriangleSetup tri;
     if (!setup_triangle(snapped[0], snapped[k], snapped[k + 1], cull, tri)) continue;
     ++stats.triangles_rasterized;
-    stats.pixels_written += rasterize_triangle(tri, raster, target);
+    stats.pixels_written += rasterize(tri, raster, target);
   }
 }
 
@@ -327,8 +329,8 @@ bool SoftBackend::State::shows_back(const std::uint32_t idx[3], const Sides& sid
 
 // back: the triangle takes its vertices' back colours (two-sided Gouraud), so
 // it is snapped from copies that carry them.
-void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const RasterState& raster, CullMode cull,
-                                       bool back) {
+void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const TriangleRasterizer& rasterize,
+                                       const RasterState& raster, CullMode cull, bool back) {
   const std::uint8_t codes[3] = {outcodes[idx[0]], outcodes[idx[1]], outcodes[idx[2]]};
   if (codes[0] & codes[1] & codes[2]) return;  // entirely outside one plane
   if (!(codes[0] | codes[1] | codes[2])) {  // unclipped: snapped once per draw, back colours too
@@ -339,7 +341,7 @@ void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const RasterS
     snap_unclipped(idx, 3, back ? back_screen_vertices : screen_vertices, tri.v);
     if (!setup_triangle(cull, tri)) return;
     ++stats.triangles_rasterized;
-    stats.pixels_written += rasterize_triangle(tri, raster, target);
+    stats.pixels_written += rasterize(tri, raster, target);
     return;
   }
   const ClipVertex* v[3] = {&clip_vertices[idx[0]], &clip_vertices[idx[1]], &clip_vertices[idx[2]]};
@@ -353,7 +355,7 @@ void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const RasterS
   if (count < 3) return;
   SnappedVertex snapped[max_clip_vertices];
   snap_polygon(clipped, count, viewport, snapped);
-  raster_polygon(snapped, count, raster, cull);
+  raster_polygon(snapped, count, rasterize, raster, cull);
 }
 
 void SoftBackend::State::draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
@@ -364,6 +366,7 @@ void SoftBackend::State::draw_triangles(const SoftMesh& mesh, std::uint32_t firs
   // Facing is decided before clipping, where a flat or Gouraud colour is chosen;
   // Phong flips its normal per set-up triangle instead (pixel_lighting.h).
   const bool sided = sides.two_sided && (raster.flat || sides.back_colors);
+  const TriangleRasterizer rasterize(raster, target);  // only the flat colour changes from here on
   for (std::uint32_t i = first; i < first + count; i += 3) {
     const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
     const bool back = sided && shows_back(idx, sides);
@@ -373,7 +376,7 @@ void SoftBackend::State::draw_triangles(const SoftMesh& mesh, std::uint32_t firs
       // A flat face is lit once, at its first vertex (as GL's provoking vertex).
       set_flat_color(raster, snap_color(light_color(t, lights, mesh.positions[idx[0]], back ? -n : n, base)));
     }
-    draw_triangle(idx, raster, cull, back && !raster.flat);
+    draw_triangle(idx, rasterize, raster, cull, back && !raster.flat);
   }
 }
 

@@ -58,7 +58,7 @@ class RowWalker {
     if (second_ >= 0) {
       // The first row with 16 py + 8 > y of the shared vertex (the upper edge's lower end).
       const std::int64_t shared_y = lower_end_y(t, second_left_ ? left[0] : right[0]);
-      switch_row_ = std::int32_t(std::clamp<std::int64_t>(floor_div(shared_y - subpixel_one / 2, subpixel_one) + 1,
+      switch_row_ = std::int32_t(std::clamp<std::int64_t>(((shared_y - subpixel_one / 2) >> subpixel_bits) + 1,
                                                           y0_, std::int64_t(y1_) + 1));
     }
   }
@@ -240,30 +240,45 @@ std::uint64_t rasterize_modes(const TriangleSetup& t, const TriangleInterpolants
                     : rasterize_general<Codec, Depth, DepthMode::general, false>(t, ip, state, target, fast_texels);
 }
 
-std::uint64_t rasterize_formats(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
-                                const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
-  return pixel_codec::with_pixel_codec(target.format, [&](auto codec) {
-    using Codec = decltype(codec);
-    return target.depth_format == DepthFormat::d16
-               ? rasterize_modes<Codec, std::uint16_t>(t, ip, state, target, fast_texels)
-               : rasterize_modes<Codec, std::uint32_t>(t, ip, state, target, fast_texels);
-  });
+// The span loops a draw takes, for its target's pixel and depth formats.
+template <class Codec, class Depth>
+TriangleRasterizer::Loop choose_loop(const RasterState& state, const RasterTarget& target) {
+  if (blends(state)) return rasterize_general<Codec, Depth, DepthMode::general, true>;
+  const bool less_write = target.depth && state.depth_test && state.depth_write &&
+                          state.depth_compare == CompareFunc::less && !state.lighting;
+  return less_write ? rasterize_less_write<Codec, Depth> : rasterize_general<Codec, Depth, DepthMode::general, false>;
 }
 
 }  // namespace
 
+TriangleRasterizer::TriangleRasterizer(const RasterState& state, const RasterTarget& target)
+    : loop_(pixel_codec::with_pixel_codec(target.format,
+                                          [&](auto codec) {
+                                            using Codec = decltype(codec);
+                                            return target.depth_format == DepthFormat::d16
+                                                       ? choose_loop<Codec, std::uint16_t>(state, target)
+                                                       : choose_loop<Codec, std::uint32_t>(state, target);
+                                          })),
+      groups_(varying_groups(state)),
+      fast_(state.texture && RepeatPow2Nearest::applies(*state.texture)),
+      fast_texels_(fast_ ? RepeatPow2Nearest(*state.texture) : RepeatPow2Nearest()),
+      per_triangle_state_((state.texture && !state.texture->nearest_only) || state.lighting) {}
+
 // A filtered or mipmapped texture is sampled at the triangle's level of detail
 // (texture_lod.h: chosen per triangle, not per pixel).
-std::uint64_t rasterize_triangle(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
+std::uint64_t TriangleRasterizer::operator()(const TriangleSetup& t, const RasterState& state,
+                                             const RasterTarget& target) const {
+  const TriangleInterpolants ip = setup_interpolants(t, groups_);
+  const RepeatPow2Nearest* fast = fast_ ? &fast_texels_ : nullptr;
+  if (!per_triangle_state_) return loop_(t, ip, state, target, fast);
   RasterState s = state;
   if (s.texture && !s.texture->nearest_only) s.texture_lod = triangle_lod(*s.texture, t);
   if (s.lighting) s.lighting_back = shows_back(*s.lighting, t.front_facing);
-  const TriangleInterpolants ip = setup_interpolants(t, varying_groups(s));
-  if (s.texture && RepeatPow2Nearest::applies(*s.texture)) {
-    const RepeatPow2Nearest fast_texels(*s.texture);
-    return rasterize_formats(t, ip, s, target, &fast_texels);
-  }
-  return rasterize_formats(t, ip, s, target, nullptr);
+  return loop_(t, ip, s, target, fast);
+}
+
+std::uint64_t rasterize_triangle(const TriangleSetup& t, const RasterState& state, const RasterTarget& target) {
+  return TriangleRasterizer(state, target)(t, state, target);
 }
 
 }  // namespace facet::soft

@@ -101,6 +101,7 @@ struct RepeatPow2Nearest {
     return t.nearest_only && t.format == TextureFormat::rgba8 && t.wrap_s == TextureWrapMode::repeat &&
            t.wrap_t == TextureWrapMode::repeat && pow2(t.levels[0].width) && pow2(t.levels[0].height);
   }
+  RepeatPow2Nearest() = default;
   explicit RepeatPow2Nearest(const SoftTexture& t)
       : texels(t.rgba8.data() + t.levels[0].offset), width(t.levels[0].width), height(t.levels[0].height) {}
 
