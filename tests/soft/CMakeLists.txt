@@ -12,6 +12,7 @@ facet_add_test(soft_raster_tests
     pipeline_test.cpp
     pixel_lighting_test.cpp
     snap_test.cpp
+    span_shader_test.cpp
     texture_filter_test.cpp
     texture_test.cpp
     triangle_setup_test.cpp
