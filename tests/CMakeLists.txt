@@ -4,6 +4,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Builds just the test programs labelled bitexact (the golden images, the
+# software rasterizer, exact math): what .ci/run's float ARM builds run.
+add_custom_target(facet_bitexact_tests)
+
 # facet_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
 function(facet_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -19,6 +23,9 @@ function(facet_add_test name)
   file(WRITE "${labels_file}"
     "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
+  if("bitexact" IN_LIST ARG_LABELS)
+    add_dependencies(facet_bitexact_tests ${name})
+  endif()
 endfunction()
 
 add_subdirectory(support)

@@ -31,6 +31,7 @@
 
 #include "apps/common/demo_scene.h"
 #include "apps/common/exit_status.h"
+#include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
 #include "apps/common/tool_options.h"
 #include "runtime/assets/gltf/gltf_loader.h"
@@ -39,7 +40,7 @@
 namespace facet::apps {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = FrameClock;
 
 struct Options {
   std::string scene = "sphere10k";
@@ -50,19 +51,12 @@ struct Options {
   std::uint32_t warmup = 10;
 };
 
-double ms_between(Clock::time_point from, Clock::time_point to) {
-  return std::chrono::duration<double, std::milli>(to - from).count();
-}
-
 int fail(ExitStatus status, const std::string& message) {
   std::fprintf(stderr, "facet-bench: %s\n", message.c_str());
   return exit_code(status);
 }
 
-struct Timings {
-  double load_ms = 0;
-  double first_frame_ms = 0;
-  std::vector<double> frame_ms;  // timed frames only
+struct Timings : FrameTimes {
   BackendStats last_stats;
 };
 
@@ -84,22 +78,11 @@ Status run_frames(RenderFrame&& render_frame, Backend& backend, const Options& o
   return {};
 }
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
-}
-
 void print_line(const Options& o, PixelFormat format, Size size, const Timings& t) {
-  const double median_ms = median(t.frame_ms);
-  const double min_ms = *std::min_element(t.frame_ms.begin(), t.frame_ms.end());
-  std::printf(
-      "facet-bench scene=%s backend=%s size=%dx%d format=%s frames=%u warmup=%u load_ms=%.3f first_frame_ms=%.3f "
-      "median_ms=%.3f min_ms=%.3f fps=%.1f triangles=%llu pixels=%llu\n",
-      o.scene.c_str(), o.backend.c_str(), size.width, size.height, pixel_format_name(format), o.frames, o.warmup,
-      t.load_ms, t.first_frame_ms, median_ms, min_ms, median_ms > 0 ? 1000.0 / median_ms : 0.0,
-      static_cast<unsigned long long>(t.last_stats.triangles_rasterized),
-      static_cast<unsigned long long>(t.last_stats.pixels_written));
+  std::printf("facet-bench scene=%s backend=%s size=%dx%d format=%s frames=%u warmup=%u %s triangles=%llu pixels=%llu\n",
+              o.scene.c_str(), o.backend.c_str(), size.width, size.height, pixel_format_name(format), o.frames,
+              o.warmup, timing_fields(t).c_str(), static_cast<unsigned long long>(t.last_stats.triangles_rasterized),
+              static_cast<unsigned long long>(t.last_stats.pixels_written));
 }
 
 bool is_gltf_path(const std::string& scene) {

@@ -26,6 +26,7 @@
 
 #include "apps/common/color_option.h"
 #include "apps/common/exit_status.h"
+#include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
 #include "apps/common/tool_options.h"
 #include "backends/display/png/png_io.h"
@@ -37,7 +38,8 @@ namespace facet::mesa_reference {
 namespace {
 
 using apps::ExitStatus;
-using Clock = std::chrono::steady_clock;
+using apps::ms_between;
+using Clock = apps::FrameClock;
 
 struct Options {
   std::string gltf_path;
@@ -51,25 +53,11 @@ struct Options {
   bool linear = false;
 };
 
-struct Timings {
-  double load_ms = 0;
-  double first_frame_ms = 0;
-  std::vector<double> frame_ms;  // timed frames only
-};
+using Timings = apps::FrameTimes;
 
 int fail(ExitStatus status, const std::string& message) {
   std::fprintf(stderr, "facet-mesa-reference: %s\n", message.c_str());
   return apps::exit_code(status);
-}
-
-double ms_between(Clock::time_point from, Clock::time_point to) {
-  return std::chrono::duration<double, std::milli>(to - from).count();
-}
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
 }
 
 // The frame facet-render would draw: GltfView::prepare's choices, without a backend.
@@ -100,13 +88,9 @@ void run_frames(const GlScene& gl, const FrameDesc& frame, const Options& o, Tim
 }
 
 void print_line(const Options& o, const std::string& renderer, apps::Size size, const Timings& t) {
-  const double median_ms = median(t.frame_ms);
-  const double min_ms = *std::min_element(t.frame_ms.begin(), t.frame_ms.end());
-  std::printf(
-      "facet-mesa-reference scene=%s renderer=\"%s\" size=%dx%d frames=%u warmup=%u linear=%d load_ms=%.3f "
-      "first_frame_ms=%.3f median_ms=%.3f min_ms=%.3f fps=%.1f\n",
-      o.gltf_path.c_str(), renderer.c_str(), size.width, size.height, o.frames, o.warmup, o.linear ? 1 : 0,
-      t.load_ms, t.first_frame_ms, median_ms, min_ms, median_ms > 0 ? 1000.0 / median_ms : 0.0);
+  std::printf("facet-mesa-reference scene=%s renderer=\"%s\" size=%dx%d frames=%u warmup=%u linear=%d %s\n",
+              o.gltf_path.c_str(), renderer.c_str(), size.width, size.height, o.frames, o.warmup, o.linear ? 1 : 0,
+              apps::timing_fields(t).c_str());
 }
 
 // Everything after the command line: load, start GL, upload, time, write.
