@@ -24,12 +24,12 @@
 namespace facet::soft {
 
 // One colour channel straight from the weights to linear 8.4: with f_i the
-// vertices' 16.16 values, floor((f_0 + 2^11 + t_1 d_1 + t_2 d_2 / 2^28) / 2^12)
+// vertices' 16.16 values, floor((f_0 + 2^11 + (t_1 d_1 + t_2 d_2) / 2^28) / 2^12)
 // as one shift of one sum, which is linear_from_varying(interpolate_varying())
 // bit for bit (nested floor divisions by positive integers are one floor
 // division) without its clamp, for a channel in range.
 struct LinearChannel {
-  std::int64_t base = 0, d1 = 0, d2 = 0;  // (f_0 + 2^11) 2^28, f_1 - f_0, f_2 - f_0
+  std::int64_t base, d1, d2;  // (f_0 + 2^11) 2^28, f_1 - f_0, f_2 - f_0
 
   LinearChannel(const TriangleInterpolants& ip, int i)
       : base((ip.base[i] + (1 << 11)) * (std::int64_t(1) << barycentric_bits)), d1(ip.d1[i]), d2(ip.d2[i]) {}
