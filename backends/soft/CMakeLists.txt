@@ -1,6 +1,7 @@
 # facet::soft: the software scanline renderer.
 add_library(facet_soft
   clipper.cpp
+  depth_tiles.cpp
   color_pipeline.cpp
   line_rasterizer.cpp
   pixel_lighting.cpp

@@ -37,10 +37,24 @@ constexpr std::int32_t max_screen_pixels = 1 << 14;
 // Varyings after snapping: signed 16.16 fixed point (colour scaled to 0..255).
 constexpr int varying_frac_bits = 16;
 
+// A depth stepped across a triangle stays within this many units of the range
+// of its vertices' depths (span_interpolation.h derives the bound).
+constexpr std::uint32_t depth_stray = 1u << 14;
+
+// Which of a snapped vertex's values the span shaders may leave unclamped
+// (span_shaders.h's in_range()), worked out once per vertex when it is snapped.
+enum UnclampedBits : std::uint32_t {
+  unclamped_depth = 1,  // z at least depth_stray from either end of the depth range
+  unclamped_rgb = 2,    // varying_r .. varying_b inside [0, 1] once rounded to linear 8.4
+};
+
 struct ScreenVertex {
   std::int32_t x = 0, y = 0;  // 28.4, logical image coordinates, row 0 at the top
   std::uint32_t z = 0;        // depth, unsigned 0.32: 0 = near plane, 2^32-1 = far plane
   std::int32_t varyings[max_varyings] = {};
+  // UnclampedBits of z and the colour, set by snap.h's functions (or
+  // mark_unclamped after writing the values by hand); 0 takes the clamping path.
+  std::uint32_t unclamped = 0;
 };
 
 // Perspective weights: q_i = w_min / w_i of a triangle's vertices, unsigned 0.16

@@ -81,11 +81,9 @@ std::uint32_t vertex_weight(real w, real w_min, Numerator numerator) {
   return w == w_min ? 1u << perspective_bits : perspective_weight(numerator, w);
 }
 
-}  // namespace
-
 // Colours first, then the rest: two loops, not a test per varying. The whole
 // colour, which nearly every snap_vertex asks for, is written out.
-void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
+void snap_varyings_unmarked(const ClipVertex& v, int first, int last, ScreenVertex& s) {
   if (first == varying_r && last >= varying_u) {
     s.varyings[varying_r] = snap_color_varying(v.varyings[varying_r]);
     s.varyings[varying_g] = snap_color_varying(v.varyings[varying_g]);
@@ -98,11 +96,32 @@ void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
   for (int i = std::max(first, varying_u); i < last; ++i) s.varyings[i] = snap_other_varying(v.varyings[i]);
 }
 
+// Unsigned compares, one a value: z in [margin, 2^32 - margin), and a channel's
+// (f + 2^11) >> 12 in [0, linear_one], that is f + 2^11 in [0, (linear_one + 1) 2^12).
+[[gnu::always_inline]] inline void mark_unclamped_inline(ScreenVertex& s) {
+  constexpr std::uint32_t margin = depth_stray;
+  constexpr std::uint64_t channel_end = std::uint64_t(linear_one + 1) << 12;
+  const auto outside = [&](int i) { return std::uint64_t(std::int64_t(s.varyings[i]) + (1 << 11)) >= channel_end; };
+  const bool depth = s.z - margin < 0u - 2 * margin;
+  const bool rgb = !(outside(varying_r) | outside(varying_g) | outside(varying_b));
+  s.unclamped = (depth ? unclamped_depth : 0u) | (rgb ? unclamped_rgb : 0u);
+}
+
+}  // namespace
+
+void mark_unclamped(ScreenVertex& s) { mark_unclamped_inline(s); }
+
+void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s) {
+  snap_varyings_unmarked(v, first, last, s);
+  mark_unclamped_inline(s);
+}
+
 void snap_colors(const rvec4& c, ScreenVertex& s) {
   s.varyings[varying_r] = snap_color_varying(c.x);
   s.varyings[varying_g] = snap_color_varying(c.y);
   s.varyings[varying_b] = snap_color_varying(c.z);
   s.varyings[varying_a] = snap_color_varying(c.w);
+  mark_unclamped_inline(s);
 }
 
 #if FACET_FIXED_POINT
@@ -115,7 +134,8 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
   s.x = std::int32_t(vp.x * subpixel_one + half_w + div_round(v.position.x.raw() * half_w, w));
   s.y = std::int32_t(vp.y * subpixel_one + half_h - div_round(v.position.y.raw() * half_h, w));
   s.z = clamp_depth((std::int64_t(1) << 31) + div_round(std::int64_t(v.position.z.raw()) * (std::int64_t(1) << 31), w));
-  snap_varyings(v, 0, varyings, s);
+  snap_varyings_unmarked(v, 0, varyings, s);
+  mark_unclamped_inline(s);
   return s;
 }
 #else
@@ -129,35 +149,34 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
   s.x = std::int32_t(vp.x * subpixel_one + round_to_int(half_w + double(v.position.x) / w * half_w));
   s.y = std::int32_t(vp.y * subpixel_one + round_to_int(half_h - double(v.position.y) / w * half_h));
   s.z = clamp_depth(round_to_int((double(v.position.z) / w + 1.0) * 2147483648.0));
-  snap_varyings(v, 0, varyings, s);
+  snap_varyings_unmarked(v, 0, varyings, s);
+  mark_unclamped_inline(s);
   return s;
 }
 #endif
 
-void perspective_weights(const real* w, int count, std::uint32_t* q) {
+void perspective_weights(const real* w, int count, SnappedVertex* out) {
   if (count == 3) {  // a triangle, nearly every call: the same steps, without the loops
     const real w_min = std::min(std::min(w[0], w[1]), w[2]);
     const Numerator numerator = weight_numerator(w_min);
-    q[0] = vertex_weight(w[0], w_min, numerator);
-    q[1] = vertex_weight(w[1], w_min, numerator);
-    q[2] = vertex_weight(w[2], w_min, numerator);
+    out[0].q = vertex_weight(w[0], w_min, numerator);
+    out[1].q = vertex_weight(w[1], w_min, numerator);
+    out[2].q = vertex_weight(w[2], w_min, numerator);
     return;
   }
   real w_min = w[0];
   for (int i = 1; i < count; ++i) w_min = std::min(w_min, w[i]);
   const Numerator numerator = weight_numerator(w_min);
-  for (int i = 0; i < count; ++i) q[i] = vertex_weight(w[i], w_min, numerator);
+  for (int i = 0; i < count; ++i) out[i].q = vertex_weight(w[i], w_min, numerator);
 }
 
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out) {
   real w[max_polygon_vertices] = {};
-  std::uint32_t q[max_polygon_vertices] = {};
   for (int i = 0; i < count; ++i) {
     out[i].screen = snap_vertex(in[i], viewport);
     w[i] = in[i].position.w;
   }
-  perspective_weights(w, count, q);
-  for (int i = 0; i < count; ++i) out[i].q = q[i];
+  perspective_weights(w, count, out);
 }
 
 LinearColor snap_color(const rvec4& c) {

@@ -34,8 +34,14 @@ void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s);
 // side's snapped vertex, with no copy of the vertex to carry it.
 void snap_colors(const rvec4& c, ScreenVertex& s);
 
-// The perspective weights q_i = w_min / w_i of one polygon's vertices.
-void perspective_weights(const real* w, int count, std::uint32_t* q);
+// Sets s.unclamped from its depth and colour (raster_types.h's UnclampedBits);
+// the snapping functions above call it, as must a caller that writes z or the
+// colour varyings of a vertex itself.
+void mark_unclamped(ScreenVertex& s);
+
+// Sets the perspective weights q_i = w_min / w_i of one polygon's count
+// vertices, whose clip-space w are w[0 .. count).
+void perspective_weights(const real* w, int count, SnappedVertex* out);
 
 // Snaps count (at most max_polygon_vertices) vertices of one clipped polygon.
 void snap_polygon(const ClipVertex* in, int count, const SnapViewport& viewport, SnappedVertex* out);

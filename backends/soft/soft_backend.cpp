@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <bit>
+#include <climits>
 #include <cstring>
 #include <vector>
 
 #include "backends/soft/clipper.h"
+#include "backends/soft/depth_tiles.h"
+#include "backends/soft/fragment.h"
 #include "backends/soft/line_rasterizer.h"
 #include "backends/soft/pixel_lighting.h"
 #include "backends/soft/point_rasterizer.h"
@@ -23,12 +26,6 @@ namespace facet::soft {
 namespace {
 
 std::uint32_t or_default(std::uint32_t v) { return v ? v : 256; }
-
-Rect intersect(const Rect& a, const Rect& b) {
-  const std::int32_t x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
-  const std::int32_t x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
-  return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
-}
 
 // Half-extent of the guard band in NDC units: as wide as keeps every snapped
 // coordinate within +-max_screen_pixels (raster_types.h), and at most 16
@@ -158,6 +155,8 @@ struct SoftBackend::State {
   std::vector<ScreenVertex> screen_vertices;  // snapped once per draw, for vertices that need no clipping
   std::vector<rvec4> back_colors;  // Gouraud two-sided lighting: each vertex's colour on back faces
   std::vector<ScreenVertex> back_screen_vertices;  // the same snapped once per draw, for unclipped vertices
+  std::vector<std::uint32_t> later_triangles;  // draw_triangles: the first index of each triangle drawn last
+  DepthTiles depth_tiles;  // draw_triangles: the depth over the triangles drawn last, reserved per frame
   std::vector<std::uint8_t> own_depth;  // grows on the first frame of a larger target
 
   bool in_frame = false;
@@ -175,8 +174,8 @@ struct SoftBackend::State {
       : meshes(or_default(d.max_meshes)), textures(or_default(d.max_textures)),
         materials(or_default(d.max_materials)) {}
 
-  void snap_unclipped(const std::uint32_t* idx, int count, const std::vector<ScreenVertex>& from,
-                      SnappedVertex* out) const;
+  template <int Count>
+  void snap_unclipped(const std::uint32_t* idx, const std::vector<ScreenVertex>& from, SnappedVertex* out) const;
   bool shows_back(const std::uint32_t idx[3], const Sides& sides) const;
   void draw_triangle(const std::uint32_t idx[3], const TriangleRasterizer& rasterize, const RasterState& raster,
                      CullMode cull, bool back);
@@ -184,6 +183,9 @@ struct SoftBackend::State {
                       const RasterState& raster, CullMode cull);
   void draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
                       RasterState& raster, CullMode cull, const Sides& sides);
+  [[gnu::always_inline]] void draw_mesh_triangle(const SoftMesh& mesh, std::uint32_t i, const std::uint32_t idx[3],
+                                                 const DrawTransform& t, const TriangleRasterizer& rasterize,
+                                                 RasterState& raster, CullMode cull, bool back);
   void draw_line(const std::uint32_t idx[2], const RasterState& raster);
   void draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster);
   void draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const RasterState& raster);
@@ -197,6 +199,7 @@ Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
   Result<SoftMesh> mesh = make_soft_mesh(desc);
   if (!mesh) return mesh.error();
   const std::uint32_t vertices = mesh->vertex_count();
+  const std::uint32_t triangles = mesh->topology == PrimitiveTopology::triangles ? mesh->index_count / 3 : 0;
   Result<std::uint32_t> id = state_->meshes.insert(std::move(*mesh));
   if (!id) return id.error();
   if (state_->clip_vertices.size() < vertices) {
@@ -206,6 +209,7 @@ Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
     state_->back_colors.resize(vertices);
     state_->back_screen_vertices.resize(vertices);
   }
+  if (state_->later_triangles.size() < triangles) state_->later_triangles.resize(triangles);
   return MeshHandle{*id};
 }
 
@@ -274,6 +278,7 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   st.lights = prepare_lights(frame.lights, frame.camera.view);
   st.shading_override = frame.shading_override;
   st.stats = {};
+  st.depth_tiles.reserve(rt.bounds);
   st.in_frame = true;
 
   // Clears cover the scissor, not the viewport, as in GL: the far depth (all
@@ -306,17 +311,17 @@ void SoftBackend::State::raster_polygon(const SnappedVertex* snapped, int count,
 }
 
 // Vertices inside every plane were snapped once for the draw; only the
-// perspective weights depend on the primitive they belong to.
-void SoftBackend::State::snap_unclipped(const std::uint32_t* idx, int count, const std::vector<ScreenVertex>& from,
+// perspective weights depend on the primitive they belong to. Count (2 or 3)
+// is fixed at compile time, for loops the compiler writes out.
+template <int Count>
+void SoftBackend::State::snap_unclipped(const std::uint32_t* idx, const std::vector<ScreenVertex>& from,
                                         SnappedVertex* out) const {
-  real w[3] = {};
-  std::uint32_t q[3] = {};
-  for (int i = 0; i < count; ++i) {
+  real w[Count];
+  for (int i = 0; i < Count; ++i) {
     out[i].screen = from[idx[i]];
     w[i] = clip_vertices[idx[i]].position.w;
   }
-  perspective_weights(w, count, q);
-  for (int i = 0; i < count; ++i) out[i].q = q[i];
+  perspective_weights(w, Count, out);
 }
 
 // Whether the viewer sees the back of a two-sided draw's triangle (the side its
@@ -338,7 +343,7 @@ void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const Triangl
     // and into the state's setup, which every field of is set here, rather
     // than a new one each triangle would clear first.
     TriangleSetup& tri = triangle;
-    snap_unclipped(idx, 3, back ? back_screen_vertices : screen_vertices, tri.v);
+    snap_unclipped<3>(idx, back ? back_screen_vertices : screen_vertices, tri.v);
     if (!setup_triangle(cull, tri)) return;
     ++stats.triangles_rasterized;
     stats.pixels_written += rasterize(tri, raster, target);
@@ -358,25 +363,101 @@ void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const Triangl
   raster_polygon(snapped, count, rasterize, raster, cull);
 }
 
+namespace {
+
+// Whether a draw's triangles give the same picture in any order: opaque ones
+// that test and write depth keep, at each pixel, the nearest fragment, and the
+// order decides only between fragments at exactly the same depth.
+bool order_free(const RasterState& raster, const RasterTarget& target) {
+  return target.depth && raster.depth_test && raster.depth_write && !blends(raster) &&
+         (raster.depth_compare == CompareFunc::less || raster.depth_compare == CompareFunc::lequal);
+}
+
+}  // namespace
+
+// The mesh's triangle from index i on, its vertices idx; back: lit as its back face.
+inline void SoftBackend::State::draw_mesh_triangle(const SoftMesh& mesh, std::uint32_t i, const std::uint32_t idx[3],
+                                                   const DrawTransform& t, const TriangleRasterizer& rasterize,
+                                                   RasterState& raster, CullMode cull, bool back) {
+  const rvec4 white(real(1), real(1), real(1), real(1));
+  if (raster.flat) {
+    const rvec4& base = mesh.colors.empty() ? white : mesh.colors[idx[0]];
+    const rvec3& n = mesh.face_normals[i / 3];
+    // A flat face is lit once, at its first vertex (as GL's provoking vertex).
+    set_flat_color(raster, snap_color(light_color(t, lights, mesh.positions[idx[0]], back ? -n : n, base)));
+  }
+  draw_triangle(idx, rasterize, raster, cull, back && !raster.flat);
+}
+
+namespace {
+
+// The sub-pixel bounding box of snapped vertices, grown vertex by vertex.
+struct ScreenBox {
+  std::int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
+
+  void add(const ScreenVertex& v) {
+    x0 = std::min(x0, v.x), y0 = std::min(y0, v.y);
+    x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+  }
+  // The pixels whose centres it holds, and those around them (a region to build tiles over).
+  Rect pixels() const {
+    if (x0 > x1) return {};
+    const std::int32_t px0 = x0 >> subpixel_bits, py0 = y0 >> subpixel_bits;
+    return {px0, py0, (x1 >> subpixel_bits) - px0 + 1, (y1 >> subpixel_bits) - py0 + 1};
+  }
+};
+
+// Drawing the triangles drawn last against a coarse depth buffer pays when
+// there are enough of them for the area it reads: each hidden triangle saves
+// its setup and its rows, the buffer costs about a step per pixel of its region.
+bool depth_tiles_pay(std::uint32_t triangles, const Rect& region) {
+  return triangles >= 16 && std::int64_t(region.width) * region.height <= std::int64_t(triangles) * 256;
+}
+
+}  // namespace
+
+// A double-sided draw whose order is free (order_free) draws the triangles
+// facing the viewer first and those facing away after them: of a closed mesh,
+// the far side then fails the depth test instead of being shaded and drawn
+// over, and most of it is dropped whole by a coarse depth test (depth_tiles.h)
+// built over it once the near side is drawn. Each group keeps the submission
+// order. Only fragments at exactly the same depth, one of a front and one of a
+// back face, can come out otherwise than in submission order.
 void SoftBackend::State::draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
                                         const DrawTransform& t, RasterState& raster, CullMode cull,
                                         const Sides& sides) {
   stats.triangles_submitted += count / 3;
-  const rvec4 white(real(1), real(1), real(1), real(1));
   // Facing is decided before clipping, where a flat or Gouraud colour is chosen;
   // Phong flips its normal per set-up triangle instead (pixel_lighting.h).
   const bool sided = sides.two_sided && (raster.flat || sides.back_colors);
+  const bool back_later = cull == CullMode::none && order_free(raster, target);
   const TriangleRasterizer rasterize(raster, target);  // only the flat colour changes from here on
+  std::uint32_t later = 0;
+  ScreenBox later_box;  // of the unclipped triangles drawn later
   for (std::uint32_t i = first; i < first + count; i += 3) {
     const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
-    const bool back = sided && shows_back(idx, sides);
-    if (raster.flat) {
-      const rvec4& base = mesh.colors.empty() ? white : mesh.colors[idx[0]];
-      const rvec3& n = mesh.face_normals[i / 3];
-      // A flat face is lit once, at its first vertex (as GL's provoking vertex).
-      set_flat_color(raster, snap_color(light_color(t, lights, mesh.positions[idx[0]], back ? -n : n, base)));
+    const bool back = (sided || back_later) && shows_back(idx, sides);
+    if (back && back_later) {
+      later_triangles[later++] = i;
+      if (!(outcodes[idx[0]] | outcodes[idx[1]] | outcodes[idx[2]]))
+        for (std::uint32_t v : idx) later_box.add(screen_vertices[v]);
+      continue;
     }
-    draw_triangle(idx, rasterize, raster, cull, back && !raster.flat);
+    draw_mesh_triangle(mesh, i, idx, t, rasterize, raster, cull, back && sided);
+  }
+  const Rect region = later_box.pixels();
+  const bool tiles = depth_tiles_pay(later, region);
+  if (tiles) depth_tiles.build(target, region);
+  for (std::uint32_t k = 0; k < later; ++k) {
+    const std::uint32_t i = later_triangles[k];
+    const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
+    if (tiles && !(outcodes[idx[0]] | outcodes[idx[1]] | outcodes[idx[2]]) &&
+        depth_tiles.hidden(screen_vertices[idx[0]], screen_vertices[idx[1]], screen_vertices[idx[2]],
+                           raster.depth_compare)) {
+      ++stats.triangles_hidden;
+      continue;
+    }
+    draw_mesh_triangle(mesh, i, idx, t, rasterize, raster, cull, sided);
   }
 }
 
@@ -385,7 +466,7 @@ void SoftBackend::State::draw_line(const std::uint32_t idx[2], const RasterState
   if (codes[0] & codes[1]) return;  // entirely outside one plane
   SnappedVertex ends[2];
   if (!(codes[0] | codes[1])) {
-    snap_unclipped(idx, 2, screen_vertices, ends);
+    snap_unclipped<2>(idx, screen_vertices, ends);
   } else {
     ClipVertex clipped[2];
     if (!clip_segment(clip_vertices[idx[0]], clip_vertices[idx[1]], codes, guard, clipped)) return;

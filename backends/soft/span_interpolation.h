@@ -87,14 +87,26 @@ class SpanCursor {
   }
 
   // At the covered pixel where the edge functions opposite v1 and v2 are e1 and e2.
-  SpanCursor(const TriangleSetup& t, const TriangleInterpolants& ip, std::int64_t e1, std::int64_t e2) {
+  SpanCursor(const TriangleSetup& t, const TriangleInterpolants& ip, std::int64_t e1, std::int64_t e2)
+      : SpanCursor(t, ip, e1, e2, start_depth(t, ip, e1, e2)) {}
+
+  // The same with the stepped depth z (as stepped_depth() holds it) given: a
+  // span that found its first visible pixel by depth alone starts there.
+  SpanCursor(const TriangleSetup& t, const TriangleInterpolants& ip, std::int64_t e1, std::int64_t e2,
+             std::int64_t z) {
     m1_ = e1 * ip.q[1];
     m2_ = e2 * ip.q[2];
     s_ = (t.area2 - e1 - e2) * ip.q[0] + m1_ + m2_;
-    // Depth at the first pixel from its 0.28 barycentrics, as 0.32 with 16 more fraction bits.
+    z_ = z;
+  }
+
+  // Depth at a span's first pixel from its 0.28 barycentrics, as 0.32 with 16
+  // more fraction bits; the span steps it by ip.z_step a pixel.
+  static std::int64_t start_depth(const TriangleSetup& t, const TriangleInterpolants& ip, std::int64_t e1,
+                                  std::int64_t e2) {
     const auto b1 = std::int64_t((std::uint64_t(e1) * t.inv_area) >> 32);
     const auto b2 = std::int64_t((std::uint64_t(e2) * t.inv_area) >> 32);
-    z_ = (ip.z0 << 16) + ((b1 * ip.dz1 + b2 * ip.dz2) >> (barycentric_bits - 16));
+    return (ip.z0 << 16) + ((b1 * ip.dz1 + b2 * ip.dz2) >> (barycentric_bits - 16));
   }
 
   void step(const TriangleInterpolants& ip) {
@@ -112,11 +124,17 @@ class SpanCursor {
   // in_range()) skips the test.
   template <bool Clamp = true>
   std::uint32_t depth() const {
+    return depth_of<Clamp>(z_);
+  }
+
+  // The depth of a stepped depth z.
+  template <bool Clamp = true>
+  static std::uint32_t depth_of(std::int64_t z) {
     if constexpr (Clamp) {
-      if (std::uint64_t(z_) >> 48 != 0) [[unlikely]]
-        return z_ < 0 ? 0u : 0xFFFFFFFFu;
+      if (std::uint64_t(z) >> 48 != 0) [[unlikely]]
+        return z < 0 ? 0u : 0xFFFFFFFFu;
     }
-    return std::uint32_t(std::uint64_t(z_) >> 16);
+    return std::uint32_t(std::uint64_t(z) >> 16);
   }
 
   PixelWeights weights(const TriangleInterpolants& ip) const {

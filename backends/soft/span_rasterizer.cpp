@@ -150,11 +150,11 @@ template <class Codec, class Depth, DepthMode Mode, bool Blended, class Shader>
                                                            std::int32_t py, std::int32_t x0, std::int32_t x1,
                                                            const Shader& shader) {
   constexpr bool clamp = Shader::clamps_depth;
-  SpanCursor at = SpanCursor::at_centre(t, ip, std::int64_t(x0) * subpixel_one + subpixel_one / 2,
-                                        std::int64_t(py) * subpixel_one + subpixel_one / 2);
+  const std::int64_t x = std::int64_t(x0) * subpixel_one + subpixel_one / 2;
+  const std::int64_t y = std::int64_t(py) * subpixel_one + subpixel_one / 2;
+  std::int64_t e1 = t.edge[1].at(x, y), e2 = t.edge[2].at(x, y);
+  std::int64_t z = SpanCursor::start_depth(t, ip, e1, e2);
   const std::int32_t sy = py - target.origin_y;
-  std::uint8_t* color = target.color + std::int64_t(sy) * target.color_stride +
-                        std::int64_t(x0 - target.origin_x) * Codec::bytes;
   // less_write always has a depth buffer (rasterize_modes), so its pointer is
   // set and steps unconditionally.
   constexpr bool has_depth = Mode == DepthMode::less_write;
@@ -162,8 +162,26 @@ template <class Codec, class Depth, DepthMode Mode, bool Blended, class Shader>
                      ? reinterpret_cast<Depth*>(target.depth + std::int64_t(sy) * target.depth_stride) +
                            (x0 - target.origin_x)
                      : nullptr;
+  std::int32_t px = x0;
+  if constexpr (has_depth && !Blended) {
+    // The hidden pixels before the first visible one cost a depth step and
+    // compare each and nothing else: a span drawn behind what is already there
+    // (a closed mesh's far side, drawn after its near side) ends here. The
+    // cursor then starts at the first visible pixel, where the edge functions
+    // are a whole number of steps on and the depth is the stepped one.
+    while (!(stored_depth<Depth>(SpanCursor::depth_of<clamp>(z)) < *depth)) {
+      if (px == x1) return 0;
+      ++px, ++depth, z += ip.z_step;
+    }
+    const std::int64_t dx = std::int64_t(px - x0) * subpixel_one;
+    e1 += t.edge[1].a * dx;
+    e2 += t.edge[2].a * dx;
+  }
+  SpanCursor at(t, ip, e1, e2, z);
+  std::uint8_t* color = target.color + std::int64_t(sy) * target.color_stride +
+                        std::int64_t(px - target.origin_x) * Codec::bytes;
   std::uint64_t written = 0;
-  for (std::int32_t px = x0; px <= x1; ++px, at.step(ip), color += Codec::bytes, depth += has_depth || depth ? 1 : 0) {
+  for (; px <= x1; ++px, at.step(ip), color += Codec::bytes, depth += has_depth || depth ? 1 : 0) {
     if constexpr (Blended) {
       const std::uint32_t z = depth ? at.depth<clamp>() : 0;
       written += write_blended_fragment<Codec>(state, target, px, py, color, depth, z,
@@ -214,9 +232,9 @@ std::uint64_t rasterize_less_write(const TriangleSetup& t, const TriangleInterpo
   constexpr DepthMode mode = DepthMode::less_write;
   constexpr std::uint32_t gouraud = varyings_color | varyings_alpha, textured = gouraud | varyings_texcoord;
   const bool constant_alpha = !(ip.varying_groups & varyings_alpha);
-  if (!ip.groups && in_range<0>(t))
+  if (!ip.groups && in_range<false>(t))
     return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target, FlatShader{state.flat_color});
-  if (ip.groups == gouraud && constant_alpha && in_range<3>(t)) {
+  if (ip.groups == gouraud && constant_alpha && in_range<true>(t)) {
     if (!ip.varying_groups) {
       const Rgba8 c = encode_srgb(linear_color(ip.base[varying_r], ip.base[varying_g], ip.base[varying_b],
                                                ip.base[varying_a]));
@@ -224,7 +242,7 @@ std::uint64_t rasterize_less_write(const TriangleSetup& t, const TriangleInterpo
     }
     return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target, GouraudShader(ip));
   }
-  if (ip.groups == textured && fast_texels && constant_alpha && in_range<3>(t))
+  if (ip.groups == textured && fast_texels && constant_alpha && in_range<true>(t))
     return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target,
                                                      TexturedShader(ip, *fast_texels, *state.texture));
   return rasterize_general<Codec, Depth, mode, false>(t, ip, state, target, fast_texels);

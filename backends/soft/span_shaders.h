@@ -41,23 +41,13 @@ struct LinearChannel {
 };
 
 // Whether a triangle may take a shader that clamps nothing: every vertex depth
-// at least `margin` from either end (the stepped depth strays from the vertices'
-// range by under 2^14 units, span_interpolation.h), and, for `Channels` colour
-// varyings from varying_r on, every vertex value inside [0, 1] once rounded to
-// linear 8.4.
-template <int Channels>
+// far enough from either end (the stepped depth strays from the vertices' range
+// by under 2^14 units, span_interpolation.h) and, where `rgb`, every vertex
+// colour inside [0, 1] (raster_types.h's UnclampedBits, set when snapped).
+template <bool Rgb>
 bool in_range(const TriangleSetup& t) {
-  // Unsigned compares, one a value: z in [margin, 2^32 - margin), and
-  // (f + 2^11) >> 12 in [0, linear_one], that is f + 2^11 in [0, (linear_one + 1) 2^12).
-  constexpr std::uint32_t margin = 1u << 14;
-  constexpr std::uint64_t channel_end = std::uint64_t(linear_one + 1) << 12;
-  unsigned outside = 0;
-  for (const SnappedVertex& v : t.v) {
-    outside |= v.screen.z - margin >= 0u - 2 * margin;
-    for (int i = varying_r; i < varying_r + Channels; ++i)
-      outside |= std::uint64_t(std::int64_t(v.screen.varyings[i]) + (1 << 11)) >= channel_end;
-  }
-  return !outside;
+  constexpr std::uint32_t need = unclamped_depth | (Rgb ? unclamped_rgb : 0u);
+  return (t.v[0].screen.unclamped & t.v[1].screen.unclamped & t.v[2].screen.unclamped & need) == need;
 }
 
 struct FlatShader {

@@ -194,6 +194,9 @@ struct BackendStats {
   std::uint64_t draws = 0;
   std::uint64_t triangles_submitted = 0;
   std::uint64_t triangles_rasterized = 0;  // after culling and clipping
+  // Dropped whole before setup as behind what was already drawn (the software
+  // backend's coarse depth test); neither culled nor rasterized.
+  std::uint64_t triangles_hidden = 0;
   std::uint64_t pixels_written = 0;        // colour writes that passed every test
 };
 

@@ -4,6 +4,7 @@
 // no copy. Optional depth surface; a viewport and a scissor inside the surface.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "runtime/render/pixel_format.h"
@@ -16,6 +17,13 @@ struct Rect {
   bool empty() const { return width <= 0 || height <= 0; }
   friend bool operator==(const Rect&, const Rect&) = default;
 };
+
+// The pixels in both a and b (empty, 0 x 0 at some corner, where none are).
+inline Rect intersect(const Rect& a, const Rect& b) {
+  const std::int32_t x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+  const std::int32_t x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
+  return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
 
 struct ColorSurface {
   void* pixels = nullptr;

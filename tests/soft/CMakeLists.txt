@@ -5,6 +5,8 @@ facet_add_test(soft_raster_tests
     clear_test.cpp
     color_pipeline_test.cpp
     coverage_test.cpp
+    depth_tiles_test.cpp
+    draw_order_test.cpp
     edge_stepper_test.cpp
     lighting_test.cpp
     line_point_test.cpp

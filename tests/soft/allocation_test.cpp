@@ -4,9 +4,11 @@
 // with lines (clipped by the near plane) and textured points beside the triangles,
 // a quad sampled trilinearly from a mipmapped LA88 texture, and the quad again
 // alpha-blended and additively blended over it (reading the target back), with
-// the lines redrawn alpha-tested.
+// the lines redrawn alpha-tested, and a closed sphere drawn double-sided (its
+// back faces after its front faces, against a coarse depth buffer).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "backends/soft/soft_backend.h"
@@ -108,6 +110,35 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   masked.depth_compare = CompareFunc::lequal;  // over the ground they lie on
   const MaterialHandle masked_material = *backend.create_material(masked);
 
+  // A closed sphere drawn double-sided and lit on both sides: its back faces
+  // are drawn after its front faces, most of them dropped by the coarse depth
+  // test the backend builds over them each frame.
+  std::vector<float> ball_positions, ball_normals;
+  std::vector<std::uint16_t> ball_indices;
+  constexpr int rings = 8, segments = 12;
+  for (int r = 0; r <= rings; ++r)
+    for (int k = 0; k <= segments; ++k) {
+      const float theta = 3.14159265f * float(r) / rings, phi = 6.2831853f * float(k) / segments;
+      const float x = std::sin(theta) * std::cos(phi), y = std::cos(theta), z = std::sin(theta) * std::sin(phi);
+      ball_positions.insert(ball_positions.end(), {x - 1.2f, y, z - 3.0f});
+      ball_normals.insert(ball_normals.end(), {x, y, z});
+    }
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < segments; ++k) {
+      const auto a = std::uint16_t(r * (segments + 1) + k), b = std::uint16_t(a + segments + 1);
+      ball_indices.insert(ball_indices.end(), {a, std::uint16_t(a + 1), b, std::uint16_t(a + 1), std::uint16_t(b + 1), b});
+    }
+  MeshDesc ball_desc;
+  ball_desc.positions = ball_positions.data();
+  ball_desc.normals = ball_normals.data();
+  ball_desc.vertex_count = std::uint32_t(ball_positions.size() / 3);
+  ball_desc.indices16 = ball_indices.data();
+  ball_desc.index_count = std::uint32_t(ball_indices.size());
+  const MeshHandle ball = *backend.create_mesh(ball_desc);
+  MaterialDesc two_sided = lit;
+  two_sided.two_sided_lighting = true;
+  const MaterialHandle ball_material = *backend.create_material(two_sided);
+
   std::vector<std::uint16_t> pixels(97 * 61);
   RenderTarget target;
   target.color = {pixels.data(), 97 * 2, 97, 61, PixelFormat::rgb565};
@@ -130,7 +161,7 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   spot.inner_cone_cos = 0.95f;
   spot.outer_cone_cos = 0.8f;
 
-  std::uint64_t line_and_point_pixels = 0, quad_pixels = 0, blended_pixels = 0;
+  std::uint64_t line_and_point_pixels = 0, quad_pixels = 0, blended_pixels = 0, hidden_triangles = 0;
   auto render = [&](int f) {
     ASSERT_TRUE(backend.begin_frame(target, frame).ok());
     DrawDesc d;
@@ -160,6 +191,10 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
     d.material = masked_material;
     backend.draw(d);
     blended_pixels = backend.stats().pixels_written - before_blend;
+    d.mesh = ball;
+    d.material = ball_material;
+    backend.draw(d);
+    hidden_triangles = backend.stats().triangles_hidden;
     ASSERT_TRUE(backend.end_frame().ok());
   };
   render(0);
@@ -171,6 +206,7 @@ TEST(Allocation, FramesAfterTheFirstAllocateNothing) {
   EXPECT_GT(line_and_point_pixels, 60u) << "lines and points drew something";
   EXPECT_GT(quad_pixels, 200u) << "the trilinear quad drew something";
   EXPECT_GT(blended_pixels, 2 * quad_pixels) << "the blended quads and masked lines drew something";
+  EXPECT_GT(hidden_triangles, 30u) << "the sphere's back faces were tested against the coarse depth";
 }
 
 }  // namespace

@@ -6,13 +6,16 @@
 // are written). Colour and depth must match byte for byte, for Gouraud colour
 // inside and outside [0, 1], constant colours, varying alpha, flat colour, the
 // textured fast path, depths at the near plane (the clamp the written-out
-// loops skip), 16- and 32-bit depth, and a dithered RGB565 target.
+// loops skip), 16- and 32-bit depth, and a dithered RGB565 target. Over a depth
+// buffer already holding depths, the `less` loops' skip of a span's hidden
+// start gives exactly the pixels a reference draws.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <random>
 #include <vector>
 
+#include "backends/soft/snap.h"
 #include "backends/soft/soft_texture.h"
 #include "backends/soft/span_rasterizer.h"
 #include "backends/soft/triangle_setup.h"
@@ -69,6 +72,7 @@ class Triangles {
     v.screen.varyings[soft::varying_u] = std::int32_t(below(4u << 16)) - (2 << 16);
     v.screen.varyings[soft::varying_v] = std::int32_t(below(4u << 16)) - (2 << 16);
     v.q = 1 + std::uint32_t(below(1u << soft::perspective_bits));
+    soft::mark_unclamped(v.screen);  // as snapping does: what lets a triangle take a written-out shader
     return v;
   }
 
@@ -124,6 +128,83 @@ void expect_shaders_agree(const Case& c, PixelFormat format, DepthFormat depth_f
     drawn += written > 0;
   }
   EXPECT_GT(drawn, 30);  // the cases cover pixels, not only empty triangles
+}
+
+// A depth buffer already holding depths: the `less` loops skip the hidden
+// pixels at a span's start by depth alone and start their cursor at the first
+// visible one. Against the reference of the same triangle drawn on a cleared
+// buffer: exactly its pixels nearer than what the buffer holds are written,
+// with its colour and depth there, everything else is left as it was. Each
+// covered pixel's held depth is the triangle's own moved a little nearer or
+// farther at random, so that spans start, end and change within.
+void expect_hidden_pixels_kept(const Case& c, PixelFormat format, DepthFormat depth_format, std::uint32_t seed) {
+  const soft::SoftTexture texture = checker_texture();
+  soft::RasterState state;
+  state.texture = c.textured ? &texture : nullptr;
+  state.flat = c.flat;
+  soft::set_flat_color(state, {1234, 567, 4000, 200});
+  soft::RasterState general = state;
+  general.depth_compare = CompareFunc::lequal;
+
+  Triangles triangles(seed);
+  std::mt19937 random(seed + 1000);
+  const auto below = [&](std::uint32_t n) { return std::uniform_int_distribution<std::uint32_t>(0, n - 1)(random); };
+  const bool d16 = depth_format == DepthFormat::d16;
+  const std::uint32_t far = d16 ? 0xFFFFu : 0xFFFFFFFFu;
+  const int bytes = bytes_per_pixel(format);
+  int hidden = 0, visible = 0;
+  for (int i = 0; i < 60; ++i) {
+    soft::TriangleSetup t;
+    if (!triangles.triangle(c, t)) continue;
+    Target open(format, depth_format, false), held(format, depth_format, false);
+    soft::rasterize_triangle(t, general, open.raster);
+    const auto depth_at = [&](const Target& target, int p) {
+      return d16 ? std::uint32_t(reinterpret_cast<const std::uint16_t*>(target.depth.data())[p])
+                 : reinterpret_cast<const std::uint32_t*>(target.depth.data())[p];
+    };
+    const auto set_depth = [&](Target& target, int p, std::uint32_t z) {
+      if (d16) reinterpret_cast<std::uint16_t*>(target.depth.data())[p] = std::uint16_t(z);
+      else reinterpret_cast<std::uint32_t*>(target.depth.data())[p] = z;
+    };
+    Target expected(format, depth_format, false);
+    std::uint64_t drawn_here = 0;
+    for (int p = 0; p < size * size; ++p) {
+      const std::uint32_t z = depth_at(open, p);
+      const bool covered = z != far;
+      // Held farther than the triangle (it shows) or nearer (it is hidden); at
+      // depth 0 nothing is nearer.
+      const bool shows = covered && (z == 0 || below(2) == 0);
+      const std::uint32_t step = 1 + below(64);
+      const std::uint32_t d = !covered ? below(far) : shows ? (z + step < far ? z + step : far) : z - std::min(z, step);
+      set_depth(held, p, d);
+      const bool drawn = covered && z < d;
+      set_depth(expected, p, drawn ? z : d);
+      if (drawn) std::copy_n(open.color.begin() + p * bytes, bytes, expected.color.begin() + p * bytes);
+      hidden += covered && !drawn;
+      visible += drawn;
+      drawn_here += drawn;
+    }
+    EXPECT_EQ(soft::rasterize_triangle(t, state, held.raster), drawn_here) << "triangle " << i;
+    EXPECT_EQ(held.color, expected.color) << "triangle " << i;
+    EXPECT_EQ(held.depth, expected.depth) << "triangle " << i;
+  }
+  EXPECT_GT(hidden, 500);
+  EXPECT_GT(visible, 500);
+}
+
+TEST(SpanShaders, HiddenPixelsAreSkippedExactly) {
+  expect_hidden_pixels_kept({}, PixelFormat::xrgb8888, DepthFormat::d32, 21);
+  expect_hidden_pixels_kept({}, PixelFormat::rgb565, DepthFormat::d16, 22);
+  Case c;
+  c.flat = true;
+  expect_hidden_pixels_kept(c, PixelFormat::xrgb8888, DepthFormat::d32, 23);
+  c = {};
+  c.textured = true;
+  expect_hidden_pixels_kept(c, PixelFormat::abgr8888, DepthFormat::d32, 24);
+  c = {};
+  c.out_of_range = true;  // the general shader's clamping loop
+  c.near_plane = true;
+  expect_hidden_pixels_kept(c, PixelFormat::xrgb8888, DepthFormat::d16, 25);
 }
 
 TEST(SpanShaders, GouraudInRangeMatchesTheGeneralShader) {
