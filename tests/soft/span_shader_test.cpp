@@ -105,15 +105,28 @@ soft::SoftTexture checker_texture() {
   return soft::make_soft_texture(d);
 }
 
+// A case's draw state with the default `less` (the loops with the written-out
+// shaders) and with `lequal` (the general loop).
+struct CaseStates {
+  soft::SoftTexture texture = checker_texture();
+  soft::RasterState less, lequal;
+
+  explicit CaseStates(const Case& c) {
+    less.texture = c.textured ? &texture : nullptr;
+    less.flat = c.flat;
+    soft::set_flat_color(less, {1234, 567, 4000, 200});
+    lequal = less;
+    lequal.depth_compare = CompareFunc::lequal;
+  }
+  CaseStates(const CaseStates&) = delete;
+  CaseStates& operator=(const CaseStates&) = delete;
+};
+
 void expect_shaders_agree(const Case& c, PixelFormat format, DepthFormat depth_format, bool dither,
                           std::uint32_t seed) {
-  const soft::SoftTexture texture = checker_texture();
-  soft::RasterState state;
-  state.texture = c.textured ? &texture : nullptr;
-  state.flat = c.flat;
-  soft::set_flat_color(state, {1234, 567, 4000, 200});
-  soft::RasterState general = state;
-  general.depth_compare = CompareFunc::lequal;
+  const CaseStates states(c);
+  const soft::RasterState& state = states.less;
+  const soft::RasterState& general = states.lequal;
 
   Triangles triangles(seed);
   int drawn = 0;
@@ -138,13 +151,9 @@ void expect_shaders_agree(const Case& c, PixelFormat format, DepthFormat depth_f
 // covered pixel's held depth is the triangle's own moved a little nearer or
 // farther at random, so that spans start, end and change within.
 void expect_hidden_pixels_kept(const Case& c, PixelFormat format, DepthFormat depth_format, std::uint32_t seed) {
-  const soft::SoftTexture texture = checker_texture();
-  soft::RasterState state;
-  state.texture = c.textured ? &texture : nullptr;
-  state.flat = c.flat;
-  soft::set_flat_color(state, {1234, 567, 4000, 200});
-  soft::RasterState general = state;
-  general.depth_compare = CompareFunc::lequal;
+  const CaseStates states(c);
+  const soft::RasterState& state = states.less;
+  const soft::RasterState& general = states.lequal;
 
   Triangles triangles(seed);
   std::mt19937 random(seed + 1000);
