@@ -26,10 +26,8 @@ void record_row(const Depth* pixels, std::int32_t width, std::uint32_t* tiles) {
 // The pixels whose centres lie in the sub-pixel box [x0, x1] x [y0, y1] (the
 // bounds triangle_setup.h gives a triangle's covered pixels).
 Rect covered_pixels(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1) {
-  const std::int32_t px0 = (x0 - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits;
-  const std::int32_t py0 = (y0 - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits;
-  const std::int32_t px1 = (x1 - subpixel_one / 2) >> subpixel_bits, py1 = (y1 - subpixel_one / 2) >> subpixel_bits;
-  return {px0, py0, px1 - px0 + 1, py1 - py0 + 1};
+  const std::int32_t px0 = first_pixel_at_or_after(x0), py0 = first_pixel_at_or_after(y0);
+  return {px0, py0, last_pixel_at_or_before(x1) - px0 + 1, last_pixel_at_or_before(y1) - py0 + 1};
 }
 
 }  // namespace

@@ -30,6 +30,14 @@ struct ClipVertex {
 constexpr int subpixel_bits = 4;
 constexpr std::int32_t subpixel_one = 1 << subpixel_bits;
 
+// The first pixel whose centre (16 p + 8) is at or after sub-pixel lo, and the
+// last whose centre is at or before hi: ceil((lo - 8) / 16) and
+// floor((hi - 8) / 16) as arithmetic shifts (>> floors negative values too).
+constexpr std::int32_t first_pixel_at_or_after(std::int32_t lo) {
+  return (lo - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits;
+}
+constexpr std::int32_t last_pixel_at_or_before(std::int32_t hi) { return (hi - subpixel_one / 2) >> subpixel_bits; }
+
 // Snapped coordinates stay within +-2^18 sub-pixels (16384 pixels): clipping
 // against the guard band guarantees it, and it keeps edge functions within 2^38.
 constexpr std::int32_t max_screen_pixels = 1 << 14;

@@ -90,7 +90,7 @@ class SpanCursor {
   SpanCursor(const TriangleSetup& t, const TriangleInterpolants& ip, std::int64_t e1, std::int64_t e2)
       : SpanCursor(t, ip, e1, e2, start_depth(t, ip, e1, e2)) {}
 
-  // The same with the stepped depth z (as stepped_depth() holds it) given: a
+  // The same with the stepped depth z (start_depth()'s format) given: a
   // span that found its first visible pixel by depth alone starts there.
   SpanCursor(const TriangleSetup& t, const TriangleInterpolants& ip, std::int64_t e1, std::int64_t e2,
              std::int64_t z) {

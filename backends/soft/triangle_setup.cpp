@@ -17,14 +17,6 @@ EdgeFunction make_edge(const ScreenVertex& from, const ScreenVertex& to) {
   return e;
 }
 
-// Smallest pixel index p with 16 p + 8 >= lo (sub-pixel lo), and largest with
-// <= hi: ceil((lo - 8) / 16) and floor((hi - 8) / 16), as arithmetic shifts
-// (>> floors, for negative values too, in C++20).
-std::int32_t first_pixel_at_or_after(std::int32_t lo) {
-  return (lo - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits;
-}
-std::int32_t last_pixel_at_or_before(std::int32_t hi) { return (hi - subpixel_one / 2) >> subpixel_bits; }
-
 }  // namespace
 
 bool setup_triangle(CullMode cull, TriangleSetup& t) {
