@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <string>
 
 #include "backends/soft/soft_backend.h"
 #include "runtime/render/validate.h"
@@ -57,10 +58,30 @@ std::optional<ShadingOverride> parse_shading(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<VisibilityOption> parse_visibility(std::string_view text) {
+  if (text == "full") return VisibilityOption{};
+  constexpr std::string_view band = "band:";
+  if (!text.starts_with(band)) return std::nullopt;
+  const std::optional<std::int32_t> lines = parse_edge(text.substr(band.size()));
+  if (!lines) return std::nullopt;
+  return VisibilityOption{soft::Visibility::band, std::uint32_t(*lines)};
+}
+
+std::string visibility_name(const VisibilityOption& v) {
+  return v.mode == soft::Visibility::full ? "full" : "band:" + std::to_string(v.band_lines);
+}
+
+std::optional<Rotation> parse_rotation(std::string_view text) {
+  int degrees = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), degrees);
+  if (text.empty() || error != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  return rotation_from_degrees(degrees);
+}
+
 std::span<const char* const> backend_names() { return backends; }
 
-Result<std::unique_ptr<Backend>> create_backend(std::string_view name) {
-  if (name == "soft") return std::unique_ptr<Backend>(std::make_unique<soft::SoftBackend>());
+Result<std::unique_ptr<Backend>> create_backend(std::string_view name, const soft::SoftBackendDesc& soft) {
+  if (name == "soft") return std::unique_ptr<Backend>(std::make_unique<soft::SoftBackend>(soft));
   if (name == "gles2")
     return make_error(ErrorCode::backend_unavailable, "backend 'gles2' is not available in this build yet");
   return make_error(ErrorCode::invalid_argument, "unknown backend '" + std::string(name) + "' (known: soft, gles2)");

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "backends/soft/soft_backend.h"
 #include "runtime/core/error.h"
 #include "runtime/render/backend.h"
 #include "runtime/render/pixel_format.h"
@@ -34,10 +35,24 @@ std::optional<PixelFormat> parse_render_format(std::string_view name);
 // non-flat material), as FrameDesc::shading_override. nullopt for anything else.
 std::optional<ShadingOverride> parse_shading(std::string_view name);
 
+// --visibility: "full", or "band:N" with N rows a band (1..8192), into
+// SoftBackendDesc's visibility and band_lines. nullopt for anything else.
+struct VisibilityOption {
+  soft::Visibility mode = soft::Visibility::full;
+  std::uint32_t band_lines = 16;
+};
+std::optional<VisibilityOption> parse_visibility(std::string_view text);
+// "full" or "band:N", as parse_visibility reads it.
+std::string visibility_name(const VisibilityOption& v);
+
+// --rotate: 0, 90, 180 or 270. nullopt for anything else.
+std::optional<Rotation> parse_rotation(std::string_view text);
+
 // Backend names a tool accepts on its command line; only "soft" exists today.
 std::span<const char* const> backend_names();
 // backend_unavailable for a known backend this build lacks (gles2),
-// invalid_argument for a name that is no backend.
-Result<std::unique_ptr<Backend>> create_backend(std::string_view name);
+// invalid_argument for a name that is no backend. `soft` configures the
+// software backend (visibility, threads, the band flush).
+Result<std::unique_ptr<Backend>> create_backend(std::string_view name, const soft::SoftBackendDesc& soft = {});
 
 }  // namespace facet::apps

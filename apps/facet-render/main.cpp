@@ -3,9 +3,10 @@
 //
 //   facet-render SCENE.gltf|SCENE.glb --out FILE.png [--size WxH] [--camera N] [--scene N]
 //                [--background RRGGBB[AA]] [--shading material|gouraud|phong] [--format NAME]
-//                [--backend soft] [--dither]
+//                [--backend soft] [--dither] [OUTPUT OPTIONS]
 //   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME] [--frame N]
-//                [--backend soft] [--dither]
+//                [--backend soft] [--dither] [OUTPUT OPTIONS]
+//   OUTPUT OPTIONS: [--visibility full|band:N] [--threads N] [--rotate 0|90|180|270] [--stats]
 //
 // With a file, --scene is a glTF scene index (default: the file's default scene),
 // --camera a glTF camera index, and the scene, camera and lights follow
@@ -21,10 +22,29 @@
 // or per pixel (FrameDesc::shading_override); material (the default) keeps each
 // material's own.
 //
+// --visibility picks how the software backend resolves visibility
+// (backends/soft/soft_backend.h): one depth buffer for the image (full), or bands
+// of N rows rendered one after another into band-sized buffers and copied to the
+// output as each is done (band:N), on --threads threads. Every mode writes the
+// same bytes. --rotate turns the output clockwise for a portrait panel: the PNG
+// is HEIGHTxWIDTH for 90 and 270 and is the image turned exactly; --size stays
+// the size the scene is framed for, and dither stays keyed to it. Band mode
+// copies each band to its turned place, with no full-size buffer but the
+// output's. --stats renders the frame 10 more times and prints one line:
+//
+//   facet-render stats visibility=band:16 threads=2 first_frame_ms=.. median_ms=..
+//     memory_bytes=.. color=.. depth=.. vertices=.. triangles=.. tiles=.. draws=..
+//     peak_rss_kb=..
+//
+// memory_bytes is what the backend holds for rendering beyond the scene's own
+// resources (SoftMemory), the others its terms; peak_rss_kb the process's.
+//
 // Exit statuses are those of every facet-* tool (apps/common/exit_status.h): 2 for a
 // bad command line (a malformed --background included), 3 for a file that cannot be
 // loaded and for a --camera or --scene the file does not have; each failure names
 // its cause on stderr.
+#include <sys/resource.h>
+
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cstdio>
@@ -35,11 +55,13 @@
 #include "apps/common/color_option.h"
 #include "apps/common/demo_scene.h"
 #include "apps/common/exit_status.h"
+#include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
 #include "apps/common/tool_options.h"
 #include "backends/display/png/png_io.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/render/image.h"
+#include "runtime/render/rotation.h"
 
 namespace facet::apps {
 namespace {
@@ -56,6 +78,10 @@ struct Options {
   std::string shading = "material";
   std::string backend = "soft";
   bool dither = false;
+  std::string visibility = "full";
+  std::uint32_t threads = 1;
+  std::string rotate = "0";
+  bool stats = false;
   // Which of the options that depend on the kind of scene were given.
   CLI::Option* frame_option = nullptr;
   CLI::Option* camera_option = nullptr;
@@ -69,6 +95,8 @@ struct Request {
   GltfViewOptions view;
   Size size;
   PixelFormat format = PixelFormat::xrgb8888;
+  VisibilityOption visibility;
+  Rotation rotation = Rotation::none;
 };
 
 int fail(ExitStatus status, const std::string& message) {
@@ -114,6 +142,12 @@ void add_options(CLI::App& app, Options& o) {
                          ->capture_default_str();
   app.add_option("--backend", o.backend, "renderer: soft (gles2 comes later)")->capture_default_str();
   app.add_flag("--dither", o.dither, "ordered dither when rendering to a 565 format");
+  app.add_option("--visibility", o.visibility, "soft backend: full (one depth buffer) or band:N (bands of N rows)")
+      ->capture_default_str();
+  app.add_option("--threads", o.threads, "soft backend, band mode: bands rendered at once, 1..16")
+      ->capture_default_str();
+  app.add_option("--rotate", o.rotate, "turn the output clockwise: 0, 90, 180 or 270")->capture_default_str();
+  app.add_flag("--stats", o.stats, "render 10 more frames and print memory and time per frame");
   app.footer(help_footer());
 }
 
@@ -183,20 +217,46 @@ std::optional<Request> check(const Options& o, int& status) {
   const std::optional<PixelFormat> format = parse_render_format(o.format);
   if (!format) return refuse("unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
   request.format = *format;
+  const std::optional<VisibilityOption> visibility = parse_visibility(o.visibility);
+  if (!visibility) return refuse("--visibility '" + o.visibility + "' is not full or band:N (N in 1..8192)");
+  request.visibility = *visibility;
+  if (o.threads < 1 || o.threads > 16) return refuse("--threads must be 1..16");
+  if (o.threads > 1 && visibility->mode == soft::Visibility::full)
+    return refuse("--threads renders bands at once: it needs --visibility band:N");
+  if (o.backend != "soft" && (visibility->mode != soft::Visibility::full || o.threads > 1))
+    return refuse("--visibility and --threads are options of the soft backend");
+  const std::optional<Rotation> rotation = parse_rotation(o.rotate);
+  if (!rotation) return refuse("--rotate '" + o.rotate + "' is not 0, 90, 180 or 270");
+  request.rotation = *rotation;
   return request;
 }
 
-// One frame of the built-in scene into `target`.
-Status render_demo(const Options& o, const Request& request, Backend& backend, const RenderTarget& target) {
+// Renders frames times with render_frame(), timing each into `times`.
+template <class RenderFrame>
+Status render_frames(std::uint32_t frames, FrameTimes& times, RenderFrame&& render_frame) {
+  for (std::uint32_t i = 0; i < frames; ++i) {
+    const FrameClock::time_point start = FrameClock::now();
+    if (Status s = render_frame(); !s) return s;
+    const double ms = ms_between(start, FrameClock::now());
+    if (i == 0) times.first_frame_ms = ms;
+    else times.frame_ms.push_back(ms);
+  }
+  return {};
+}
+
+// The built-in scene's frame o.frame into `target`, `frames` times.
+Status render_demo(const Options& o, const Request& request, Backend& backend, const RenderTarget& target,
+                   std::uint32_t frames, FrameTimes& times) {
   Result<std::unique_ptr<DemoInstance>> scene = request.demo->load(backend);
   if (!scene) return make_error(scene.code(), "scene '" + o.scene + "': " + scene.error().message);
-  if (Status s = (*scene)->render(target, o.frame); !s)
+  if (Status s = render_frames(frames, times, [&] { return (*scene)->render(target, o.frame); }); !s)
     return make_error(s.code(), "scene '" + o.scene + "': " + s.message());
   return {};
 }
 
-// The file loaded, its warnings printed, and one frame of it into `target`.
-Status render_gltf(const Options& o, const Request& request, Backend& backend, const RenderTarget& target) {
+// The file loaded, its warnings printed, and a frame of it into `target`, `frames` times.
+Status render_gltf(const Options& o, const Request& request, Backend& backend, const RenderTarget& target,
+                   std::uint32_t frames, FrameTimes& times) {
   Result<LoadedScene> loaded = load_gltf(o.gltf_path);
   if (!loaded) return loaded.status();
   for (const std::string& warning : loaded->warnings) warn(warning);
@@ -207,26 +267,71 @@ Status render_gltf(const Options& o, const Request& request, Backend& backend, c
   if (view.lighting().ignored > 0)
     warn(o.gltf_path + ": " + std::to_string(view.lighting().ignored) +
          " light(s) not drawn: degenerate, or past the " + std::to_string(max_lights) + " a frame takes");
-  if (Status s = view.render(target); !s) return make_error(s.code(), o.gltf_path + ": " + s.message());
+  if (Status s = render_frames(frames, times, [&] { return view.render(target); }); !s)
+    return make_error(s.code(), o.gltf_path + ": " + s.message());
   return {};
 }
 
+// "facet-render stats ..." (see the top of this file).
+void print_stats(const Request& request, const Backend& backend, const FrameTimes& times) {
+  const auto* soft = dynamic_cast<const soft::SoftBackend*>(&backend);
+  const soft::SoftMemory m = soft ? soft->memory() : soft::SoftMemory{};
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf(
+      "facet-render stats visibility=%s threads=%u first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu color=%zu "
+      "depth=%zu vertices=%zu triangles=%zu tiles=%zu draws=%zu peak_rss_kb=%ld\n",
+      visibility_name(request.visibility).c_str(), soft ? soft->threads() : 1u, times.first_frame_ms,
+      median(times.frame_ms), m.total(), m.color, m.depth, m.vertices, m.triangles, m.tiles, m.draws,
+      long(usage.ru_maxrss));
+}
+
+// The output image, the size the rotation turns the logical one to.
+Result<Image> create_output(const Request& request) {
+  const bool turned = request.rotation == Rotation::cw90 || request.rotation == Rotation::cw270;
+  const Size& s = request.size;
+  return Image::create(turned ? s.height : s.width, turned ? s.width : s.height, request.format);
+}
+
 int render(const Options& o, const Request& request) {
-  Result<std::unique_ptr<Backend>> backend = create_backend(o.backend);
+  Result<Image> output = create_output(request);
+  if (!output) return fail(ExitStatus::unrenderable_input, output.error().message);
+  const RotatedOutput turned{output->surface(), request.rotation, request.size.width, request.size.height};
+  const bool band = request.visibility.mode == soft::Visibility::band;
+  soft::SoftBackendDesc desc;
+  desc.visibility = request.visibility.mode;
+  desc.band_lines = request.visibility.band_lines;
+  desc.threads = o.threads;
+  desc.flush = soft::flush_to_output;
+  desc.flush_user = const_cast<RotatedOutput*>(&turned);
+  Result<std::unique_ptr<Backend>> backend = create_backend(o.backend, desc);
   if (!backend) {
     const ExitStatus status = backend.code() == ErrorCode::invalid_argument ? ExitStatus::bad_command_line
                                                                             : ExitStatus::backend_unavailable;
     return fail(status, backend.error().message);
   }
-  Result<Image> image = Image::create(request.size.width, request.size.height, request.format);
-  if (!image) return fail(ExitStatus::unrenderable_input, image.error().message);
+  // Full mode renders into the output itself, or, turned, into a logical image
+  // copied to it; band mode has no image of its own.
+  std::optional<Image> logical;
   RenderTarget target;
-  target.color = image->surface();
+  target.color = {nullptr, 0, request.size.width, request.size.height, request.format};
+  if (!band && request.rotation == Rotation::none) target.color = output->surface();
+  if (!band && request.rotation != Rotation::none) {
+    Result<Image> image = Image::create(request.size.width, request.size.height, request.format);
+    if (!image) return fail(ExitStatus::unrenderable_input, image.error().message);
+    logical = std::move(*image);
+    target.color = logical->surface();
+  }
   target.dither = o.dither;
-  const Status rendered = request.demo ? render_demo(o, request, **backend, target)
-                                       : render_gltf(o, request, **backend, target);
+  const std::uint32_t frames = o.stats ? 11 : 1;
+  FrameTimes times;
+  const Status rendered = request.demo ? render_demo(o, request, **backend, target, frames, times)
+                                       : render_gltf(o, request, **backend, target, frames, times);
   if (!rendered) return fail(exit_status_for(rendered.code()), rendered.message());
-  if (Status s = write_png(o.out, image->surface()); !s) return fail(exit_status_for(s.code()), s.message());
+  if (logical)
+    copy_rotated(turned, logical->pixels.data(), logical->stride_bytes, {0, 0, logical->width, logical->height});
+  if (Status s = write_png(o.out, output->surface()); !s) return fail(exit_status_for(s.code()), s.message());
+  if (o.stats) print_stats(request, **backend, times);
   return exit_code(ExitStatus::success);
 }
 

@@ -1,11 +1,13 @@
 # facet::soft: the software scanline renderer.
 add_library(facet_soft
+  band_workers.cpp
   clipper.cpp
   depth_tiles.cpp
   color_pipeline.cpp
   line_rasterizer.cpp
   pixel_lighting.cpp
   point_rasterizer.cpp
+  raster_context.cpp
   snap.cpp
   soft_backend.cpp
   soft_mesh.cpp
@@ -19,4 +21,5 @@ add_library(facet_soft
 add_library(facet::soft ALIAS facet_soft)
 set_target_properties(facet_soft PROPERTIES EXPORT_NAME soft OUTPUT_NAME facet_soft)
 facet_target_options(facet_soft)
-target_link_libraries(facet_soft PUBLIC facet::runtime)
+find_package(Threads REQUIRED)
+target_link_libraries(facet_soft PUBLIC facet::runtime PRIVATE Threads::Threads)

@@ -1,31 +1,19 @@
 #include "backends/soft/soft_backend.h"
 
 #include <algorithm>
-#include <bit>
-#include <climits>
-#include <cstring>
+#include <mutex>
+#include <string>
 #include <vector>
 
-#include "backends/soft/clipper.h"
-#include "backends/soft/depth_tiles.h"
-#include "backends/soft/fragment.h"
-#include "backends/soft/line_rasterizer.h"
-#include "backends/soft/pixel_lighting.h"
-#include "backends/soft/point_rasterizer.h"
-#include "backends/soft/snap.h"
-#include "backends/soft/soft_mesh.h"
-#include "backends/soft/soft_texture.h"
-#include "backends/soft/span_rasterizer.h"
-#include "backends/soft/triangle_setup.h"
-#include "backends/soft/vertex_stage.h"
+#include "backends/soft/band_workers.h"
+#include "backends/soft/raster_context.h"
 #include "runtime/core/check.h"
-#include "runtime/core/handle_pool.h"
 #include "runtime/render/validate.h"
 
 namespace facet::soft {
 namespace {
 
-std::uint32_t or_default(std::uint32_t v) { return v ? v : 256; }
+std::uint32_t or_default(std::uint32_t v, std::uint32_t fallback) { return v ? v : fallback; }
 
 // Half-extent of the guard band in NDC units: as wide as keeps every snapped
 // coordinate within +-max_screen_pixels (raster_types.h), and at most 16
@@ -34,50 +22,6 @@ real guard_band(const SnapViewport& vp) {
   const std::int32_t largest = std::max(vp.width, vp.height);
   const std::int32_t guard = std::clamp(max_screen_pixels / largest - 1, 1, 16);
   return real(guard);
-}
-
-// A mirroring model matrix turns counter-clockwise fronts clockwise on screen, so
-// the side to cull swaps (glTF 2.0, "Transformations").
-CullMode culled_faces(CullMode cull, bool mirrored) {
-  if (!mirrored || cull == CullMode::none) return cull;
-  return cull == CullMode::back ? CullMode::front : CullMode::back;
-}
-
-// The alpha test's 8-bit threshold: the least a8 whose float a8 / 255 is not
-// below the cutoff, so a fragment is kept exactly when a GPU comparing the
-// same 8-bit alpha as a float would keep it (a cutoff of 0.5 keeps 128 and up,
-// 0.2f keeps 51, the float it rounds to). Float division is correctly rounded
-// on every CPU, so the threshold is too; 0 for a cutoff of 0, 256 above 1.
-std::uint16_t alpha_threshold(float cutoff) {
-  std::uint16_t a = 0;
-  while (a <= 255 && float(a) / 255.0f < cutoff) ++a;
-  return a;
-}
-
-// Fills count pixels of `bytes` bytes each at row with copies of `pixel`, by
-// copying the filled part onto the rest, in pieces of at most 1 KiB: memcpy's
-// wide moves, not a store per pixel.
-void fill_repeated(std::uint8_t* row, std::int32_t count, const std::uint8_t* pixel, int bytes) {
-  constexpr std::size_t piece = 1024;  // a whole number of pixels of every size (2 or 4 bytes)
-  const std::size_t total = std::size_t(count) * std::size_t(bytes);
-  std::memcpy(row, pixel, std::size_t(bytes));
-  for (std::size_t done = std::size_t(bytes); done < total;) {
-    const std::size_t n = std::min({done, total - done, piece});
-    std::memcpy(row + done, row, n);
-    done += n;
-  }
-}
-
-// Fills `rows` rows of count pixels (at least one of each), the first at
-// first_row and each `stride` bytes after the last, with copies of `pixel`: a
-// clear of one plane (colour or depth). Only the first row is filled piece by
-// piece; the others are copies of it, one memcpy per row (rows never overlap: a
-// stride is at least a row).
-void fill_rect(std::uint8_t* first_row, std::int64_t stride, std::int32_t rows, std::int32_t count,
-               const std::uint8_t* pixel, int bytes) {
-  fill_repeated(first_row, count, pixel, bytes);
-  const std::size_t row_bytes = std::size_t(count) * std::size_t(bytes);
-  for (std::int32_t y = 1; y < rows; ++y) std::memcpy(first_row + y * stride, first_row, row_bytes);
 }
 
 Status validate_material(const MaterialDesc& desc) {
@@ -92,103 +36,57 @@ Status validate_material(const MaterialDesc& desc) {
   return {};
 }
 
-// The frame's override over the material's shading; flat stays flat.
-Shading effective_shading(Shading material, ShadingOverride frame) {
-  if (material == Shading::flat || frame == ShadingOverride::none) return material;
-  return frame == ShadingOverride::phong ? Shading::phong : Shading::gouraud;
-}
-
-// Whether a triangle is counter-clockwise in NDC (front-facing unless mirrored),
-// from its clip-space vertices before clipping: the sign of det(x, y, w), which
-// is w0 w1 w2 times the NDC area and keeps its meaning when a vertex is behind
-// the eye. Each row may be scaled by any positive number, so in Q16.16 each is
-// shifted to 20 bits and the determinant stays within 64 bits.
-#if FACET_FIXED_POINT
-bool counter_clockwise(const rvec4& a, const rvec4& b, const rvec4& c) {
-  std::int64_t m[3][3];
-  const rvec4* rows[3] = {&a, &b, &c};
-  for (int i = 0; i < 3; ++i) {
-    const std::int64_t x = rows[i]->x.raw(), y = rows[i]->y.raw(), w = rows[i]->w.raw();
-    const std::int64_t largest = std::max({x < 0 ? -x : x, y < 0 ? -y : y, w < 0 ? -w : w});
-    const int shift = std::max(0, int(std::bit_width(std::uint64_t(largest))) - 20);
-    m[i][0] = x >> shift, m[i][1] = y >> shift, m[i][2] = w >> shift;
-  }
-  const std::int64_t det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  return det > 0;
-}
-#else
-bool counter_clockwise(const rvec4& a, const rvec4& b, const rvec4& c) {
-  const double det = double(a.x) * (double(b.y) * c.w - double(b.w) * c.y) -
-                     double(a.y) * (double(b.x) * c.w - double(b.w) * c.x) +
-                     double(a.w) * (double(b.x) * c.y - double(b.y) * c.x);
-  return det > 0;
-}
-#endif
-
-// v with colour c in place of its own.
-ClipVertex with_color(const ClipVertex& v, const rvec4& c) {
-  ClipVertex out = v;
-  out.varyings[varying_r] = c.x, out.varyings[varying_g] = c.y, out.varyings[varying_b] = c.z;
-  out.varyings[varying_a] = c.w;
-  return out;
-}
-
-// A draw's two-sided lighting (MaterialDesc::two_sided_lighting).
-struct Sides {
-  bool two_sided = false;    // back faces are lit with the normal reversed
-  bool mirrored = false;     // front faces wind clockwise (DrawDesc::mirrored)
-  bool back_colors = false;  // Gouraud: State::back_colors holds each vertex's back colour
-};
+constexpr std::uint32_t max_threads = 16;
 
 }  // namespace
 
 struct SoftBackend::State {
-  HandlePool<SoftMesh> meshes;
-  HandlePool<SoftTexture> textures;
-  HandlePool<MaterialDesc> materials;
-
-  // Scratch sized when meshes are created, never per frame.
-  std::vector<ClipVertex> clip_vertices;
-  std::vector<std::uint8_t> outcodes;
-  std::vector<ScreenVertex> screen_vertices;  // snapped once per draw, for vertices that need no clipping
-  std::vector<rvec4> back_colors;  // Gouraud two-sided lighting: each vertex's colour on back faces
-  std::vector<ScreenVertex> back_screen_vertices;  // the same snapped once per draw, for unclipped vertices
-  std::vector<std::uint32_t> later_triangles;  // draw_triangles: the first index of each triangle drawn last
-  DepthTiles depth_tiles;  // draw_triangles: the depth over the triangles drawn last, reserved per frame
-  std::vector<std::uint8_t> own_depth;  // grows on the first frame of a larger target
+  SoftResources res;
+  FrameSettings frame;
+  Visibility visibility;
+  std::uint32_t band_lines;
+  std::uint32_t max_draws;  // 0: the draw list grows
+  BandFlush flush;
+  void* flush_user;
+  std::vector<std::unique_ptr<RasterContext>> contexts;  // full: one; band: one per thread
+  BandWorkers workers;
+  std::uint32_t max_vertices = 0;  // of the meshes created so far
+  bool back_sides = false;         // a two-sided material exists: scratch holds back colours
 
   bool in_frame = false;
-  CameraDesc camera;
-  FrameLights lights;
-  ShadingOverride shading_override = ShadingOverride::none;
-  PixelLighting pixel_lighting;  // the current draw's, when it is lit per pixel
-  RasterTarget target;
-  SnapViewport viewport;
-  real guard = real(1);
-  BackendStats stats;
-  TriangleSetup triangle;  // draw_triangle's, reused
+  BackendStats stats;  // band: summed over the bands at end_frame
+  // Band mode's frame: the logical target, and the draws recorded for it.
+  RenderTarget target;
+  Rect viewport;
+  Rect scissored;               // the target's pixels inside its scissor: what bands flush
+  std::vector<DrawDesc> draws;  // reserved at construction, or grown by the largest frame
+  bool draws_overflowed = false;
+  std::mutex band_mutex;  // guards next_band
+  std::uint32_t next_band = 0;
+  std::mutex flush_mutex;  // one flush at a time
 
   explicit State(const SoftBackendDesc& d)
-      : meshes(or_default(d.max_meshes)), textures(or_default(d.max_textures)),
-        materials(or_default(d.max_materials)) {}
+      : res{HandlePool<SoftMesh>(or_default(d.max_meshes, 256)),
+            HandlePool<SoftTexture>(or_default(d.max_textures, 256)),
+            HandlePool<MaterialDesc>(or_default(d.max_materials, 256))},
+        visibility(d.visibility),
+        band_lines(or_default(d.band_lines, 16)),
+        max_draws(d.max_draws),
+        flush(d.flush),
+        flush_user(d.flush_user),
+        workers(d.visibility == Visibility::band ? std::min(or_default(d.threads, 1), max_threads) : 1) {
+    for (std::uint32_t i = 0; i < workers.threads(); ++i)
+      contexts.push_back(std::make_unique<RasterContext>(res, frame));
+    if (visibility == Visibility::band) draws.reserve(max_draws);
+  }
 
-  template <int Count>
-  void snap_unclipped(const std::uint32_t* idx, const std::vector<ScreenVertex>& from, SnappedVertex* out) const;
-  bool shows_back(const std::uint32_t idx[3], const Sides& sides) const;
-  void draw_triangle(const std::uint32_t idx[3], const TriangleRasterizer& rasterize, const RasterState& raster,
-                     CullMode cull, bool back);
-  void raster_polygon(const SnappedVertex* poly, int count, const TriangleRasterizer& rasterize,
-                      const RasterState& raster, CullMode cull);
-  void draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
-                      RasterState& raster, CullMode cull, const Sides& sides);
-  [[gnu::always_inline]] void draw_mesh_triangle(const SoftMesh& mesh, std::uint32_t i, const std::uint32_t idx[3],
-                                                 const DrawTransform& t, const TriangleRasterizer& rasterize,
-                                                 RasterState& raster, CullMode cull, bool back);
-  void draw_line(const std::uint32_t idx[2], const RasterState& raster);
-  void draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster);
-  void draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const RasterState& raster);
+  // Rows of a band buffer: a band, or the whole image where that is less.
+  std::int32_t buffer_lines() const { return std::min(std::int32_t(band_lines), target.color.height); }
+  std::int32_t band_count() const {
+    return (target.color.height + std::int32_t(band_lines) - 1) / std::int32_t(band_lines);
+  }
+  void render_band(RasterContext& context, std::int32_t band);
+  static void render_bands(std::uint32_t thread, void* user);
 };
 
 SoftBackend::SoftBackend(const SoftBackendDesc& desc) : state_(std::make_unique<State>(desc)) {}
@@ -200,311 +98,105 @@ Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
   if (!mesh) return mesh.error();
   const std::uint32_t vertices = mesh->vertex_count();
   const std::uint32_t triangles = mesh->topology == PrimitiveTopology::triangles ? mesh->index_count / 3 : 0;
-  Result<std::uint32_t> id = state_->meshes.insert(std::move(*mesh));
+  Result<std::uint32_t> id = state_->res.meshes.insert(std::move(*mesh));
   if (!id) return id.error();
-  if (state_->clip_vertices.size() < vertices) {
-    state_->clip_vertices.resize(vertices);
-    state_->outcodes.resize(vertices);
-    state_->screen_vertices.resize(vertices);
-    state_->back_colors.resize(vertices);
-    state_->back_screen_vertices.resize(vertices);
-  }
-  if (state_->later_triangles.size() < triangles) state_->later_triangles.resize(triangles);
+  State& st = *state_;
+  st.max_vertices = std::max(st.max_vertices, vertices);
+  for (const std::unique_ptr<RasterContext>& context : st.contexts)
+    context->reserve_mesh(vertices, triangles, st.back_sides);
   return MeshHandle{*id};
 }
 
+// Band mode draws at end_frame what draw() recorded, so nothing a frame
+// draws may go before then.
 void SoftBackend::destroy_mesh(MeshHandle mesh) {
-  FACET_CHECK(state_->meshes.erase(mesh.id), "destroy_mesh: not a live mesh handle");
+  FACET_CHECK(!(state_->in_frame && state_->visibility == Visibility::band), "destroy_mesh: inside a band-mode frame");
+  FACET_CHECK(state_->res.meshes.erase(mesh.id), "destroy_mesh: not a live mesh handle");
 }
 
 Result<TextureHandle> SoftBackend::create_texture(const TextureDesc& desc) {
   if (Status s = validate_texture_desc(desc); !s) return s.error();
-  Result<std::uint32_t> id = state_->textures.insert(make_soft_texture(desc));
+  Result<std::uint32_t> id = state_->res.textures.insert(make_soft_texture(desc));
   if (!id) return id.error();
   return TextureHandle{*id};
 }
 
 void SoftBackend::destroy_texture(TextureHandle texture) {
-  FACET_CHECK(state_->textures.erase(texture.id), "destroy_texture: not a live texture handle");
+  FACET_CHECK(!(state_->in_frame && state_->visibility == Visibility::band),
+              "destroy_texture: inside a band-mode frame");
+  FACET_CHECK(state_->res.textures.erase(texture.id), "destroy_texture: not a live texture handle");
 }
 
 Result<MaterialHandle> SoftBackend::create_material(const MaterialDesc& desc) {
   if (Status s = validate_material(desc); !s) return s.error();
-  if (desc.base_color_texture && !state_->textures.get(desc.base_color_texture.id))
+  if (desc.base_color_texture && !state_->res.textures.get(desc.base_color_texture.id))
     return make_error(ErrorCode::invalid_handle, "material: base_color_texture is not a live texture");
-  Result<std::uint32_t> id = state_->materials.insert(desc);
+  Result<std::uint32_t> id = state_->res.materials.insert(desc);
   if (!id) return id.error();
+  State& st = *state_;
+  if (desc.two_sided_lighting && !st.back_sides) {  // from now on every mesh may need back colours
+    st.back_sides = true;
+    for (const std::unique_ptr<RasterContext>& context : st.contexts) context->reserve_mesh(st.max_vertices, 0, true);
+  }
   return MaterialHandle{*id};
 }
 
 void SoftBackend::destroy_material(MaterialHandle material) {
-  FACET_CHECK(state_->materials.erase(material.id), "destroy_material: not a live material handle");
+  FACET_CHECK(!(state_->in_frame && state_->visibility == Visibility::band),
+              "destroy_material: inside a band-mode frame");
+  FACET_CHECK(state_->res.materials.erase(material.id), "destroy_material: not a live material handle");
 }
+
+namespace {
+
+// Band mode's checks of a target, beyond validate_render_target's (which it
+// runs with the colour pixels, unused, taken as present).
+Status validate_band_target(const RenderTarget& target, BandFlush flush) {
+  if (!flush) return make_error(ErrorCode::invalid_argument, "soft backend: band mode needs a flush callback");
+  if (target.depth.pixels)
+    return make_error(ErrorCode::invalid_argument,
+                      "render target: band mode keeps its own band depth buffers; give no depth surface");
+  RenderTarget probe = target;
+  static std::uint8_t unused;
+  probe.color.pixels = &unused;
+  return validate_render_target(probe);
+}
+
+}  // namespace
 
 Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& frame) {
-  FACET_CHECK(!state_->in_frame, "begin_frame: the previous frame was not ended");
-  if (Status s = validate_render_target(target); !s) return s;
   State& st = *state_;
-  const ColorSurface& c = target.color;
-  const int bpp = bytes_per_pixel(c.format);
-  const Rect surface{target.origin_x, target.origin_y, c.width, c.height};
+  FACET_CHECK(!st.in_frame, "begin_frame: the previous frame was not ended");
+  const bool band = st.visibility == Visibility::band;
+  if (Status s = band ? validate_band_target(target, st.flush) : validate_render_target(target); !s) return s;
+  const Rect surface{target.origin_x, target.origin_y, target.color.width, target.color.height};
   const Rect viewport = target.viewport.empty() ? surface : target.viewport;
-  const Rect scissored = target.scissor.empty() ? surface : intersect(surface, target.scissor);
-
-  RasterTarget& rt = st.target;
-  rt.color = static_cast<std::uint8_t*>(c.pixels);
-  rt.color_stride = c.stride_bytes ? c.stride_bytes : c.width * bpp;
-  rt.format = c.format;
-  rt.depth_format = target.depth.format;
-  const int depth_bytes = target.depth.format == DepthFormat::d16 ? 2 : 4;
-  if (target.depth.pixels) {
-    rt.depth = static_cast<std::uint8_t*>(target.depth.pixels);
-    rt.depth_stride = target.depth.stride_bytes ? target.depth.stride_bytes : c.width * depth_bytes;
-  } else {
-    const std::size_t needed = std::size_t(c.width) * c.height * depth_bytes;
-    if (st.own_depth.size() < needed) st.own_depth.resize(needed);
-    rt.depth = st.own_depth.data();
-    rt.depth_stride = c.width * depth_bytes;
-  }
-  rt.origin_x = target.origin_x;
-  rt.origin_y = target.origin_y;
-  rt.bounds = intersect(scissored, viewport);
-  rt.dither = target.dither && (c.format == PixelFormat::rgb565 || c.format == PixelFormat::bgr565 ||
-                                c.format == PixelFormat::rgb565_be);
-
-  st.viewport = {viewport.x, viewport.y, viewport.width, viewport.height};
-  st.guard = guard_band(st.viewport);
-  st.camera = frame.camera;
-  st.lights = prepare_lights(frame.lights, frame.camera.view);
-  st.shading_override = frame.shading_override;
+  st.frame.viewport = {viewport.x, viewport.y, viewport.width, viewport.height};
+  st.frame.guard = guard_band(st.frame.viewport);
+  st.frame.camera = frame.camera;
+  st.frame.lights = prepare_lights(frame.lights, frame.camera.view);
+  st.frame.shading_override = frame.shading_override;
+  st.frame.clear = frame.clear;
   st.stats = {};
-  st.depth_tiles.reserve(rt.bounds);
   st.in_frame = true;
-
-  // Clears cover the scissor, not the viewport, as in GL: the far depth (all
-  // ones) and the clear colour, encoded once.
-  std::uint8_t clear_pixel[4] = {};
-  encode_row(c.format, &frame.clear.color_value, 1, clear_pixel);
-  const std::uint8_t far_depth[4] = {0xFF, 0xFF, 0xFF, 0xFF};
-  if (scissored.width == 0 || scissored.height == 0) return {};  // an empty scissor clears nothing
-  const std::int32_t sy = scissored.y - target.origin_y;
-  const std::int32_t sx = scissored.x - target.origin_x;
-  if (frame.clear.color) {
-    std::uint8_t* row = rt.color + std::int64_t(sy) * rt.color_stride + std::int64_t(sx) * bpp;
-    fill_rect(row, rt.color_stride, scissored.height, scissored.width, clear_pixel, bpp);
+  if (!band) {
+    st.contexts[0]->begin(target, viewport);
+    return {};
   }
-  if (frame.clear.depth) {
-    std::uint8_t* row = rt.depth + std::int64_t(sy) * rt.depth_stride + std::int64_t(sx) * depth_bytes;
-    fill_rect(row, rt.depth_stride, scissored.height, scissored.width, far_depth, depth_bytes);
-  }
+  st.target = target;
+  st.viewport = viewport;
+  st.scissored = target.scissor.empty() ? surface : intersect(surface, target.scissor);
+  st.draws.clear();
+  st.draws_overflowed = false;
   return {};
-}
-
-void SoftBackend::State::raster_polygon(const SnappedVertex* snapped, int count, const TriangleRasterizer& rasterize,
-                                        const RasterState& raster, CullMode cull) {
-  for (int k = 1; k + 1 < count; ++k) {
-    TriangleSetup tri;
-    if (!setup_triangle(snapped[0], snapped[k], snapped[k + 1], cull, tri)) continue;
-    ++stats.triangles_rasterized;
-    stats.pixels_written += rasterize(tri, raster, target);
-  }
-}
-
-// Vertices inside every plane were snapped once for the draw; only the
-// perspective weights depend on the primitive they belong to. Count (2 or 3)
-// is fixed at compile time, for loops the compiler writes out.
-template <int Count>
-void SoftBackend::State::snap_unclipped(const std::uint32_t* idx, const std::vector<ScreenVertex>& from,
-                                        SnappedVertex* out) const {
-  real w[Count];
-  for (int i = 0; i < Count; ++i) {
-    out[i].screen = from[idx[i]];
-    w[i] = clip_vertices[idx[i]].position.w;
-  }
-  perspective_weights(w, Count, out);
-}
-
-// Whether the viewer sees the back of a two-sided draw's triangle (the side its
-// normals point away from): counter-clockwise is the front unless mirrored.
-bool SoftBackend::State::shows_back(const std::uint32_t idx[3], const Sides& sides) const {
-  const bool ccw = counter_clockwise(clip_vertices[idx[0]].position, clip_vertices[idx[1]].position,
-                                     clip_vertices[idx[2]].position);
-  return ccw == sides.mirrored;
-}
-
-// back: the triangle takes its vertices' back colours (two-sided Gouraud), so
-// it is snapped from copies that carry them.
-void SoftBackend::State::draw_triangle(const std::uint32_t idx[3], const TriangleRasterizer& rasterize,
-                                       const RasterState& raster, CullMode cull, bool back) {
-  const std::uint8_t codes[3] = {outcodes[idx[0]], outcodes[idx[1]], outcodes[idx[2]]};
-  if (codes[0] & codes[1] & codes[2]) return;  // entirely outside one plane
-  if (!(codes[0] | codes[1] | codes[2])) {  // unclipped: snapped once per draw, back colours too
-    // Straight into the setup's vertices, set up in place: no copy of a vertex,
-    // and into the state's setup, which every field of is set here, rather
-    // than a new one each triangle would clear first.
-    TriangleSetup& tri = triangle;
-    snap_unclipped<3>(idx, back ? back_screen_vertices : screen_vertices, tri.v);
-    if (!setup_triangle(cull, tri)) return;
-    ++stats.triangles_rasterized;
-    stats.pixels_written += rasterize(tri, raster, target);
-    return;
-  }
-  const ClipVertex* v[3] = {&clip_vertices[idx[0]], &clip_vertices[idx[1]], &clip_vertices[idx[2]]};
-  ClipVertex back_sides[3];
-  for (int i = 0; back && i < 3; ++i) {
-    back_sides[i] = with_color(clip_vertices[idx[i]], back_colors[idx[i]]);
-    v[i] = &back_sides[i];
-  }
-  ClipVertex clipped[max_clip_vertices];
-  const int count = clip_triangle(v, codes, guard, clipped);
-  if (count < 3) return;
-  SnappedVertex snapped[max_clip_vertices];
-  snap_polygon(clipped, count, viewport, snapped);
-  raster_polygon(snapped, count, rasterize, raster, cull);
-}
-
-namespace {
-
-// Whether a draw's triangles give the same picture in any order: opaque ones
-// that test and write depth keep, at each pixel, the nearest fragment, and the
-// order decides only between fragments at exactly the same depth.
-bool order_free(const RasterState& raster, const RasterTarget& target) {
-  return target.depth && raster.depth_test && raster.depth_write && !blends(raster) &&
-         (raster.depth_compare == CompareFunc::less || raster.depth_compare == CompareFunc::lequal);
-}
-
-}  // namespace
-
-// The mesh's triangle from index i on, its vertices idx; back: lit as its back face.
-inline void SoftBackend::State::draw_mesh_triangle(const SoftMesh& mesh, std::uint32_t i, const std::uint32_t idx[3],
-                                                   const DrawTransform& t, const TriangleRasterizer& rasterize,
-                                                   RasterState& raster, CullMode cull, bool back) {
-  const rvec4 white(real(1), real(1), real(1), real(1));
-  if (raster.flat) {
-    const rvec4& base = mesh.colors.empty() ? white : mesh.colors[idx[0]];
-    const rvec3& n = mesh.face_normals[i / 3];
-    // A flat face is lit once, at its first vertex (as GL's provoking vertex).
-    set_flat_color(raster, snap_color(light_color(t, lights, mesh.positions[idx[0]], back ? -n : n, base)));
-  }
-  draw_triangle(idx, rasterize, raster, cull, back && !raster.flat);
-}
-
-namespace {
-
-// The sub-pixel bounding box of snapped vertices, grown vertex by vertex.
-struct ScreenBox {
-  std::int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
-
-  void add(const ScreenVertex& v) {
-    x0 = std::min(x0, v.x), y0 = std::min(y0, v.y);
-    x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
-  }
-  // The pixels whose centres it holds, and those around them (a region to build tiles over).
-  Rect pixels() const {
-    if (x0 > x1) return {};
-    const std::int32_t px0 = x0 >> subpixel_bits, py0 = y0 >> subpixel_bits;
-    return {px0, py0, (x1 >> subpixel_bits) - px0 + 1, (y1 >> subpixel_bits) - py0 + 1};
-  }
-};
-
-// Drawing the triangles drawn last against a coarse depth buffer pays when
-// there are enough of them for the area it reads: each hidden triangle saves
-// its setup and its rows, the buffer costs about a step per pixel of its region.
-bool depth_tiles_pay(std::uint32_t triangles, const Rect& region) {
-  return triangles >= 16 && std::int64_t(region.width) * region.height <= std::int64_t(triangles) * 256;
-}
-
-}  // namespace
-
-// A double-sided draw whose order is free (order_free) draws the triangles
-// facing the viewer first and those facing away after them: of a closed mesh,
-// the far side then fails the depth test instead of being shaded and drawn
-// over, and most of it is dropped whole by a coarse depth test (depth_tiles.h)
-// built over it once the near side is drawn. Each group keeps the submission
-// order. Only fragments at exactly the same depth, one of a front and one of a
-// back face, can come out otherwise than in submission order.
-void SoftBackend::State::draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
-                                        const DrawTransform& t, RasterState& raster, CullMode cull,
-                                        const Sides& sides) {
-  stats.triangles_submitted += count / 3;
-  // Facing is decided before clipping, where a flat or Gouraud colour is chosen;
-  // Phong flips its normal per set-up triangle instead (pixel_lighting.h).
-  const bool sided = sides.two_sided && (raster.flat || sides.back_colors);
-  const bool back_later = cull == CullMode::none && order_free(raster, target);
-  const TriangleRasterizer rasterize(raster, target);  // only the flat colour changes from here on
-  std::uint32_t later = 0;
-  ScreenBox later_box;  // of the unclipped triangles drawn later
-  for (std::uint32_t i = first; i < first + count; i += 3) {
-    const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
-    const bool back = (sided || back_later) && shows_back(idx, sides);
-    if (back && back_later) {
-      later_triangles[later++] = i;
-      if (!(outcodes[idx[0]] | outcodes[idx[1]] | outcodes[idx[2]]))
-        for (std::uint32_t v : idx) later_box.add(screen_vertices[v]);
-      continue;
-    }
-    draw_mesh_triangle(mesh, i, idx, t, rasterize, raster, cull, back && sided);
-  }
-  const Rect region = later_box.pixels();
-  const bool tiles = depth_tiles_pay(later, region);
-  if (tiles) depth_tiles.build(target, region);
-  for (std::uint32_t k = 0; k < later; ++k) {
-    const std::uint32_t i = later_triangles[k];
-    const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
-    if (tiles && !(outcodes[idx[0]] | outcodes[idx[1]] | outcodes[idx[2]]) &&
-        depth_tiles.hidden(screen_vertices[idx[0]], screen_vertices[idx[1]], screen_vertices[idx[2]],
-                           raster.depth_compare)) {
-      ++stats.triangles_hidden;
-      continue;
-    }
-    draw_mesh_triangle(mesh, i, idx, t, rasterize, raster, cull, sided);
-  }
-}
-
-void SoftBackend::State::draw_line(const std::uint32_t idx[2], const RasterState& raster) {
-  const std::uint8_t codes[2] = {outcodes[idx[0]], outcodes[idx[1]]};
-  if (codes[0] & codes[1]) return;  // entirely outside one plane
-  SnappedVertex ends[2];
-  if (!(codes[0] | codes[1])) {
-    snap_unclipped<2>(idx, screen_vertices, ends);
-  } else {
-    ClipVertex clipped[2];
-    if (!clip_segment(clip_vertices[idx[0]], clip_vertices[idx[1]], codes, guard, clipped)) return;
-    snap_polygon(clipped, 2, viewport, ends);
-  }
-  stats.pixels_written += rasterize_line(ends[0], ends[1], raster, target);
-}
-
-// Flat lines take the colour of their first vertex (the provoking vertex, first
-// as for flat triangles), computed per vertex like every line colour.
-void SoftBackend::State::draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
-                                    RasterState& raster) {
-  for (std::uint32_t i = first; i < first + count; i += 2) {
-    const std::uint32_t idx[2] = {mesh.index(i), mesh.index(i + 1)};
-    if (raster.flat) {
-      const real* c = clip_vertices[idx[0]].varyings;
-      set_flat_color(raster, snap_color(rvec4(c[varying_r], c[varying_g], c[varying_b], c[varying_a])));
-    }
-    draw_line(idx, raster);
-  }
-}
-
-// A point outside any plane is dropped whole: outside near or far it is not
-// drawn, and outside the guard band it is outside the viewport too.
-void SoftBackend::State::draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
-                                     const RasterState& raster) {
-  for (std::uint32_t i = first; i < first + count; ++i) {
-    const std::uint32_t v = mesh.index(i);
-    if (outcodes[v] == 0) stats.pixels_written += rasterize_point(screen_vertices[v], raster, target);
-  }
 }
 
 void SoftBackend::draw(const DrawDesc& draw) {
   State& st = *state_;
   FACET_CHECK(st.in_frame, "draw: outside begin_frame/end_frame");
-  const SoftMesh* mesh = st.meshes.get(draw.mesh.id);
+  const SoftMesh* mesh = st.res.meshes.get(draw.mesh.id);
   FACET_CHECK(mesh, "draw: not a live mesh handle");
-  const MaterialDesc* material = st.materials.get(draw.material.id);
+  const MaterialDesc* material = st.res.materials.get(draw.material.id);
   FACET_CHECK(material, "draw: not a live material handle");
   const std::uint32_t count = resolved_index_count(draw, mesh->index_count);
   FACET_CHECK(draw.first_index <= mesh->index_count && count <= mesh->index_count - draw.first_index,
@@ -512,71 +204,120 @@ void SoftBackend::draw(const DrawDesc& draw) {
   const std::uint32_t per_primitive = indices_per_primitive(mesh->topology);
   FACET_CHECK(count % per_primitive == 0 && draw.first_index % per_primitive == 0,
               "draw: index range is not whole primitives");
-
-  const DrawTransform t = prepare_draw(st.camera, draw.model, *material);
-  const bool triangles = mesh->topology == PrimitiveTopology::triangles;
-  const Shading shading = effective_shading(material->shading, st.shading_override);
-  // Triangles drawn flat, or lit without normals, are lit per face; lit Phong
-  // triangles with normals per pixel. Lines and points have no face: their
-  // colour is per vertex (Phong too), lit where the mesh has normals and unlit
-  // (base colour x vertex colour) where it has none, as glTF asks of points and
-  // lines without normals.
-  const bool lit_per_face = triangles && (shading == Shading::flat || (t.lit && mesh->normals.empty()));
-  const bool lit_per_pixel = triangles && !lit_per_face && t.lit && shading == Shading::phong;
-  const VertexLighting lighting = lit_per_face    ? VertexLighting::per_face
-                                  : lit_per_pixel ? VertexLighting::per_pixel
-                                                  : VertexLighting::per_vertex;
-  Sides sides;
-  sides.two_sided = material->two_sided_lighting && t.lit;
-  sides.mirrored = draw.mirrored;
-  sides.back_colors = sides.two_sided && triangles && lighting == VertexLighting::per_vertex;
-  transform_vertices(*mesh, t, st.lights, lighting, st.clip_vertices.data(),
-                     sides.back_colors ? st.back_colors.data() : nullptr);
-  // Unclipped vertices are snapped with only the varyings the draw's fragments
-  // read (colour; texcoords with a texture; all lit per pixel), and their back
-  // sides share the front's snap but for the colour.
-  const int read_varyings = lit_per_pixel                   ? max_varyings
-                            : material->base_color_texture ? varying_v + 1
-                                                           : varying_a + 1;
-  for (std::uint32_t v = 0; v < mesh->vertex_count(); ++v) {
-    st.outcodes[v] = clip_outcode(st.clip_vertices[v].position, st.guard);
-    if (st.outcodes[v] != 0) continue;
-    st.screen_vertices[v] = snap_vertex(st.clip_vertices[v], st.viewport, read_varyings);
-    if (!sides.back_colors) continue;
-    st.back_screen_vertices[v] = st.screen_vertices[v];
-    snap_colors(st.back_colors[v], st.back_screen_vertices[v]);
+  FACET_CHECK(!material->base_color_texture || st.res.textures.get(material->base_color_texture.id),
+              "draw: the material's texture was destroyed");
+  if (st.visibility == Visibility::full) {
+    st.contexts[0]->draw(draw);
+    return;
   }
-
-  RasterState raster;
-  raster.depth_test = material->depth_test;
-  raster.depth_write = material->depth_write;
-  raster.depth_compare = material->depth_compare;
-  raster.blend = material->blend;
-  raster.alpha_threshold = alpha_threshold(material->alpha_cutoff);
-  const bool flat_lines = mesh->topology == PrimitiveTopology::lines && material->shading == Shading::flat;
-  raster.flat = triangles ? lit_per_face : flat_lines;
-  raster.texture = material->base_color_texture ? st.textures.get(material->base_color_texture.id) : nullptr;
-  FACET_CHECK(!material->base_color_texture || raster.texture, "draw: the material's texture was destroyed");
-  if (lit_per_pixel) {
-    st.pixel_lighting = prepare_pixel_lighting(st.lights, t, sides.two_sided, draw.mirrored);
-    raster.lighting = &st.pixel_lighting;
+  if (st.max_draws && st.draws.size() == st.max_draws) {
+    st.draws_overflowed = true;
+    return;
   }
+  st.draws.push_back(draw);
   ++st.stats.draws;
-  switch (mesh->topology) {
-    case PrimitiveTopology::triangles:
-      st.draw_triangles(*mesh, draw.first_index, count, t, raster, culled_faces(material->cull, draw.mirrored), sides);
-      break;
-    case PrimitiveTopology::lines: st.draw_lines(*mesh, draw.first_index, count, raster); break;
-    case PrimitiveTopology::points: st.draw_points(*mesh, draw.first_index, count, raster); break;
+  if (mesh->topology == PrimitiveTopology::triangles) st.stats.triangles_submitted += count / 3;
+}
+
+// Band b: its rows of the logical image, cleared, every recorded draw in
+// order, and the flush of its pixels inside the scissor (the only ones a frame
+// writes; a band without any is skipped). Geometry, dither and the draws'
+// results are keyed to logical pixels (the band's origin), so a band holds
+// exactly those pixels of the image a full-mode frame would give.
+void SoftBackend::State::render_band(RasterContext& context, std::int32_t band) {
+  const std::int32_t first = std::int32_t(band_lines) * band;
+  const std::int32_t lines = std::min(std::int32_t(band_lines), target.color.height - first);
+  const Rect rows_rect{target.origin_x, target.origin_y + first, target.color.width, lines};
+  const Rect flushed = intersect(rows_rect, scissored);
+  if (flushed.empty()) return;
+  RenderTarget rows = target;
+  rows.color.pixels = context.band_buffer(target.color.width, buffer_lines(), target.color.format);
+  rows.color.stride_bytes = 0;
+  rows.color.height = lines;
+  rows.origin_y = rows_rect.y;
+  context.begin(rows, viewport);
+  for (const DrawDesc& d : draws) context.draw(d);
+  const int bpp = bytes_per_pixel(target.color.format);
+  Band out;
+  out.stride_bytes = target.color.width * bpp;
+  out.pixels = static_cast<const std::uint8_t*>(rows.color.pixels) +
+               std::int64_t(flushed.y - rows_rect.y) * out.stride_bytes + std::int64_t(flushed.x - rows_rect.x) * bpp;
+  out.x = flushed.x;
+  out.y = flushed.y;
+  out.width = flushed.width;
+  out.lines = flushed.height;
+  out.format = target.color.format;
+  std::lock_guard<std::mutex> lock(flush_mutex);
+  flush(out, flush_user);
+  const BackendStats& s = context.stats();
+  stats.triangles_rasterized += s.triangles_rasterized;
+  stats.triangles_hidden += s.triangles_hidden;
+  stats.pixels_written += s.pixels_written;
+}
+
+// One thread's share of a frame: bands taken one by one until none is left,
+// so a thread that draws cheap bands takes more of them.
+void SoftBackend::State::render_bands(std::uint32_t thread, void* user) {
+  State& st = *static_cast<State*>(user);
+  RasterContext& context = *st.contexts[thread];
+  for (;;) {
+    std::int32_t band = 0;
+    {
+      std::lock_guard<std::mutex> lock(st.band_mutex);
+      band = std::int32_t(st.next_band++);
+    }
+    if (band >= st.band_count()) return;
+    st.render_band(context, band);
   }
 }
 
 Status SoftBackend::end_frame() {
-  FACET_CHECK(state_->in_frame, "end_frame: no frame begun");
-  state_->in_frame = false;
+  State& st = *state_;
+  FACET_CHECK(st.in_frame, "end_frame: no frame begun");
+  st.in_frame = false;
+  if (st.visibility == Visibility::full) {
+    st.stats = st.contexts[0]->stats();
+    return {};
+  }
+  if (st.draws_overflowed)
+    return make_error(ErrorCode::out_of_memory, "soft backend: the frame has more than " +
+                                                    std::to_string(st.max_draws) +
+                                                    " draws (SoftBackendDesc::max_draws); nothing was drawn");
+  for (const std::unique_ptr<RasterContext>& context : st.contexts)
+    context->reserve_band(st.target.color.width, st.buffer_lines(), st.target.color.format, st.target.depth.format);
+  st.next_band = 0;
+  st.workers.run(&State::render_bands, &st);
   return {};
 }
 
-BackendStats SoftBackend::stats() const { return state_->stats; }
+BackendStats SoftBackend::stats() const {
+  const State& st = *state_;
+  return st.visibility == Visibility::full && st.in_frame ? st.contexts[0]->stats() : st.stats;
+}
+
+SoftMemory SoftBackend::memory() const {
+  const State& st = *state_;
+  SoftMemory m;
+  for (const std::unique_ptr<RasterContext>& context : st.contexts) {
+    const ContextMemory c = context->memory();
+    m.color += c.band;
+    m.depth += c.depth;
+    m.vertices += c.vertices;
+    m.triangles += c.triangles;
+    m.tiles += c.tiles;
+    m.pipeline += c.pipeline;
+  }
+  m.draws = st.draws.capacity() * sizeof(DrawDesc);
+  m.pipeline += sizeof(FrameSettings);
+  return m;
+}
+
+void flush_to_output(const Band& band, void* user) {
+  copy_rotated(*static_cast<const RotatedOutput*>(user), band.pixels, band.stride_bytes,
+               {band.x, band.y, band.width, band.lines});
+}
+
+Visibility SoftBackend::visibility() const { return state_->visibility; }
+std::uint32_t SoftBackend::threads() const { return state_->workers.threads(); }
 
 }  // namespace facet::soft

@@ -5,22 +5,82 @@
 // Resources live in fixed-capacity pools sized here; rendering a frame allocates
 // nothing once the first frame has sized the internal depth buffer and scratch.
 //
+// Visibility (book 4.2.4), chosen at construction; every mode gives the same
+// bytes for the same frame:
+// - full: draws are rasterized as they come, into the target and a depth buffer
+//   of the target's size (the target's own, or one the backend keeps);
+// - band: draws are recorded, and end_frame renders the image in bands of
+//   band_lines rows, each into a band-sized colour and depth buffer handed to
+//   `flush` (an SPI panel's driver, a PNG writer), on `threads` threads at once
+//   (book 5.4). The target then gives the image's size, format, viewport,
+//   scissor and dither; its colour pixels are not used and may be null, and it
+//   may not give a depth surface. Resources a frame draws must live until its
+//   end_frame.
+// memory() reports the bytes each mode holds (docs/ARCHITECTURE.md, "Memory").
+//
 // Stats: `draws` counts every draw; `triangles_submitted` and
 // `triangles_rasterized` count triangles only (a line or point draw adds
 // nothing to them); `pixels_written` counts the pixels of every topology.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 
 #include "runtime/render/backend.h"
+#include "runtime/render/rotation.h"
 
 namespace facet::soft {
+
+enum class Visibility : std::uint8_t { full = 0, band };
+
+// A finished band: rows [y, y + lines) of the logical image, `width` pixels
+// from column x, in the target's format: a band's pixels inside the target's
+// scissor (all of its rows without one). A band with none is not flushed.
+// Valid only during the call.
+struct Band {
+  const std::uint8_t* pixels = nullptr;
+  std::int32_t stride_bytes = 0;
+  std::int32_t x = 0, y = 0;  // logical pixels
+  std::int32_t width = 0, lines = 0;
+  PixelFormat format = PixelFormat::xrgb8888;
+};
+
+// Called once per band, never for two bands at once, but from whichever thread
+// rendered it: with threads > 1, bands come in any order.
+using BandFlush = void (*)(const Band& band, void* user);
+
+// A BandFlush that copies each band to its place in a RotatedOutput (user: a
+// RotatedOutput*, whose logical image the target is, origin 0): an image or a
+// panel's framebuffer, turned as it says (runtime/render/rotation.h).
+void flush_to_output(const Band& band, void* user);
 
 struct SoftBackendDesc {
   std::uint32_t max_meshes = 256;     // 0: 256
   std::uint32_t max_textures = 256;   // 0: 256
   std::uint32_t max_materials = 256;  // 0: 256
+  Visibility visibility = Visibility::full;
+  std::uint32_t band_lines = 16;  // band: rows per band; 0: 16
+  std::uint32_t threads = 1;      // band: bands rendered at once, 1 to 16; 0: 1
+  // band: the draws one frame may record, reserved at construction (more: an
+  // error at end_frame); 0: as many as come, the list growing on a frame with
+  // more than any before.
+  std::uint32_t max_draws = 0;
+  BandFlush flush = nullptr;      // band: required
+  void* flush_user = nullptr;
+};
+
+// The bytes the backend holds for rendering, beyond the resources themselves:
+// the terms of the formula in docs/ARCHITECTURE.md ("Memory"), read from the buffers.
+struct SoftMemory {
+  std::size_t color = 0;      // band: the band colour buffers (full: the caller's target)
+  std::size_t depth = 0;      // the depth buffers the backend keeps
+  std::size_t vertices = 0;   // per-vertex scratch, sized by the largest mesh (more with a two-sided material)
+  std::size_t triangles = 0;  // per-triangle scratch (faces drawn last), the largest mesh
+  std::size_t tiles = 0;      // coarse depth tiles
+  std::size_t draws = 0;      // band: the recorded draw list
+  std::size_t pipeline = 0;   // the frame's settings and each thread's state (set-up triangle, lighting)
+  std::size_t total() const { return color + depth + vertices + triangles + tiles + draws + pipeline; }
 };
 
 class SoftBackend final : public Backend {
@@ -44,6 +104,12 @@ class SoftBackend final : public Backend {
   Status end_frame() override;
 
   BackendStats stats() const override;
+
+  // What the backend holds now (grown by create_mesh and the first frame of a size).
+  SoftMemory memory() const;
+  Visibility visibility() const;
+  // Threads that render bands: the desc's, fewer where the system refused one.
+  std::uint32_t threads() const;
 
  private:
   struct State;

@@ -7,6 +7,7 @@ facet_add_test(soft_raster_tests
     coverage_test.cpp
     depth_tiles_test.cpp
     draw_order_test.cpp
+    every_path_scene.cpp
     edge_stepper_test.cpp
     lighting_test.cpp
     line_point_test.cpp
@@ -19,8 +20,9 @@ facet_add_test(soft_raster_tests
     texture_test.cpp
     triangle_setup_test.cpp
     validation_test.cpp
+    visibility_test.cpp
   LIBS facet::soft facet::null
   LABELS soft bitexact)
 
 # Its own binary: the counting allocator replaces the global operator new.
-facet_add_test(soft_allocation_tests SOURCES allocation_test.cpp LIBS facet::soft facet_counting_allocator LABELS soft)
+facet_add_test(soft_allocation_tests SOURCES allocation_test.cpp every_path_scene.cpp LIBS facet::soft facet_counting_allocator LABELS soft)

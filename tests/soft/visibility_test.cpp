@@ -1,0 +1,358 @@
+// Band mode (soft_backend.h) against full mode: the bands it flushes make, byte
+// for byte, the image full mode renders, for every band height, thread count,
+// pixel format, dither, viewport, scissor and origin; each row is flushed once
+// and no two flushes overlap; the memory it reports is its formula's; and its
+// misuse is refused with a reason.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "backends/soft/raster_context.h"
+#include "backends/soft/soft_backend.h"
+#include "tests/soft/every_path_scene.h"
+
+namespace facet {
+namespace {
+
+using soft::Band;
+using soft::SoftBackend;
+using soft::SoftBackendDesc;
+using soft::Visibility;
+
+// An image the bands are copied into, with the rows each flush covered.
+struct BandSink {
+  std::int32_t width = 0, height = 0, bpp = 0;
+  std::int32_t origin_x = 0, origin_y = 0;  // the target's: band rows are logical
+  std::vector<std::uint8_t> pixels;
+  std::vector<std::int32_t> flushes_per_row;
+  std::mutex inside;  // held during a flush: a second flush at once fails to take it
+  bool overlapped = false;
+  bool misplaced = false;
+
+  BandSink(std::int32_t w, std::int32_t h, PixelFormat format)
+      : width(w),
+        height(h),
+        bpp(bytes_per_pixel(format)),
+        pixels(std::size_t(w) * h * bpp),
+        flushes_per_row(std::size_t(h)) {}
+
+  static void flush(const Band& band, void* user) {
+    BandSink& s = *static_cast<BandSink*>(user);
+    if (!s.inside.try_lock()) {
+      s.overlapped = true;
+      return;
+    }
+    const std::int32_t x0 = band.x - s.origin_x, y0 = band.y - s.origin_y;
+    if (x0 < 0 || band.width < 1 || x0 + band.width > s.width || y0 < 0 || band.lines < 1 ||
+        y0 + band.lines > s.height || band.stride_bytes < band.width * s.bpp) {
+      s.misplaced = true;
+    } else {
+      for (std::int32_t y = 0; y < band.lines; ++y) {
+        std::memcpy(&s.pixels[(std::size_t(y0 + y) * s.width + x0) * s.bpp],
+                    band.pixels + std::int64_t(y) * band.stride_bytes, std::size_t(band.width * s.bpp));
+        ++s.flushes_per_row[std::size_t(y0 + y)];
+      }
+    }
+    s.inside.unlock();
+  }
+};
+
+SoftBackendDesc band_desc(std::uint32_t lines, std::uint32_t threads, BandSink& sink) {
+  SoftBackendDesc desc;
+  desc.visibility = Visibility::band;
+  desc.band_lines = lines;
+  desc.threads = threads;
+  desc.flush = &BandSink::flush;
+  desc.flush_user = &sink;
+  return desc;
+}
+
+struct Case {
+  PixelFormat format;
+  bool dither;
+  std::uint32_t lines;
+  std::uint32_t threads;
+};
+
+constexpr std::int32_t width = 83, height = 57;  // no row a multiple of 4 or 8 bytes; 57 = 3 x 19
+
+class BandsMakeTheFullImage : public ::testing::TestWithParam<Case> {};
+
+// Three frames of the scene that takes every path (clipping, lines, points,
+// textures, blending, alpha test, the double-sided sphere's coarse depth).
+TEST_P(BandsMakeTheFullImage, EveryPath) {
+  const Case& c = GetParam();
+  BandSink sink(width, height, c.format);
+  SoftBackend banded(band_desc(c.lines, c.threads, sink));
+  SoftBackend full;
+  test::EveryPathScene band_scene(banded), full_scene(full);
+  std::vector<std::uint8_t> reference(sink.pixels.size());
+  RenderTarget target;
+  target.color = {nullptr, 0, width, height, c.format};
+  target.dither = c.dither;
+  for (int f = 0; f < 3; ++f) {
+    ASSERT_TRUE(banded.begin_frame(target, band_scene.frame()).ok());
+    band_scene.draw(f);
+    ASSERT_TRUE(banded.end_frame().ok());
+    RenderTarget whole = target;
+    whole.color.pixels = reference.data();
+    ASSERT_TRUE(full.begin_frame(whole, full_scene.frame()).ok());
+    full_scene.draw(f);
+    ASSERT_TRUE(full.end_frame().ok());
+    EXPECT_EQ(sink.pixels, reference) << "frame " << f;
+    EXPECT_EQ(banded.stats().pixels_written, full.stats().pixels_written);
+    EXPECT_EQ(banded.stats().draws, full.stats().draws);
+    EXPECT_EQ(banded.stats().triangles_submitted, full.stats().triangles_submitted);
+  }
+  EXPECT_FALSE(sink.overlapped) << "two flushes at once";
+  EXPECT_FALSE(sink.misplaced);
+  for (std::int32_t y = 0; y < height; ++y) ASSERT_EQ(sink.flushes_per_row[std::size_t(y)], 3) << "row " << y;
+  EXPECT_GT(full.stats().pixels_written, 2000u) << "the scene drew something";
+}
+
+constexpr Case cases[] = {
+    {PixelFormat::xrgb8888, false, 16, 1}, {PixelFormat::xrgb8888, false, 1, 1},
+    {PixelFormat::xrgb8888, false, 7, 2},  {PixelFormat::xrgb8888, false, 19, 3},
+    {PixelFormat::xrgb8888, false, 57, 2}, {PixelFormat::xrgb8888, false, 100, 1},
+    {PixelFormat::rgb565, true, 5, 4},     {PixelFormat::rgb565_be, true, 3, 2},
+    {PixelFormat::abgr8888, false, 8, 3},  {PixelFormat::bgr565, false, 2, 16},
+};
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  const Case& c = info.param;
+  return std::string(pixel_format_name(c.format)) + (c.dither ? "_dither" : "") + "_band" + std::to_string(c.lines) +
+         "_threads" + std::to_string(c.threads);
+}
+
+INSTANTIATE_TEST_SUITE_P(Soft, BandsMakeTheFullImage, ::testing::ValuesIn(cases), case_name);
+
+// A band of a larger image: viewport, scissor and origin stay logical, so the
+// bands hold exactly the full-mode target's pixels, and only the scissor's
+// pixels are flushed (and cleared).
+TEST(BandMode, ViewportScissorAndOriginStayLogical) {
+  BandSink sink(width, height, PixelFormat::rgb565);
+  sink.origin_x = 40, sink.origin_y = 23;
+  sink.pixels.assign(sink.pixels.size(), 0xAB);  // outside the scissor neither mode writes
+  SoftBackend banded(band_desc(6, 2, sink));
+  SoftBackend full;
+  test::EveryPathScene band_scene(banded), full_scene(full);
+  RenderTarget target;
+  target.color = {nullptr, 0, width, height, PixelFormat::rgb565};
+  target.origin_x = 40, target.origin_y = 23;
+  target.viewport = {30, 20, 101, 71};
+  target.scissor = {45, 31, 60, 37};
+  target.dither = true;
+  FrameDesc frame = band_scene.frame();
+  frame.clear.color_value = {0x12, 0x34, 0x56, 0xFF};
+  ASSERT_TRUE(banded.begin_frame(target, frame).ok());
+  band_scene.draw(1);
+  ASSERT_TRUE(banded.end_frame().ok());
+  std::vector<std::uint8_t> reference(sink.pixels.size(), 0xAB);
+  RenderTarget whole = target;
+  whole.color.pixels = reference.data();
+  ASSERT_TRUE(full.begin_frame(whole, frame).ok());
+  full_scene.draw(1);
+  ASSERT_TRUE(full.end_frame().ok());
+  EXPECT_EQ(sink.pixels, reference);
+  // Only the scissor's rows were flushed (the target's rows 8..44), each once.
+  for (std::int32_t y = 0; y < height; ++y)
+    EXPECT_EQ(sink.flushes_per_row[std::size_t(y)], y >= 31 - 23 && y < 31 - 23 + 37 ? 1 : 0) << "row " << y;
+  EXPECT_EQ(banded.stats().pixels_written, full.stats().pixels_written);
+  EXPECT_GT(full.stats().pixels_written, 500u);
+  EXPECT_FALSE(sink.misplaced);
+}
+
+// Clip-space vertex, outcode and snapped vertex; with a two-sided material,
+// also the back colour and its snapped vertex.
+std::size_t per_vertex_bytes(bool two_sided) {
+  const std::size_t front = sizeof(soft::ClipVertex) + 1 + sizeof(soft::ScreenVertex);
+  return two_sided ? front + sizeof(rvec4) + sizeof(soft::ScreenVertex) : front;
+}
+
+std::size_t tile_bytes(std::int32_t w, std::int32_t h) {
+  auto tiles = [](std::int32_t n) { return std::size_t((n + 7) / 8 + 1); };
+  return tiles(w) * tiles(h) * sizeof(std::uint32_t);
+}
+
+// The terms of the formula in docs/ARCHITECTURE.md ("Memory"), for a frame of
+// one mesh of V vertices and T triangles at W x H, bands of N rows on P threads.
+TEST(BandMode, MemoryIsItsFormula) {
+  constexpr std::int32_t w = 320, h = 240;
+  const std::vector<float> positions = {0, 0, -2, 1, 0, -2, 0, 1, -2, 1, 1, -2, -1, 0, -2};
+  const std::uint16_t indices[] = {0, 1, 2, 2, 1, 3, 0, 2, 4};
+  for (const auto& [lines, threads, depth, two_sided] :
+       {std::tuple{8u, 1u, DepthFormat::d16, false}, std::tuple{13u, 3u, DepthFormat::d32, true},
+        std::tuple{240u, 2u, DepthFormat::d16, false}}) {
+    BandSink sink(w, h, PixelFormat::rgb565);
+    SoftBackendDesc desc = band_desc(lines, threads, sink);
+    desc.max_draws = 4;
+    SoftBackend backend(desc);
+    MeshDesc md;
+    md.positions = positions.data();
+    md.vertex_count = 5;
+    md.indices16 = indices;
+    md.index_count = 9;
+    DrawDesc draw;
+    draw.mesh = *backend.create_mesh(md);
+    MaterialDesc material;
+    material.two_sided_lighting = two_sided;  // after the mesh: its scratch grows then
+    draw.material = *backend.create_material(material);
+    RenderTarget target;
+    target.color = {nullptr, 0, w, h, PixelFormat::rgb565};
+    target.depth.format = depth;
+    ASSERT_TRUE(backend.begin_frame(target, {}).ok());
+    backend.draw(draw);
+    ASSERT_TRUE(backend.end_frame().ok());
+    const std::size_t n = std::size_t(lines), p = std::size_t(threads);
+    const soft::SoftMemory m = backend.memory();
+    EXPECT_EQ(m.color, p * w * n * 2);
+    EXPECT_EQ(m.depth, p * w * n * (depth == DepthFormat::d16 ? 2 : 4));
+    EXPECT_EQ(m.vertices, p * 5 * per_vertex_bytes(two_sided));
+    EXPECT_EQ(m.triangles, p * 3 * sizeof(std::uint32_t));
+    EXPECT_EQ(m.tiles, p * tile_bytes(w, std::int32_t(n)));
+    EXPECT_EQ(m.draws, 4 * sizeof(DrawDesc));
+    EXPECT_EQ(m.pipeline, sizeof(soft::FrameSettings) + p * sizeof(soft::RasterContext));
+    EXPECT_EQ(m.total(), m.color + m.depth + m.vertices + m.triangles + m.tiles + m.draws + m.pipeline);
+  }
+}
+
+TEST(FullMode, MemoryIsItsFormula) {
+  SoftBackend backend;
+  std::vector<std::uint32_t> pixels(320 * 240);
+  RenderTarget target;
+  target.color = {pixels.data(), 0, 320, 240, PixelFormat::xrgb8888};
+  ASSERT_TRUE(backend.begin_frame(target, {}).ok());
+  ASSERT_TRUE(backend.end_frame().ok());
+  const soft::SoftMemory m = backend.memory();
+  EXPECT_EQ(m.color, 0u) << "the caller's target";
+  EXPECT_EQ(m.depth, 320u * 240 * 4);
+  EXPECT_EQ(m.tiles, tile_bytes(320, 240));
+  EXPECT_EQ(m.draws, 0u);
+  EXPECT_EQ(m.pipeline, sizeof(soft::FrameSettings) + sizeof(soft::RasterContext));
+}
+
+// The goal of a handheld without a framebuffer: a 320x240 RGB565 scene of
+// eight flat-lit cubes in bands of 8 rows with 16-bit depth, in 16 KB all told.
+TEST(BandMode, HandheldSceneFitsSixteenKilobytes) {
+  BandSink sink(320, 240, PixelFormat::rgb565);
+  SoftBackendDesc desc = band_desc(8, 1, sink);
+  desc.max_draws = 8;
+  SoftBackend backend(desc);
+  // A cube of 8 vertices, lit flat (one normal a face, from its positions),
+  // drawn 8 times.
+  std::vector<float> positions;
+  for (int k = 0; k < 8; ++k)
+    positions.insert(positions.end(), {(k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : -1.0f});
+  const std::vector<std::uint16_t> indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                                              2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+  MeshDesc md;
+  md.positions = positions.data();
+  md.vertex_count = 8;
+  md.indices16 = indices.data();
+  md.index_count = std::uint32_t(indices.size());
+  MaterialDesc material;
+  material.cull = CullMode::none;  // either winding: the test is of memory, not of culling
+  material.shading = Shading::flat;
+  DrawDesc draw;
+  draw.mesh = *backend.create_mesh(md);
+  draw.material = *backend.create_material(material);
+  RenderTarget target;
+  target.color = {nullptr, 0, 320, 240, PixelFormat::rgb565};
+  target.depth.format = DepthFormat::d16;
+  FrameDesc frame;
+  frame.camera.projection = glm::mat4(1.0f);
+  frame.camera.projection[2][3] = -1.0f, frame.camera.projection[3][3] = 0.0f;  // w = -z
+  ASSERT_TRUE(backend.begin_frame(target, frame).ok());
+  for (int i = 0; i < 8; ++i) {
+    draw.model = glm::mat4(0.3f);
+    draw.model[3] = {-1.2f + 0.35f * float(i), 0.1f * float(i % 3), -3.0f - 0.2f * float(i), 1.0f};
+    backend.draw(draw);
+  }
+  ASSERT_TRUE(backend.end_frame().ok());
+  EXPECT_GT(backend.stats().pixels_written, 3000u) << "the cubes were drawn";
+  const soft::SoftMemory m = backend.memory();
+  std::printf("handheld scene, band:8: %zu bytes\n", m.total());
+  EXPECT_LE(m.total(), 16u * 1024) << "colour " << m.color << ", depth " << m.depth << ", vertices " << m.vertices
+                                   << ", triangles " << m.triangles << ", tiles " << m.tiles << ", draws " << m.draws
+                                   << ", pipeline " << m.pipeline;
+}
+
+TEST(BandMode, RefusesWhatItCannotDraw) {
+  BandSink sink(16, 16, PixelFormat::xrgb8888);
+  RenderTarget target;
+  target.color = {nullptr, 0, 16, 16, PixelFormat::xrgb8888};
+  {
+    SoftBackendDesc desc = band_desc(4, 1, sink);
+    desc.flush = nullptr;
+    SoftBackend backend(desc);
+    const Status s = backend.begin_frame(target, {});
+    EXPECT_EQ(s.code(), ErrorCode::invalid_argument);
+    EXPECT_NE(s.message().find("flush"), std::string::npos) << s.message();
+  }
+  {
+    SoftBackend backend(band_desc(4, 1, sink));
+    std::vector<std::uint32_t> depth(16 * 16);
+    RenderTarget with_depth = target;
+    with_depth.depth.pixels = depth.data();
+    const Status s = backend.begin_frame(with_depth, {});
+    EXPECT_EQ(s.code(), ErrorCode::invalid_argument);
+    EXPECT_NE(s.message().find("depth"), std::string::npos) << s.message();
+    RenderTarget no_size = target;
+    no_size.color.width = 0;
+    EXPECT_FALSE(backend.begin_frame(no_size, {}).ok());
+  }
+  {
+    // More draws than max_draws: end_frame says so and flushes nothing.
+    SoftBackendDesc desc = band_desc(4, 2, sink);
+    desc.max_draws = 2;
+    SoftBackend backend(desc);
+    const float tri[] = {-1, -1, 0, 1, -1, 0, 0, 1, 0};
+    MeshDesc md;
+    md.positions = tri;
+    md.vertex_count = 3;
+    DrawDesc draw;
+    draw.mesh = *backend.create_mesh(md);
+    draw.material = *backend.create_material({});
+    ASSERT_TRUE(backend.begin_frame(target, {}).ok());
+    for (int i = 0; i < 3; ++i) backend.draw(draw);
+    const Status s = backend.end_frame();
+    EXPECT_EQ(s.code(), ErrorCode::out_of_memory);
+    EXPECT_NE(s.message().find("max_draws"), std::string::npos) << s.message();
+    EXPECT_EQ(sink.flushes_per_row[0], 0);
+    // The next frame, within the limit, is drawn.
+    ASSERT_TRUE(backend.begin_frame(target, {}).ok());
+    backend.draw(draw);
+    ASSERT_TRUE(backend.end_frame().ok());
+    EXPECT_EQ(sink.flushes_per_row[0], 1);
+    EXPECT_GT(backend.stats().pixels_written, 50u);
+  }
+}
+
+TEST(BandMode, ThreadsAreCappedAndDefaultsApply) {
+  BandSink sink(8, 8, PixelFormat::xrgb8888);
+  SoftBackend many(band_desc(0, 40, sink));
+  EXPECT_EQ(many.threads(), 16u);
+  SoftBackend none(band_desc(0, 0, sink));
+  EXPECT_EQ(none.threads(), 1u);
+  RenderTarget target;
+  target.color = {nullptr, 0, 8, 40, PixelFormat::xrgb8888};
+  BandSink tall(8, 40, PixelFormat::xrgb8888);
+  SoftBackend defaults(band_desc(0, 1, tall));
+  ASSERT_TRUE(defaults.begin_frame(target, {}).ok());
+  ASSERT_TRUE(defaults.end_frame().ok());
+  EXPECT_EQ(defaults.memory().color, 8u * 16 * 4) << "band_lines 0 is 16";
+  for (std::int32_t y = 0; y < 40; ++y) EXPECT_EQ(tall.flushes_per_row[std::size_t(y)], 1);
+  SoftBackend full;
+  EXPECT_EQ(full.visibility(), Visibility::full);
+  EXPECT_EQ(full.threads(), 1u);
+}
+
+}  // namespace
+}  // namespace facet
