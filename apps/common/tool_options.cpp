@@ -60,15 +60,22 @@ std::optional<ShadingOverride> parse_shading(std::string_view name) {
 
 std::optional<VisibilityOption> parse_visibility(std::string_view text) {
   if (text == "full") return VisibilityOption{};
-  constexpr std::string_view band = "band:";
-  if (!text.starts_with(band)) return std::nullopt;
-  const std::optional<std::int32_t> lines = parse_edge(text.substr(band.size()));
+  if (text == "scanline") return VisibilityOption{soft::Visibility::scanline, 1};
+  constexpr std::string_view band = "band:", scanline = "scanline:";
+  const bool banded = text.starts_with(band);
+  if (!banded && !text.starts_with(scanline)) return std::nullopt;
+  const std::optional<std::int32_t> lines = parse_edge(text.substr(banded ? band.size() : scanline.size()));
   if (!lines) return std::nullopt;
-  return VisibilityOption{soft::Visibility::band, std::uint32_t(*lines)};
+  return VisibilityOption{banded ? soft::Visibility::band : soft::Visibility::scanline, std::uint32_t(*lines)};
 }
 
 std::string visibility_name(const VisibilityOption& v) {
-  return v.mode == soft::Visibility::full ? "full" : "band:" + std::to_string(v.band_lines);
+  switch (v.mode) {
+    case soft::Visibility::full: return "full";
+    case soft::Visibility::band: return "band:" + std::to_string(v.band_lines);
+    case soft::Visibility::scanline: return v.band_lines == 1 ? "scanline" : "scanline:" + std::to_string(v.band_lines);
+  }
+  return "full";
 }
 
 std::optional<Rotation> parse_rotation(std::string_view text) {

@@ -35,14 +35,15 @@ std::optional<PixelFormat> parse_render_format(std::string_view name);
 // non-flat material), as FrameDesc::shading_override. nullopt for anything else.
 std::optional<ShadingOverride> parse_shading(std::string_view name);
 
-// --visibility: "full", or "band:N" with N rows a band (1..8192), into
-// SoftBackendDesc's visibility and band_lines. nullopt for anything else.
+// --visibility: "full"; "band:N" with N rows a band (1..8192); "scanline"
+// (one row a band) or "scanline:N": into SoftBackendDesc's visibility and
+// band_lines. nullopt for anything else.
 struct VisibilityOption {
   soft::Visibility mode = soft::Visibility::full;
   std::uint32_t band_lines = 16;
 };
 std::optional<VisibilityOption> parse_visibility(std::string_view text);
-// "full" or "band:N", as parse_visibility reads it.
+// The name parse_visibility reads back.
 std::string visibility_name(const VisibilityOption& v);
 
 // --rotate: 0, 90, 180 or 270. nullopt for anything else.

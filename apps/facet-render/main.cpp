@@ -6,7 +6,7 @@
 //                [--backend soft] [--dither] [OUTPUT OPTIONS]
 //   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME] [--frame N]
 //                [--backend soft] [--dither] [OUTPUT OPTIONS]
-//   OUTPUT OPTIONS: [--visibility full|band:N] [--threads N] [--rotate 0|90|180|270] [--stats]
+//   OUTPUT OPTIONS: [--visibility full|band:N|scanline[:N]] [--threads N] [--rotate 0|90|180|270] [--stats]
 //
 // With a file, --scene is a glTF scene index (default: the file's default scene),
 // --camera a glTF camera index, and the scene, camera and lights follow
@@ -23,10 +23,12 @@
 // material's own.
 //
 // --visibility picks how the software backend resolves visibility
-// (backends/soft/soft_backend.h): one depth buffer for the image (full), or bands
+// (backends/soft/soft_backend.h): one depth buffer for the image (full); bands
 // of N rows rendered one after another into band-sized buffers and copied to the
-// output as each is done (band:N), on --threads threads. Every mode writes the
-// same bytes. --rotate turns the output clockwise for a portrait panel: the PNG
+// output as each is done (band:N); or the book's scanline Z-buffer, a band of one
+// row (or N) whose opaque pixels are resolved by polygon id and shaded once each
+// (scanline, scanline:N); bands on --threads threads. Every mode writes the same
+// bytes. --rotate turns the output clockwise for a portrait panel: the PNG
 // is HEIGHTxWIDTH for 90 and 270 and is the image turned exactly; --size stays
 // the size the scene is framed for, and dither stays keyed to it. Band mode
 // copies each band to its turned place, with no full-size buffer but the
@@ -142,9 +144,9 @@ void add_options(CLI::App& app, Options& o) {
                          ->capture_default_str();
   app.add_option("--backend", o.backend, "renderer: soft (gles2 comes later)")->capture_default_str();
   app.add_flag("--dither", o.dither, "ordered dither when rendering to a 565 format");
-  app.add_option("--visibility", o.visibility, "soft backend: full (one depth buffer) or band:N (bands of N rows)")
+  app.add_option("--visibility", o.visibility, "soft backend: full (one depth buffer), band:N (bands of N rows) or scanline[:N]")
       ->capture_default_str();
-  app.add_option("--threads", o.threads, "soft backend, band mode: bands rendered at once, 1..16")
+  app.add_option("--threads", o.threads, "soft backend, band and scanline modes: bands rendered at once, 1..16")
       ->capture_default_str();
   app.add_option("--rotate", o.rotate, "turn the output clockwise: 0, 90, 180 or 270")->capture_default_str();
   app.add_flag("--stats", o.stats, "render 10 more frames and print memory and time per frame");
@@ -218,11 +220,12 @@ std::optional<Request> check(const Options& o, int& status) {
   if (!format) return refuse("unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
   request.format = *format;
   const std::optional<VisibilityOption> visibility = parse_visibility(o.visibility);
-  if (!visibility) return refuse("--visibility '" + o.visibility + "' is not full or band:N (N in 1..8192)");
+  if (!visibility)
+    return refuse("--visibility '" + o.visibility + "' is not full, band:N or scanline[:N] (N in 1..8192)");
   request.visibility = *visibility;
   if (o.threads < 1 || o.threads > 16) return refuse("--threads must be 1..16");
   if (o.threads > 1 && visibility->mode == soft::Visibility::full)
-    return refuse("--threads renders bands at once: it needs --visibility band:N");
+    return refuse("--threads renders bands at once: it needs --visibility band:N or scanline");
   if (o.backend != "soft" && (visibility->mode != soft::Visibility::full || o.threads > 1))
     return refuse("--visibility and --threads are options of the soft backend");
   const std::optional<Rotation> rotation = parse_rotation(o.rotate);
@@ -297,7 +300,7 @@ int render(const Options& o, const Request& request) {
   Result<Image> output = create_output(request);
   if (!output) return fail(ExitStatus::unrenderable_input, output.error().message);
   const RotatedOutput turned{output->surface(), request.rotation, request.size.width, request.size.height};
-  const bool band = request.visibility.mode == soft::Visibility::band;
+  const bool band = request.visibility.mode != soft::Visibility::full;
   soft::SoftBackendDesc desc;
   desc.visibility = request.visibility.mode;
   desc.band_lines = request.visibility.band_lines;

@@ -13,6 +13,9 @@
 #include "runtime/render/validate.h"
 
 namespace facet::soft {
+
+static_assert(max_clip_vertices - 2 <= int(ids_per_triangle), "a clipped triangle's fan needs more ids");
+
 namespace {
 
 // A mirroring model matrix turns counter-clockwise fronts clockwise on screen, so
@@ -138,14 +141,17 @@ std::uint8_t* RasterContext::band_buffer(std::int32_t width, std::int32_t lines,
   return band_.data();
 }
 
-void RasterContext::reserve_band(std::int32_t width, std::int32_t lines, PixelFormat format, DepthFormat depth) {
+void RasterContext::reserve_band(std::int32_t width, std::int32_t lines, PixelFormat format, DepthFormat depth,
+                                 bool polygon_ids) {
   band_buffer(width, lines, format);
+  const std::size_t pixels = std::size_t(width) * std::size_t(lines);
+  if (polygon_ids && ids_.size() < pixels) ids_.resize(pixels);
   const std::size_t depth_bytes = std::size_t(width) * std::size_t(lines) * (depth == DepthFormat::d16 ? 2 : 4);
   if (own_depth_.size() < depth_bytes) own_depth_.resize(depth_bytes);
   depth_tiles_.reserve({0, 0, width, lines});
 }
 
-void RasterContext::begin(const RenderTarget& target, const Rect& viewport) {
+void RasterContext::begin(const RenderTarget& target, const Rect& viewport, bool polygon_ids) {
   const ColorSurface& c = target.color;
   const int bpp = bytes_per_pixel(c.format);
   const Rect surface{target.origin_x, target.origin_y, c.width, c.height};
@@ -171,6 +177,15 @@ void RasterContext::begin(const RenderTarget& target, const Rect& viewport) {
   rt.bounds = intersect(scissored, viewport);
   rt.dither = target.dither && (c.format == PixelFormat::rgb565 || c.format == PixelFormat::bgr565 ||
                                 c.format == PixelFormat::rgb565_be);
+  rt.ids = nullptr;
+  rt.ids_stride = 0;
+  if (polygon_ids) {  // none yet: id 0 is no triangle's
+    const std::size_t needed = std::size_t(c.width) * std::size_t(c.height);
+    if (ids_.size() < needed) ids_.resize(needed);
+    std::fill(ids_.begin(), ids_.begin() + std::ptrdiff_t(needed), 0u);
+    rt.ids = reinterpret_cast<std::uint8_t*>(ids_.data());
+    rt.ids_stride = c.width * std::int32_t(sizeof(std::uint32_t));
+  }
   stats_ = {};
   depth_tiles_.reserve(rt.bounds);
 
@@ -203,14 +218,17 @@ ContextMemory RasterContext::memory() const {
   m.tiles = depth_tiles_.bytes();
   m.depth = own_depth_.capacity();
   m.band = band_.capacity();
+  m.ids = ids_.capacity() * sizeof(std::uint32_t);
   return m;
 }
 
+// The fan's triangles take the ids after the first triangle's id.
 void RasterContext::raster_polygon(const SnappedVertex* snapped, int count, const TriangleRasterizer& rasterize,
-                                   const RasterState& raster, CullMode cull) {
+                                   const RasterState& raster, CullMode cull, std::uint32_t id) {
   for (int k = 1; k + 1 < count; ++k) {
     TriangleSetup tri;
     if (!setup_triangle(snapped[0], snapped[k], snapped[k + 1], cull, tri)) continue;
+    tri.id = id + std::uint32_t(k - 1);
     ++stats_.triangles_rasterized;
     stats_.pixels_written += rasterize(tri, raster, target_);
   }
@@ -239,9 +257,9 @@ bool RasterContext::shows_back(const std::uint32_t idx[3], const Sides& sides) c
 }
 
 // back: the triangle takes its vertices' back colours (two-sided Gouraud), so
-// it is snapped from copies that carry them.
+// it is snapped from copies that carry them. id: its polygon id (scanline mode).
 void RasterContext::draw_triangle(const std::uint32_t idx[3], const TriangleRasterizer& rasterize,
-                                  const RasterState& raster, CullMode cull, bool back) {
+                                  const RasterState& raster, CullMode cull, bool back, std::uint32_t id) {
   const std::uint8_t codes[3] = {outcodes_[idx[0]], outcodes_[idx[1]], outcodes_[idx[2]]};
   if (codes[0] & codes[1] & codes[2]) return;  // entirely outside one plane
   if (!(codes[0] | codes[1] | codes[2])) {     // unclipped: snapped once per draw, back colours too
@@ -253,6 +271,7 @@ void RasterContext::draw_triangle(const std::uint32_t idx[3], const TriangleRast
     TriangleSetup& tri = triangle_;
     snap_unclipped<3>(idx, back ? back_screen_vertices_ : screen_vertices_, tri.v);
     if (!setup_triangle(cull, tri)) return;
+    tri.id = id;
     ++stats_.triangles_rasterized;
     stats_.pixels_written += rasterize(tri, raster, target_);
     return;
@@ -268,7 +287,7 @@ void RasterContext::draw_triangle(const std::uint32_t idx[3], const TriangleRast
   if (count < 3) return;
   SnappedVertex snapped[max_clip_vertices];
   snap_polygon(clipped, count, frame_.viewport, snapped);
-  raster_polygon(snapped, count, rasterize, raster, cull);
+  raster_polygon(snapped, count, rasterize, raster, cull, id);
 }
 
 namespace {
@@ -283,18 +302,21 @@ bool order_free(const RasterState& raster, const RasterTarget& target) {
 
 }  // namespace
 
-// The mesh's triangle from index i on, its vertices idx; back: lit as its back face.
+// The mesh's triangle from index i on, its vertices idx; back: lit as its back
+// face. Its polygon id follows from i, so that every pass of scanline mode
+// gives a triangle the same id, in whatever order it draws the triangles.
 inline void RasterContext::draw_mesh_triangle(const SoftMesh& mesh, std::uint32_t i, const std::uint32_t idx[3],
                                               const DrawTransform& t, const TriangleRasterizer& rasterize,
                                               RasterState& raster, CullMode cull, bool back) {
   const rvec4 white(real(1), real(1), real(1), real(1));
-  if (raster.flat) {
+  if (raster.flat && raster.pass != VisibilityPass::resolve) {
     const rvec4& base = mesh.colors.empty() ? white : mesh.colors[idx[0]];
     const rvec3& n = mesh.face_normals[i / 3];
     // A flat face is lit once, at its first vertex (as GL's provoking vertex).
     set_flat_color(raster, snap_color(light_color(t, frame_.lights, mesh.positions[idx[0]], back ? -n : n, base)));
   }
-  draw_triangle(idx, rasterize, raster, cull, back && !raster.flat);
+  const std::uint32_t id = id_base_ + (i - first_index_) / 3 * ids_per_triangle;
+  draw_triangle(idx, rasterize, raster, cull, back && !raster.flat, id);
 }
 
 namespace {
@@ -353,7 +375,9 @@ void RasterContext::draw_triangles(const SoftMesh& mesh, std::uint32_t first, st
     draw_mesh_triangle(mesh, i, idx, t, rasterize, raster, cull, back && sided);
   }
   const Rect region = later_box.pixels();
-  const bool tiles = depth_tiles_pay(later, region);
+  // Shading visible pixels by id, the depth buffer already holds every draw's
+  // final depth, and a triangle behind it still owns the pixels it won.
+  const bool tiles = raster.pass != VisibilityPass::shade && depth_tiles_pay(later, region);
   if (tiles) depth_tiles_.build(target_, region);
   for (std::uint32_t k = 0; k < later; ++k) {
     const std::uint32_t i = later_triangles_[k];
@@ -405,11 +429,16 @@ void RasterContext::draw_points(const SoftMesh& mesh, std::uint32_t first, std::
   }
 }
 
-// The draw was checked by SoftBackend::draw.
-void RasterContext::draw(const DrawDesc& draw) {
+// The draw was checked by SoftBackend::draw. The visibility pass of scanline
+// mode computes only what decides depth: unlit vertices, no varyings, no
+// light per face or per pixel.
+void RasterContext::draw(const DrawDesc& draw, VisibilityPass pass, std::uint32_t id_base) {
   const SoftMesh* mesh = res_.meshes.get(draw.mesh.id);
   const MaterialDesc* material = res_.materials.get(draw.material.id);
   const std::uint32_t count = resolved_index_count(draw, mesh->index_count);
+  const bool resolve = pass == VisibilityPass::resolve;
+  id_base_ = id_base;
+  first_index_ = draw.first_index;
 
   const DrawTransform t = prepare_draw(frame_.camera, draw.model, *material);
   const bool triangles = mesh->topology == PrimitiveTopology::triangles;
@@ -427,13 +456,16 @@ void RasterContext::draw(const DrawDesc& draw) {
   Sides sides;
   sides.two_sided = material->two_sided_lighting && t.lit;
   sides.mirrored = draw.mirrored;
-  sides.back_colors = sides.two_sided && triangles && lighting == VertexLighting::per_vertex;
-  transform_vertices(*mesh, t, frame_.lights, lighting, clip_vertices_.data(),
+  sides.back_colors = !resolve && sides.two_sided && triangles && lighting == VertexLighting::per_vertex;
+  transform_vertices(*mesh, t, frame_.lights, resolve ? VertexLighting::per_face : lighting, clip_vertices_.data(),
                      sides.back_colors ? back_colors_.data() : nullptr);
   // Unclipped vertices are snapped with only the varyings the draw's fragments
   // read (colour; texcoords with a texture; all lit per pixel), and their back
   // sides share the front's snap but for the colour.
-  const int read_varyings = lit_per_pixel ? max_varyings : material->base_color_texture ? varying_v + 1 : varying_a + 1;
+  const int read_varyings = resolve                        ? 0
+                            : lit_per_pixel                  ? max_varyings
+                            : material->base_color_texture ? varying_v + 1
+                                                           : varying_a + 1;
   for (std::uint32_t v = 0; v < mesh->vertex_count(); ++v) {
     outcodes_[v] = clip_outcode(clip_vertices_[v].position, frame_.guard);
     if (outcodes_[v] != 0) continue;
@@ -453,7 +485,8 @@ void RasterContext::draw(const DrawDesc& draw) {
   raster.flat = triangles ? lit_per_face : flat_lines;
   raster.texture = material->base_color_texture ? res_.textures.get(material->base_color_texture.id) : nullptr;
   FACET_CHECK(!material->base_color_texture || raster.texture, "draw: the material's texture was destroyed");
-  if (lit_per_pixel) {
+  raster.pass = pass;
+  if (lit_per_pixel && !resolve) {
     pixel_lighting_ = prepare_pixel_lighting(frame_.lights, t, sides.two_sided, draw.mirrored);
     raster.lighting = &pixel_lighting_;
   }

@@ -49,8 +49,13 @@ struct ContextMemory {
   std::size_t tiles = 0;      // depth_tiles.h
   std::size_t depth = 0;      // an own depth buffer (the target gave none)
   std::size_t band = 0;       // band mode: the band's colour buffer
+  std::size_t ids = 0;        // scanline mode: the band's polygon ids
   std::size_t pipeline = 0;   // the context itself: set-up triangle, lighting, target, counters
 };
+
+// Polygon ids a triangle takes: its own and those of the triangles clipping
+// may cut it into (a fan of at most max_clip_vertices - 2).
+constexpr std::uint32_t ids_per_triangle = 8;
 
 class RasterContext {
  public:
@@ -63,16 +68,21 @@ class RasterContext {
   // Resolves `target` (already validated) for the draws that follow and clears
   // it as the frame says; `viewport` is the logical viewport. Grows the own depth
   // buffer when the target has none, on the first frame of a larger size.
-  void begin(const RenderTarget& target, const Rect& viewport);
+  // polygon_ids: with a cleared polygon id buffer of the target's size, for
+  // the passes of scanline mode.
+  void begin(const RenderTarget& target, const Rect& viewport, bool polygon_ids = false);
 
   // Band mode: a colour buffer for `lines` rows of `width` pixels of `format`,
   // kept and grown only when too small.
   std::uint8_t* band_buffer(std::int32_t width, std::int32_t lines, PixelFormat format);
   // Band mode: every buffer a band of this size needs, sized before the
   // threads start, so that a thread's first band allocates nothing either.
-  void reserve_band(std::int32_t width, std::int32_t lines, PixelFormat format, DepthFormat depth);
+  void reserve_band(std::int32_t width, std::int32_t lines, PixelFormat format, DepthFormat depth, bool polygon_ids);
 
-  void draw(const DrawDesc& draw);
+  // pass: how its fragments are tested and coloured (VisibilityPass); its
+  // triangles' polygon ids start at id_base, ids_per_triangle apart in index
+  // order (resolve and shade).
+  void draw(const DrawDesc& draw, VisibilityPass pass = VisibilityPass::draw, std::uint32_t id_base = 0);
 
   const BackendStats& stats() const { return stats_; }
   ContextMemory memory() const;
@@ -84,9 +94,9 @@ class RasterContext {
   void snap_unclipped(const std::uint32_t* idx, const std::vector<ScreenVertex>& from, SnappedVertex* out) const;
   bool shows_back(const std::uint32_t idx[3], const Sides& sides) const;
   void draw_triangle(const std::uint32_t idx[3], const TriangleRasterizer& rasterize, const RasterState& raster,
-                     CullMode cull, bool back);
+                     CullMode cull, bool back, std::uint32_t id);
   void raster_polygon(const SnappedVertex* poly, int count, const TriangleRasterizer& rasterize,
-                      const RasterState& raster, CullMode cull);
+                      const RasterState& raster, CullMode cull, std::uint32_t id);
   void draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
                       RasterState& raster, CullMode cull, const Sides& sides);
   [[gnu::always_inline]] void draw_mesh_triangle(const SoftMesh& mesh, std::uint32_t i, const std::uint32_t idx[3],
@@ -109,6 +119,9 @@ class RasterContext {
   DepthTiles depth_tiles_;               // draw_triangles: the depth over the triangles drawn last, reserved per frame
   std::vector<std::uint8_t> own_depth_;  // grows on the first frame of a larger target
   std::vector<std::uint8_t> band_;       // band mode's colour rows
+  std::vector<std::uint32_t> ids_;       // scanline mode's polygon ids
+  std::uint32_t id_base_ = 0;            // the current draw's first polygon id
+  std::uint32_t first_index_ = 0;        // and its first index
 
   PixelLighting pixel_lighting_;  // the current draw's, when it is lit per pixel
   RasterTarget target_;

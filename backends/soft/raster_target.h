@@ -24,6 +24,18 @@ struct RasterTarget {
   std::int32_t origin_x = 0, origin_y = 0;
   Rect bounds;  // viewport, scissor and surface intersected: the only pixels written
   bool dither = false;
+  // Scanline mode's polygon ids (book 4.2.4), one uint32 a pixel laid out as
+  // the depth: which triangle's fragment is nearest. Null outside that mode.
+  std::uint8_t* ids = nullptr;
+  std::int32_t ids_stride = 0;
+};
+
+// What a triangle's fragments do (scanline mode, book 4.2.4: "first calculate
+// what you can see, then calculate what you do see").
+enum class VisibilityPass : std::uint8_t {
+  draw = 0,  // test depth, colour and write as the state says
+  resolve,   // depth test and write, and the triangle's id where it passes: no colour
+  shade,     // colour only where the id buffer holds the triangle's id: no depth test
 };
 
 struct PixelLighting;  // pixel_lighting.h
@@ -45,6 +57,7 @@ struct RasterState {
   // every other draw, whose colour is per vertex or flat.
   const PixelLighting* lighting = nullptr;
   bool lighting_back = false;  // per triangle: the face shows its back, lit with the normal reversed
+  VisibilityPass pass = VisibilityPass::draw;  // resolve and shade: opaque draws that test and write depth
 };
 
 inline void set_flat_color(RasterState& s, const LinearColor& c) {

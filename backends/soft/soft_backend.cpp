@@ -1,6 +1,7 @@
 #include "backends/soft/soft_backend.h"
 
 #include <algorithm>
+#include <climits>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -64,6 +65,7 @@ struct SoftBackend::State {
   std::mutex band_mutex;  // guards next_band
   std::uint32_t next_band = 0;
   std::mutex flush_mutex;  // one flush at a time
+  std::uint32_t resolved_draws = 0;  // scanline: the leading draws resolved by polygon id
 
   explicit State(const SoftBackendDesc& d)
       : res{HandlePool<SoftMesh>(or_default(d.max_meshes, 256)),
@@ -74,10 +76,10 @@ struct SoftBackend::State {
         max_draws(d.max_draws),
         flush(d.flush),
         flush_user(d.flush_user),
-        workers(d.visibility == Visibility::band ? std::min(or_default(d.threads, 1), max_threads) : 1) {
+        workers(d.visibility != Visibility::full ? std::min(or_default(d.threads, 1), max_threads) : 1) {
     for (std::uint32_t i = 0; i < workers.threads(); ++i)
       contexts.push_back(std::make_unique<RasterContext>(res, frame));
-    if (visibility == Visibility::band) draws.reserve(max_draws);
+    if (visibility != Visibility::full) draws.reserve(max_draws);
   }
 
   // Rows of a band buffer: a band, or the whole image where that is less.
@@ -86,6 +88,8 @@ struct SoftBackend::State {
     return (target.color.height + std::int32_t(band_lines) - 1) / std::int32_t(band_lines);
   }
   void render_band(RasterContext& context, std::int32_t band);
+  std::uint32_t draw_triangles(const DrawDesc& d) const;
+  std::uint32_t order_free_prefix() const;
   static void render_bands(std::uint32_t thread, void* user);
 };
 
@@ -110,7 +114,7 @@ Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
 // Band mode draws at end_frame what draw() recorded, so nothing a frame
 // draws may go before then.
 void SoftBackend::destroy_mesh(MeshHandle mesh) {
-  FACET_CHECK(!(state_->in_frame && state_->visibility == Visibility::band), "destroy_mesh: inside a band-mode frame");
+  FACET_CHECK(!(state_->in_frame && state_->visibility != Visibility::full), "destroy_mesh: inside a band-mode frame");
   FACET_CHECK(state_->res.meshes.erase(mesh.id), "destroy_mesh: not a live mesh handle");
 }
 
@@ -122,7 +126,7 @@ Result<TextureHandle> SoftBackend::create_texture(const TextureDesc& desc) {
 }
 
 void SoftBackend::destroy_texture(TextureHandle texture) {
-  FACET_CHECK(!(state_->in_frame && state_->visibility == Visibility::band),
+  FACET_CHECK(!(state_->in_frame && state_->visibility != Visibility::full),
               "destroy_texture: inside a band-mode frame");
   FACET_CHECK(state_->res.textures.erase(texture.id), "destroy_texture: not a live texture handle");
 }
@@ -142,7 +146,7 @@ Result<MaterialHandle> SoftBackend::create_material(const MaterialDesc& desc) {
 }
 
 void SoftBackend::destroy_material(MaterialHandle material) {
-  FACET_CHECK(!(state_->in_frame && state_->visibility == Visibility::band),
+  FACET_CHECK(!(state_->in_frame && state_->visibility != Visibility::full),
               "destroy_material: inside a band-mode frame");
   FACET_CHECK(state_->res.materials.erase(material.id), "destroy_material: not a live material handle");
 }
@@ -167,7 +171,7 @@ Status validate_band_target(const RenderTarget& target, BandFlush flush) {
 Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& frame) {
   State& st = *state_;
   FACET_CHECK(!st.in_frame, "begin_frame: the previous frame was not ended");
-  const bool band = st.visibility == Visibility::band;
+  const bool band = st.visibility != Visibility::full;
   if (Status s = band ? validate_band_target(target, st.flush) : validate_render_target(target); !s) return s;
   const Rect surface{target.origin_x, target.origin_y, target.color.width, target.color.height};
   const Rect viewport = target.viewport.empty() ? surface : target.viewport;
@@ -235,8 +239,16 @@ void SoftBackend::State::render_band(RasterContext& context, std::int32_t band) 
   rows.color.stride_bytes = 0;
   rows.color.height = lines;
   rows.origin_y = rows_rect.y;
-  context.begin(rows, viewport);
-  for (const DrawDesc& d : draws) context.draw(d);
+  context.begin(rows, viewport, resolved_draws > 0);
+  // Scanline mode: which triangle is nearest, then its colour (book 4.2.4).
+  for (const VisibilityPass pass : {VisibilityPass::resolve, VisibilityPass::shade}) {
+    std::uint32_t id = 1;
+    for (std::uint32_t i = 0; i < resolved_draws; ++i) {
+      context.draw(draws[i], pass, id);
+      id += draw_triangles(draws[i]) * ids_per_triangle;
+    }
+  }
+  for (std::size_t i = resolved_draws; i < draws.size(); ++i) context.draw(draws[i]);
   const int bpp = bytes_per_pixel(target.color.format);
   Band out;
   out.stride_bytes = target.color.width * bpp;
@@ -253,6 +265,31 @@ void SoftBackend::State::render_band(RasterContext& context, std::int32_t band) 
   stats.triangles_rasterized += s.triangles_rasterized;
   stats.triangles_hidden += s.triangles_hidden;
   stats.pixels_written += s.pixels_written;
+}
+
+// The triangles a draw gives (0 for lines and points).
+std::uint32_t SoftBackend::State::draw_triangles(const DrawDesc& d) const {
+  const SoftMesh& mesh = *res.meshes.get(d.mesh.id);
+  if (mesh.topology != PrimitiveTopology::triangles) return 0;
+  return resolved_index_count(d, mesh.index_count) / 3;
+}
+
+// How many of the recorded draws, from the first, scanline mode resolves by
+// polygon id: triangles whose picture does not depend on their order (opaque,
+// no alpha test, depth tested less or lequal and written), as long as their ids
+// fit 32 bits.
+std::uint32_t SoftBackend::State::order_free_prefix() const {
+  std::uint64_t ids = 1;
+  std::uint32_t n = 0;
+  for (const DrawDesc& d : draws) {
+    const MaterialDesc& m = *res.materials.get(d.material.id);
+    const bool order_free = m.blend == BlendMode::opaque && m.alpha_cutoff == 0.0f && m.depth_test &&
+                            m.depth_write && (m.depth_compare == CompareFunc::less || m.depth_compare == CompareFunc::lequal);
+    ids += std::uint64_t(draw_triangles(d)) * ids_per_triangle;
+    if (!order_free || draw_triangles(d) == 0 || ids > UINT32_MAX) break;
+    ++n;
+  }
+  return n;
 }
 
 // One thread's share of a frame: bands taken one by one until none is left,
@@ -283,8 +320,11 @@ Status SoftBackend::end_frame() {
     return make_error(ErrorCode::out_of_memory, "soft backend: the frame has more than " +
                                                     std::to_string(st.max_draws) +
                                                     " draws (SoftBackendDesc::max_draws); nothing was drawn");
+  const bool scanline = st.visibility == Visibility::scanline;
   for (const std::unique_ptr<RasterContext>& context : st.contexts)
-    context->reserve_band(st.target.color.width, st.buffer_lines(), st.target.color.format, st.target.depth.format);
+    context->reserve_band(st.target.color.width, st.buffer_lines(), st.target.color.format, st.target.depth.format,
+                          scanline);
+  st.resolved_draws = scanline ? st.order_free_prefix() : 0;
   st.next_band = 0;
   st.workers.run(&State::render_bands, &st);
   return {};
@@ -305,6 +345,7 @@ SoftMemory SoftBackend::memory() const {
     m.vertices += c.vertices;
     m.triangles += c.triangles;
     m.tiles += c.tiles;
+    m.ids += c.ids;
     m.pipeline += c.pipeline;
   }
   m.draws = st.draws.capacity() * sizeof(DrawDesc);

@@ -16,6 +16,14 @@
 //   scissor and dither; its colour pixels are not used and may be null, and it
 //   may not give a depth surface. Resources a frame draws must live until its
 //   end_frame.
+// - scanline: the book's scanline Z-buffer (4.2.4, listing 4.3), as band mode
+//   (band_lines 1 is the book's one line) with a buffer of polygon ids beside
+//   the depth. Of the frame's leading draws that give the same picture in any
+//   order (opaque, not alpha-tested, testing less or lequal and writing depth:
+//   the opaque part of a front end's draw list), each band first resolves which
+//   triangle is nearest at each pixel, depth and id only, then shades exactly
+//   those pixels, each once. The draws after them (blended, alpha-tested, ...)
+//   are then drawn over as in the other modes.
 // memory() reports the bytes each mode holds (docs/ARCHITECTURE.md, "Memory").
 //
 // Stats: `draws` counts every draw; `triangles_submitted` and
@@ -32,7 +40,7 @@
 
 namespace facet::soft {
 
-enum class Visibility : std::uint8_t { full = 0, band };
+enum class Visibility : std::uint8_t { full = 0, band, scanline };
 
 // A finished band: rows [y, y + lines) of the logical image, `width` pixels
 // from column x, in the target's format: a band's pixels inside the target's
@@ -60,8 +68,8 @@ struct SoftBackendDesc {
   std::uint32_t max_textures = 256;   // 0: 256
   std::uint32_t max_materials = 256;  // 0: 256
   Visibility visibility = Visibility::full;
-  std::uint32_t band_lines = 16;  // band: rows per band; 0: 16
-  std::uint32_t threads = 1;      // band: bands rendered at once, 1 to 16; 0: 1
+  std::uint32_t band_lines = 16;  // band, scanline: rows per band; 0: 16
+  std::uint32_t threads = 1;      // band, scanline: bands rendered at once, 1 to 16; 0: 1
   // band: the draws one frame may record, reserved at construction (more: an
   // error at end_frame); 0: as many as come, the list growing on a frame with
   // more than any before.
@@ -73,14 +81,15 @@ struct SoftBackendDesc {
 // The bytes the backend holds for rendering, beyond the resources themselves:
 // the terms of the formula in docs/ARCHITECTURE.md ("Memory"), read from the buffers.
 struct SoftMemory {
-  std::size_t color = 0;      // band: the band colour buffers (full: the caller's target)
+  std::size_t color = 0;      // band, scanline: the band colour buffers (full: the caller's target)
   std::size_t depth = 0;      // the depth buffers the backend keeps
   std::size_t vertices = 0;   // per-vertex scratch, sized by the largest mesh (more with a two-sided material)
   std::size_t triangles = 0;  // per-triangle scratch (faces drawn last), the largest mesh
   std::size_t tiles = 0;      // coarse depth tiles
-  std::size_t draws = 0;      // band: the recorded draw list
+  std::size_t ids = 0;        // scanline: the bands' polygon ids
+  std::size_t draws = 0;      // band, scanline: the recorded draw list
   std::size_t pipeline = 0;   // the frame's settings and each thread's state (set-up triangle, lighting)
-  std::size_t total() const { return color + depth + vertices + triangles + tiles + draws + pipeline; }
+  std::size_t total() const { return color + depth + vertices + triangles + tiles + ids + draws + pipeline; }
 };
 
 class SoftBackend final : public Backend {

@@ -123,12 +123,17 @@ std::uint32_t varying_groups(const RasterState& state) {
 }
 
 // How a span tests depth: the default material's `less` with depth writes,
-// specialised because it is nearly every draw; anything else, or no depth test.
-enum class DepthMode { less_write, general };
+// specialised because it is nearly every draw; scanline mode's shading pass,
+// which tests the polygon id instead (VisibilityPass::shade); anything else, or
+// no depth test.
+enum class DepthMode { less_write, id_equal, general };
 
-// The depth test and write of an opaque fragment; true when it is to be coloured.
+// The depth test and write of an opaque fragment; true when it is to be
+// coloured. With id_equal, `depth` points into the id buffer.
 template <DepthMode Mode, bool Clamp, class Depth>
-[[gnu::always_inline]] inline bool depth_passes(const RasterState& state, Depth* depth, const SpanCursor& at) {
+[[gnu::always_inline]] inline bool depth_passes(const RasterState& state, Depth* depth, const SpanCursor& at,
+                                                std::uint32_t id) {
+  if constexpr (Mode == DepthMode::id_equal) return *depth == id;
   if constexpr (Mode == DepthMode::less_write) {
     const Depth z = stored_depth<Depth>(at.depth<Clamp>());
     if (!(z < *depth)) return false;
@@ -155,15 +160,16 @@ template <class Codec, class Depth, DepthMode Mode, bool Blended, class Shader>
   std::int64_t e1 = t.edge[1].at(x, y), e2 = t.edge[2].at(x, y);
   std::int64_t z = SpanCursor::start_depth(t, ip, e1, e2);
   const std::int32_t sy = py - target.origin_y;
-  // less_write always has a depth buffer (rasterize_modes), so its pointer is
-  // set and steps unconditionally.
-  constexpr bool has_depth = Mode == DepthMode::less_write;
+  // less_write always has a depth buffer and id_equal an id buffer
+  // (choose_loop), so their pointer is set and steps unconditionally.
+  constexpr bool has_depth = Mode != DepthMode::general;
+  std::uint8_t* const plane = Mode == DepthMode::id_equal ? target.ids : target.depth;
+  const std::int32_t plane_stride = Mode == DepthMode::id_equal ? target.ids_stride : target.depth_stride;
   Depth* depth = has_depth || (target.depth && state.depth_test)
-                     ? reinterpret_cast<Depth*>(target.depth + std::int64_t(sy) * target.depth_stride) +
-                           (x0 - target.origin_x)
+                     ? reinterpret_cast<Depth*>(plane + std::int64_t(sy) * plane_stride) + (x0 - target.origin_x)
                      : nullptr;
   std::int32_t px = x0;
-  if constexpr (has_depth && !Blended) {
+  if constexpr (Mode == DepthMode::less_write && !Blended) {
     // The hidden pixels before the first visible one cost a depth step and
     // compare each and nothing else: a span drawn behind what is already there
     // (a closed mesh's far side, drawn after its near side) ends here. The
@@ -187,7 +193,7 @@ template <class Codec, class Depth, DepthMode Mode, bool Blended, class Shader>
       written += write_blended_fragment<Codec>(state, target, px, py, color, depth, z,
                                                [&] { return shader(ip, at); });
     } else {
-      if (!depth_passes<Mode, clamp>(state, depth, at)) continue;
+      if (!depth_passes<Mode, clamp>(state, depth, at, t.id)) continue;
       Rgba8 c = shader(ip, at);
       if constexpr (Codec::bytes == 2) {
         if (target.dither) c = pixel_codec::dither_565(c, px, py);  // only 565 targets dither
@@ -220,16 +226,16 @@ std::uint64_t rasterize_general(const TriangleSetup& t, const TriangleInterpolan
                                 const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
   std::int64_t varyings[max_varyings];
   start_varyings(ip, varyings);
-  const GeneralShader<Mode == DepthMode::general> shader{state, varyings, fast_texels};
+  const GeneralShader<Mode != DepthMode::less_write> shader{state, varyings, fast_texels};
   return rasterize_rows<Codec, Depth, Mode, Blended>(t, ip, state, target, shader);
 }
 
-// The default material's opaque `less` draws take a shader written out for
-// their kind where the triangle's values need no clamp (span_shaders.h).
-template <class Codec, class Depth>
-std::uint64_t rasterize_less_write(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
-                                   const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
-  constexpr DepthMode mode = DepthMode::less_write;
+// The default material's opaque `less` draws, and scanline mode's shading of
+// the visible pixels, take a shader written out for their kind where the
+// triangle's values need no clamp (span_shaders.h).
+template <class Codec, class Depth, DepthMode mode>
+std::uint64_t rasterize_opaque(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
+                               const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
   constexpr std::uint32_t gouraud = varyings_color | varyings_alpha, textured = gouraud | varyings_texcoord;
   const bool constant_alpha = !(ip.varying_groups & varyings_alpha);
   if (!ip.groups && in_range<false>(t))
@@ -248,23 +254,42 @@ std::uint64_t rasterize_less_write(const TriangleSetup& t, const TriangleInterpo
   return rasterize_general<Codec, Depth, mode, false>(t, ip, state, target, fast_texels);
 }
 
-template <class Codec, class Depth>
-std::uint64_t rasterize_modes(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
-                              const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
-  if (blends(state)) return rasterize_general<Codec, Depth, DepthMode::general, true>(t, ip, state, target, fast_texels);
-  const bool less_write = target.depth && state.depth_test && state.depth_write &&
-                          state.depth_compare == CompareFunc::less && !state.lighting;
-  return less_write ? rasterize_less_write<Codec, Depth>(t, ip, state, target, fast_texels)
-                    : rasterize_general<Codec, Depth, DepthMode::general, false>(t, ip, state, target, fast_texels);
+// Scanline mode's visibility pass (book 4.2.4, listing 4.3): each covered
+// pixel's depth tested and written exactly as a drawing pass would, and the
+// triangle's id written with it; no colour. Less or, with LessEqual, lequal.
+template <class Depth, bool LessEqual>
+std::uint64_t resolve_visibility(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState&,
+                                 const RasterTarget& target, const RepeatPow2Nearest*) {
+  RowWalker rows(t, target.bounds);
+  for (std::int32_t py = rows.first_row(); py <= rows.last_row(); ++py) {
+    std::int32_t x0 = 0, x1 = 0;
+    rows.next_span(t, py, x0, x1);
+    if (x0 > x1) continue;
+    const std::int64_t x = std::int64_t(x0) * subpixel_one + subpixel_one / 2;
+    const std::int64_t y = std::int64_t(py) * subpixel_one + subpixel_one / 2;
+    std::int64_t z = SpanCursor::start_depth(t, ip, t.edge[1].at(x, y), t.edge[2].at(x, y));
+    const std::int32_t sy = py - target.origin_y, sx = x0 - target.origin_x;
+    Depth* depth = reinterpret_cast<Depth*>(target.depth + std::int64_t(sy) * target.depth_stride) + sx;
+    std::uint32_t* id = reinterpret_cast<std::uint32_t*>(target.ids + std::int64_t(sy) * target.ids_stride) + sx;
+    for (std::int32_t px = x0; px <= x1; ++px, ++depth, ++id, z += ip.z_step) {
+      const Depth incoming = stored_depth<Depth>(SpanCursor::depth_of<true>(z));
+      if (LessEqual ? incoming <= *depth : incoming < *depth) *depth = incoming, *id = t.id;
+    }
+  }
+  return 0;
 }
 
 // The span loops a draw takes, for its target's pixel and depth formats.
 template <class Codec, class Depth>
 TriangleRasterizer::Loop choose_loop(const RasterState& state, const RasterTarget& target) {
+  if (state.pass == VisibilityPass::resolve)
+    return state.depth_compare == CompareFunc::lequal ? resolve_visibility<Depth, true> : resolve_visibility<Depth, false>;
+  if (state.pass == VisibilityPass::shade) return rasterize_opaque<Codec, std::uint32_t, DepthMode::id_equal>;
   if (blends(state)) return rasterize_general<Codec, Depth, DepthMode::general, true>;
   const bool less_write = target.depth && state.depth_test && state.depth_write &&
                           state.depth_compare == CompareFunc::less && !state.lighting;
-  return less_write ? rasterize_less_write<Codec, Depth> : rasterize_general<Codec, Depth, DepthMode::general, false>;
+  return less_write ? rasterize_opaque<Codec, Depth, DepthMode::less_write>
+                    : rasterize_general<Codec, Depth, DepthMode::general, false>;
 }
 
 }  // namespace
@@ -277,7 +302,7 @@ TriangleRasterizer::TriangleRasterizer(const RasterState& state, const RasterTar
                                                        ? choose_loop<Codec, std::uint16_t>(state, target)
                                                        : choose_loop<Codec, std::uint32_t>(state, target);
                                           })),
-      groups_(varying_groups(state)),
+      groups_(state.pass == VisibilityPass::resolve ? 0u : varying_groups(state)),
       fast_(state.texture && RepeatPow2Nearest::applies(*state.texture)),
       fast_texels_(fast_ ? RepeatPow2Nearest(*state.texture) : RepeatPow2Nearest()),
       per_triangle_state_((state.texture && !state.texture->nearest_only) || state.lighting) {}

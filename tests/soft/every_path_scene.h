@@ -26,14 +26,18 @@ class EveryPathScene {
 
   // Frame f's draws (the ground moves, flat on odd frames), between the
   // caller's begin_frame and end_frame; after(Part) is called after each part.
+  // With opaque_first, the opaque triangles (ground, the quad, the sphere)
+  // come first, as a front end orders them; else lines and blending come
+  // between them.
   template <class After>
-  void draw(int f, After&& after) {
+  void draw(int f, After&& after, bool opaque_first = false) {
     DrawDesc d;
     d.mesh = plane;
     d.material = (f % 2) ? flat : gouraud;
     d.model[3][0] = 0.1f * float(f);
     backend_.draw(d);
     after(Part::ground);
+    if (opaque_first) draw_opaque_quad_and_ball(d);
     d.mesh = lines;
     backend_.draw(d);
     d.mesh = points;
@@ -41,9 +45,11 @@ class EveryPathScene {
     backend_.draw(d);
     after(Part::lines_and_points);
     d.mesh = quad;
-    d.material = quad_material;
-    backend_.draw(d);
-    after(Part::quad);
+    if (!opaque_first) {
+      d.material = quad_material;
+      backend_.draw(d);
+      after(Part::quad);
+    }
     d.material = alpha_material;
     backend_.draw(d);
     d.material = additive_material;
@@ -52,16 +58,26 @@ class EveryPathScene {
     d.material = masked_material;
     backend_.draw(d);
     after(Part::blended);
+    if (opaque_first) return;
     d.mesh = ball;
     d.material = ball_material;
     backend_.draw(d);
     after(Part::ball);
   }
-  void draw(int f) {
-    draw(f, [](Part) {});
+  void draw(int f, bool opaque_first = false) {
+    draw(f, [](Part) {}, opaque_first);
   }
 
  private:
+  void draw_opaque_quad_and_ball(DrawDesc d) {
+    d.mesh = quad;
+    d.material = quad_material;
+    backend_.draw(d);
+    d.mesh = ball;
+    d.material = ball_material;
+    backend_.draw(d);
+  }
+
   Backend& backend_;
   FrameDesc frame_;
   MeshHandle plane, lines, points, quad, ball;

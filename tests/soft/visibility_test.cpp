@@ -64,9 +64,10 @@ struct BandSink {
   }
 };
 
-SoftBackendDesc band_desc(std::uint32_t lines, std::uint32_t threads, BandSink& sink) {
+SoftBackendDesc band_desc(std::uint32_t lines, std::uint32_t threads, BandSink& sink,
+                          Visibility mode = Visibility::band) {
   SoftBackendDesc desc;
-  desc.visibility = Visibility::band;
+  desc.visibility = mode;
   desc.band_lines = lines;
   desc.threads = threads;
   desc.flush = &BandSink::flush;
@@ -75,6 +76,7 @@ SoftBackendDesc band_desc(std::uint32_t lines, std::uint32_t threads, BandSink& 
 }
 
 struct Case {
+  Visibility mode;
   PixelFormat format;
   bool dither;
   std::uint32_t lines;
@@ -86,49 +88,60 @@ constexpr std::int32_t width = 83, height = 57;  // no row a multiple of 4 or 8 
 class BandsMakeTheFullImage : public ::testing::TestWithParam<Case> {};
 
 // Three frames of the scene that takes every path (clipping, lines, points,
-// textures, blending, alpha test, the double-sided sphere's coarse depth).
+// textures, blending, alpha test, the double-sided sphere's coarse depth),
+// in submission order and with its opaque triangles first (which scanline
+// mode resolves by polygon id, shading each visible pixel once).
 TEST_P(BandsMakeTheFullImage, EveryPath) {
   const Case& c = GetParam();
   BandSink sink(width, height, c.format);
-  SoftBackend banded(band_desc(c.lines, c.threads, sink));
+  SoftBackend banded(band_desc(c.lines, c.threads, sink, c.mode));
   SoftBackend full;
   test::EveryPathScene band_scene(banded), full_scene(full);
   std::vector<std::uint8_t> reference(sink.pixels.size());
   RenderTarget target;
   target.color = {nullptr, 0, width, height, c.format};
   target.dither = c.dither;
-  for (int f = 0; f < 3; ++f) {
+  for (int f = 0; f < 6; ++f) {
+    const bool opaque_first = f >= 3;
     ASSERT_TRUE(banded.begin_frame(target, band_scene.frame()).ok());
-    band_scene.draw(f);
+    band_scene.draw(f, opaque_first);
     ASSERT_TRUE(banded.end_frame().ok());
     RenderTarget whole = target;
     whole.color.pixels = reference.data();
     ASSERT_TRUE(full.begin_frame(whole, full_scene.frame()).ok());
-    full_scene.draw(f);
+    full_scene.draw(f, opaque_first);
     ASSERT_TRUE(full.end_frame().ok());
     EXPECT_EQ(sink.pixels, reference) << "frame " << f;
-    EXPECT_EQ(banded.stats().pixels_written, full.stats().pixels_written);
+    if (c.mode == Visibility::band) {
+      EXPECT_EQ(banded.stats().pixels_written, full.stats().pixels_written);
+    } else if (opaque_first) {  // each visible pixel of the opaque draws shaded once
+      EXPECT_LT(banded.stats().pixels_written, full.stats().pixels_written);
+    }
     EXPECT_EQ(banded.stats().draws, full.stats().draws);
     EXPECT_EQ(banded.stats().triangles_submitted, full.stats().triangles_submitted);
   }
   EXPECT_FALSE(sink.overlapped) << "two flushes at once";
   EXPECT_FALSE(sink.misplaced);
-  for (std::int32_t y = 0; y < height; ++y) ASSERT_EQ(sink.flushes_per_row[std::size_t(y)], 3) << "row " << y;
+  for (std::int32_t y = 0; y < height; ++y) ASSERT_EQ(sink.flushes_per_row[std::size_t(y)], 6) << "row " << y;
   EXPECT_GT(full.stats().pixels_written, 2000u) << "the scene drew something";
 }
 
+constexpr Visibility band = Visibility::band, scanline = Visibility::scanline;
 constexpr Case cases[] = {
-    {PixelFormat::xrgb8888, false, 16, 1}, {PixelFormat::xrgb8888, false, 1, 1},
-    {PixelFormat::xrgb8888, false, 7, 2},  {PixelFormat::xrgb8888, false, 19, 3},
-    {PixelFormat::xrgb8888, false, 57, 2}, {PixelFormat::xrgb8888, false, 100, 1},
-    {PixelFormat::rgb565, true, 5, 4},     {PixelFormat::rgb565_be, true, 3, 2},
-    {PixelFormat::abgr8888, false, 8, 3},  {PixelFormat::bgr565, false, 2, 16},
+    {band, PixelFormat::xrgb8888, false, 16, 1},     {band, PixelFormat::xrgb8888, false, 1, 1},
+    {band, PixelFormat::xrgb8888, false, 7, 2},      {band, PixelFormat::xrgb8888, false, 19, 3},
+    {band, PixelFormat::xrgb8888, false, 57, 2},     {band, PixelFormat::xrgb8888, false, 100, 1},
+    {band, PixelFormat::rgb565, true, 5, 4},         {band, PixelFormat::rgb565_be, true, 3, 2},
+    {band, PixelFormat::abgr8888, false, 8, 3},      {band, PixelFormat::bgr565, false, 2, 16},
+    {scanline, PixelFormat::xrgb8888, false, 1, 1},  {scanline, PixelFormat::rgb565, true, 1, 3},
+    {scanline, PixelFormat::xrgb8888, false, 6, 2},  {scanline, PixelFormat::abgr8888, false, 57, 1},
+    {scanline, PixelFormat::rgb565_be, true, 16, 4},
 };
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
-  return std::string(pixel_format_name(c.format)) + (c.dither ? "_dither" : "") + "_band" + std::to_string(c.lines) +
-         "_threads" + std::to_string(c.threads);
+  return std::string(c.mode == band ? "band" : "scanline") + std::to_string(c.lines) + "_threads" +
+         std::to_string(c.threads) + "_" + pixel_format_name(c.format) + (c.dither ? "_dither" : "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Soft, BandsMakeTheFullImage, ::testing::ValuesIn(cases), case_name);
@@ -282,6 +295,56 @@ TEST(BandMode, HandheldSceneFitsSixteenKilobytes) {
   EXPECT_LE(m.total(), 16u * 1024) << "colour " << m.color << ", depth " << m.depth << ", vertices " << m.vertices
                                    << ", triangles " << m.triangles << ", tiles " << m.tiles << ", draws " << m.draws
                                    << ", pipeline " << m.pipeline;
+}
+
+// Fragments at exactly the same depth: with less the first drawn keeps the
+// pixel, with lequal the last. The visibility pass sees them in the same order,
+// so the polygon id it keeps is that triangle's, in one draw and across draws.
+TEST(ScanlineMode, EqualDepthsResolveAsInFullMode) {
+  const float quad[] = {-0.8f, -0.8f, 0, 0.8f, -0.8f, 0, 0.8f, 0.8f, 0, -0.8f, -0.8f, 0, 0.8f, 0.8f, 0, -0.8f, 0.8f, 0};
+  const float red[] = {1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1};
+  const float blue[] = {0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1};
+  for (const CompareFunc compare : {CompareFunc::less, CompareFunc::lequal}) {
+    std::vector<std::uint8_t> images[2];
+    for (const Visibility mode : {Visibility::full, Visibility::scanline}) {
+      BandSink sink(20, 20, PixelFormat::xrgb8888);
+      SoftBackend backend(band_desc(1, 2, sink, mode));
+      // One mesh holding the quad twice, red then blue, and a third draw of it in green.
+      std::vector<float> positions(quad, quad + 18), colors(red, red + 24);
+      positions.insert(positions.end(), quad, quad + 18);
+      colors.insert(colors.end(), blue, blue + 24);
+      MeshDesc md;
+      md.positions = positions.data();
+      md.colors = colors.data();
+      md.vertex_count = 12;
+      MaterialDesc material;
+      material.unlit = true;
+      material.depth_compare = compare;
+      DrawDesc both;
+      both.mesh = *backend.create_mesh(md);
+      both.material = *backend.create_material(material);
+      MeshDesc white;  // the same quad, without colours: the material's green
+      white.positions = quad;
+      white.vertex_count = 6;
+      DrawDesc green = both;
+      green.mesh = *backend.create_mesh(white);
+      material.base_color = {0, 1, 0, 1};
+      green.material = *backend.create_material(material);
+      std::vector<std::uint8_t> pixels(20 * 20 * 4);
+      RenderTarget target;
+      target.color = {mode == Visibility::full ? pixels.data() : nullptr, 0, 20, 20, PixelFormat::xrgb8888};
+      ASSERT_TRUE(backend.begin_frame(target, {}).ok());
+      backend.draw(both);
+      backend.draw(green);
+      ASSERT_TRUE(backend.end_frame().ok());
+      images[mode == Visibility::full ? 0 : 1] = mode == Visibility::full ? pixels : sink.pixels;
+    }
+    EXPECT_EQ(images[0], images[1]) << (compare == CompareFunc::less ? "less" : "lequal");
+    // The centre pixel: red (the first) with less, green (the last) with lequal.
+    const std::uint8_t* centre = &images[1][(10 * 20 + 10) * 4];
+    const std::uint32_t xrgb = std::uint32_t(centre[0]) | std::uint32_t(centre[1]) << 8 | std::uint32_t(centre[2]) << 16;
+    EXPECT_EQ(xrgb, compare == CompareFunc::less ? 0xFF0000u : 0x00FF00u);
+  }
 }
 
 TEST(BandMode, RefusesWhatItCannotDraw) {
