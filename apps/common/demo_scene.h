@@ -24,6 +24,8 @@ class DemoInstance {
   // One whole frame into target: begin_frame, the draws, end_frame. Allocates
   // nothing; fails only where the backend's begin_frame or end_frame fails.
   virtual Status render(const RenderTarget& target, std::uint32_t frame) = 0;
+
+  AntiAliasing anti_aliasing = AntiAliasing::none;  // of every frame render() draws
 };
 
 struct DemoScene {

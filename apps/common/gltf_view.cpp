@@ -150,6 +150,7 @@ Status GltfView::prepare(const Scene& scene, const GltfViewOptions& options, flo
   frame_ = FrameDesc{};
   frame_.clear.color_value = options.background;
   frame_.shading_override = options.shading;
+  frame_.anti_aliasing = options.anti_aliasing;
   frame_.camera = *camera;
   lighting_ = choose_lights(scene, *index, *camera);
   frame_.lights = lighting_.lights;

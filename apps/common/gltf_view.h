@@ -44,6 +44,7 @@ struct GltfViewOptions {
   std::optional<std::uint32_t> camera;  // a glTF camera index; none: the camera rules above
   Rgba8 background = {0, 0, 0, 0xFF};   // in the target's encoding, written unchanged
   ShadingOverride shading = ShadingOverride::none;  // FrameDesc::shading_override
+  AntiAliasing anti_aliasing = AntiAliasing::none;  // FrameDesc::anti_aliasing
 };
 
 // The headlight's parts (see the rules above).

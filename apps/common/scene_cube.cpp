@@ -40,6 +40,7 @@ class CubeScene final : public SingleMeshScene {
 
   Status render(const RenderTarget& target, std::uint32_t frame) override {
     FrameDesc desc;
+    desc.anti_aliasing = anti_aliasing;
     desc.clear.color_value = {24, 24, 32, 0xFF};
     desc.camera.view = math::look_at({0, 0, 2.6f}, {0, 0, 0}, {0, 1, 0});
     desc.camera.projection = math::perspective(pi / 3, target_aspect(target), 0.1f, 10.0f);

@@ -53,6 +53,7 @@ class FixtureFScene final : public SingleMeshScene {
 
   Status render(const RenderTarget& target, std::uint32_t /*frame*/) override {
     FrameDesc desc;
+    desc.anti_aliasing = anti_aliasing;
     desc.clear.color_value = {0, 0, 0, 0xFF};
     return draw_single(target, desc);
   }

@@ -47,6 +47,7 @@ class IcosphereScene final : public DemoInstance {
 
   Status render(const RenderTarget& target, std::uint32_t frame) override {
     FrameDesc desc;
+    desc.anti_aliasing = anti_aliasing;
     desc.clear.color_value = {16, 20, 28, 0xFF};
     desc.camera.view = math::look_at({0, 0.8f, 4.8f}, {0, 0, 0}, {0, 1, 0});
     desc.camera.projection = math::perspective(pi / 3, target_aspect(target), 0.1f, 20.0f);

@@ -31,6 +31,7 @@ class Sphere10kScene final : public SingleMeshScene {
 
   Status render(const RenderTarget& target, std::uint32_t frame) override {
     FrameDesc desc;
+    desc.anti_aliasing = anti_aliasing;
     desc.clear.color_value = {32, 32, 48, 0xFF};
     // The benchmark's frustum at its 5:3 size; other aspects widen or narrow it
     // horizontally so the sphere stays round. widen is exactly 1 at 5:3.

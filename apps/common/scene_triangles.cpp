@@ -32,6 +32,7 @@ class TrianglesScene final : public SingleMeshScene {
     // Orthographic: one unit up from the centre is the top edge at every aspect.
     const float aspect = target_aspect(target);
     FrameDesc desc;
+    desc.anti_aliasing = anti_aliasing;
     desc.clear.color_value = {0, 0, 0, 0xFF};
     desc.camera.projection = math::orthographic(-aspect, aspect, -1, 1, -2, 2);
     return draw_single(target, desc, math::rotate(turn_angle(frame, frames_per_turn), {0, 0, 1}));

@@ -78,6 +78,22 @@ std::string visibility_name(const VisibilityOption& v) {
   return "full";
 }
 
+std::optional<AntiAliasing> parse_anti_aliasing(std::string_view text) {
+  if (text == "none") return AntiAliasing::none;
+  if (text == "2x2") return AntiAliasing::grid2x2;
+  if (text == "4x4") return AntiAliasing::grid4x4;
+  return std::nullopt;
+}
+
+const char* anti_aliasing_name(AntiAliasing aa) {
+  switch (aa) {
+    case AntiAliasing::none: return "none";
+    case AntiAliasing::grid2x2: return "2x2";
+    case AntiAliasing::grid4x4: return "4x4";
+  }
+  return "none";
+}
+
 std::optional<Rotation> parse_rotation(std::string_view text) {
   int degrees = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), degrees);

@@ -46,6 +46,10 @@ std::optional<VisibilityOption> parse_visibility(std::string_view text);
 // The name parse_visibility reads back.
 std::string visibility_name(const VisibilityOption& v);
 
+// --aa: "none", "2x2" or "4x4" (FrameDesc::anti_aliasing). nullopt for anything else.
+std::optional<AntiAliasing> parse_anti_aliasing(std::string_view text);
+const char* anti_aliasing_name(AntiAliasing aa);
+
 // --rotate: 0, 90, 180 or 270. nullopt for anything else.
 std::optional<Rotation> parse_rotation(std::string_view text);
 

@@ -6,7 +6,8 @@
 //                [--backend soft] [--dither] [OUTPUT OPTIONS]
 //   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME] [--frame N]
 //                [--backend soft] [--dither] [OUTPUT OPTIONS]
-//   OUTPUT OPTIONS: [--visibility full|band:N|scanline[:N]] [--threads N] [--rotate 0|90|180|270] [--stats]
+//   OUTPUT OPTIONS: [--visibility full|band:N|scanline[:N]] [--threads N] [--aa none|2x2|4x4]
+//                   [--rotate 0|90|180|270] [--stats]
 //
 // With a file, --scene is a glTF scene index (default: the file's default scene),
 // --camera a glTF camera index, and the scene, camera and lights follow
@@ -28,15 +29,16 @@
 // output as each is done (band:N); or the book's scanline Z-buffer, a band of one
 // row (or N) whose opaque pixels are resolved by polygon id and shaded once each
 // (scanline, scanline:N); bands on --threads threads. Every mode writes the same
-// bytes. --rotate turns the output clockwise for a portrait panel: the PNG
+// bytes. --aa anti-aliases by ordered-grid supersampling, 2x2 or 4x4 samples a
+// pixel (FrameDesc::anti_aliasing), the same in every mode. --rotate turns the output clockwise for a portrait panel: the PNG
 // is HEIGHTxWIDTH for 90 and 270 and is the image turned exactly; --size stays
 // the size the scene is framed for, and dither stays keyed to it. Band mode
 // copies each band to its turned place, with no full-size buffer but the
 // output's. --stats renders the frame 10 more times and prints one line:
 //
-//   facet-render stats visibility=band:16 threads=2 first_frame_ms=.. median_ms=..
-//     memory_bytes=.. color=.. depth=.. vertices=.. triangles=.. tiles=.. draws=..
-//     peak_rss_kb=..
+//   facet-render stats visibility=band:16 threads=2 aa=none first_frame_ms=.. median_ms=..
+//     memory_bytes=.. color=.. depth=.. samples=.. ids=.. vertices=.. triangles=.. tiles=..
+//     draws=.. pipeline=.. peak_rss_kb=..
 //
 // memory_bytes is what the backend holds for rendering beyond the scene's own
 // resources (SoftMemory), the others its terms; peak_rss_kb the process's.
@@ -83,6 +85,7 @@ struct Options {
   std::string visibility = "full";
   std::uint32_t threads = 1;
   std::string rotate = "0";
+  std::string aa = "none";
   bool stats = false;
   // Which of the options that depend on the kind of scene were given.
   CLI::Option* frame_option = nullptr;
@@ -99,6 +102,7 @@ struct Request {
   PixelFormat format = PixelFormat::xrgb8888;
   VisibilityOption visibility;
   Rotation rotation = Rotation::none;
+  AntiAliasing anti_aliasing = AntiAliasing::none;
 };
 
 int fail(ExitStatus status, const std::string& message) {
@@ -148,6 +152,7 @@ void add_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_option("--threads", o.threads, "soft backend, band and scanline modes: bands rendered at once, 1..16")
       ->capture_default_str();
+  app.add_option("--aa", o.aa, "anti-aliasing: none, or 2x2 or 4x4 samples a pixel")->capture_default_str();
   app.add_option("--rotate", o.rotate, "turn the output clockwise: 0, 90, 180 or 270")->capture_default_str();
   app.add_flag("--stats", o.stats, "render 10 more frames and print memory and time per frame");
   app.footer(help_footer());
@@ -231,6 +236,10 @@ std::optional<Request> check(const Options& o, int& status) {
   const std::optional<Rotation> rotation = parse_rotation(o.rotate);
   if (!rotation) return refuse("--rotate '" + o.rotate + "' is not 0, 90, 180 or 270");
   request.rotation = *rotation;
+  const std::optional<AntiAliasing> aa = parse_anti_aliasing(o.aa);
+  if (!aa) return refuse("--aa '" + o.aa + "' is not none, 2x2 or 4x4");
+  request.anti_aliasing = *aa;
+  request.view.anti_aliasing = *aa;
   return request;
 }
 
@@ -252,6 +261,7 @@ Status render_demo(const Options& o, const Request& request, Backend& backend, c
                    std::uint32_t frames, FrameTimes& times) {
   Result<std::unique_ptr<DemoInstance>> scene = request.demo->load(backend);
   if (!scene) return make_error(scene.code(), "scene '" + o.scene + "': " + scene.error().message);
+  (*scene)->anti_aliasing = request.anti_aliasing;
   if (Status s = render_frames(frames, times, [&] { return (*scene)->render(target, o.frame); }); !s)
     return make_error(s.code(), "scene '" + o.scene + "': " + s.message());
   return {};
@@ -282,11 +292,12 @@ void print_stats(const Request& request, const Backend& backend, const FrameTime
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf(
-      "facet-render stats visibility=%s threads=%u first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu color=%zu "
-      "depth=%zu vertices=%zu triangles=%zu tiles=%zu draws=%zu peak_rss_kb=%ld\n",
-      visibility_name(request.visibility).c_str(), soft ? soft->threads() : 1u, times.first_frame_ms,
-      median(times.frame_ms), m.total(), m.color, m.depth, m.vertices, m.triangles, m.tiles, m.draws,
-      long(usage.ru_maxrss));
+      "facet-render stats visibility=%s threads=%u aa=%s first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu "
+      "color=%zu depth=%zu samples=%zu ids=%zu vertices=%zu triangles=%zu tiles=%zu draws=%zu pipeline=%zu "
+      "peak_rss_kb=%ld\n",
+      visibility_name(request.visibility).c_str(), soft ? soft->threads() : 1u, anti_aliasing_name(request.anti_aliasing),
+      times.first_frame_ms, median(times.frame_ms), m.total(), m.color, m.depth, m.samples, m.ids, m.vertices,
+      m.triangles, m.tiles, m.draws, m.pipeline, long(usage.ru_maxrss));
 }
 
 // The output image, the size the rotation turns the logical one to.

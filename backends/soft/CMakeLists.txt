@@ -8,6 +8,7 @@ add_library(facet_soft
   pixel_lighting.cpp
   point_rasterizer.cpp
   raster_context.cpp
+  sample_resolve.cpp
   snap.cpp
   soft_backend.cpp
   soft_mesh.cpp

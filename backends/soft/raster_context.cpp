@@ -9,6 +9,7 @@
 #include "backends/soft/fragment.h"
 #include "backends/soft/line_rasterizer.h"
 #include "backends/soft/point_rasterizer.h"
+#include "backends/soft/sample_resolve.h"
 #include "runtime/core/check.h"
 #include "runtime/render/validate.h"
 
@@ -141,17 +142,29 @@ std::uint8_t* RasterContext::band_buffer(std::int32_t width, std::int32_t lines,
   return band_.data();
 }
 
-void RasterContext::reserve_band(std::int32_t width, std::int32_t lines, PixelFormat format, DepthFormat depth,
-                                 bool polygon_ids) {
-  band_buffer(width, lines, format);
+std::uint8_t* RasterContext::sample_buffer(std::int32_t width, std::int32_t lines, PixelFormat format) {
+  const std::size_t needed = std::size_t(width) * std::size_t(lines) * std::size_t(bytes_per_pixel(format));
+  if (samples_buffer_.size() < needed) samples_buffer_.resize(needed);
+  return samples_buffer_.data();
+}
+
+void RasterContext::reserve_band(const BandSize& size) {
+  std::int32_t width = size.width, lines = size.lines;
+  if (size.band_output) band_buffer(width, lines, size.format);
+  if (size.samples > 1) {
+    width *= size.samples, lines *= size.samples;
+    sample_buffer(width, lines, sample_format(size.format));
+  }
   const std::size_t pixels = std::size_t(width) * std::size_t(lines);
-  if (polygon_ids && ids_.size() < pixels) ids_.resize(pixels);
+  if (size.polygon_ids && ids_.size() < pixels) ids_.resize(pixels);
+  const DepthFormat depth = size.depth;
   const std::size_t depth_bytes = std::size_t(width) * std::size_t(lines) * (depth == DepthFormat::d16 ? 2 : 4);
   if (own_depth_.size() < depth_bytes) own_depth_.resize(depth_bytes);
   depth_tiles_.reserve({0, 0, width, lines});
 }
 
-void RasterContext::begin(const RenderTarget& target, const Rect& viewport, bool polygon_ids) {
+void RasterContext::begin(const RenderTarget& target, const Rect& viewport, bool polygon_ids, int samples) {
+  samples_ = samples;
   const ColorSurface& c = target.color;
   const int bpp = bytes_per_pixel(c.format);
   const Rect surface{target.origin_x, target.origin_y, c.width, c.height};
@@ -218,6 +231,7 @@ ContextMemory RasterContext::memory() const {
   m.tiles = depth_tiles_.bytes();
   m.depth = own_depth_.capacity();
   m.band = band_.capacity();
+  m.samples = samples_buffer_.capacity();
   m.ids = ids_.capacity() * sizeof(std::uint32_t);
   return m;
 }
@@ -403,8 +417,24 @@ void RasterContext::draw_line(const std::uint32_t idx[2], const RasterState& ras
     if (!clip_segment(clip_vertices_[idx[0]], clip_vertices_[idx[1]], codes, frame_.guard, clipped)) return;
     snap_polygon(clipped, 2, frame_.viewport, ends);
   }
-  stats_.pixels_written += rasterize_line(ends[0], ends[1], raster, target_);
+  if (samples_ == 1) {
+    stats_.pixels_written += rasterize_line(ends[0], ends[1], raster, target_);
+    return;
+  }
+  // Supersampled: k lines a sample apart across the major axis, a pixel wide.
+  const std::int32_t dx = ends[1].screen.x - ends[0].screen.x, dy = ends[1].screen.y - ends[0].screen.y;
+  const bool x_major = (dx < 0 ? -dx : dx) >= (dy < 0 ? -dy : dy);
+  for (int i = 0; i < samples_; ++i) {
+    SnappedVertex a = ends[0], b = ends[1];
+    (x_major ? a.screen.y : a.screen.x) += sample_offset(i);
+    (x_major ? b.screen.y : b.screen.x) += sample_offset(i);
+    stats_.pixels_written += rasterize_line(a, b, raster, target_);
+  }
 }
+
+// The i-th of k sample offsets around a point, in sub-pixels: the sample
+// centres of a pixel-sized block, half a sample either side of the middle.
+std::int32_t RasterContext::sample_offset(int i) const { return (2 * i - (samples_ - 1)) * (subpixel_one / 2); }
 
 // Flat lines take the colour of their first vertex (the provoking vertex, first
 // as for flat triangles), computed per vertex like every line colour.
@@ -425,7 +455,17 @@ void RasterContext::draw_points(const SoftMesh& mesh, std::uint32_t first, std::
                                 const RasterState& raster) {
   for (std::uint32_t i = first; i < first + count; ++i) {
     const std::uint32_t v = mesh.index(i);
-    if (outcodes_[v] == 0) stats_.pixels_written += rasterize_point(screen_vertices_[v], raster, target_);
+    if (outcodes_[v] != 0) continue;
+    if (samples_ == 1) {
+      stats_.pixels_written += rasterize_point(screen_vertices_[v], raster, target_);
+      continue;
+    }
+    for (int i = 0; i < samples_ * samples_; ++i) {  // supersampled: a pixel's k x k samples
+      ScreenVertex p = screen_vertices_[v];
+      p.x += sample_offset(i % samples_);
+      p.y += sample_offset(i / samples_);
+      stats_.pixels_written += rasterize_point(p, raster, target_);
+    }
   }
 }
 

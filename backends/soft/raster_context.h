@@ -50,6 +50,7 @@ struct ContextMemory {
   std::size_t depth = 0;      // an own depth buffer (the target gave none)
   std::size_t band = 0;       // band mode: the band's colour buffer
   std::size_t ids = 0;        // scanline mode: the band's polygon ids
+  std::size_t samples = 0;    // anti-aliasing: the band's (or image's) samples
   std::size_t pipeline = 0;   // the context itself: set-up triangle, lighting, target, counters
 };
 
@@ -69,15 +70,29 @@ class RasterContext {
   // it as the frame says; `viewport` is the logical viewport. Grows the own depth
   // buffer when the target has none, on the first frame of a larger size.
   // polygon_ids: with a cleared polygon id buffer of the target's size, for
-  // the passes of scanline mode.
-  void begin(const RenderTarget& target, const Rect& viewport, bool polygon_ids = false);
+  // the passes of scanline mode. samples: the target holds k x k samples a
+  // pixel (anti-aliasing), so lines and points are drawn k samples wide.
+  void begin(const RenderTarget& target, const Rect& viewport, bool polygon_ids = false, int samples = 1);
 
   // Band mode: a colour buffer for `lines` rows of `width` pixels of `format`,
   // kept and grown only when too small.
   std::uint8_t* band_buffer(std::int32_t width, std::int32_t lines, PixelFormat format);
-  // Band mode: every buffer a band of this size needs, sized before the
-  // threads start, so that a thread's first band allocates nothing either.
-  void reserve_band(std::int32_t width, std::int32_t lines, PixelFormat format, DepthFormat depth, bool polygon_ids);
+  // Anti-aliasing: the buffer for `lines` rows of `width` samples, kept and
+  // grown only when too small.
+  std::uint8_t* sample_buffer(std::int32_t width, std::int32_t lines, PixelFormat format);
+
+  // What a recorded frame's bands need (band modes, or any anti-aliased frame).
+  struct BandSize {
+    std::int32_t width = 0, lines = 0;  // pixels
+    PixelFormat format = PixelFormat::xrgb8888;
+    DepthFormat depth = DepthFormat::d32;
+    int samples = 1;           // per axis
+    bool band_output = false;  // a band buffer in the target's format (else the resolve writes the target)
+    bool polygon_ids = false;
+  };
+  // Every buffer a band of this size needs, sized before the threads start,
+  // so that a thread's first band allocates nothing either.
+  void reserve_band(const BandSize& size);
 
   // pass: how its fragments are tested and coloured (VisibilityPass); its
   // triangles' polygon ids start at id_base, ids_per_triangle apart in index
@@ -102,6 +117,7 @@ class RasterContext {
   [[gnu::always_inline]] void draw_mesh_triangle(const SoftMesh& mesh, std::uint32_t i, const std::uint32_t idx[3],
                                                  const DrawTransform& t, const TriangleRasterizer& rasterize,
                                                  RasterState& raster, CullMode cull, bool back);
+  std::int32_t sample_offset(int i) const;
   void draw_line(const std::uint32_t idx[2], const RasterState& raster);
   void draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster);
   void draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const RasterState& raster);
@@ -120,6 +136,8 @@ class RasterContext {
   std::vector<std::uint8_t> own_depth_;  // grows on the first frame of a larger target
   std::vector<std::uint8_t> band_;       // band mode's colour rows
   std::vector<std::uint32_t> ids_;       // scanline mode's polygon ids
+  std::vector<std::uint8_t> samples_buffer_;  // anti-aliasing's samples
+  int samples_ = 1;                           // per axis, in the current target
   std::uint32_t id_base_ = 0;            // the current draw's first polygon id
   std::uint32_t first_index_ = 0;        // and its first index
 

@@ -8,6 +8,7 @@
 
 #include "backends/soft/band_workers.h"
 #include "backends/soft/raster_context.h"
+#include "backends/soft/sample_resolve.h"
 #include "runtime/core/check.h"
 #include "runtime/render/validate.h"
 
@@ -55,8 +56,10 @@ struct SoftBackend::State {
   bool back_sides = false;         // a two-sided material exists: scratch holds back colours
 
   bool in_frame = false;
-  BackendStats stats;  // band: summed over the bands at end_frame
-  // Band mode's frame: the logical target, and the draws recorded for it.
+  BackendStats stats;  // recorded frames: summed over the bands at end_frame
+  int samples = 1;      // the frame's anti-aliasing: samples a pixel, per axis
+  bool recorded = false;  // the frame's draws are recorded and drawn at end_frame, band by band
+  // A recorded frame: the logical target, and the draws recorded for it.
   RenderTarget target;
   Rect viewport;
   Rect scissored;               // the target's pixels inside its scissor: what bands flush
@@ -82,11 +85,14 @@ struct SoftBackend::State {
     if (visibility != Visibility::full) draws.reserve(max_draws);
   }
 
-  // Rows of a band buffer: a band, or the whole image where that is less.
-  std::int32_t buffer_lines() const { return std::min(std::int32_t(band_lines), target.color.height); }
-  std::int32_t band_count() const {
-    return (target.color.height + std::int32_t(band_lines) - 1) / std::int32_t(band_lines);
+  // Rows a band: full mode records only anti-aliased frames, as one band.
+  std::int32_t lines_per_band() const {
+    return visibility == Visibility::full ? target.color.height : std::int32_t(band_lines);
   }
+  // Rows of a band buffer: a band, or the whole image where that is less.
+  std::int32_t buffer_lines() const { return std::min(lines_per_band(), target.color.height); }
+  std::int32_t band_count() const { return (target.color.height + lines_per_band() - 1) / lines_per_band(); }
+  void draw_band(RasterContext& context, const RenderTarget& rows, const Rect& viewport);
   void render_band(RasterContext& context, std::int32_t band);
   std::uint32_t draw_triangles(const DrawDesc& d) const;
   std::uint32_t order_free_prefix() const;
@@ -168,14 +174,36 @@ Status validate_band_target(const RenderTarget& target, BandFlush flush) {
 
 }  // namespace
 
+namespace {
+
+int samples_per_axis(AntiAliasing aa) {
+  switch (aa) {
+    case AntiAliasing::none: return 1;
+    case AntiAliasing::grid2x2: return 2;
+    case AntiAliasing::grid4x4: return 4;
+  }
+  return 0;
+}
+
+Rect scaled(const Rect& r, int k) { return {r.x * k, r.y * k, r.width * k, r.height * k}; }
+
+}  // namespace
+
 Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& frame) {
   State& st = *state_;
   FACET_CHECK(!st.in_frame, "begin_frame: the previous frame was not ended");
   const bool band = st.visibility != Visibility::full;
   if (Status s = band ? validate_band_target(target, st.flush) : validate_render_target(target); !s) return s;
+  const int k = samples_per_axis(frame.anti_aliasing);
+  if (k == 0) return make_error(ErrorCode::invalid_argument, "frame: unknown anti_aliasing");
   const Rect surface{target.origin_x, target.origin_y, target.color.width, target.color.height};
   const Rect viewport = target.viewport.empty() ? surface : target.viewport;
-  st.frame.viewport = {viewport.x, viewport.y, viewport.width, viewport.height};
+  if (std::max(viewport.width, viewport.height) * k > max_viewport_size)
+    return make_error(ErrorCode::out_of_range, "frame: anti-aliasing " + std::to_string(k) + "x" + std::to_string(k) +
+                                                   " makes the viewport larger than " +
+                                                   std::to_string(max_viewport_size) + " samples");
+  const Rect sampled = scaled(viewport, k);  // what vertices are snapped to
+  st.frame.viewport = {sampled.x, sampled.y, sampled.width, sampled.height};
   st.frame.guard = guard_band(st.frame.viewport);
   st.frame.camera = frame.camera;
   st.frame.lights = prepare_lights(frame.lights, frame.camera.view);
@@ -183,10 +211,14 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   st.frame.clear = frame.clear;
   st.stats = {};
   st.in_frame = true;
-  if (!band) {
+  st.samples = k;
+  st.recorded = band || k > 1;
+  if (!st.recorded) {
     st.contexts[0]->begin(target, viewport);
     return {};
   }
+  // A band, or an image of samples, has no earlier picture to draw over.
+  st.frame.clear.color = st.frame.clear.depth = true;
   st.target = target;
   st.viewport = viewport;
   st.scissored = target.scissor.empty() ? surface : intersect(surface, target.scissor);
@@ -210,7 +242,7 @@ void SoftBackend::draw(const DrawDesc& draw) {
               "draw: index range is not whole primitives");
   FACET_CHECK(!material->base_color_texture || st.res.textures.get(material->base_color_texture.id),
               "draw: the material's texture was destroyed");
-  if (st.visibility == Visibility::full) {
+  if (!st.recorded) {
     st.contexts[0]->draw(draw);
     return;
   }
@@ -223,24 +255,11 @@ void SoftBackend::draw(const DrawDesc& draw) {
   if (mesh->topology == PrimitiveTopology::triangles) st.stats.triangles_submitted += count / 3;
 }
 
-// Band b: its rows of the logical image, cleared, every recorded draw in
-// order, and the flush of its pixels inside the scissor (the only ones a frame
-// writes; a band without any is skipped). Geometry, dither and the draws'
-// results are keyed to logical pixels (the band's origin), so a band holds
-// exactly those pixels of the image a full-mode frame would give.
-void SoftBackend::State::render_band(RasterContext& context, std::int32_t band) {
-  const std::int32_t first = std::int32_t(band_lines) * band;
-  const std::int32_t lines = std::min(std::int32_t(band_lines), target.color.height - first);
-  const Rect rows_rect{target.origin_x, target.origin_y + first, target.color.width, lines};
-  const Rect flushed = intersect(rows_rect, scissored);
-  if (flushed.empty()) return;
-  RenderTarget rows = target;
-  rows.color.pixels = context.band_buffer(target.color.width, buffer_lines(), target.color.format);
-  rows.color.stride_bytes = 0;
-  rows.color.height = lines;
-  rows.origin_y = rows_rect.y;
-  context.begin(rows, viewport, resolved_draws > 0);
-  // Scanline mode: which triangle is nearest, then its colour (book 4.2.4).
+// The recorded draws into one band's target: scanline mode's resolve and
+// shading of the draws it resolves by polygon id (book 4.2.4: which triangle
+// is nearest, then its colour), then every other draw in order.
+void SoftBackend::State::draw_band(RasterContext& context, const RenderTarget& rows, const Rect& band_viewport) {
+  context.begin(rows, band_viewport, resolved_draws > 0, samples);
   for (const VisibilityPass pass : {VisibilityPass::resolve, VisibilityPass::shade}) {
     std::uint32_t id = 1;
     for (std::uint32_t i = 0; i < resolved_draws; ++i) {
@@ -249,18 +268,73 @@ void SoftBackend::State::render_band(RasterContext& context, std::int32_t band) 
     }
   }
   for (std::size_t i = resolved_draws; i < draws.size(); ++i) context.draw(draws[i]);
-  const int bpp = bytes_per_pixel(target.color.format);
-  Band out;
-  out.stride_bytes = target.color.width * bpp;
-  out.pixels = static_cast<const std::uint8_t*>(rows.color.pixels) +
-               std::int64_t(flushed.y - rows_rect.y) * out.stride_bytes + std::int64_t(flushed.x - rows_rect.x) * bpp;
-  out.x = flushed.x;
-  out.y = flushed.y;
-  out.width = flushed.width;
-  out.lines = flushed.height;
-  out.format = target.color.format;
+}
+
+// Band b: its rows of the logical image, cleared, the recorded draws, and its
+// pixels inside the scissor (the only ones a frame writes; a band without any
+// is skipped) flushed, or, for an anti-aliased full-mode frame, resolved into
+// the target. Geometry, dither and the draws' results are keyed to logical
+// pixels (the band's origin), so a band holds exactly those pixels of the image
+// a full-mode frame would give. Anti-aliased, the band is drawn at k x k
+// samples a pixel, in logical samples (the logical pixel's k times), then
+// resolved (sample_resolve.h).
+void SoftBackend::State::render_band(RasterContext& context, std::int32_t band) {
+  const std::int32_t first = lines_per_band() * band;
+  const std::int32_t lines = std::min(lines_per_band(), target.color.height - first);
+  const Rect rows_rect{target.origin_x, target.origin_y + first, target.color.width, lines};
+  const Rect flushed = intersect(rows_rect, scissored);
+  if (flushed.empty()) return;
+  const PixelFormat format = target.color.format;
+  const int bpp = bytes_per_pixel(format);
+  const bool to_band = visibility != Visibility::full;
+  std::uint8_t* const out_rows = to_band ? context.band_buffer(target.color.width, buffer_lines(), format) : nullptr;
+  const std::int32_t out_stride = target.color.width * bpp;
+  RenderTarget rows = target;
+  rows.color.stride_bytes = 0;
+  rows.origin_y = rows_rect.y;
+  if (samples == 1) {
+    rows.color.pixels = out_rows;
+    rows.color.height = lines;
+    draw_band(context, rows, viewport);
+  } else {
+    const int k = samples;
+    const PixelFormat format_of_samples = sample_format(format);
+    rows.color = {context.sample_buffer(k * target.color.width, k * buffer_lines(), format_of_samples), 0,
+                  k * target.color.width, k * lines, format_of_samples};
+    rows.origin_x = k * target.origin_x;
+    rows.origin_y = k * rows_rect.y;
+    rows.scissor = target.scissor.empty() ? Rect{} : scaled(target.scissor, k);
+    rows.dither = false;  // the resolve dithers, at logical pixels
+    draw_band(context, rows, scaled(viewport, k));
+    const std::int32_t sample_stride = rows.color.width * bytes_per_pixel(format_of_samples);
+    const std::uint8_t* from = static_cast<const std::uint8_t*>(rows.color.pixels) +
+                               std::int64_t(k) * (flushed.y - rows_rect.y) * sample_stride +
+                               std::int64_t(k) * (flushed.x - rows_rect.x) * bytes_per_pixel(format_of_samples);
+    std::uint8_t* to = nullptr;
+    std::int32_t to_stride = out_stride;
+    if (to_band) {
+      to = out_rows + std::int64_t(flushed.y - rows_rect.y) * out_stride + std::int64_t(flushed.x - rows_rect.x) * bpp;
+    } else {
+      to_stride = target.color.stride_bytes ? target.color.stride_bytes : out_stride;
+      to = static_cast<std::uint8_t*>(target.color.pixels) + std::int64_t(flushed.y - target.origin_y) * to_stride +
+           std::int64_t(flushed.x - target.origin_x) * bpp;
+    }
+    resolve_samples(from, sample_stride, format_of_samples, k, to, to_stride, format, flushed,
+                    target.dither && bpp == 2);
+  }
   std::lock_guard<std::mutex> lock(flush_mutex);
-  flush(out, flush_user);
+  if (to_band) {
+    Band out;
+    out.stride_bytes = out_stride;
+    out.pixels = out_rows + std::int64_t(flushed.y - rows_rect.y) * out_stride +
+                 std::int64_t(flushed.x - rows_rect.x) * bpp;
+    out.x = flushed.x;
+    out.y = flushed.y;
+    out.width = flushed.width;
+    out.lines = flushed.height;
+    out.format = format;
+    flush(out, flush_user);
+  }
   const BackendStats& s = context.stats();
   stats.triangles_rasterized += s.triangles_rasterized;
   stats.triangles_hidden += s.triangles_hidden;
@@ -312,7 +386,7 @@ Status SoftBackend::end_frame() {
   State& st = *state_;
   FACET_CHECK(st.in_frame, "end_frame: no frame begun");
   st.in_frame = false;
-  if (st.visibility == Visibility::full) {
+  if (!st.recorded) {
     st.stats = st.contexts[0]->stats();
     return {};
   }
@@ -321,9 +395,15 @@ Status SoftBackend::end_frame() {
                                                     std::to_string(st.max_draws) +
                                                     " draws (SoftBackendDesc::max_draws); nothing was drawn");
   const bool scanline = st.visibility == Visibility::scanline;
-  for (const std::unique_ptr<RasterContext>& context : st.contexts)
-    context->reserve_band(st.target.color.width, st.buffer_lines(), st.target.color.format, st.target.depth.format,
-                          scanline);
+  RasterContext::BandSize size;
+  size.width = st.target.color.width;
+  size.lines = st.buffer_lines();
+  size.format = st.target.color.format;
+  size.depth = st.target.depth.format;
+  size.samples = st.samples;
+  size.band_output = st.visibility != Visibility::full;
+  size.polygon_ids = scanline;
+  for (const std::unique_ptr<RasterContext>& context : st.contexts) context->reserve_band(size);
   st.resolved_draws = scanline ? st.order_free_prefix() : 0;
   st.next_band = 0;
   st.workers.run(&State::render_bands, &st);
@@ -332,7 +412,7 @@ Status SoftBackend::end_frame() {
 
 BackendStats SoftBackend::stats() const {
   const State& st = *state_;
-  return st.visibility == Visibility::full && st.in_frame ? st.contexts[0]->stats() : st.stats;
+  return !st.recorded && st.in_frame ? st.contexts[0]->stats() : st.stats;
 }
 
 SoftMemory SoftBackend::memory() const {
@@ -341,6 +421,7 @@ SoftMemory SoftBackend::memory() const {
   for (const std::unique_ptr<RasterContext>& context : st.contexts) {
     const ContextMemory c = context->memory();
     m.color += c.band;
+    m.samples += c.samples;
     m.depth += c.depth;
     m.vertices += c.vertices;
     m.triangles += c.triangles;

@@ -24,6 +24,14 @@
 //   triangle is nearest at each pixel, depth and id only, then shades exactly
 //   those pixels, each once. The draws after them (blended, alpha-tested, ...)
 //   are then drawn over as in the other modes.
+// Anti-aliasing (FrameDesc::anti_aliasing, book 4.3) renders k x k samples a
+// pixel, band by band in the band modes and as one band of the whole image in
+// full mode, whose draws are then recorded too; the samples' buffer holds a
+// band (or the image) k x k times over, in 8 bits a channel, and the resolve
+// writes the band or the target. Lines and points are k samples (a pixel)
+// wide; stats count samples written. Band modes and anti-aliased frames draw
+// nothing over an earlier picture: they always start from the clear colour
+// and depth (ClearDesc's color and depth false are taken as true).
 // memory() reports the bytes each mode holds (docs/ARCHITECTURE.md, "Memory").
 //
 // Stats: `draws` counts every draw; `triangles_submitted` and
@@ -87,9 +95,12 @@ struct SoftMemory {
   std::size_t triangles = 0;  // per-triangle scratch (faces drawn last), the largest mesh
   std::size_t tiles = 0;      // coarse depth tiles
   std::size_t ids = 0;        // scanline: the bands' polygon ids
+  std::size_t samples = 0;    // anti-aliasing: the samples of a band (full mode: of the image)
   std::size_t draws = 0;      // band, scanline: the recorded draw list
   std::size_t pipeline = 0;   // the frame's settings and each thread's state (set-up triangle, lighting)
-  std::size_t total() const { return color + depth + vertices + triangles + tiles + ids + draws + pipeline; }
+  std::size_t total() const {
+    return color + depth + vertices + triangles + tiles + ids + samples + draws + pipeline;
+  }
 };
 
 class SoftBackend final : public Backend {

@@ -170,11 +170,22 @@ enum class ShadingOverride : std::uint8_t {
   phong,     // every lit non-flat material per pixel
 };
 
+// Anti-aliasing of a frame (book 4.3): ordered-grid supersampling, k x k samples
+// a pixel on a regular grid, each pixel the rounded mean of its samples. The
+// software backend renders the samples band by band (backends/soft/sample_resolve.h);
+// lines and points are k samples wide, one pixel.
+enum class AntiAliasing : std::uint8_t {
+  none = 0,
+  grid2x2,  // 4 samples a pixel
+  grid4x4,  // 16 samples a pixel
+};
+
 struct FrameDesc {
   ClearDesc clear;
   CameraDesc camera;
   LightSet lights;
   ShadingOverride shading_override = ShadingOverride::none;
+  AntiAliasing anti_aliasing = AntiAliasing::none;
 };
 
 struct DrawDesc {

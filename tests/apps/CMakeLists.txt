@@ -19,7 +19,8 @@ if(IS_DIRECTORY "${FACET_GLTF_CORPUS}/sample-assets")
     LABELS apps gltf)
   target_compile_definitions(facet_gltf_render_test PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}")
   if(TARGET facet_golden_harness)
-    facet_add_test(facet_gltf_golden_test SOURCES gltf_golden_test.cpp LIBS facet_demo facet::gltf facet_golden_harness
+    facet_add_test(facet_gltf_golden_test SOURCES gltf_golden_test.cpp output_modes.cpp
+      LIBS facet_demo facet::gltf facet_golden_harness
       LABELS apps gltf golden bitexact)
     target_compile_definitions(facet_gltf_golden_test PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}")
   endif()
@@ -30,13 +31,13 @@ else()
 endif()
 
 # facet_tool_test(<name> TOOL <target> STATUS <exit status> [ARGS <args...>]
-#                 [STDOUT <regex>] [STDERR <regex>] [FILE <png it must write>])
+#                 [STDOUT <regex>] [STDERR <regex>] [FILE <png it must write> [SIZE <its WxH>]])
 # Runs the tool through run_tool.cmake, which checks its exit status and output.
 function(facet_tool_test name)
-  cmake_parse_arguments(ARG "" "TOOL;STATUS;STDOUT;STDERR;FILE" "ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TOOL;STATUS;STDOUT;STDERR;FILE;SIZE" "ARGS" ${ARGN})
   list(JOIN ARG_ARGS "|" joined_args)
   set(checks -DEXPECT_STATUS=${ARG_STATUS})
-  foreach(check STDOUT STDERR FILE)
+  foreach(check STDOUT STDERR FILE SIZE)
     if(DEFINED ARG_${check})
       list(APPEND checks "-DEXPECT_${check}=${ARG_${check}}")
     endif()
@@ -82,6 +83,31 @@ if(TARGET facet-render)
     ARGS --scene cube --shading phong --out ${out}/x.png STDERR "--shading needs a glTF file")
   facet_tool_test(facet_render.missing_file TOOL facet-render STATUS 3
     ARGS ${out}/no-such-model.gltf --out ${out}/x.png STDERR "no-such-model.gltf")
+  # The output options: band mode on threads, with its stats line; each bad value
+  # refused with a reason; a turned PNG is the image's size turned.
+  facet_tool_test(facet_render.band_threads_stats TOOL facet-render STATUS 0
+    ARGS --scene cube --size 64x48 --visibility band:16 --threads 2 --stats --out ${out}/cube_band.png
+    STDOUT "facet-render stats visibility=band:16 threads=2 .*memory_bytes=[0-9]+" FILE ${out}/cube_band.png)
+  facet_tool_test(facet_render.zero_band_lines TOOL facet-render STATUS 2
+    ARGS --scene cube --visibility band:0 --out ${out}/x.png STDERR "--visibility 'band:0' is not full")
+  facet_tool_test(facet_render.unknown_visibility TOOL facet-render STATUS 2
+    ARGS --scene cube --visibility scan --out ${out}/x.png STDERR "--visibility 'scan' is not full")
+  facet_tool_test(facet_render.zero_threads TOOL facet-render STATUS 2
+    ARGS --scene cube --visibility band:16 --threads 0 --out ${out}/x.png STDERR "--threads must be 1[.][.]16")
+  facet_tool_test(facet_render.too_many_threads TOOL facet-render STATUS 2
+    ARGS --scene cube --visibility band:16 --threads 17 --out ${out}/x.png STDERR "--threads must be 1[.][.]16")
+  facet_tool_test(facet_render.threads_without_bands TOOL facet-render STATUS 2
+    ARGS --scene cube --threads 2 --out ${out}/x.png STDERR "--threads .*needs --visibility band:N")
+  facet_tool_test(facet_render.bad_rotation TOOL facet-render STATUS 2
+    ARGS --scene cube --rotate 45 --out ${out}/x.png STDERR "--rotate '45' is not 0, 90, 180 or 270")
+  facet_tool_test(facet_render.unrotated_size TOOL facet-render STATUS 0
+    ARGS --scene fixture_f --size 61x37 --out ${out}/fixture_f_0.png FILE ${out}/fixture_f_0.png SIZE 61x37)
+  facet_tool_test(facet_render.rotate_90 TOOL facet-render STATUS 0
+    ARGS --scene fixture_f --size 61x37 --rotate 90 --out ${out}/fixture_f_90.png FILE ${out}/fixture_f_90.png
+    SIZE 37x61)
+  facet_tool_test(facet_render.band_rotate_270 TOOL facet-render STATUS 0
+    ARGS --scene fixture_f --size 61x37 --visibility band:8 --threads 2 --rotate 270 --out ${out}/fixture_f_270.png
+    FILE ${out}/fixture_f_270.png SIZE 37x61)
   if(corpus_found)
     set(models ${FACET_GLTF_CORPUS}/sample-assets)
     set(box ${models}/Box/glTF/Box.gltf)
@@ -145,6 +171,7 @@ if(TARGET embed-rgb565)
 endif()
 
 if(TARGET facet_golden_harness)
-  facet_add_test(facet_golden_scenes_test SOURCES golden_scenes_test.cpp LIBS facet_demo facet_golden_harness
+  facet_add_test(facet_golden_scenes_test SOURCES golden_scenes_test.cpp output_modes.cpp
+    LIBS facet_demo facet_golden_harness
     LABELS apps golden bitexact)
 endif()

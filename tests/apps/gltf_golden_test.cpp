@@ -2,17 +2,21 @@
 // the benchmark scene beside it), drawn the way the tools draw them
 // (apps/common/gltf_view.h) on the software backend: each one was looked at next
 // to the model's own screenshot before it was committed. One reference set per
-// build of facet::real; the fixed-point set must hold on every CPU.
+// build of facet::real; the fixed-point set must hold on every CPU. Each model
+// is drawn in every output mode of tests/apps/output_modes.h (band mode, rotated
+// outputs) and compared with the same reference.
 #include <gtest/gtest.h>
 
 #include <optional>
+#include <ostream>
 #include <string>
+#include <tuple>
 
 #include "apps/common/gltf_view.h"
-#include "backends/soft/soft_backend.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/math/real.h"
 #include "runtime/render/image.h"
+#include "tests/apps/output_modes.h"
 #include "tests/golden/golden.h"
 
 namespace facet::apps {
@@ -25,6 +29,8 @@ struct ModelCase {
   std::optional<std::uint32_t> scene;
   std::int32_t width = 201, height = 151;  // odd: no row a multiple of 4 or 8 bytes
 };
+
+void PrintTo(const ModelCase& c, std::ostream* out) { *out << c.name; }
 
 const ModelCase model_cases[] = {
     {"box", "sample-assets/Box/glTF/Box.gltf", {}, {}},
@@ -54,26 +60,28 @@ const ModelCase model_cases[] = {
 
 class GltfGolden : public ::testing::TestWithParam<ModelCase> {};
 
-TEST_P(GltfGolden, MatchesReference) {
+// The model is loaded once and drawn in every output mode, each compared with
+// the one reference.
+TEST_P(GltfGolden, MatchesReferenceInEveryOutputMode) {
   const ModelCase& c = GetParam();
   Result<LoadedScene> loaded = load_gltf(std::string(FACET_GLTF_CORPUS) + "/" + c.path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  soft::SoftBackend backend;
-  GltfView view(backend);
-  GltfViewOptions options;
-  options.camera = c.camera;
-  options.scene = c.scene;
-  options.background = {0x40, 0x40, 0x40, 0xFF};
-  const Status prepared = view.prepare(loaded->scene, options, float(c.width) / float(c.height));
-  ASSERT_TRUE(prepared.ok()) << prepared.message();
-  Result<Image> image = Image::create(c.width, c.height, PixelFormat::xrgb8888);
-  ASSERT_TRUE(image.ok());
-  RenderTarget target;
-  target.color = image->surface();
-  const Status rendered = view.render(target);
-  ASSERT_TRUE(rendered.ok()) << rendered.message();
-  EXPECT_GT(backend.stats().pixels_written, 0u);
-  EXPECT_TRUE(matches_golden(image->surface(), std::string("gltf/") + (real_is_fixed ? "fixed/" : "float/") + c.name));
+  for (const test::OutputMode& mode : test::output_modes) {
+    SCOPED_TRACE(std::string("output mode ") + mode.name);
+    test::ModeRender render(mode, c.width, c.height, PixelFormat::xrgb8888);
+    GltfView view(render.backend());
+    GltfViewOptions options;
+    options.camera = c.camera;
+    options.scene = c.scene;
+    options.background = {0x40, 0x40, 0x40, 0xFF};
+    const Status prepared = view.prepare(loaded->scene, options, float(c.width) / float(c.height));
+    ASSERT_TRUE(prepared.ok()) << prepared.message();
+    const Status rendered = view.render(render.target());
+    ASSERT_TRUE(rendered.ok()) << rendered.message();
+    EXPECT_GT(render.backend().stats().pixels_written, 0u);
+    EXPECT_TRUE(matches_golden(render.logical_image().surface(),
+                               std::string("gltf/") + (real_is_fixed ? "fixed/" : "float/") + c.name));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, GltfGolden, ::testing::ValuesIn(model_cases),

@@ -2,15 +2,26 @@
 // length is a multiple of 4 or 8), in XRGB8888 and in RGB565 with and without
 // dither. The undithered RGB565 render is checked against the XRGB8888
 // reference: encoding a colour to 565 truncates it, so the two must agree once
-// the reference is re-encoded, as the harness does.
+// the reference is re-encoded, as the harness does. XRGB8888 and both dithered
+// RGB565 variants also run in every other output mode of
+// tests/apps/output_modes.h (band mode, rotated outputs) against the same
+// reference: band mode must give full mode's bytes, and dither stays keyed to
+// logical pixels whatever the rotation. The other variants run in full mode
+// only, to keep the suite quick under qemu; tests/soft/visibility_test.cpp
+// holds band mode to full mode in every format.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
+#include <ostream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "apps/common/demo_scene.h"
-#include "backends/soft/soft_backend.h"
 #include "runtime/math/real.h"
 #include "runtime/render/image.h"
+#include "tests/apps/output_modes.h"
 #include "tests/golden/golden.h"
 
 namespace facet::apps {
@@ -27,7 +38,11 @@ struct Variant {
   PixelFormat format;
   bool dither;
   const char* reference_suffix;  // which reference it compares with
+  bool every_output_mode;        // also rendered in output modes other than full
 };
+
+void PrintTo(const SceneCase& c, std::ostream* out) { *out << c.scene << " " << c.width << "x" << c.height; }
+void PrintTo(const Variant& v, std::ostream* out) { *out << v.name; }
 
 constexpr SceneCase scene_cases[] = {
     {"fixture_f", 61, 37, 0},
@@ -39,15 +54,22 @@ constexpr SceneCase scene_cases[] = {
 
 // Every target format, each compared in its own bytes with the one reference.
 constexpr Variant variants[] = {
-    {"xrgb8888", PixelFormat::xrgb8888, false, ""},
-    {"argb8888", PixelFormat::argb8888, false, ""},
-    {"abgr8888", PixelFormat::abgr8888, false, ""},
-    {"rgb565", PixelFormat::rgb565, false, ""},
-    {"bgr565", PixelFormat::bgr565, false, ""},
-    {"rgb565_be", PixelFormat::rgb565_be, false, ""},
-    {"rgb565_dither", PixelFormat::rgb565, true, "_rgb565_dither"},
-    {"rgb565_be_dither", PixelFormat::rgb565_be, true, "_rgb565_dither"},
+    {"xrgb8888", PixelFormat::xrgb8888, false, "", true},
+    {"argb8888", PixelFormat::argb8888, false, "", false},
+    {"abgr8888", PixelFormat::abgr8888, false, "", false},
+    {"rgb565", PixelFormat::rgb565, false, "", false},
+    {"bgr565", PixelFormat::bgr565, false, "", false},
+    {"rgb565_be", PixelFormat::rgb565_be, false, "", false},
+    {"rgb565_dither", PixelFormat::rgb565, true, "_rgb565_dither", true},
+    {"rgb565_be_dither", PixelFormat::rgb565_be, true, "_rgb565_dither", true},
 };
+
+std::vector<Variant> variants_in_every_mode() {
+  std::vector<Variant> chosen;
+  std::copy_if(std::begin(variants), std::end(variants), std::back_inserter(chosen),
+               [](const Variant& v) { return v.every_output_mode; });
+  return chosen;
+}
 
 // One reference set per build of facet::real: the fixed-point build's images are
 // the ones that must be identical on every CPU; the float build has its own.
@@ -56,31 +78,36 @@ std::string reference_name(const SceneCase& c, const Variant& v) {
          v.reference_suffix;
 }
 
-class GoldenScenes : public ::testing::TestWithParam<std::tuple<SceneCase, Variant>> {};
+class GoldenScenes : public ::testing::TestWithParam<std::tuple<SceneCase, Variant, test::OutputMode>> {};
 
 TEST_P(GoldenScenes, MatchesReference) {
-  const auto& [scene_case, variant] = GetParam();
+  const auto& [scene_case, variant, mode] = GetParam();
   const DemoScene* scene = find_demo_scene(scene_case.scene);
   ASSERT_NE(scene, nullptr);
-  soft::SoftBackend backend;
-  Result<std::unique_ptr<DemoInstance>> instance = scene->load(backend);
+  test::ModeRender render(mode, scene_case.width, scene_case.height, variant.format);
+  Result<std::unique_ptr<DemoInstance>> instance = scene->load(render.backend());
   ASSERT_TRUE(instance.ok()) << instance.error().message;
-  Result<Image> image = Image::create(scene_case.width, scene_case.height, variant.format);
-  ASSERT_TRUE(image.ok());
-  RenderTarget target;
-  target.color = image->surface();
+  RenderTarget target = render.target();
   target.dither = variant.dither;
   const Status rendered = (*instance)->render(target, scene_case.frame);
   ASSERT_TRUE(rendered.ok()) << rendered.message();
-  EXPECT_TRUE(matches_golden(image->surface(), reference_name(scene_case, variant)));
+  EXPECT_TRUE(matches_golden(render.logical_image().surface(), reference_name(scene_case, variant)));
 }
 
 std::string case_name(const ::testing::TestParamInfo<GoldenScenes::ParamType>& info) {
-  return std::string(std::get<0>(info.param).scene) + "_" + std::get<1>(info.param).name;
+  const auto& [scene_case, variant, mode] = info.param;
+  return std::string(scene_case.scene) + "_" + variant.name + test::output_mode_suffix(mode);
 }
 
 INSTANTIATE_TEST_SUITE_P(Soft, GoldenScenes,
-                         ::testing::Combine(::testing::ValuesIn(scene_cases), ::testing::ValuesIn(variants)),
+                         ::testing::Combine(::testing::ValuesIn(scene_cases), ::testing::ValuesIn(variants),
+                                            ::testing::Values(test::full_mode())),
+                         case_name);
+
+INSTANTIATE_TEST_SUITE_P(SoftOutputModes, GoldenScenes,
+                         ::testing::Combine(::testing::ValuesIn(scene_cases),
+                                            ::testing::ValuesIn(variants_in_every_mode()),
+                                            ::testing::ValuesIn(test::modes_besides_full())),
                          case_name);
 
 }  // namespace

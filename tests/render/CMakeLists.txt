@@ -1,6 +1,6 @@
-# Pixel formats and images (runtime), PNG files and the golden-image harness (facet::png).
+# Pixel formats, images and output rotation (runtime), PNG files and the golden-image harness (facet::png).
 facet_add_test(render_image_tests
-  SOURCES pixel_format_test.cpp image_test.cpp
+  SOURCES pixel_format_test.cpp image_test.cpp rotation_test.cpp
   LIBS facet::runtime
   LABELS render)
 

@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "runtime/render/pixel_format.h"
+#include "runtime/render/rotation.h"
 
 namespace facet {
 
@@ -15,5 +16,7 @@ inline void PrintTo(PixelFormat format, std::ostream* out) {
   const char* name = pixel_format_name(format);
   *out << (name ? name : "unknown pixel format");
 }
+
+inline void PrintTo(Rotation rotation, std::ostream* out) { *out << "cw" << rotation_degrees(rotation); }
 
 }  // namespace facet

@@ -1,6 +1,7 @@
 facet_add_test(soft_raster_tests
   SOURCES
     raster_test_util.cpp
+    anti_aliasing_test.cpp
     blend_test.cpp
     clear_test.cpp
     color_pipeline_test.cpp

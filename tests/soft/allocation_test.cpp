@@ -104,5 +104,39 @@ TEST(Allocation, BandFramesOnThreadsAfterTheFirstAllocateNothing) {
   EXPECT_EQ(banded.stats().pixels_written, full.stats().pixels_written);
 }
 
+// Anti-aliased frames are recorded and drawn as bands of samples: in full
+// mode as one band, in scanline mode as bands of one row with polygon ids.
+TEST(Allocation, AntiAliasedFramesAfterTheFirstAllocateNothing) {
+  std::vector<std::uint16_t> pixels(width * height);
+  soft::SoftBackend full;
+  soft::SoftBackendDesc desc;
+  desc.visibility = soft::Visibility::scanline;
+  desc.band_lines = 1;
+  desc.threads = 2;
+  desc.flush = [](const soft::Band&, void*) {};
+  soft::SoftBackend scanline(desc);
+  test::EveryPathScene full_scene(full), scanline_scene(scanline);
+  RenderTarget target = target_over(pixels);
+  RenderTarget band_target = target;
+  band_target.color.pixels = nullptr;
+  FrameDesc frame = full_scene.frame();
+  frame.anti_aliasing = AntiAliasing::grid2x2;
+  auto render = [&](int f) {
+    ASSERT_TRUE(full.begin_frame(target, frame).ok());
+    full_scene.draw(f, f % 2 == 1);
+    ASSERT_TRUE(full.end_frame().ok());
+    ASSERT_TRUE(scanline.begin_frame(band_target, frame).ok());
+    scanline_scene.draw(f, f % 2 == 1);
+    ASSERT_TRUE(scanline.end_frame().ok());
+  };
+  render(0);
+  ASSERT_TRUE(test::allocations_are_counted());
+  const long before = test::allocation_count();
+  for (int f = 1; f < 10; ++f) render(f);
+  EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 2..10";
+  EXPECT_GT(full.stats().pixels_written, 4000u) << "samples were drawn";
+  EXPECT_GT(scanline.stats().pixels_written, 4000u);
+}
+
 }  // namespace
 }  // namespace facet

@@ -38,11 +38,13 @@ class EveryPathScene {
     backend_.draw(d);
     after(Part::ground);
     if (opaque_first) draw_opaque_quad_and_ball(d);
-    d.mesh = lines;
-    backend_.draw(d);
-    d.mesh = points;
-    d.material = dot_material;
-    backend_.draw(d);
+    if (lines_and_points_) {
+      d.mesh = lines;
+      backend_.draw(d);
+      d.mesh = points;
+      d.material = dot_material;
+      backend_.draw(d);
+    }
     after(Part::lines_and_points);
     d.mesh = quad;
     if (!opaque_first) {
@@ -54,7 +56,7 @@ class EveryPathScene {
     backend_.draw(d);
     d.material = additive_material;
     backend_.draw(d);
-    d.mesh = lines;
+    d.mesh = lines_and_points_ ? lines : quad;  // alpha-tested
     d.material = masked_material;
     backend_.draw(d);
     after(Part::blended);
@@ -64,6 +66,9 @@ class EveryPathScene {
     backend_.draw(d);
     after(Part::ball);
   }
+  // Without lines and points (the alpha-tested lines become the quad, alpha-tested).
+  void leave_out_lines_and_points() { lines_and_points_ = false; }
+
   void draw(int f, bool opaque_first = false) {
     draw(f, [](Part) {}, opaque_first);
   }
@@ -80,6 +85,7 @@ class EveryPathScene {
 
   Backend& backend_;
   FrameDesc frame_;
+  bool lines_and_points_ = true;
   MeshHandle plane, lines, points, quad, ball;
   MaterialHandle gouraud, flat, dot_material, quad_material, alpha_material, additive_material, masked_material,
       ball_material;
