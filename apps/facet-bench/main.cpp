@@ -3,6 +3,7 @@
 // (SOFT-PEERS.md §1 times the SPHERE10K scene: 10 warm-up + 100 timed frames).
 //
 //   facet-bench [SCENE] [--backend soft] [--size WxH] [--frames N] [--format F] [--warmup K]
+//               [--visibility full|band:N|scanline[:N]] [--threads N] [--aa none|2x2|4x4]
 //
 // SCENE is a glTF file when it ends in .gltf or .glb or names an existing file, and
 // a built-in scene otherwise. A file is drawn as facet-render draws it with no
@@ -10,15 +11,18 @@
 // node or the framing camera, its lights or the headlight), and scene=<path>.
 //
 //   facet-bench scene=sphere10k backend=soft size=800x480 format=XRGB8888 frames=100
-//     warmup=10 load_ms=.. first_frame_ms=.. median_ms=.. min_ms=.. fps=..
-//     triangles=.. pixels=..
+//     warmup=10 visibility=full threads=1 aa=none load_ms=.. first_frame_ms=.. median_ms=..
+//     min_ms=.. fps=.. triangles=.. pixels=.. memory_bytes=..
 //
 // load_ms: creating the backend and the scene's resources (for a file, loading it
 // too; its warnings go to stderr). first_frame_ms: the first frame rendered (the
 // first warm-up frame; the first timed one if there is no warm-up), which includes
 // sizing the backend's buffers. median_ms, min_ms and
 // fps (1000 / median) cover the timed frames only. triangles (rasterized, after
-// culling and clipping) and pixels (written) are the last frame's backend stats.
+// culling and clipping) and pixels (written) are the last frame's backend stats;
+// memory_bytes what the software backend holds for rendering (SoftMemory).
+// --visibility, --threads and --aa are facet-render's: the band modes render
+// into band buffers copied to the image as each band is done.
 // Exit statuses as for every facet-* tool (apps/common/exit_status.h).
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -49,6 +53,9 @@ struct Options {
   std::string format = "XRGB8888";
   std::uint32_t frames = 100;
   std::uint32_t warmup = 10;
+  std::string visibility = "full";
+  std::uint32_t threads = 1;
+  std::string aa = "none";
 };
 
 int fail(ExitStatus status, const std::string& message) {
@@ -78,11 +85,14 @@ Status run_frames(RenderFrame&& render_frame, Backend& backend, const Options& o
   return {};
 }
 
-void print_line(const Options& o, PixelFormat format, Size size, const Timings& t) {
-  std::printf("facet-bench scene=%s backend=%s size=%dx%d format=%s frames=%u warmup=%u %s triangles=%llu pixels=%llu\n",
-              o.scene.c_str(), o.backend.c_str(), size.width, size.height, pixel_format_name(format), o.frames,
-              o.warmup, timing_fields(t).c_str(), static_cast<unsigned long long>(t.last_stats.triangles_rasterized),
-              static_cast<unsigned long long>(t.last_stats.pixels_written));
+void print_line(const Options& o, PixelFormat format, Size size, const Timings& t, std::size_t memory) {
+  std::printf(
+      "facet-bench scene=%s backend=%s size=%dx%d format=%s frames=%u warmup=%u visibility=%s threads=%u aa=%s %s "
+      "triangles=%llu pixels=%llu memory_bytes=%zu\n",
+      o.scene.c_str(), o.backend.c_str(), size.width, size.height, pixel_format_name(format), o.frames, o.warmup,
+      o.visibility.c_str(), o.threads, o.aa.c_str(), timing_fields(t).c_str(),
+      static_cast<unsigned long long>(t.last_stats.triangles_rasterized),
+      static_cast<unsigned long long>(t.last_stats.pixels_written), memory);
 }
 
 bool is_gltf_path(const std::string& scene) {
@@ -96,6 +106,8 @@ struct Request {
   const DemoScene* demo = nullptr;  // nullptr: the glTF file o.scene
   Size size;
   PixelFormat format = PixelFormat::xrgb8888;
+  VisibilityOption visibility;
+  AntiAliasing anti_aliasing = AntiAliasing::none;
 };
 
 // The checks CLI11 does not do; an empty optional has already reported why.
@@ -116,6 +128,15 @@ std::optional<Request> check(const Options& o, int& status) {
   if (!format) return refuse("unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
   request.format = *format;
   if (o.frames == 0) return refuse("--frames must be at least 1");
+  const std::optional<VisibilityOption> visibility = parse_visibility(o.visibility);
+  if (!visibility) return refuse("--visibility '" + o.visibility + "' is not full, band:N or scanline[:N]");
+  request.visibility = *visibility;
+  if (o.threads < 1 || o.threads > 16) return refuse("--threads must be 1..16");
+  if (o.threads > 1 && visibility->mode == soft::Visibility::full)
+    return refuse("--threads renders bands at once: it needs --visibility band:N or scanline");
+  const std::optional<AntiAliasing> aa = parse_anti_aliasing(o.aa);
+  if (!aa) return refuse("--aa '" + o.aa + "' is not none, 2x2 or 4x4");
+  request.anti_aliasing = *aa;
   return request;
 }
 
@@ -127,6 +148,7 @@ Status time_scene(const Options& o, const Request& request, Backend& backend, co
     if (!instance) return make_error(instance.code(), "scene '" + o.scene + "': " + instance.error().message);
     timings.load_ms = ms_between(load_start, Clock::now());
     DemoInstance& scene = **instance;
+    scene.anti_aliasing = request.anti_aliasing;
     return run_frames([&](std::uint32_t frame) { return scene.render(target, frame); }, backend, o, timings);
   }
   Result<LoadedScene> loaded = load_gltf(o.scene);
@@ -135,7 +157,9 @@ Status time_scene(const Options& o, const Request& request, Backend& backend, co
     std::fprintf(stderr, "facet-bench: warning: %s\n", warning.c_str());
   GltfView view(backend);
   const float aspect = static_cast<float>(request.size.width) / static_cast<float>(request.size.height);
-  if (Status s = view.prepare(loaded->scene, {}, aspect); !s)
+  GltfViewOptions options;
+  options.anti_aliasing = request.anti_aliasing;
+  if (Status s = view.prepare(loaded->scene, options, aspect); !s)
     return make_error(s.code(), o.scene + ": " + s.message());
   timings.load_ms = ms_between(load_start, Clock::now());
   // The file has no animation yet: every frame is the same.
@@ -151,10 +175,18 @@ int bench(const Options& o) {
   if (!image) return fail(ExitStatus::unrenderable_input, image.error().message);
   RenderTarget target;
   target.color = image->surface();
+  const RotatedOutput output{image->surface(), Rotation::none, request->size.width, request->size.height};
+  soft::SoftBackendDesc desc;
+  desc.visibility = request->visibility.mode;
+  desc.band_lines = request->visibility.band_lines;
+  desc.threads = o.threads;
+  desc.flush = soft::flush_to_output;
+  desc.flush_user = const_cast<RotatedOutput*>(&output);
+  if (desc.visibility != soft::Visibility::full) target.color.pixels = nullptr;
 
   Timings timings;
   const Clock::time_point load_start = Clock::now();
-  Result<std::unique_ptr<Backend>> backend = create_backend(o.backend);
+  Result<std::unique_ptr<Backend>> backend = create_backend(o.backend, desc);
   if (!backend) {
     const ExitStatus s = backend.code() == ErrorCode::invalid_argument ? ExitStatus::bad_command_line
                                                                        : ExitStatus::backend_unavailable;
@@ -162,7 +194,8 @@ int bench(const Options& o) {
   }
   if (Status s = time_scene(o, *request, **backend, target, load_start, timings); !s)
     return fail(exit_status_for(s.code()), s.message());
-  print_line(o, request->format, request->size, timings);
+  const auto* soft_backend = dynamic_cast<const soft::SoftBackend*>(backend->get());
+  print_line(o, request->format, request->size, timings, soft_backend ? soft_backend->memory().total() : 0);
   return exit_code(ExitStatus::success);
 }
 
@@ -176,6 +209,10 @@ int run(int argc, char** argv) {
   app.add_option("--frames", o.frames, "timed frames")->capture_default_str();
   app.add_option("--warmup", o.warmup, "untimed frames before them")->capture_default_str();
   app.add_option("--format", o.format, "pixel format: " + render_format_names())->capture_default_str();
+  app.add_option("--visibility", o.visibility, "soft backend: full, band:N or scanline[:N]")->capture_default_str();
+  app.add_option("--threads", o.threads, "soft backend, band and scanline modes: bands at once, 1..16")
+      ->capture_default_str();
+  app.add_option("--aa", o.aa, "anti-aliasing: none, 2x2 or 4x4")->capture_default_str();
   app.footer(
       "A SCENE ending in .gltf or .glb, or naming a file, is a glTF file, drawn with\n"
       "facet-render's default camera and lights.\n"

@@ -108,7 +108,7 @@ ClipVertex with_color(const ClipVertex& v, const rvec4& c) {
 
 // Whether a triangle with vertices at sub-pixel rows a, b, c covers no row of
 // bounds: a band of the image holds none of it.
-bool outside_rows(std::int32_t a, std::int32_t b, std::int32_t c, const Rect& bounds) {
+[[gnu::always_inline]] inline bool outside_rows(std::int32_t a, std::int32_t b, std::int32_t c, const Rect& bounds) {
   const std::int32_t top = first_pixel_at_or_after(std::min({a, b, c}));
   const std::int32_t bottom = last_pixel_at_or_before(std::max({a, b, c}));
   return bottom < bounds.y || top >= bounds.y + bounds.height;
@@ -128,6 +128,7 @@ void RasterContext::reserve_mesh(std::uint32_t vertices, std::uint32_t triangles
     clip_vertices_.resize(vertices);
     outcodes_.resize(vertices);
     screen_vertices_.resize(vertices);
+    if (bands_) needed_.resize(vertices);
   }
   if (back_sides && back_colors_.size() < vertices) {
     back_colors_.resize(vertices);
@@ -192,6 +193,7 @@ void RasterContext::begin(const RenderTarget& target, const Rect& viewport, bool
                                 c.format == PixelFormat::rgb565_be);
   rt.ids = nullptr;
   rt.ids_stride = 0;
+  positions_of_ = nullptr;
   if (polygon_ids) {  // none yet: id 0 is no triangle's
     const std::size_t needed = std::size_t(c.width) * std::size_t(c.height);
     if (ids_.size() < needed) ids_.resize(needed);
@@ -223,7 +225,7 @@ void RasterContext::begin(const RenderTarget& target, const Rect& viewport, bool
 
 ContextMemory RasterContext::memory() const {
   ContextMemory m;
-  m.vertices = clip_vertices_.capacity() * sizeof(ClipVertex) + outcodes_.capacity() +
+  m.vertices = clip_vertices_.capacity() * sizeof(ClipVertex) + outcodes_.capacity() + needed_.capacity() +
                screen_vertices_.capacity() * sizeof(ScreenVertex) + back_colors_.capacity() * sizeof(rvec4) +
                back_screen_vertices_.capacity() * sizeof(ScreenVertex);
   m.triangles = later_triangles_.capacity() * sizeof(std::uint32_t);
@@ -379,6 +381,7 @@ void RasterContext::draw_triangles(const SoftMesh& mesh, std::uint32_t first, st
   ScreenBox later_box;  // of the unclipped triangles drawn later
   for (std::uint32_t i = first; i < first + count; i += 3) {
     const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
+    if (positions_of_ && !needs_triangle(idx)) continue;
     const bool back = (sided || back_later) && shows_back(idx, sides);
     if (back && back_later) {
       later_triangles_[later++] = i;
@@ -469,6 +472,58 @@ void RasterContext::draw_points(const SoftMesh& mesh, std::uint32_t first, std::
   }
 }
 
+// Band modes: whether triangle idx may reach the band's rows: all its
+// vertices are needed by the band (prepare_band_vertices). One that does not
+// draws nothing in it, and is left out before its facing is even decided; one
+// that does but lies outside is left out by draw_triangle.
+bool RasterContext::needs_triangle(const std::uint32_t idx[3]) const {
+  return needed_[idx[0]] & needed_[idx[1]] & needed_[idx[2]];
+}
+
+bool RasterContext::covers_every_row() const {
+  const SnapViewport& vp = frame_.viewport;
+  const Rect& b = target_.bounds;
+  return b.y <= vp.y && b.y + b.height >= vp.y + vp.height;
+}
+
+// A band's vertices: every position, to find the triangles that reach the
+// band's rows, and the colours and varyings of only those triangles' vertices
+// (and of every triangle that needs clipping). A band of the image so lights
+// about its share of the vertices, not all of them.
+// positions_kept: the scratch already holds this draw's positions, outcodes
+// and needed vertices for this band (scanline mode's shading pass right after
+// its resolve pass of the same draw).
+void RasterContext::prepare_band_vertices(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
+                                          const DrawTransform& t, VertexLighting lighting, bool back_colors,
+                                          int read_varyings, bool positions_kept) {
+  if (!positions_kept) {
+    transform_positions(mesh, t, clip_vertices_.data());
+    for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+      outcodes_[v] = clip_outcode(clip_vertices_[v].position, frame_.guard);
+      needed_[v] = 0;
+      if (outcodes_[v] == 0) screen_vertices_[v].y = snap_row(clip_vertices_[v], frame_.viewport);
+    }
+    for (std::uint32_t i = first; i < first + count; i += 3) {
+      const std::uint32_t idx[3] = {mesh.index(i), mesh.index(i + 1), mesh.index(i + 2)};
+      const std::uint8_t all = outcodes_[idx[0]] & outcodes_[idx[1]] & outcodes_[idx[2]];
+      const std::uint8_t any = outcodes_[idx[0]] | outcodes_[idx[1]] | outcodes_[idx[2]];
+      if (all) continue;
+      const std::vector<ScreenVertex>& s = screen_vertices_;
+      if (!any && outside_rows(s[idx[0]].y, s[idx[1]].y, s[idx[2]].y, target_.bounds)) continue;
+      needed_[idx[0]] = needed_[idx[1]] = needed_[idx[2]] = 1;
+    }
+  }
+  shade_vertices(mesh, t, frame_.lights, lighting, needed_.data(), clip_vertices_.data(),
+                 back_colors ? back_colors_.data() : nullptr);
+  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+    if (!needed_[v] || outcodes_[v] != 0) continue;
+    screen_vertices_[v] = snap_vertex(clip_vertices_[v], frame_.viewport, read_varyings);
+    if (!back_colors) continue;
+    back_screen_vertices_[v] = screen_vertices_[v];
+    snap_colors(back_colors_[v], back_screen_vertices_[v]);
+  }
+}
+
 // The draw was checked by SoftBackend::draw. The visibility pass of scanline
 // mode computes only what decides depth: unlit vertices, no varyings, no
 // light per face or per pixel.
@@ -497,8 +552,6 @@ void RasterContext::draw(const DrawDesc& draw, VisibilityPass pass, std::uint32_
   sides.two_sided = material->two_sided_lighting && t.lit;
   sides.mirrored = draw.mirrored;
   sides.back_colors = !resolve && sides.two_sided && triangles && lighting == VertexLighting::per_vertex;
-  transform_vertices(*mesh, t, frame_.lights, resolve ? VertexLighting::per_face : lighting, clip_vertices_.data(),
-                     sides.back_colors ? back_colors_.data() : nullptr);
   // Unclipped vertices are snapped with only the varyings the draw's fragments
   // read (colour; texcoords with a texture; all lit per pixel), and their back
   // sides share the front's snap but for the colour.
@@ -506,13 +559,23 @@ void RasterContext::draw(const DrawDesc& draw, VisibilityPass pass, std::uint32_
                             : lit_per_pixel                  ? max_varyings
                             : material->base_color_texture ? varying_v + 1
                                                            : varying_a + 1;
-  for (std::uint32_t v = 0; v < mesh->vertex_count(); ++v) {
-    outcodes_[v] = clip_outcode(clip_vertices_[v].position, frame_.guard);
-    if (outcodes_[v] != 0) continue;
-    screen_vertices_[v] = snap_vertex(clip_vertices_[v], frame_.viewport, read_varyings);
-    if (!sides.back_colors) continue;
-    back_screen_vertices_[v] = screen_vertices_[v];
-    snap_colors(back_colors_[v], back_screen_vertices_[v]);
+  const VertexLighting vertex_lighting = resolve ? VertexLighting::per_face : lighting;
+  if (triangles && bands_ && !covers_every_row()) {
+    prepare_band_vertices(*mesh, draw.first_index, count, t, vertex_lighting, sides.back_colors, read_varyings,
+                          positions_of_ == &draw);
+    positions_of_ = &draw;
+  } else {
+    positions_of_ = nullptr;
+    transform_vertices(*mesh, t, frame_.lights, vertex_lighting, clip_vertices_.data(),
+                       sides.back_colors ? back_colors_.data() : nullptr);
+    for (std::uint32_t v = 0; v < mesh->vertex_count(); ++v) {
+      outcodes_[v] = clip_outcode(clip_vertices_[v].position, frame_.guard);
+      if (outcodes_[v] != 0) continue;
+      screen_vertices_[v] = snap_vertex(clip_vertices_[v], frame_.viewport, read_varyings);
+      if (!sides.back_colors) continue;
+      back_screen_vertices_[v] = screen_vertices_[v];
+      snap_colors(back_colors_[v], back_screen_vertices_[v]);
+    }
   }
 
   RasterState raster;

@@ -60,7 +60,10 @@ constexpr std::uint32_t ids_per_triangle = 8;
 
 class RasterContext {
  public:
-  RasterContext(const SoftResources& resources, const FrameSettings& frame) : res_(resources), frame_(frame) {}
+  // bands: the context draws bands of the image (band and scanline modes, or
+  // anti-aliasing), and lights only the vertices a band's triangles use.
+  RasterContext(const SoftResources& resources, const FrameSettings& frame, bool bands)
+      : res_(resources), frame_(frame), bands_(bands) {}
 
   // Scratch for drawing a mesh of this many vertices and triangles; back_sides:
   // with its vertices' back colours too (two-sided Gouraud lighting).
@@ -118,16 +121,22 @@ class RasterContext {
                                                  const DrawTransform& t, const TriangleRasterizer& rasterize,
                                                  RasterState& raster, CullMode cull, bool back);
   std::int32_t sample_offset(int i) const;
+  bool covers_every_row() const;
+  bool needs_triangle(const std::uint32_t idx[3]) const;
+  void prepare_band_vertices(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
+                             VertexLighting lighting, bool back_colors, int read_varyings, bool positions_kept);
   void draw_line(const std::uint32_t idx[2], const RasterState& raster);
   void draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster);
   void draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const RasterState& raster);
 
   const SoftResources& res_;
   const FrameSettings& frame_;
+  const bool bands_;
 
   // Scratch sized when meshes are created, never per frame.
   std::vector<ClipVertex> clip_vertices_;
   std::vector<std::uint8_t> outcodes_;
+  std::vector<std::uint8_t> needed_;  // bands: the vertices of the band's triangles
   std::vector<ScreenVertex> screen_vertices_;       // snapped once per draw, for vertices that need no clipping
   std::vector<rvec4> back_colors_;                  // Gouraud two-sided lighting: each vertex's colour on back faces
   std::vector<ScreenVertex> back_screen_vertices_;  // the same snapped once per draw, for unclipped vertices
@@ -140,6 +149,9 @@ class RasterContext {
   int samples_ = 1;                           // per axis, in the current target
   std::uint32_t id_base_ = 0;            // the current draw's first polygon id
   std::uint32_t first_index_ = 0;        // and its first index
+  // Bands: the draw whose positions, outcodes and needed vertices the scratch
+  // holds for this band (prepare_band_vertices); null when it holds all of a draw's.
+  const DrawDesc* positions_of_ = nullptr;
 
   PixelLighting pixel_lighting_;  // the current draw's, when it is lit per pixel
   RasterTarget target_;

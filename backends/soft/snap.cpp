@@ -126,13 +126,17 @@ void snap_colors(const rvec4& c, ScreenVertex& s) {
 
 #if FACET_FIXED_POINT
 // All raw Q16.16 integers: x/w is formed as one 64-bit division per coordinate.
+[[gnu::always_inline]] inline std::int32_t snapped_row(const ClipVertex& v, const SnapViewport& vp) {
+  const std::int64_t half_h = std::int64_t(vp.height) * (subpixel_one / 2);
+  return std::int32_t(vp.y * subpixel_one + half_h - div_round(v.position.y.raw() * half_h, v.position.w.raw()));
+}
+
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {
   const std::int64_t w = v.position.w.raw();
   ScreenVertex s;
   const std::int64_t half_w = std::int64_t(vp.width) * (subpixel_one / 2);
-  const std::int64_t half_h = std::int64_t(vp.height) * (subpixel_one / 2);
   s.x = std::int32_t(vp.x * subpixel_one + half_w + div_round(v.position.x.raw() * half_w, w));
-  s.y = std::int32_t(vp.y * subpixel_one + half_h - div_round(v.position.y.raw() * half_h, w));
+  s.y = snapped_row(v, vp);
   s.z = clamp_depth((std::int64_t(1) << 31) + div_round(std::int64_t(v.position.z.raw()) * (std::int64_t(1) << 31), w));
   snap_varyings_unmarked(v, 0, varyings, s);
   mark_unclamped_inline(s);
@@ -141,19 +145,25 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
 #else
 // Double precision for the divide and the depth, so that a float build's depth
 // keeps more than float's 24 bits; rounding is explicit and deterministic.
+[[gnu::always_inline]] inline std::int32_t snapped_row(const ClipVertex& v, const SnapViewport& vp) {
+  const double half_h = double(vp.height) * (subpixel_one / 2);
+  return std::int32_t(vp.y * subpixel_one + round_to_int(half_h - double(v.position.y) / double(v.position.w) * half_h));
+}
+
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {
   const double w = v.position.w;
   const double half_w = double(vp.width) * (subpixel_one / 2);
-  const double half_h = double(vp.height) * (subpixel_one / 2);
   ScreenVertex s;
   s.x = std::int32_t(vp.x * subpixel_one + round_to_int(half_w + double(v.position.x) / w * half_w));
-  s.y = std::int32_t(vp.y * subpixel_one + round_to_int(half_h - double(v.position.y) / w * half_h));
+  s.y = snapped_row(v, vp);
   s.z = clamp_depth(round_to_int((double(v.position.z) / w + 1.0) * 2147483648.0));
   snap_varyings_unmarked(v, 0, varyings, s);
   mark_unclamped_inline(s);
   return s;
 }
 #endif
+
+std::int32_t snap_row(const ClipVertex& v, const SnapViewport& vp) { return snapped_row(v, vp); }
 
 void perspective_weights(const real* w, int count, SnappedVertex* out) {
   if (count == 3) {  // a triangle, nearly every call: the same steps, without the loops

@@ -27,6 +27,10 @@ struct SnappedVertex {
 // fragments read none of the later ones (raster_types.h's order) skips them.
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& viewport, int varyings = max_varyings);
 
+// snap_vertex(v, viewport).y alone (one division, not three): which rows a
+// vertex lies on, for a band to find the triangles that reach it.
+std::int32_t snap_row(const ClipVertex& v, const SnapViewport& viewport);
+
 // Snaps varyings [first, last) of v into s.
 void snap_varyings(const ClipVertex& v, int first, int last, ScreenVertex& s);
 // Snaps colour c into s's colour varyings (varying_r .. varying_a) as snap_vertex

@@ -81,7 +81,7 @@ struct SoftBackend::State {
         flush_user(d.flush_user),
         workers(d.visibility != Visibility::full ? std::min(or_default(d.threads, 1), max_threads) : 1) {
     for (std::uint32_t i = 0; i < workers.threads(); ++i)
-      contexts.push_back(std::make_unique<RasterContext>(res, frame));
+      contexts.push_back(std::make_unique<RasterContext>(res, frame, d.visibility != Visibility::full));
     if (visibility != Visibility::full) draws.reserve(max_draws);
   }
 

@@ -268,32 +268,63 @@ rvec4 gouraud_color(const SoftMesh& mesh, std::uint32_t v, const DrawTransform& 
 
 }  // namespace
 
+namespace {
+
+// Vertex v's varyings, its position already in o: the colour as `lighting`
+// says (and its back colour), the texcoords, and Phong's surface.
+[[gnu::always_inline]] inline void shade_vertex(const SoftMesh& mesh, std::uint32_t v, const DrawTransform& t,
+                                                const FrameLights& lights, VertexLighting lighting,
+                                                const rvec4& unlit_white, ClipVertex& o, rvec4* back_colors) {
+  const rvec4 white(real(1), real(1), real(1), real(1));
+  const rvec3& p = mesh.positions[v];
+  const rvec4 base = mesh.colors.empty() ? white : mesh.colors[v];
+  const auto unlit = [&] { return mesh.colors.empty() ? unlit_white : unlit_color(t, base); };
+  // Flat shading lights each face later, from its face normal; Phong each pixel.
+  rvec4 c = base;
+  if (lighting == VertexLighting::per_pixel) {
+    c = unlit();
+    store_surface(t, p, mesh.normals[v], o);
+  } else if (lighting == VertexLighting::per_vertex) {
+    c = gouraud_color(mesh, v, t, lights, unlit(), back_colors);
+  }
+  o.varyings[varying_r] = c.x;
+  o.varyings[varying_g] = c.y;
+  o.varyings[varying_b] = c.z;
+  o.varyings[varying_a] = c.w;
+  const rvec2 uv = mesh.texcoords.empty() ? rvec2(real(0), real(0)) : mesh.texcoords[v];
+  o.varyings[varying_u] = uv.x;
+  o.varyings[varying_v] = uv.y;
+}
+
+rvec4 unlit_white_of(const DrawTransform& t) {
+  const rvec4 white(real(1), real(1), real(1), real(1));
+  return unlit_color(t, white);  // every vertex's, in a mesh without colours
+}
+
+}  // namespace
+
 void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights,
                         VertexLighting lighting, ClipVertex* out, rvec4* back_colors) {
-  const rvec4 white(real(1), real(1), real(1), real(1));
-  const rvec4 unlit_white = unlit_color(t, white);  // every vertex's, in a mesh without colours
+  const rvec4 unlit_white = unlit_white_of(t);
   for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
-    ClipVertex& o = out[v];
     const rvec3& p = mesh.positions[v];
-    o.position = t.model_view_projection * rvec4(p.x, p.y, p.z, real(1));
-    const rvec4 base = mesh.colors.empty() ? white : mesh.colors[v];
-    const auto unlit = [&] { return mesh.colors.empty() ? unlit_white : unlit_color(t, base); };
-    // Flat shading lights each face later, from its face normal; Phong each pixel.
-    rvec4 c = base;
-    if (lighting == VertexLighting::per_pixel) {
-      c = unlit();
-      store_surface(t, p, mesh.normals[v], o);
-    } else if (lighting == VertexLighting::per_vertex) {
-      c = gouraud_color(mesh, v, t, lights, unlit(), back_colors);
-    }
-    o.varyings[varying_r] = c.x;
-    o.varyings[varying_g] = c.y;
-    o.varyings[varying_b] = c.z;
-    o.varyings[varying_a] = c.w;
-    const rvec2 uv = mesh.texcoords.empty() ? rvec2(real(0), real(0)) : mesh.texcoords[v];
-    o.varyings[varying_u] = uv.x;
-    o.varyings[varying_v] = uv.y;
+    out[v].position = t.model_view_projection * rvec4(p.x, p.y, p.z, real(1));
+    shade_vertex(mesh, v, t, lights, lighting, unlit_white, out[v], back_colors);
   }
+}
+
+void transform_positions(const SoftMesh& mesh, const DrawTransform& t, ClipVertex* out) {
+  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+    const rvec3& p = mesh.positions[v];
+    out[v].position = t.model_view_projection * rvec4(p.x, p.y, p.z, real(1));
+  }
+}
+
+void shade_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights, VertexLighting lighting,
+                    const std::uint8_t* needed, ClipVertex* out, rvec4* back_colors) {
+  const rvec4 unlit_white = unlit_white_of(t);
+  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v)
+    if (needed[v]) shade_vertex(mesh, v, t, lights, lighting, unlit_white, out[v], back_colors);
 }
 
 }  // namespace facet::soft

@@ -119,4 +119,12 @@ enum class VertexLighting : std::uint8_t {
 void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights,
                         VertexLighting lighting, ClipVertex* out, rvec4* back_colors = nullptr);
 
+// transform_vertices in two steps, for a band of the image that needs the
+// colours of only the vertices of its triangles: every vertex's clip-space
+// position, then the rest for the vertices with needed[v] != 0. Together they
+// give those vertices transform_vertices' values, bit for bit.
+void transform_positions(const SoftMesh& mesh, const DrawTransform& t, ClipVertex* out);
+void shade_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights, VertexLighting lighting,
+                    const std::uint8_t* needed, ClipVertex* out, rvec4* back_colors = nullptr);
+
 }  // namespace facet::soft

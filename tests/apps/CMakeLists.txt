@@ -152,7 +152,7 @@ if(corpus_found)
     ARGS ${FACET_GLTF_CORPUS}/sample-assets/Duck/glTF-Binary/Duck.glb --budget-mb 1 STDERR "Duck.glb")
   facet_tool_test(facet_bench.gltf_one_line TOOL facet-bench STATUS 0
     ARGS ${FACET_GLTF_CORPUS}/sample-assets/Box/glTF/Box.gltf --size 64x48 --frames 3 --warmup 1
-    STDOUT "^facet-bench scene=[^ ]*/Box.gltf backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[1-9][0-9]* pixels=[1-9][0-9]*\n$")
+    STDOUT "^facet-bench scene=[^ ]*/Box.gltf backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 visibility=full threads=1 aa=none load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[1-9][0-9]* pixels=[1-9][0-9]* memory_bytes=[0-9]+\n$")
 endif()
 facet_tool_test(facet_info.missing_file TOOL facet-info STATUS 3 ARGS ${out}/no-such-model.glb STDERR "no-such-model.glb")
 facet_tool_test(facet_info.bad_storage TOOL facet-info STATUS 2 ARGS x.glb --texture-storage rgb888 STDERR "rgb888")
@@ -160,7 +160,7 @@ facet_tool_test(facet_bench.missing_gltf TOOL facet-bench STATUS 3 ARGS ${out}/n
   STDERR "no-such-model.glb")
 
 facet_tool_test(facet_bench.one_line TOOL facet-bench STATUS 0 ARGS cube --size 64x48 --frames 3 --warmup 1
-  STDOUT "^facet-bench scene=cube backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[0-9]+ pixels=[1-9][0-9]*\n$")
+  STDOUT "^facet-bench scene=cube backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 visibility=full threads=1 aa=none load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[0-9]+ pixels=[1-9][0-9]* memory_bytes=[0-9]+\n$")
 facet_tool_test(facet_bench.unknown_scene TOOL facet-bench STATUS 2 ARGS teapot STDERR "unknown scene 'teapot'")
 facet_tool_test(facet_bench.zero_frames TOOL facet-bench STATUS 2 ARGS --frames 0 STDERR "--frames")
 facet_tool_test(facet_bench.gles2_unavailable TOOL facet-bench STATUS 5 ARGS --backend gles2 STDERR "gles2")

@@ -182,10 +182,10 @@ TEST(BandMode, ViewportScissorAndOriginStayLogical) {
   EXPECT_FALSE(sink.misplaced);
 }
 
-// Clip-space vertex, outcode and snapped vertex; with a two-sided material,
-// also the back colour and its snapped vertex.
+// Clip-space vertex, outcode, whether the band needs it, and snapped vertex;
+// with a two-sided material, also the back colour and its snapped vertex.
 std::size_t per_vertex_bytes(bool two_sided) {
-  const std::size_t front = sizeof(soft::ClipVertex) + 1 + sizeof(soft::ScreenVertex);
+  const std::size_t front = sizeof(soft::ClipVertex) + 1 + 1 + sizeof(soft::ScreenVertex);
   return two_sided ? front + sizeof(rvec4) + sizeof(soft::ScreenVertex) : front;
 }
 
