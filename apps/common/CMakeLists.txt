@@ -8,6 +8,7 @@ add_library(facet_demo STATIC
   scene_cube.cpp
   scene_fixture_f.cpp
   scene_icosphere.cpp
+  scene_overdraw.cpp
   scene_procedural.cpp
   scene_resources.cpp
   scene_sphere10k.cpp

@@ -7,7 +7,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::array<DemoScene, 6> scenes = {{
+constexpr std::array<DemoScene, 7> scenes = {{
     {"cube", "a rotating cube, one colour per face, lit per vertex (Gouraud)", load_cube_scene},
     {"icosphere", "three rotating 320-triangle icospheres, lit flat, Gouraud and Phong (left to right)", load_icosphere_scene},
     {"triangles", "200 seeded random triangles with vertex colours, overlapping in depth, unlit",
@@ -17,6 +17,8 @@ constexpr std::array<DemoScene, 6> scenes = {{
     {"fixture_f", "a red 'F' on a blue quad, unlit and still: shows flips and swapped channels", load_fixture_f_scene},
     {"procedural", "a rotating cube with a marble texture made of Perlin noise at load time, lit per vertex",
      load_procedural_scene},
+    {"overdraw", "eight large lit spheres in a row, drawn farthest first: each pixel drawn over several times",
+     load_overdraw_scene},
 }};
 
 }  // namespace

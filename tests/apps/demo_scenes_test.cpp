@@ -38,15 +38,15 @@ class DemoScenesTest : public ::testing::Test {
 };
 
 TEST(DemoRegistry, ListsEveryScene) {
-  const char* expected[] = {"cube", "icosphere", "triangles", "sphere10k", "fixture_f", "procedural"};
+  const char* expected[] = {"cube", "icosphere", "triangles", "sphere10k", "fixture_f", "procedural", "overdraw"};
   ASSERT_EQ(demo_scenes().size(), std::size(expected));
   for (std::size_t i = 0; i < std::size(expected); ++i) {
     EXPECT_STREQ(demo_scenes()[i].name, expected[i]);
     EXPECT_EQ(find_demo_scene(expected[i]), &demo_scenes()[i]);
     EXPECT_NE(std::string(demo_scenes()[i].summary), "");
   }
-  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f, procedural");
-  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f|procedural");
+  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f, procedural, overdraw");
+  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f|procedural|overdraw");
 }
 
 TEST(DemoRegistry, UnknownNamesAreNotFound) {
