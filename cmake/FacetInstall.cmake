@@ -72,6 +72,9 @@ foreach(library IN LISTS facet_installed_libraries)
   get_target_property(library_output_name ${library} OUTPUT_NAME)
   string(APPEND FACET_PC_LIBS " -l${library_output_name}")
 endforeach()
+# The software backend's band threads (std::thread): glibc before 2.34 keeps
+# them in libpthread.
+string(APPEND FACET_PC_LIBS " -pthread")
 if(FACET_SANITIZE)
   list(JOIN FACET_SANITIZER_LINK_FLAGS " " sanitizer_link_flags)
   string(APPEND FACET_PC_LIBS " ${sanitizer_link_flags}")

@@ -38,7 +38,6 @@ struct Variant {
   PixelFormat format;
   bool dither;
   const char* reference_suffix;  // which reference it compares with
-  bool every_output_mode;        // also rendered in output modes other than full
 };
 
 void PrintTo(const SceneCase& c, std::ostream* out) { *out << c.scene << " " << c.width << "x" << c.height; }
@@ -54,60 +53,52 @@ constexpr SceneCase scene_cases[] = {
 
 // Every target format, each compared in its own bytes with the one reference.
 constexpr Variant variants[] = {
-    {"xrgb8888", PixelFormat::xrgb8888, false, "", true},
-    {"argb8888", PixelFormat::argb8888, false, "", false},
-    {"abgr8888", PixelFormat::abgr8888, false, "", false},
-    {"rgb565", PixelFormat::rgb565, false, "", false},
-    {"bgr565", PixelFormat::bgr565, false, "", false},
-    {"rgb565_be", PixelFormat::rgb565_be, false, "", false},
-    {"rgb565_dither", PixelFormat::rgb565, true, "_rgb565_dither", true},
-    {"rgb565_be_dither", PixelFormat::rgb565_be, true, "_rgb565_dither", true},
+    {"xrgb8888", PixelFormat::xrgb8888, false, ""},
+    {"argb8888", PixelFormat::argb8888, false, ""},
+    {"abgr8888", PixelFormat::abgr8888, false, ""},
+    {"rgb565", PixelFormat::rgb565, false, ""},
+    {"bgr565", PixelFormat::bgr565, false, ""},
+    {"rgb565_be", PixelFormat::rgb565_be, false, ""},
+    {"rgb565_dither", PixelFormat::rgb565, true, "_rgb565_dither"},
+    {"rgb565_be_dither", PixelFormat::rgb565_be, true, "_rgb565_dither"},
 };
-
-std::vector<Variant> variants_in_every_mode() {
-  std::vector<Variant> chosen;
-  std::copy_if(std::begin(variants), std::end(variants), std::back_inserter(chosen),
-               [](const Variant& v) { return v.every_output_mode; });
-  return chosen;
-}
 
 // One reference set per build of facet::real: the fixed-point build's images are
 // the ones that must be identical on every CPU; the float build has its own.
 std::string reference_name(const SceneCase& c, const Variant& v) {
-  return std::string("scenes/") + (real_is_fixed ? "fixed/" : "float/") + c.scene + "_" + std::to_string(c.width) + "x" + std::to_string(c.height) +
-         v.reference_suffix;
+  return std::string("scenes/") + (real_is_fixed ? "fixed/" : "float/") + c.scene + "_" + std::to_string(c.width) +
+         "x" + std::to_string(c.height) + v.reference_suffix;
 }
 
-class GoldenScenes : public ::testing::TestWithParam<std::tuple<SceneCase, Variant, test::OutputMode>> {};
+class GoldenScenes : public ::testing::TestWithParam<std::tuple<SceneCase, Variant>> {};
 
-TEST_P(GoldenScenes, MatchesReference) {
-  const auto& [scene_case, variant, mode] = GetParam();
+// Each case is drawn in every output mode (tests/apps/output_modes.h), each
+// compared with the one reference: one process for all of them, which keeps
+// the suite quick under qemu.
+TEST_P(GoldenScenes, MatchesReferenceInEveryOutputMode) {
+  const auto& [scene_case, variant] = GetParam();
   const DemoScene* scene = find_demo_scene(scene_case.scene);
   ASSERT_NE(scene, nullptr);
-  test::ModeRender render(mode, scene_case.width, scene_case.height, variant.format);
-  Result<std::unique_ptr<DemoInstance>> instance = scene->load(render.backend());
-  ASSERT_TRUE(instance.ok()) << instance.error().message;
-  RenderTarget target = render.target();
-  target.dither = variant.dither;
-  const Status rendered = (*instance)->render(target, scene_case.frame);
-  ASSERT_TRUE(rendered.ok()) << rendered.message();
-  EXPECT_TRUE(matches_golden(render.logical_image().surface(), reference_name(scene_case, variant)));
+  for (const test::OutputMode& mode : test::output_modes) {
+    SCOPED_TRACE(std::string("output mode ") + mode.name);
+    test::ModeRender render(mode, scene_case.width, scene_case.height, variant.format);
+    Result<std::unique_ptr<DemoInstance>> instance = scene->load(render.backend());
+    ASSERT_TRUE(instance.ok()) << instance.error().message;
+    RenderTarget target = render.target();
+    target.dither = variant.dither;
+    const Status rendered = (*instance)->render(target, scene_case.frame);
+    ASSERT_TRUE(rendered.ok()) << rendered.message();
+    EXPECT_TRUE(matches_golden(render.logical_image().surface(), reference_name(scene_case, variant)));
+  }
 }
 
 std::string case_name(const ::testing::TestParamInfo<GoldenScenes::ParamType>& info) {
-  const auto& [scene_case, variant, mode] = info.param;
-  return std::string(scene_case.scene) + "_" + variant.name + test::output_mode_suffix(mode);
+  const auto& [scene_case, variant] = info.param;
+  return std::string(scene_case.scene) + "_" + variant.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Soft, GoldenScenes,
-                         ::testing::Combine(::testing::ValuesIn(scene_cases), ::testing::ValuesIn(variants),
-                                            ::testing::Values(test::full_mode())),
-                         case_name);
-
-INSTANTIATE_TEST_SUITE_P(SoftOutputModes, GoldenScenes,
-                         ::testing::Combine(::testing::ValuesIn(scene_cases),
-                                            ::testing::ValuesIn(variants_in_every_mode()),
-                                            ::testing::ValuesIn(test::modes_besides_full())),
+                         ::testing::Combine(::testing::ValuesIn(scene_cases), ::testing::ValuesIn(variants)),
                          case_name);
 
 }  // namespace

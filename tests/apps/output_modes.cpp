@@ -1,7 +1,6 @@
 #include "tests/apps/output_modes.h"
 
 #include <cstring>
-#include <string_view>
 
 namespace facet::test {
 namespace {
@@ -50,9 +49,6 @@ soft::SoftBackendDesc backend_desc(const OutputMode& mode, RotatedOutput* output
 
 }  // namespace
 
-std::string output_mode_suffix(const OutputMode& mode) {
-  return std::string_view(mode.name) == "full" ? std::string() : std::string("_") + mode.name;
-}
 
 ModeRender::ModeRender(const OutputMode& mode, std::int32_t width, std::int32_t height, PixelFormat format)
     : mode_(mode),

@@ -43,14 +43,7 @@ inline constexpr OutputMode output_modes[] = {
     {"scanline8_rot90", soft::Visibility::scanline, 8, 1, Rotation::cw90},
 };
 
-inline const OutputMode& full_mode() { return output_modes[0]; }
-inline std::span<const OutputMode> modes_besides_full() { return std::span(output_modes).subspan(1); }
-
 inline void PrintTo(const OutputMode& mode, std::ostream* out) { *out << mode.name; }
-
-// What a test case's name gets for its mode: nothing for plain full mode, so the
-// cases it always ran keep their names; "_" and the mode's name otherwise.
-std::string output_mode_suffix(const OutputMode& mode);
 
 // One frame in an output mode: construct it, load the scene onto backend(),
 // render one frame into target() (the caller adds dither and the like), then

@@ -291,7 +291,9 @@ TEST(BandMode, HandheldSceneFitsSixteenKilobytes) {
   ASSERT_TRUE(backend.end_frame().ok());
   EXPECT_GT(backend.stats().pixels_written, 3000u) << "the cubes were drawn";
   const soft::SoftMemory m = backend.memory();
-  std::printf("handheld scene, band:8: %zu bytes\n", m.total());
+  std::printf("handheld scene, band:8: %zu bytes: colour %zu, depth %zu, vertices %zu, triangles %zu, tiles %zu, "
+              "draws %zu, pipeline %zu\n",
+              m.total(), m.color, m.depth, m.vertices, m.triangles, m.tiles, m.draws, m.pipeline);
   EXPECT_LE(m.total(), 16u * 1024) << "colour " << m.color << ", depth " << m.depth << ", vertices " << m.vertices
                                    << ", triangles " << m.triangles << ", tiles " << m.tiles << ", draws " << m.draws
                                    << ", pipeline " << m.pipeline;
