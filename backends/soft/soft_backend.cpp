@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -40,6 +41,36 @@ Status validate_material(const MaterialDesc& desc) {
 
 constexpr std::uint32_t max_threads = 16;
 
+// The logical rows a recorded draw may reach, from its mesh's bounds: a band
+// outside them skips the draw. Conservative: the projection of the box is the
+// hull of its projected corners while every corner is in front of the eye,
+// and a margin of rows covers snapping and the fixed build's rounding; a box
+// reaching behind the eye may reach every row.
+struct DrawRows {
+  std::int32_t first = INT32_MIN, last = INT32_MAX;
+};
+
+DrawRows rows_of(const SoftMesh& mesh, const DrawDesc& draw, const CameraDesc& camera, const Rect& viewport) {
+  if (mesh.positions.empty()) return {};
+  const glm::mat4 mvp = camera.projection * camera.view * draw.model;
+  float lo = 0, hi = 0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec4 p = mvp * glm::vec4(corner & 1 ? mesh.box_max.x : mesh.box_min.x,
+                                        corner & 2 ? mesh.box_max.y : mesh.box_min.y,
+                                        corner & 4 ? mesh.box_max.z : mesh.box_min.z, 1.0f);
+    if (!(p.w > 1e-6f)) return {};
+    const float y = p.y / p.w;
+    lo = corner ? std::min(lo, y) : y;
+    hi = corner ? std::max(hi, y) : y;
+  }
+  const float top = float(viewport.y) + (1.0f - hi) * 0.5f * float(viewport.height);
+  const float bottom = float(viewport.y) + (1.0f - lo) * 0.5f * float(viewport.height);
+  constexpr float far_rows = 1e7f;
+  if (!(top > -far_rows && bottom < far_rows)) return {};
+  constexpr std::int32_t margin = 4;
+  return {std::int32_t(std::floor(top)) - margin, std::int32_t(std::ceil(bottom)) + margin};
+}
+
 }  // namespace
 
 struct SoftBackend::State {
@@ -64,6 +95,7 @@ struct SoftBackend::State {
   Rect viewport;
   Rect scissored;               // the target's pixels inside its scissor: what bands flush
   std::vector<DrawDesc> draws;  // reserved at construction, or grown by the largest frame
+  std::vector<DrawRows> draw_rows;  // each recorded draw's
   bool draws_overflowed = false;
   std::mutex band_mutex;  // guards next_band
   std::uint32_t next_band = 0;
@@ -82,7 +114,7 @@ struct SoftBackend::State {
         workers(d.visibility != Visibility::full ? std::min(or_default(d.threads, 1), max_threads) : 1) {
     for (std::uint32_t i = 0; i < workers.threads(); ++i)
       contexts.push_back(std::make_unique<RasterContext>(res, frame, d.visibility != Visibility::full));
-    if (visibility != Visibility::full) draws.reserve(max_draws);
+    if (visibility != Visibility::full) draws.reserve(max_draws), draw_rows.reserve(max_draws);
   }
 
   // Rows a band: full mode records only anti-aliased frames, as one band.
@@ -92,7 +124,7 @@ struct SoftBackend::State {
   // Rows of a band buffer: a band, or the whole image where that is less.
   std::int32_t buffer_lines() const { return std::min(lines_per_band(), target.color.height); }
   std::int32_t band_count() const { return (target.color.height + lines_per_band() - 1) / lines_per_band(); }
-  void draw_band(RasterContext& context, const RenderTarget& rows, const Rect& viewport);
+  void draw_band(RasterContext& context, const RenderTarget& rows, const Rect& viewport, const Rect& band_rows);
   void render_band(RasterContext& context, std::int32_t band);
   std::uint32_t draw_triangles(const DrawDesc& d) const;
   std::uint32_t order_free_prefix() const;
@@ -223,6 +255,7 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   st.viewport = viewport;
   st.scissored = target.scissor.empty() ? surface : intersect(surface, target.scissor);
   st.draws.clear();
+  st.draw_rows.clear();
   st.draws_overflowed = false;
   return {};
 }
@@ -251,6 +284,7 @@ void SoftBackend::draw(const DrawDesc& draw) {
     return;
   }
   st.draws.push_back(draw);
+  st.draw_rows.push_back(rows_of(*mesh, draw, st.frame.camera, st.viewport));
   ++st.stats.draws;
   if (mesh->topology == PrimitiveTopology::triangles) st.stats.triangles_submitted += count / 3;
 }
@@ -258,16 +292,21 @@ void SoftBackend::draw(const DrawDesc& draw) {
 // The recorded draws into one band's target: scanline mode's resolve and
 // shading of the draws it resolves by polygon id (book 4.2.4: which triangle
 // is nearest, then its colour), then every other draw in order.
-void SoftBackend::State::draw_band(RasterContext& context, const RenderTarget& rows, const Rect& band_viewport) {
+void SoftBackend::State::draw_band(RasterContext& context, const RenderTarget& rows, const Rect& band_viewport,
+                                   const Rect& band_rows) {
   context.begin(rows, band_viewport, resolved_draws > 0, samples);
+  const auto reaches = [&](std::size_t i) {
+    return draw_rows[i].last >= band_rows.y && draw_rows[i].first < band_rows.y + band_rows.height;
+  };
   for (const VisibilityPass pass : {VisibilityPass::resolve, VisibilityPass::shade}) {
     std::uint32_t id = 1;
     for (std::uint32_t i = 0; i < resolved_draws; ++i) {
-      context.draw(draws[i], pass, id);
+      if (reaches(i)) context.draw(draws[i], pass, id);
       id += draw_triangles(draws[i]) * ids_per_triangle;
     }
   }
-  for (std::size_t i = resolved_draws; i < draws.size(); ++i) context.draw(draws[i]);
+  for (std::size_t i = resolved_draws; i < draws.size(); ++i)
+    if (reaches(i)) context.draw(draws[i]);
 }
 
 // Band b: its rows of the logical image, cleared, the recorded draws, and its
@@ -295,7 +334,7 @@ void SoftBackend::State::render_band(RasterContext& context, std::int32_t band) 
   if (samples == 1) {
     rows.color.pixels = out_rows;
     rows.color.height = lines;
-    draw_band(context, rows, viewport);
+    draw_band(context, rows, viewport, rows_rect);
   } else {
     const int k = samples;
     const PixelFormat format_of_samples = sample_format(format);
@@ -305,7 +344,7 @@ void SoftBackend::State::render_band(RasterContext& context, std::int32_t band) 
     rows.origin_y = k * rows_rect.y;
     rows.scissor = target.scissor.empty() ? Rect{} : scaled(target.scissor, k);
     rows.dither = false;  // the resolve dithers, at logical pixels
-    draw_band(context, rows, scaled(viewport, k));
+    draw_band(context, rows, scaled(viewport, k), rows_rect);
     const std::int32_t sample_stride = rows.color.width * bytes_per_pixel(format_of_samples);
     const std::uint8_t* from = static_cast<const std::uint8_t*>(rows.color.pixels) +
                                std::int64_t(k) * (flushed.y - rows_rect.y) * sample_stride +
@@ -429,7 +468,7 @@ SoftMemory SoftBackend::memory() const {
     m.ids += c.ids;
     m.pipeline += c.pipeline;
   }
-  m.draws = st.draws.capacity() * sizeof(DrawDesc);
+  m.draws = st.draws.capacity() * sizeof(DrawDesc) + st.draw_rows.capacity() * sizeof(DrawRows);
   m.pipeline += sizeof(FrameSettings);
   return m;
 }

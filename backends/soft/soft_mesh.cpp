@@ -60,6 +60,10 @@ Result<SoftMesh> make_soft_mesh(const MeshDesc& d) {
   const std::uint32_t n = d.vertex_count;
   m.positions.reserve(n);
   for (std::uint32_t v = 0; v < n; ++v) m.positions.push_back(to_real(position_of(d, v)));
+  for (std::uint32_t v = 0; v < n; ++v) {
+    m.box_min = v ? glm::min(m.box_min, position_of(d, v)) : position_of(d, v);
+    m.box_max = v ? glm::max(m.box_max, position_of(d, v)) : position_of(d, v);
+  }
   if (d.normals)
     for (std::uint32_t v = 0; v < n; ++v)
       m.normals.push_back(to_real(glm::vec3(d.normals[3 * v], d.normals[3 * v + 1], d.normals[3 * v + 2])));

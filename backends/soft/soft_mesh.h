@@ -23,6 +23,7 @@ struct SoftMesh {
   std::vector<rvec3> face_normals;       // one per triangle, unit length; empty for lines and points
   std::uint32_t index_count = 0;
   PrimitiveTopology topology = PrimitiveTopology::triangles;
+  glm::vec3 box_min{0.0f}, box_max{0.0f};  // object-space bounds of the positions, as given
 
   std::uint32_t vertex_count() const { return std::uint32_t(positions.size()); }
   std::uint32_t index(std::uint32_t i) const {

@@ -230,7 +230,7 @@ TEST(BandMode, MemoryIsItsFormula) {
     EXPECT_EQ(m.vertices, p * 5 * per_vertex_bytes(two_sided));
     EXPECT_EQ(m.triangles, p * 3 * sizeof(std::uint32_t));
     EXPECT_EQ(m.tiles, p * tile_bytes(w, std::int32_t(n)));
-    EXPECT_EQ(m.draws, 4 * sizeof(DrawDesc));
+    EXPECT_EQ(m.draws, 4 * (sizeof(DrawDesc) + 8)) << "a draw and the rows it may reach";
     EXPECT_EQ(m.pipeline, sizeof(soft::FrameSettings) + p * sizeof(soft::RasterContext));
     EXPECT_EQ(m.total(), m.color + m.depth + m.vertices + m.triangles + m.tiles + m.draws + m.pipeline);
   }
@@ -346,6 +346,54 @@ TEST(ScanlineMode, EqualDepthsResolveAsInFullMode) {
     const std::uint8_t* centre = &images[1][(10 * 20 + 10) * 4];
     const std::uint32_t xrgb = std::uint32_t(centre[0]) | std::uint32_t(centre[1]) << 8 | std::uint32_t(centre[2]) << 16;
     EXPECT_EQ(xrgb, compare == CompareFunc::less ? 0xFF0000u : 0x00FF00u);
+  }
+}
+
+// Many small objects at different heights, some crossing the near plane: a
+// band skips the draws whose bounds miss its rows (and the picture shows it
+// skipped none it needed).
+TEST(BandMode, DrawsOutsideABandAreSkippedExactly) {
+  std::vector<float> positions;
+  for (int k = 0; k < 8; ++k)
+    positions.insert(positions.end(), {(k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : -1.0f});
+  const std::vector<std::uint16_t> indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                                              2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+  for (const Visibility mode : {Visibility::band, Visibility::scanline}) {
+    std::vector<std::uint8_t> images[2];
+    for (int banded = 0; banded < 2; ++banded) {
+      BandSink sink(64, 96, PixelFormat::xrgb8888);
+      SoftBackend backend = banded ? SoftBackend(band_desc(3, 2, sink, mode)) : SoftBackend();
+      MeshDesc md;
+      md.positions = positions.data();
+      md.vertex_count = 8;
+      md.indices16 = indices.data();
+      md.index_count = std::uint32_t(indices.size());
+      MaterialDesc material;
+      material.shading = Shading::flat;
+      material.cull = CullMode::none;
+      DrawDesc draw;
+      draw.mesh = *backend.create_mesh(md);
+      draw.material = *backend.create_material(material);
+      std::vector<std::uint8_t> pixels(64 * 96 * 4);
+      RenderTarget target;
+      target.color = {banded ? nullptr : pixels.data(), 0, 64, 96, PixelFormat::xrgb8888};
+      FrameDesc frame;
+      frame.camera.projection = glm::mat4(1.0f);
+      frame.camera.projection[2][3] = -1.0f, frame.camera.projection[3][3] = 0.0f;  // w = -z
+      frame.camera.projection[2][2] = -1.0f, frame.camera.projection[3][2] = -0.2f;  // near plane at z = -0.1
+      frame.lights.count = 1;
+      frame.lights.lights[0] = {LightType::directional, {0.9f, 0.8f, 0.7f}, {0.3f, -0.5f, -1.0f}};
+      ASSERT_TRUE(backend.begin_frame(target, frame).ok());
+      for (int i = 0; i < 14; ++i) {
+        draw.model = glm::mat4(0.12f);
+        draw.model[3] = {0.15f * float(i % 3) - 0.15f, 1.3f - 0.2f * float(i), -1.5f + (i == 6 ? 1.45f : 0.0f), 1.0f};
+        backend.draw(draw);  // the seventh crosses the near plane
+      }
+      ASSERT_TRUE(backend.end_frame().ok());
+      images[banded] = banded ? sink.pixels : pixels;
+      EXPECT_GT(backend.stats().pixels_written, 1500u);
+    }
+    EXPECT_EQ(images[0], images[1]) << (mode == Visibility::band ? "band" : "scanline");
   }
 }
 
