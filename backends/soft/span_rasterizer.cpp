@@ -230,9 +230,8 @@ std::uint64_t rasterize_general(const TriangleSetup& t, const TriangleInterpolan
   return rasterize_rows<Codec, Depth, Mode, Blended>(t, ip, state, target, shader);
 }
 
-// The default material's opaque `less` draws, and scanline mode's shading of
-// the visible pixels, take a shader written out for their kind where the
-// triangle's values need no clamp (span_shaders.h).
+// The default material's opaque `less` draws take a shader written out for
+// their kind where the triangle's values need no clamp (span_shaders.h).
 template <class Codec, class Depth, DepthMode mode>
 std::uint64_t rasterize_opaque(const TriangleSetup& t, const TriangleInterpolants& ip, const RasterState& state,
                                const RasterTarget& target, const RepeatPow2Nearest* fast_texels) {
@@ -284,7 +283,9 @@ template <class Codec, class Depth>
 TriangleRasterizer::Loop choose_loop(const RasterState& state, const RasterTarget& target) {
   if (state.pass == VisibilityPass::resolve)
     return state.depth_compare == CompareFunc::lequal ? resolve_visibility<Depth, true> : resolve_visibility<Depth, false>;
-  if (state.pass == VisibilityPass::shade) return rasterize_opaque<Codec, std::uint32_t, DepthMode::id_equal>;
+  // Scanline mode's shading takes the general shader only: its cost is in the
+  // geometry its bands replay, and written-out shaders would add six loops.
+  if (state.pass == VisibilityPass::shade) return rasterize_general<Codec, std::uint32_t, DepthMode::id_equal, false>;
   if (blends(state)) return rasterize_general<Codec, Depth, DepthMode::general, true>;
   const bool less_write = target.depth && state.depth_test && state.depth_write &&
                           state.depth_compare == CompareFunc::less && !state.lighting;

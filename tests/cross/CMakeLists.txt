@@ -20,7 +20,7 @@ set_tests_properties(cross.target_binaries PROPERTIES LABELS "cross")
 # triangle setup (integer from the snapped vertex on); pixel formats. In the
 # fixed-point build snapping too is integer.
 set(per_pixel_sources span_rasterizer.cpp span_interpolation.cpp triangle_setup.cpp line_rasterizer.cpp point_rasterizer.cpp
-  soft_texture.cpp texture_lod.cpp pixel_format.cpp)
+  soft_texture.cpp texture_lod.cpp pixel_format.cpp sample_resolve.cpp)
 if(FACET_FIXED_POINT)
   list(APPEND per_pixel_sources snap.cpp clipper.cpp)
 endif()
