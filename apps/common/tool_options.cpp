@@ -94,6 +94,12 @@ const char* anti_aliasing_name(AntiAliasing aa) {
   return "none";
 }
 
+std::optional<DepthFormat> parse_depth_format(std::string_view text) {
+  if (text == "d32") return DepthFormat::d32;
+  if (text == "d16") return DepthFormat::d16;
+  return std::nullopt;
+}
+
 std::optional<Rotation> parse_rotation(std::string_view text) {
   int degrees = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), degrees);

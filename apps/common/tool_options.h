@@ -50,6 +50,9 @@ std::string visibility_name(const VisibilityOption& v);
 std::optional<AntiAliasing> parse_anti_aliasing(std::string_view text);
 const char* anti_aliasing_name(AntiAliasing aa);
 
+// --depth: "d32" or "d16", the depth buffer's format (DepthFormat). nullopt for anything else.
+std::optional<DepthFormat> parse_depth_format(std::string_view text);
+
 // --rotate: 0, 90, 180 or 270. nullopt for anything else.
 std::optional<Rotation> parse_rotation(std::string_view text);
 

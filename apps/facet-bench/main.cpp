@@ -3,7 +3,7 @@
 // (SOFT-PEERS.md §1 times the SPHERE10K scene: 10 warm-up + 100 timed frames).
 //
 //   facet-bench [SCENE] [--backend soft] [--size WxH] [--frames N] [--format F] [--warmup K]
-//               [--visibility full|band:N|scanline[:N]] [--threads N] [--aa none|2x2|4x4]
+//               [--visibility full|band:N|scanline[:N]] [--threads N] [--aa none|2x2|4x4] [--depth d32|d16]
 //
 // SCENE is a glTF file when it ends in .gltf or .glb or names an existing file, and
 // a built-in scene otherwise. A file is drawn as facet-render draws it with no
@@ -56,6 +56,7 @@ struct Options {
   std::string visibility = "full";
   std::uint32_t threads = 1;
   std::string aa = "none";
+  std::string depth = "d32";
 };
 
 int fail(ExitStatus status, const std::string& message) {
@@ -108,6 +109,7 @@ struct Request {
   PixelFormat format = PixelFormat::xrgb8888;
   VisibilityOption visibility;
   AntiAliasing anti_aliasing = AntiAliasing::none;
+  DepthFormat depth = DepthFormat::d32;
 };
 
 // The checks CLI11 does not do; an empty optional has already reported why.
@@ -137,6 +139,9 @@ std::optional<Request> check(const Options& o, int& status) {
   const std::optional<AntiAliasing> aa = parse_anti_aliasing(o.aa);
   if (!aa) return refuse("--aa '" + o.aa + "' is not none, 2x2 or 4x4");
   request.anti_aliasing = *aa;
+  const std::optional<DepthFormat> depth = parse_depth_format(o.depth);
+  if (!depth) return refuse("--depth '" + o.depth + "' is not d32 or d16");
+  request.depth = *depth;
   return request;
 }
 
@@ -183,6 +188,7 @@ int bench(const Options& o) {
   desc.flush = soft::flush_to_output;
   desc.flush_user = const_cast<RotatedOutput*>(&output);
   if (desc.visibility != soft::Visibility::full) target.color.pixels = nullptr;
+  target.depth.format = request->depth;
 
   Timings timings;
   const Clock::time_point load_start = Clock::now();
@@ -213,6 +219,7 @@ int run(int argc, char** argv) {
   app.add_option("--threads", o.threads, "soft backend, band and scanline modes: bands at once, 1..16")
       ->capture_default_str();
   app.add_option("--aa", o.aa, "anti-aliasing: none, 2x2 or 4x4")->capture_default_str();
+  app.add_option("--depth", o.depth, "depth buffer: d32 or d16 bits a pixel")->capture_default_str();
   app.footer(
       "A SCENE ending in .gltf or .glb, or naming a file, is a glTF file, drawn with\n"
       "facet-render's default camera and lights.\n"

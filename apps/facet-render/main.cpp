@@ -7,7 +7,7 @@
 //   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME] [--frame N]
 //                [--backend soft] [--dither] [OUTPUT OPTIONS]
 //   OUTPUT OPTIONS: [--visibility full|band:N|scanline[:N]] [--threads N] [--aa none|2x2|4x4]
-//                   [--rotate 0|90|180|270] [--stats]
+//                   [--depth d32|d16] [--rotate 0|90|180|270] [--stats]
 //
 // With a file, --scene is a glTF scene index (default: the file's default scene),
 // --camera a glTF camera index, and the scene, camera and lights follow
@@ -30,7 +30,9 @@
 // row (or N) whose opaque pixels are resolved by polygon id and shaded once each
 // (scanline, scanline:N); bands on --threads threads. Every mode writes the same
 // bytes. --aa anti-aliases by ordered-grid supersampling, 2x2 or 4x4 samples a
-// pixel (FrameDesc::anti_aliasing), the same in every mode. --rotate turns the output clockwise for a portrait panel: the PNG
+// pixel (FrameDesc::anti_aliasing), the same in every mode. --depth d16 keeps
+// 16 bits of depth a pixel instead of 32 (half the depth buffer's bytes; nearer
+// surfaces may then tie). --rotate turns the output clockwise for a portrait panel: the PNG
 // is HEIGHTxWIDTH for 90 and 270 and is the image turned exactly; --size stays
 // the size the scene is framed for, and dither stays keyed to it. Band mode
 // copies each band to its turned place, with no full-size buffer but the
@@ -86,6 +88,7 @@ struct Options {
   std::uint32_t threads = 1;
   std::string rotate = "0";
   std::string aa = "none";
+  std::string depth = "d32";
   bool stats = false;
   // Which of the options that depend on the kind of scene were given.
   CLI::Option* frame_option = nullptr;
@@ -103,6 +106,7 @@ struct Request {
   VisibilityOption visibility;
   Rotation rotation = Rotation::none;
   AntiAliasing anti_aliasing = AntiAliasing::none;
+  DepthFormat depth = DepthFormat::d32;
 };
 
 int fail(ExitStatus status, const std::string& message) {
@@ -153,6 +157,7 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--threads", o.threads, "soft backend, band and scanline modes: bands rendered at once, 1..16")
       ->capture_default_str();
   app.add_option("--aa", o.aa, "anti-aliasing: none, or 2x2 or 4x4 samples a pixel")->capture_default_str();
+  app.add_option("--depth", o.depth, "depth buffer: d32 or d16 bits a pixel")->capture_default_str();
   app.add_option("--rotate", o.rotate, "turn the output clockwise: 0, 90, 180 or 270")->capture_default_str();
   app.add_flag("--stats", o.stats, "render 10 more frames and print memory and time per frame");
   app.footer(help_footer());
@@ -240,6 +245,9 @@ std::optional<Request> check(const Options& o, int& status) {
   if (!aa) return refuse("--aa '" + o.aa + "' is not none, 2x2 or 4x4");
   request.anti_aliasing = *aa;
   request.view.anti_aliasing = *aa;
+  const std::optional<DepthFormat> depth = parse_depth_format(o.depth);
+  if (!depth) return refuse("--depth '" + o.depth + "' is not d32 or d16");
+  request.depth = *depth;
   return request;
 }
 
@@ -337,6 +345,7 @@ int render(const Options& o, const Request& request) {
     target.color = logical->surface();
   }
   target.dither = o.dither;
+  target.depth.format = request.depth;
   const std::uint32_t frames = o.stats ? 11 : 1;
   FrameTimes times;
   const Status rendered = request.demo ? render_demo(o, request, **backend, target, frames, times)

@@ -98,6 +98,16 @@ if(TARGET facet-render)
     ARGS --scene cube --visibility band:16 --threads 17 --out ${out}/x.png STDERR "--threads must be 1[.][.]16")
   facet_tool_test(facet_render.threads_without_bands TOOL facet-render STATUS 2
     ARGS --scene cube --threads 2 --out ${out}/x.png STDERR "--threads .*needs --visibility band:N")
+  facet_tool_test(facet_render.band_d16_stats TOOL facet-render STATUS 0
+    ARGS --scene cube --size 320x240 --format RGB565 --visibility band:8 --depth d16 --stats --out ${out}/cube_d16.png
+    STDOUT "visibility=band:8 threads=1 aa=none .* color=5120 depth=5120 " FILE ${out}/cube_d16.png)
+  facet_tool_test(facet_render.scanline_aa_stats TOOL facet-render STATUS 0
+    ARGS --scene cube --size 64x48 --visibility scanline --aa 2x2 --stats --out ${out}/cube_scanline_aa.png
+    STDOUT "visibility=scanline threads=1 aa=2x2 .* samples=1024 ids=1024 " FILE ${out}/cube_scanline_aa.png)
+  facet_tool_test(facet_render.bad_depth TOOL facet-render STATUS 2
+    ARGS --scene cube --depth d24 --out ${out}/x.png STDERR "--depth 'd24' is not d32 or d16")
+  facet_tool_test(facet_render.bad_anti_aliasing TOOL facet-render STATUS 2
+    ARGS --scene cube --aa 3x3 --out ${out}/x.png STDERR "--aa '3x3' is not none, 2x2 or 4x4")
   facet_tool_test(facet_render.bad_rotation TOOL facet-render STATUS 2
     ARGS --scene cube --rotate 45 --out ${out}/x.png STDERR "--rotate '45' is not 0, 90, 180 or 270")
   facet_tool_test(facet_render.unrotated_size TOOL facet-render STATUS 0

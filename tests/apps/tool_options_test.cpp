@@ -38,6 +38,42 @@ TEST(RenderFormats, NamesParseBackCaseInsensitively) {
   EXPECT_FALSE(parse_render_format("").has_value());
 }
 
+TEST(ParseVisibility, ModesAndBandHeightsReadBack) {
+  const std::optional<VisibilityOption> full = parse_visibility("full");
+  ASSERT_TRUE(full.has_value());
+  EXPECT_EQ(full->mode, soft::Visibility::full);
+  const std::optional<VisibilityOption> band = parse_visibility("band:24");
+  ASSERT_TRUE(band.has_value());
+  EXPECT_EQ(band->mode, soft::Visibility::band);
+  EXPECT_EQ(band->band_lines, 24u);
+  EXPECT_EQ(parse_visibility("scanline")->band_lines, 1u);
+  EXPECT_EQ(parse_visibility("scanline:8")->mode, soft::Visibility::scanline);
+  EXPECT_EQ(parse_visibility("scanline:8")->band_lines, 8u);
+  for (const char* name : {"full", "band:1", "band:8192", "scanline", "scanline:3"})
+    EXPECT_EQ(visibility_name(*parse_visibility(name)), name);
+  for (const char* text : {"", "Full", "band", "band:", "band:0", "band:8193", "band:-1", "band:16 ", "scan",
+                           "scanline:", "scanline:0", "tile:4"})
+    EXPECT_FALSE(parse_visibility(text).has_value()) << "'" << text << "'";
+}
+
+TEST(ParseOutputOptions, AntiAliasingDepthAndRotation) {
+  EXPECT_EQ(parse_anti_aliasing("none"), AntiAliasing::none);
+  EXPECT_EQ(parse_anti_aliasing("2x2"), AntiAliasing::grid2x2);
+  EXPECT_EQ(parse_anti_aliasing("4x4"), AntiAliasing::grid4x4);
+  for (const AntiAliasing aa : {AntiAliasing::none, AntiAliasing::grid2x2, AntiAliasing::grid4x4})
+    EXPECT_EQ(parse_anti_aliasing(anti_aliasing_name(aa)), aa);
+  EXPECT_FALSE(parse_anti_aliasing("3x3").has_value());
+  EXPECT_FALSE(parse_anti_aliasing("").has_value());
+  EXPECT_EQ(parse_depth_format("d32"), DepthFormat::d32);
+  EXPECT_EQ(parse_depth_format("d16"), DepthFormat::d16);
+  EXPECT_FALSE(parse_depth_format("d24").has_value());
+  EXPECT_EQ(parse_rotation("0"), Rotation::none);
+  EXPECT_EQ(parse_rotation("90"), Rotation::cw90);
+  EXPECT_EQ(parse_rotation("270"), Rotation::cw270);
+  for (const char* text : {"", "45", "-90", "360", "90 ", "ninety"})
+    EXPECT_FALSE(parse_rotation(text).has_value()) << "'" << text << "'";
+}
+
 TEST(CreateBackend, SoftExistsGles2IsUnavailableOthersAreUnknown) {
   Result<std::unique_ptr<Backend>> soft = create_backend("soft");
   ASSERT_TRUE(soft.ok());
