@@ -125,7 +125,20 @@ struct SoftBackend::State {
   std::int32_t buffer_lines() const { return std::min(lines_per_band(), target.color.height); }
   std::int32_t band_count() const { return (target.color.height + lines_per_band() - 1) / lines_per_band(); }
   void draw_band(RasterContext& context, const RenderTarget& rows, const Rect& viewport, const Rect& band_rows);
+  // A band's pixels: the first of its rows, and the bytes from a row to the next.
+  struct PixelRows {
+    std::uint8_t* first;
+    std::int32_t stride;
+  };
+  // The pixel of `to` (a band's rows) where the `flushed` part of them starts.
+  static std::uint8_t* first_pixel(const PixelRows& to, const Rect& rows, const Rect& flushed, int bpp) {
+    return to.first + std::int64_t(flushed.y - rows.y) * to.stride + std::int64_t(flushed.x - rows.x) * bpp;
+  }
   void render_band(RasterContext& context, std::int32_t band);
+  PixelRows destination(RasterContext& context, const Rect& rows) const;
+  void draw_pixels(RasterContext& context, const Rect& rows, const PixelRows& to);
+  void draw_samples(RasterContext& context, const Rect& rows, const Rect& flushed, const PixelRows& to);
+  void finish_band(RasterContext& context, const Rect& rows, const Rect& flushed, const PixelRows& to);
   std::uint32_t draw_triangles(const DrawDesc& d) const;
   std::uint32_t order_free_prefix() const;
   static void render_bands(std::uint32_t thread, void* user);
@@ -314,64 +327,81 @@ void SoftBackend::State::draw_band(RasterContext& context, const RenderTarget& r
 // is skipped) flushed, or, for an anti-aliased full-mode frame, resolved into
 // the target. Geometry, dither and the draws' results are keyed to logical
 // pixels (the band's origin), so a band holds exactly those pixels of the image
-// a full-mode frame would give. Anti-aliased, the band is drawn at k x k
-// samples a pixel, in logical samples (the logical pixel's k times), then
-// resolved (sample_resolve.h).
+// a full-mode frame would give.
 void SoftBackend::State::render_band(RasterContext& context, std::int32_t band) {
   const std::int32_t first = lines_per_band() * band;
   const std::int32_t lines = std::min(lines_per_band(), target.color.height - first);
-  const Rect rows_rect{target.origin_x, target.origin_y + first, target.color.width, lines};
-  const Rect flushed = intersect(rows_rect, scissored);
+  const Rect rows{target.origin_x, target.origin_y + first, target.color.width, lines};
+  const Rect flushed = intersect(rows, scissored);
   if (flushed.empty()) return;
-  const PixelFormat format = target.color.format;
-  const int bpp = bytes_per_pixel(format);
-  const bool to_band = visibility != Visibility::full;
-  std::uint8_t* const out_rows = to_band ? context.band_buffer(target.color.width, buffer_lines(), format) : nullptr;
-  const std::int32_t out_stride = target.color.width * bpp;
-  RenderTarget rows = target;
-  rows.color.stride_bytes = 0;
-  rows.origin_y = rows_rect.y;
+  const PixelRows to = destination(context, rows);
   if (samples == 1) {
-    rows.color.pixels = out_rows;
-    rows.color.height = lines;
-    draw_band(context, rows, viewport, rows_rect);
+    draw_pixels(context, rows, to);
   } else {
-    const int k = samples;
-    const PixelFormat format_of_samples = sample_format(format);
-    rows.color = {context.sample_buffer(k * target.color.width, k * buffer_lines(), format_of_samples), 0,
-                  k * target.color.width, k * lines, format_of_samples};
-    rows.origin_x = k * target.origin_x;
-    rows.origin_y = k * rows_rect.y;
-    rows.scissor = target.scissor.empty() ? Rect{} : scaled(target.scissor, k);
-    rows.dither = false;  // the resolve dithers, at logical pixels
-    draw_band(context, rows, scaled(viewport, k), rows_rect);
-    const std::int32_t sample_stride = rows.color.width * bytes_per_pixel(format_of_samples);
-    const std::uint8_t* from = static_cast<const std::uint8_t*>(rows.color.pixels) +
-                               std::int64_t(k) * (flushed.y - rows_rect.y) * sample_stride +
-                               std::int64_t(k) * (flushed.x - rows_rect.x) * bytes_per_pixel(format_of_samples);
-    std::uint8_t* to = nullptr;
-    std::int32_t to_stride = out_stride;
-    if (to_band) {
-      to = out_rows + std::int64_t(flushed.y - rows_rect.y) * out_stride + std::int64_t(flushed.x - rows_rect.x) * bpp;
-    } else {
-      to_stride = target.color.stride_bytes ? target.color.stride_bytes : out_stride;
-      to = static_cast<std::uint8_t*>(target.color.pixels) + std::int64_t(flushed.y - target.origin_y) * to_stride +
-           std::int64_t(flushed.x - target.origin_x) * bpp;
-    }
-    resolve_samples(from, sample_stride, format_of_samples, k, to, to_stride, format, flushed,
-                    target.dither && bpp == 2);
+    draw_samples(context, rows, flushed, to);
   }
+  finish_band(context, rows, flushed, to);
+}
+
+// Where a band's pixels go: the band buffer (band modes), or the target's rows
+// (an anti-aliased full-mode frame).
+SoftBackend::State::PixelRows SoftBackend::State::destination(RasterContext& context, const Rect& rows) const {
+  const ColorSurface& c = target.color;
+  const std::int32_t row_bytes = c.width * bytes_per_pixel(c.format);
+  if (visibility != Visibility::full) return {context.band_buffer(c.width, buffer_lines(), c.format), row_bytes};
+  const std::int32_t stride = c.stride_bytes ? c.stride_bytes : row_bytes;
+  return {static_cast<std::uint8_t*>(c.pixels) + std::int64_t(rows.y - target.origin_y) * stride, stride};
+}
+
+// A band drawn straight into its pixels.
+void SoftBackend::State::draw_pixels(RasterContext& context, const Rect& rows, const PixelRows& to) {
+  RenderTarget band = target;
+  band.color.pixels = to.first;
+  band.color.stride_bytes = to.stride;
+  band.color.height = rows.height;
+  band.origin_y = rows.y;
+  draw_band(context, band, viewport, rows);
+}
+
+// An anti-aliased band: drawn at k x k samples a pixel, in logical samples
+// (each logical pixel's coordinates times k), then resolved into its pixels
+// inside the scissor (sample_resolve.h).
+void SoftBackend::State::draw_samples(RasterContext& context, const Rect& rows, const Rect& flushed,
+                                      const PixelRows& to) {
+  const int k = samples;
+  const PixelFormat format = sample_format(target.color.format);
+  const int bpp = bytes_per_pixel(format);
+  RenderTarget band = target;
+  band.color = {context.sample_buffer(k * rows.width, k * buffer_lines(), format), 0, k * rows.width, k * rows.height,
+                format};
+  band.origin_x = k * target.origin_x;
+  band.origin_y = k * rows.y;
+  band.scissor = target.scissor.empty() ? Rect{} : scaled(target.scissor, k);
+  band.dither = false;  // the resolve dithers, at logical pixels
+  draw_band(context, band, scaled(viewport, k), rows);
+  const std::int32_t sample_stride = band.color.width * bpp;
+  const std::uint8_t* from = static_cast<const std::uint8_t*>(band.color.pixels) +
+                             std::int64_t(k) * (flushed.y - rows.y) * sample_stride +
+                             std::int64_t(k) * (flushed.x - rows.x) * bpp;
+  const int out_bpp = bytes_per_pixel(target.color.format);
+  resolve_samples(from, sample_stride, format, k, first_pixel(to, rows, flushed, out_bpp), to.stride,
+                  target.color.format, flushed, target.dither && out_bpp == 2);
+}
+
+// The flush of a band's pixels inside the scissor (band modes), and its counts
+// added to the frame's.
+void SoftBackend::State::finish_band(RasterContext& context, const Rect& rows, const Rect& flushed,
+                                     const PixelRows& to) {
   std::lock_guard<std::mutex> lock(flush_mutex);
-  if (to_band) {
+  if (visibility != Visibility::full) {
     Band out;
-    out.stride_bytes = out_stride;
-    out.pixels = out_rows + std::int64_t(flushed.y - rows_rect.y) * out_stride +
-                 std::int64_t(flushed.x - rows_rect.x) * bpp;
+    out.pixels = first_pixel(to, rows, flushed, bytes_per_pixel(target.color.format));
+    out.stride_bytes = to.stride;
     out.x = flushed.x;
     out.y = flushed.y;
     out.width = flushed.width;
     out.lines = flushed.height;
-    out.format = format;
+    out.format = target.color.format;
     flush(out, flush_user);
   }
   const BackendStats& s = context.stats();
