@@ -266,7 +266,7 @@ void RasterContext::snap_unclipped(const std::uint32_t* idx, const std::vector<S
 
 // Whether the viewer sees the back of a two-sided draw's triangle (the side its
 // normals point away from): counter-clockwise is the front unless mirrored.
-bool RasterContext::shows_back(const std::uint32_t idx[3], const Sides& sides) const {
+inline bool RasterContext::shows_back(const std::uint32_t idx[3], const Sides& sides) const {
   const bool ccw = counter_clockwise(clip_vertices_[idx[0]].position, clip_vertices_[idx[1]].position,
                                      clip_vertices_[idx[2]].position);
   return ccw == sides.mirrored;
@@ -283,7 +283,7 @@ void RasterContext::draw_triangle(const std::uint32_t idx[3], const TriangleRast
     // and into the state's setup, which every field of is set here, rather
     // than a new one each triangle would clear first.
     const std::vector<ScreenVertex>& s = screen_vertices_;
-    if (outside_rows(s[idx[0]].y, s[idx[1]].y, s[idx[2]].y, target_.bounds)) return;
+    if (bands_ && outside_rows(s[idx[0]].y, s[idx[1]].y, s[idx[2]].y, target_.bounds)) return;
     TriangleSetup& tri = triangle_;
     snap_unclipped<3>(idx, back ? back_screen_vertices_ : screen_vertices_, tri.v);
     if (!setup_triangle(cull, tri)) return;
@@ -331,7 +331,8 @@ inline void RasterContext::draw_mesh_triangle(const SoftMesh& mesh, std::uint32_
     // A flat face is lit once, at its first vertex (as GL's provoking vertex).
     set_flat_color(raster, snap_color(light_color(t, frame_.lights, mesh.positions[idx[0]], back ? -n : n, base)));
   }
-  const std::uint32_t id = id_base_ + (i - first_index_) / 3 * ids_per_triangle;
+  const std::uint32_t id =
+      raster.pass == VisibilityPass::draw ? 0 : id_base_ + (i - first_index_) / 3 * ids_per_triangle;
   draw_triangle(idx, rasterize, raster, cull, back && !raster.flat, id);
 }
 

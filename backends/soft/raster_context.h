@@ -110,7 +110,7 @@ class RasterContext {
 
   template <int Count>
   void snap_unclipped(const std::uint32_t* idx, const std::vector<ScreenVertex>& from, SnappedVertex* out) const;
-  bool shows_back(const std::uint32_t idx[3], const Sides& sides) const;
+  [[gnu::always_inline]] bool shows_back(const std::uint32_t idx[3], const Sides& sides) const;
   void draw_triangle(const std::uint32_t idx[3], const TriangleRasterizer& rasterize, const RasterState& raster,
                      CullMode cull, bool back, std::uint32_t id);
   void raster_polygon(const SnappedVertex* poly, int count, const TriangleRasterizer& rasterize,

@@ -251,6 +251,26 @@ TEST(FullMode, MemoryIsItsFormula) {
   EXPECT_EQ(m.pipeline, sizeof(soft::FrameSettings) + sizeof(soft::RasterContext));
 }
 
+// A cube of 8 vertices with corners at +-1, for flat lighting (one normal a
+// face, from its positions).
+struct FlatCube {
+  std::vector<float> positions;
+  std::vector<std::uint16_t> indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                                        2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+  FlatCube() {
+    for (int k = 0; k < 8; ++k)
+      positions.insert(positions.end(), {(k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : -1.0f});
+  }
+  MeshDesc mesh() const {
+    MeshDesc md;
+    md.positions = positions.data();
+    md.vertex_count = 8;
+    md.indices16 = indices.data();
+    md.index_count = std::uint32_t(indices.size());
+    return md;
+  }
+};
+
 // The goal of a handheld without a framebuffer: a 320x240 RGB565 scene of
 // eight flat-lit cubes in bands of 8 rows with 16-bit depth, in 16 KB all told.
 TEST(BandMode, HandheldSceneFitsSixteenKilobytes) {
@@ -258,23 +278,13 @@ TEST(BandMode, HandheldSceneFitsSixteenKilobytes) {
   SoftBackendDesc desc = band_desc(8, 1, sink);
   desc.max_draws = 8;
   SoftBackend backend(desc);
-  // A cube of 8 vertices, lit flat (one normal a face, from its positions),
-  // drawn 8 times.
-  std::vector<float> positions;
-  for (int k = 0; k < 8; ++k)
-    positions.insert(positions.end(), {(k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : -1.0f});
-  const std::vector<std::uint16_t> indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
-                                              2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
-  MeshDesc md;
-  md.positions = positions.data();
-  md.vertex_count = 8;
-  md.indices16 = indices.data();
-  md.index_count = std::uint32_t(indices.size());
+  // A cube of 8 vertices, lit flat, drawn 8 times.
+  const FlatCube cube;
   MaterialDesc material;
   material.cull = CullMode::none;  // either winding: the test is of memory, not of culling
   material.shading = Shading::flat;
   DrawDesc draw;
-  draw.mesh = *backend.create_mesh(md);
+  draw.mesh = *backend.create_mesh(cube.mesh());
   draw.material = *backend.create_material(material);
   RenderTarget target;
   target.color = {nullptr, 0, 320, 240, PixelFormat::rgb565};
@@ -353,26 +363,17 @@ TEST(ScanlineMode, EqualDepthsResolveAsInFullMode) {
 // band skips the draws whose bounds miss its rows (and the picture shows it
 // skipped none it needed).
 TEST(BandMode, DrawsOutsideABandAreSkippedExactly) {
-  std::vector<float> positions;
-  for (int k = 0; k < 8; ++k)
-    positions.insert(positions.end(), {(k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : -1.0f});
-  const std::vector<std::uint16_t> indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
-                                              2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+  const FlatCube cube;
   for (const Visibility mode : {Visibility::band, Visibility::scanline}) {
     std::vector<std::uint8_t> images[2];
     for (int banded = 0; banded < 2; ++banded) {
       BandSink sink(64, 96, PixelFormat::xrgb8888);
       SoftBackend backend = banded ? SoftBackend(band_desc(3, 2, sink, mode)) : SoftBackend();
-      MeshDesc md;
-      md.positions = positions.data();
-      md.vertex_count = 8;
-      md.indices16 = indices.data();
-      md.index_count = std::uint32_t(indices.size());
       MaterialDesc material;
       material.shading = Shading::flat;
       material.cull = CullMode::none;
       DrawDesc draw;
-      draw.mesh = *backend.create_mesh(md);
+      draw.mesh = *backend.create_mesh(cube.mesh());
       draw.material = *backend.create_material(material);
       std::vector<std::uint8_t> pixels(64 * 96 * 4);
       RenderTarget target;
