@@ -27,18 +27,6 @@ real guard_band(const SnapViewport& vp) {
   return real(guard);
 }
 
-Status validate_material(const MaterialDesc& desc) {
-  if (!(desc.alpha_cutoff >= 0.0f))
-    return make_error(ErrorCode::invalid_argument, "material: alpha_cutoff must be 0 or more (and not NaN)");
-  if (desc.blend > BlendMode::additive) return make_error(ErrorCode::invalid_argument, "material: unknown blend mode");
-  if (desc.shading > Shading::phong) return make_error(ErrorCode::invalid_argument, "material: unknown shading");
-  if (!(desc.specular.r >= 0.0f && desc.specular.g >= 0.0f && desc.specular.b >= 0.0f))
-    return make_error(ErrorCode::invalid_argument, "material: specular must be 0 or more (and not NaN)");
-  if (!(desc.shininess >= 0.0f))
-    return make_error(ErrorCode::invalid_argument, "material: shininess must be 0 or more (and not NaN)");
-  return {};
-}
-
 constexpr std::uint32_t max_threads = 16;
 
 // The logical rows a recorded draw may reach, from its mesh's bounds: a band
@@ -183,7 +171,7 @@ void SoftBackend::destroy_texture(TextureHandle texture) {
 }
 
 Result<MaterialHandle> SoftBackend::create_material(const MaterialDesc& desc) {
-  if (Status s = validate_material(desc); !s) return s.error();
+  if (Status s = validate_material_desc(desc); !s) return s.error();
   if (desc.base_color_texture && !state_->res.textures.get(desc.base_color_texture.id))
     return make_error(ErrorCode::invalid_handle, "material: base_color_texture is not a live texture");
   Result<std::uint32_t> id = state_->res.materials.insert(desc);

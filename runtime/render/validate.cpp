@@ -127,4 +127,16 @@ std::uint32_t resolved_index_count(const DrawDesc& draw, std::uint32_t mesh_inde
   return draw.first_index < mesh_index_count ? mesh_index_count - draw.first_index : 0;
 }
 
+Status validate_material_desc(const MaterialDesc& desc) {
+  if (!(desc.alpha_cutoff >= 0.0f))
+    return make_error(ErrorCode::invalid_argument, "material: alpha_cutoff must be 0 or more (and not NaN)");
+  if (desc.blend > BlendMode::additive) return make_error(ErrorCode::invalid_argument, "material: unknown blend mode");
+  if (desc.shading > Shading::phong) return make_error(ErrorCode::invalid_argument, "material: unknown shading");
+  if (!(desc.specular.r >= 0.0f && desc.specular.g >= 0.0f && desc.specular.b >= 0.0f))
+    return make_error(ErrorCode::invalid_argument, "material: specular must be 0 or more (and not NaN)");
+  if (!(desc.shininess >= 0.0f))
+    return make_error(ErrorCode::invalid_argument, "material: shininess must be 0 or more (and not NaN)");
+  return {};
+}
+
 }  // namespace facet

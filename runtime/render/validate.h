@@ -12,6 +12,9 @@ namespace facet {
 Status validate_mesh_desc(const MeshDesc& desc);
 // Pixels present, a size within the limits, a known format, wrap modes and filters.
 Status validate_texture_desc(const TextureDesc& desc);
+// Known blend mode and shading; alpha cutoff, specular and shininess 0 or more
+// (not NaN).
+Status validate_material_desc(const MaterialDesc& desc);
 // A surface with pixels, a known format, a stride that holds a row, a viewport
 // of positive size within the limits of the rasterizer's coordinates.
 Status validate_render_target(const RenderTarget& target);

@@ -1,0 +1,46 @@
+# facet::gles2: the OpenGL ES 2.0 renderer, on a headless EGL context (libEGL,
+# libGLESv2). facet::gles2_osmesa: the same renderer on Mesa's OSMesa context
+# (desktop GL), a library of its own so that OSMesa's GL symbols and libGLESv2's
+# never meet in one binary. Built where pkg-config finds them (FACET_WITH_GLES2,
+# FACET_WITH_OSMESA; ../CMakeLists.txt).
+set(facet_gles2_sources
+  gl_caps.cpp
+  gl_state.cpp
+  gles2_backend.cpp
+  gles2_mesh.cpp
+  gles2_texture.cpp
+  offscreen_target.cpp
+  shader_cache.cpp
+  shader_source.cpp)
+
+if(FACET_HAVE_GLES2)
+  add_library(facet_gles2 ${facet_gles2_sources} egl_context.cpp)
+  add_library(facet::gles2 ALIAS facet_gles2)
+  set_target_properties(facet_gles2 PROPERTIES EXPORT_NAME gles2 OUTPUT_NAME facet_gles2)
+  facet_target_options(facet_gles2)
+  target_link_libraries(facet_gles2 PUBLIC facet::runtime PRIVATE PkgConfig::FACET_EGL_GLES2)
+endif()
+
+# facet::gles2_osmesa (the OSMesa block below).
+# The renderer's sources once more, on osmesa_context.cpp, linking libOSMesa
+# (desktop GL, which exports the same gl* names as libGLESv2) instead of EGL and
+# GLESv2: osmesa_context.h says why the two never share a binary. The backend
+# includes <GLES2/gl2.h> (libgles-dev), so that header is needed here too.
+if(FACET_HAVE_OSMESA)
+  find_path(FACET_GLES2_HEADER_DIR GLES2/gl2.h)
+  if(NOT FACET_GLES2_HEADER_DIR)
+    string(TOUPPER "${FACET_WITH_OSMESA}" wanted)
+    if(wanted STREQUAL "ON")
+      message(FATAL_ERROR "FACET_WITH_OSMESA=ON, but GLES2/gl2.h is not found (Debian: libgles-dev)")
+    endif()
+    message(STATUS "FACET_WITH_OSMESA: GLES2/gl2.h not found (Debian: libgles-dev); facet::gles2_osmesa not built")
+    set(FACET_HAVE_OSMESA FALSE CACHE INTERNAL "facet::gles2_osmesa is built")
+  else()
+    add_library(facet_gles2_osmesa ${facet_gles2_sources} osmesa_context.cpp)
+    add_library(facet::gles2_osmesa ALIAS facet_gles2_osmesa)
+    set_target_properties(facet_gles2_osmesa PROPERTIES EXPORT_NAME gles2_osmesa OUTPUT_NAME facet_gles2_osmesa)
+    facet_target_options(facet_gles2_osmesa)
+    target_include_directories(facet_gles2_osmesa PRIVATE ${FACET_GLES2_HEADER_DIR})
+    target_link_libraries(facet_gles2_osmesa PUBLIC facet::runtime PRIVATE PkgConfig::FACET_OSMESA)
+  endif()
+endif()

@@ -1,0 +1,646 @@
+#include "backends/gles2/gles2_backend.h"
+
+#include <GLES2/gl2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+#include <string>
+
+#include "backends/gles2/gl_caps.h"
+#include "backends/gles2/gl_state.h"
+#include "backends/gles2/gles2_mesh.h"
+#include "backends/gles2/gles2_texture.h"
+#include "backends/gles2/offscreen_target.h"
+#include "backends/gles2/shader_cache.h"
+#include "runtime/core/check.h"
+#include "runtime/core/handle_pool.h"
+#include "runtime/render/validate.h"
+
+namespace facet::gles2 {
+namespace {
+
+struct Gles2Texture {
+  TextureData data;  // pixels emptied after upload without keep_copies
+  bool has_copy = true;
+  GpuTexture gpu;
+};
+
+// The frame's lights in view space, packed as the shaders take them
+// (shader_source.cpp): vec4s per light, by kind.
+struct FrameLights {
+  glm::vec4 directional[2 * max_lights];
+  glm::vec4 point[2 * max_lights];
+  glm::vec4 spot[3 * max_lights];
+  glm::vec3 ambient{0.0f};
+  std::uint8_t directional_count = 0, point_count = 0, spot_count = 0;
+};
+
+glm::vec3 unit_or_zero(const glm::vec3& v) {
+  const float length = std::sqrt(glm::dot(v, v));
+  return length > 0.0f ? v / length : glm::vec3(0.0f);
+}
+
+FrameLights prepare_lights(const LightSet& set, const glm::mat4& view) {
+  FrameLights out;
+  const glm::mat3 view3(view);
+  for (std::uint32_t i = 0; i < set.count && i < max_lights; ++i) {
+    const LightDesc& l = set.lights[i];
+    switch (l.type) {
+      case LightType::ambient:
+        out.ambient += l.color;
+        break;
+      case LightType::directional: {
+        const int k = out.directional_count++;
+        out.directional[2 * k] = glm::vec4(unit_or_zero(view3 * -l.direction), 0.0f);
+        out.directional[2 * k + 1] = glm::vec4(l.color, 0.0f);
+        break;
+      }
+      case LightType::point: {
+        const int k = out.point_count++;
+        out.point[2 * k] = glm::vec4(glm::vec3(view * glm::vec4(l.position, 1.0f)), l.range);
+        out.point[2 * k + 1] = glm::vec4(l.color, 0.0f);
+        break;
+      }
+      case LightType::spot: {
+        const int k = out.spot_count++;
+        const float scale = 1.0f / std::max(l.inner_cone_cos - l.outer_cone_cos, 0.001f);
+        out.spot[3 * k] = glm::vec4(glm::vec3(view * glm::vec4(l.position, 1.0f)), l.range);
+        out.spot[3 * k + 1] = glm::vec4(l.color, scale);
+        out.spot[3 * k + 2] = glm::vec4(unit_or_zero(view3 * -l.direction), l.outer_cone_cos);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+GLenum gl_compare(CompareFunc f) {
+  switch (f) {
+    case CompareFunc::less: return GL_LESS;
+    case CompareFunc::lequal: return GL_LEQUAL;
+    case CompareFunc::equal: return GL_EQUAL;
+    case CompareFunc::gequal: return GL_GEQUAL;
+    case CompareFunc::greater: return GL_GREATER;
+    case CompareFunc::notequal: return GL_NOTEQUAL;
+    case CompareFunc::always: return GL_ALWAYS;
+    case CompareFunc::never: return GL_NEVER;
+  }
+  return GL_LESS;
+}
+
+GLenum gl_mode(PrimitiveTopology t) {
+  switch (t) {
+    case PrimitiveTopology::triangles: return GL_TRIANGLES;
+    case PrimitiveTopology::lines: return GL_LINES;
+    case PrimitiveTopology::points: return GL_POINTS;
+  }
+  return GL_TRIANGLES;
+}
+
+// Blending on stored values (MATERIALS.md): alpha and additive take the
+// target's alpha to a + dst_a (1 - a).
+PipelineState pipeline_of(const MaterialDesc& m, bool mirrored) {
+  PipelineState p;
+  p.blend = m.blend != BlendMode::opaque;
+  if (p.blend) {
+    p.blend_src_rgb = GL_SRC_ALPHA;
+    p.blend_dst_rgb = m.blend == BlendMode::additive ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA;
+    p.blend_src_alpha = GL_ONE;
+    p.blend_dst_alpha = GL_ONE_MINUS_SRC_ALPHA;
+  }
+  // GL writes no depth with its test off: a test that always passes writes it.
+  p.depth_test = m.depth_test || m.depth_write;
+  p.depth_func = m.depth_test ? gl_compare(m.depth_compare) : GL_ALWAYS;
+  p.depth_write = m.depth_write;
+  p.cull = m.cull != CullMode::none;
+  p.cull_face = m.cull == CullMode::front ? GL_FRONT : GL_BACK;
+  p.front_face = mirrored ? GL_CW : GL_CCW;  // a mirrored draw's front faces wind clockwise
+  return p;
+}
+
+// The least 8-bit alpha a8 with a8 / 255 >= cutoff (MATERIALS.md, the alpha test).
+float alpha_cutoff_8(float cutoff) {
+  int a = 0;
+  while (a <= 255 && float(a) / 255.0f < cutoff) ++a;
+  return float(a);
+}
+
+int samples_per_axis(AntiAliasing aa) {
+  switch (aa) {
+    case AntiAliasing::none: return 1;
+    case AntiAliasing::grid2x2: return 2;
+    case AntiAliasing::grid4x4: return 4;
+  }
+  return 0;
+}
+
+bool env_says_strict() {
+  const char* value = std::getenv("FACET_GLES2_STRICT");
+  return value && std::strcmp(value, "1") == 0;
+}
+
+// A frame's target in GL's window coordinates: y up from the framebuffer's
+// bottom row, k samples a pixel.
+struct GlRect {
+  GLint x, y;
+  GLsizei width, height;
+};
+
+GlRect gl_rect(const Rect& surface_rect, std::int32_t surface_height, std::int32_t k) {
+  return {surface_rect.x * k, (surface_height - surface_rect.y - surface_rect.height) * k, surface_rect.width * k,
+          surface_rect.height * k};
+}
+
+}  // namespace
+
+struct Gles2Backend::State {
+  Gles2BackendDesc desc;
+  std::unique_ptr<GlContext> owned_context;
+  GlContext* context = nullptr;
+  GlCaps caps;
+  Gles2Info info;
+  HandlePool<Gles2Mesh> meshes;
+  HandlePool<Gles2Texture> textures;
+  HandlePool<MaterialDesc> materials;
+  ShaderCache shaders;
+  GlState gl;
+  OffscreenTarget offscreen;
+  std::uint32_t generation = 0;  // the context generation the GL objects belong to
+
+  // The frame.
+  bool in_frame = false;
+  RenderTarget target;
+  FrameDesc frame;
+  Rect region;  // the target's pixels the frame may write, in surface coordinates
+  std::int32_t k = 1;
+  FrameLights lights;
+  std::uint64_t frame_id = 0;
+  Status error;  // the frame's first failed draw
+  BackendStats stats;
+
+  explicit State(const Gles2BackendDesc& d)
+      : desc(d),
+        meshes(d.max_meshes ? d.max_meshes : 256),
+        textures(d.max_textures ? d.max_textures : 256),
+        materials(d.max_materials ? d.max_materials : 256) {}
+
+  Status make_current();
+  void query();
+  Status restore();
+  Status upload(Gles2Mesh& mesh);
+  Status upload(Gles2Texture& texture);
+  Status upload_flat(Gles2Mesh& mesh);
+  void fail(Status s) {
+    if (error) error = std::move(s);
+  }
+  ShaderFeatures features_of(const Gles2Mesh& mesh, const MaterialDesc& material, bool& use_flat);
+  void set_uniforms(ShaderProgram& p, const DrawDesc& d, const MaterialDesc& m, const Gles2Texture* texture);
+  void set_attributes(const VertexLayout& layout, std::uint32_t vertex_base);
+  void draw_batches(const Gles2Mesh& mesh, const GpuMesh& gpu, bool flat, std::uint32_t first, std::uint32_t count);
+  void update_memory();
+  void release_all();
+};
+
+Gles2Backend::Gles2Backend(std::unique_ptr<State> state) : state_(std::move(state)) {}
+
+Result<std::unique_ptr<Gles2Backend>> Gles2Backend::create(const Gles2BackendDesc& desc) {
+  auto state = std::make_unique<State>(desc);
+  state->desc.strict = desc.strict || env_says_strict();
+  state->context = desc.context;
+  if (!state->context) {
+    Result<std::unique_ptr<GlContext>> made = create_headless_context();
+    if (!made) return made.error();
+    state->owned_context = std::move(*made);
+    state->context = state->owned_context.get();
+  }
+  if (Status s = state->make_current(); !s) return s.error();
+  state->query();
+  state->generation = state->context->generation();
+  return std::unique_ptr<Gles2Backend>(new Gles2Backend(std::move(state)));
+}
+
+Gles2Backend::~Gles2Backend() {
+  if (state_->context->make_current()) state_->release_all();
+}
+
+void Gles2Backend::State::release_all() {
+  const bool alive = !context->lost();
+  if (alive) {
+    meshes.for_each([](Gles2Mesh& m) {
+      release(m.gpu);
+      release(m.flat);
+    });
+    textures.for_each([](Gles2Texture& t) { release(t.gpu); });
+  }
+  shaders.clear(alive);
+  offscreen.release(alive);
+}
+
+Status Gles2Backend::State::make_current() {
+  Status current = context->make_current();
+  if (!current && context->lost()) current = context->recreate();
+  return current;
+}
+
+void Gles2Backend::State::query() {
+  caps = query_caps(context->api(), desc.disabled_extensions, desc.strict);
+  info.context = context->name();
+  info.renderer = caps.renderer;
+  info.version = caps.version;
+  info.extensions = caps.extensions;
+  info.strict = desc.strict;
+  info.limits = caps.limits;
+  // We dither 565 targets ourselves at read back, keyed to logical pixels.
+  glDisable(GL_DITHER);
+  if (context->api() == GlApi::desktop_gl) glEnable(0x8642);  // GL_VERTEX_PROGRAM_POINT_SIZE: gl_PointSize counts
+}
+
+Status Gles2Backend::State::upload(Gles2Mesh& mesh) {
+  Result<GpuMesh> gpu = upload_mesh(mesh.data, caps.has(extension_element_index_uint));
+  if (!gpu) return gpu.error();
+  mesh.gpu = std::move(*gpu);
+  if (mesh.gpu.batches.size() > 1) info.index_batches_split += static_cast<std::uint32_t>(mesh.gpu.batches.size());
+  return {};
+}
+
+Status Gles2Backend::State::upload_flat(Gles2Mesh& mesh) {
+  if (!mesh.has_copy)
+    return make_error(ErrorCode::unsupported, "gles2: mesh '" + mesh.data.label +
+                                                  "' is drawn flat, which needs its copy (Gles2BackendDesc::keep_copies)");
+  Result<GpuMesh> gpu = upload_mesh(flat_variant(mesh.data), true);
+  if (!gpu) return gpu.error();
+  mesh.flat = std::move(*gpu);
+  mesh.flat_ready = true;
+  return {};
+}
+
+Status Gles2Backend::State::upload(Gles2Texture& texture) {
+  Result<GpuTexture> gpu = upload_texture(texture.data, caps, desc.max_anisotropy);
+  if (!gpu) return gpu.error();
+  texture.gpu = *gpu;
+  if (texture.gpu.resized) ++info.textures_resized;
+  return {};
+}
+
+// A lost context took every GL object: upload again what has a copy; what has
+// none stays lost (its draws fail, naming it).
+Status Gles2Backend::State::restore() {
+  shaders.clear(false);
+  offscreen.release(false);
+  gl.reset();
+  query();
+  Status first;
+  meshes.for_each([&](Gles2Mesh& m) {
+    m.gpu = GpuMesh{};
+    m.flat = GpuMesh{};
+    m.flat_ready = false;
+    if (!m.has_copy) return;
+    if (Status s = upload(m); !s && first) first = std::move(s);
+  });
+  textures.for_each([&](Gles2Texture& t) {
+    t.gpu = GpuTexture{};
+    if (!t.has_copy) return;
+    if (Status s = upload(t); !s && first) first = std::move(s);
+  });
+  generation = context->generation();
+  ++info.contexts_restored;
+  return first;
+}
+
+void Gles2Backend::State::update_memory() {
+  std::size_t copies = 0, gpu = offscreen.gpu_bytes();
+  meshes.for_each([&](const Gles2Mesh& m) {
+    copies += m.data.vertices.capacity() * sizeof(float) + m.data.indices.capacity() * sizeof(std::uint32_t);
+    gpu += m.gpu.bytes + m.flat.bytes;
+  });
+  textures.for_each([&](const Gles2Texture& t) {
+    copies += t.data.pixels.capacity();
+    gpu += t.gpu.bytes;
+  });
+  info.resource_copy_bytes = copies;
+  info.gpu_bytes = gpu;
+}
+
+Result<MeshHandle> Gles2Backend::create_mesh(const MeshDesc& desc) {
+  State& st = *state_;
+  Result<MeshData> data = copy_mesh(desc);
+  if (!data) return data.error();
+  if (Status s = st.make_current(); !s) return s.error();
+  Gles2Mesh mesh;
+  mesh.data = std::move(*data);
+  mesh.index_count = mesh.data.indices.empty() ? mesh.data.vertex_count
+                                               : static_cast<std::uint32_t>(mesh.data.indices.size());
+  mesh.has_normals = desc.normals != nullptr;
+  if (Status s = st.upload(mesh); !s) return s.error();
+  // Without normals a lit face is always flat: its variant is needed anyway.
+  if (!mesh.has_normals && mesh.data.topology == PrimitiveTopology::triangles)
+    if (Status s = st.upload_flat(mesh); !s) return s.error();
+  if (!st.desc.keep_copies) {
+    mesh.data.vertices = {};
+    mesh.data.indices = {};
+    mesh.has_copy = false;
+  }
+  st.gl.reset();  // uploads bound buffers behind the cache
+  Result<std::uint32_t> id = st.meshes.insert(std::move(mesh));
+  if (!id) return id.error();
+  st.update_memory();
+  return MeshHandle{*id};
+}
+
+void Gles2Backend::destroy_mesh(MeshHandle handle) {
+  State& st = *state_;
+  Gles2Mesh* mesh = st.meshes.get(handle.id);
+  FACET_CHECK(mesh, "destroy_mesh: not a live mesh handle");
+  if (st.make_current() && st.generation == st.context->generation()) {
+    release(mesh->gpu);
+    release(mesh->flat);
+    st.gl.reset();
+  }
+  st.meshes.erase(handle.id);
+  st.update_memory();
+}
+
+Result<TextureHandle> Gles2Backend::create_texture(const TextureDesc& desc) {
+  State& st = *state_;
+  Result<TextureData> data = copy_texture(desc);
+  if (!data) return data.error();
+  if (Status s = st.make_current(); !s) return s.error();
+  Gles2Texture texture;
+  texture.data = std::move(*data);
+  if (Status s = st.upload(texture); !s) return s.error();
+  if (!st.desc.keep_copies) {
+    texture.data.pixels = {};
+    texture.has_copy = false;
+  }
+  st.gl.reset();
+  Result<std::uint32_t> id = st.textures.insert(std::move(texture));
+  if (!id) return id.error();
+  st.update_memory();
+  return TextureHandle{*id};
+}
+
+void Gles2Backend::destroy_texture(TextureHandle handle) {
+  State& st = *state_;
+  Gles2Texture* texture = st.textures.get(handle.id);
+  FACET_CHECK(texture, "destroy_texture: not a live texture handle");
+  if (st.make_current() && st.generation == st.context->generation()) {
+    release(texture->gpu);
+    st.gl.reset();
+  }
+  st.textures.erase(handle.id);
+  st.update_memory();
+}
+
+Result<MaterialHandle> Gles2Backend::create_material(const MaterialDesc& desc) {
+  State& st = *state_;
+  if (Status s = validate_material_desc(desc); !s) return s.error();
+  if (desc.base_color_texture && !st.textures.get(desc.base_color_texture.id))
+    return make_error(ErrorCode::invalid_handle, "material: base_color_texture is not a live texture");
+  Result<std::uint32_t> id = st.materials.insert(desc);
+  if (!id) return id.error();
+  return MaterialHandle{*id};
+}
+
+void Gles2Backend::destroy_material(MaterialHandle material) {
+  FACET_CHECK(state_->materials.erase(material.id), "destroy_material: not a live material handle");
+}
+
+Status Gles2Backend::begin_frame(const RenderTarget& target, const FrameDesc& frame) {
+  State& st = *state_;
+  FACET_CHECK(!st.in_frame, "begin_frame: the previous frame was not ended");
+  if (Status s = validate_render_target(target); !s) return s;
+  const int k = samples_per_axis(frame.anti_aliasing);
+  if (k == 0) return make_error(ErrorCode::invalid_argument, "frame: unknown anti_aliasing");
+  const std::int32_t width = target.color.width * k, height = target.color.height * k;
+  if (std::uint32_t(std::max(width, height)) > st.caps.limits.renderbuffer_size)
+    return make_error(ErrorCode::out_of_range, "gles2: a " + std::to_string(width) + "x" + std::to_string(height) +
+                                                   " framebuffer is larger than the driver's limit of " +
+                                                   std::to_string(st.caps.limits.renderbuffer_size));
+  if (Status s = st.make_current(); !s) return s;
+  Status restored;
+  if (st.generation != st.context->generation()) restored = st.restore();
+  const bool depth24 = target.depth.format == DepthFormat::d32 && st.caps.has(extension_depth24);
+  if (Status s = st.offscreen.prepare(width, height, depth24); !s) return s;
+
+  const Rect surface{target.origin_x, target.origin_y, target.color.width, target.color.height};
+  const Rect logical_viewport = target.viewport.empty() ? surface : target.viewport;
+  const Rect logical_region = target.scissor.empty() ? surface : intersect(surface, target.scissor);
+  const auto to_surface = [&](const Rect& r) { return Rect{r.x - target.origin_x, r.y - target.origin_y, r.width, r.height}; };
+  st.region = to_surface(logical_region);
+  const GlRect vp = gl_rect(to_surface(logical_viewport), target.color.height, k);
+  const GlRect sc = gl_rect(st.region, target.color.height, k);
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(sc.x, sc.y, sc.width, sc.height);
+
+  // An anti-aliased frame has no earlier picture to draw over (as the software backend).
+  const bool clear_color = frame.clear.color || k > 1, clear_depth = frame.clear.depth || k > 1;
+  if (!clear_color) st.offscreen.upload(target, st.region);
+  const Rgba8 c = frame.clear.color_value;
+  glClearColor(float(c.r) / 255.0f, float(c.g) / 255.0f, float(c.b) / 255.0f, float(c.a) / 255.0f);
+  glDepthMask(GL_TRUE);
+  glClear((clear_color ? GL_COLOR_BUFFER_BIT : 0u) | (clear_depth ? GL_DEPTH_BUFFER_BIT : 0u));
+  st.gl.reset();  // the clear set the depth mask, upload bound a texture
+  if (k > 1) {
+    // Lines and points stay a pixel wide: k samples (clamped to the driver's range).
+    GLfloat range[2] = {1.0f, 1.0f};
+    glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
+    glLineWidth(std::min(float(k), range[1]));
+  } else {
+    glLineWidth(1.0f);
+  }
+
+  st.target = target;
+  st.frame = frame;
+  st.k = k;
+  st.lights = prepare_lights(frame.lights, frame.camera.view);
+  ++st.frame_id;
+  st.stats = {};
+  st.error = std::move(restored);
+  st.in_frame = true;
+  return {};
+}
+
+ShaderFeatures Gles2Backend::State::features_of(const Gles2Mesh& mesh, const MaterialDesc& m, bool& use_flat) {
+  const bool triangles = mesh.data.topology == PrimitiveTopology::triangles;
+  const bool lines = mesh.data.topology == PrimitiveTopology::lines;
+  const bool lit = !m.unlit;
+  Shading shading = m.shading;
+  if (shading != Shading::flat && frame.shading_override != ShadingOverride::none)
+    shading = frame.shading_override == ShadingOverride::phong ? Shading::phong : Shading::gouraud;
+  // Flat faces, and lit faces without normals, are one colour each; flat lines
+  // take their first vertex's colour (the software backend's provoking vertex).
+  use_flat = (triangles && (shading == Shading::flat || (lit && !mesh.has_normals))) ||
+             (lines && shading == Shading::flat);
+  ShaderFeatures f;
+  if (lit) {
+    if (use_flat)
+      f.lighting = triangles || mesh.has_normals ? Lighting::face : Lighting::none;
+    else if (!mesh.has_normals)
+      f.lighting = Lighting::none;
+    else
+      f.lighting = triangles && shading == Shading::phong ? Lighting::pixel : Lighting::vertex;
+  }
+  f.textured = m.base_color_texture ? true : false;
+  f.alpha_test = m.alpha_cutoff > 0.0f;
+  if (f.lighting != Lighting::none) {
+    f.two_sided = triangles && m.two_sided_lighting;
+    f.specular = m.specular.r > 0.0f || m.specular.g > 0.0f || m.specular.b > 0.0f;
+    f.directional_lights = lights.directional_count;
+    f.point_lights = lights.point_count;
+    f.spot_lights = lights.spot_count;
+  }
+  f.point_size = mesh.data.topology == PrimitiveTopology::points;
+  f.mediump = !caps.has(extension_fragment_highp);
+  // Per-pixel lighting over the fragment stage's limits is done per vertex.
+  if (f.lighting == Lighting::pixel && (fragment_uniform_vectors(f) > caps.limits.fragment_uniform_vectors ||
+                                        varying_vectors(f) > caps.limits.varying_vectors)) {
+    f.lighting = Lighting::vertex;
+    ++info.phong_fallbacks;
+  }
+  return f;
+}
+
+void Gles2Backend::State::set_uniforms(ShaderProgram& p, const DrawDesc& d, const MaterialDesc& m,
+                                       const Gles2Texture* texture) {
+  const glm::mat4 model_view = frame.camera.view * d.model;
+  const glm::mat4 mvp = frame.camera.projection * model_view;
+  glUniformMatrix4fv(p.model_view_projection, 1, GL_FALSE, glm::value_ptr(mvp));
+  glUniform4fv(p.base_color, 1, glm::value_ptr(m.base_color));
+  if (p.model_view >= 0) glUniformMatrix4fv(p.model_view, 1, GL_FALSE, glm::value_ptr(model_view));
+  if (p.normal_to_view >= 0) {
+    const glm::mat3 normal_to_view = glm::transpose(glm::inverse(glm::mat3(model_view)));
+    glUniformMatrix3fv(p.normal_to_view, 1, GL_FALSE, glm::value_ptr(normal_to_view));
+  }
+  if (p.point_size >= 0) glUniform1f(p.point_size, float(k));
+  if (p.emissive >= 0) glUniform3fv(p.emissive, 1, glm::value_ptr(m.emissive));
+  if (p.specular >= 0) {
+    const glm::vec3 s = glm::clamp(m.specular, glm::vec3(0.0f), glm::vec3(1.0f));
+    glUniform4f(p.specular, s.r, s.g, s.b, std::clamp(m.shininess, 1.0f, 2048.0f));
+  }
+  if (p.lights_frame != frame_id) {  // the lights are the frame's: once per program and frame
+    p.lights_frame = frame_id;
+    if (p.ambient >= 0) glUniform3fv(p.ambient, 1, glm::value_ptr(lights.ambient));
+    if (p.directional >= 0) glUniform4fv(p.directional, 2 * lights.directional_count, &lights.directional[0].x);
+    if (p.point >= 0) glUniform4fv(p.point, 2 * lights.point_count, &lights.point[0].x);
+    if (p.spot >= 0) glUniform4fv(p.spot, 3 * lights.spot_count, &lights.spot[0].x);
+  }
+  if (p.alpha_cutoff >= 0) glUniform1f(p.alpha_cutoff, alpha_cutoff_8(m.alpha_cutoff));
+  if (texture) {
+    glUniform1i(p.texture_srgb, texture->data.desc.color_space == TextureColorSpace::srgb ? 1 : 0);
+    gl.bind_texture(texture->gpu.texture);
+  }
+}
+
+// Attribute arrays of the layout, from vertex `vertex_base` on; an attribute the
+// mesh lacks reads a constant (white, no normal, texcoord 0).
+void Gles2Backend::State::set_attributes(const VertexLayout& l, std::uint32_t vertex_base) {
+  const GLsizei stride = GLsizei(l.stride * sizeof(float));
+  const auto array = [&](std::uint32_t index, std::int32_t offset, GLint size, const float* constant) {
+    gl.enable_attribute_array(index, offset >= 0);
+    if (offset >= 0) {
+      const std::size_t bytes = (std::size_t(vertex_base) * std::size_t(l.stride) + std::size_t(offset)) * sizeof(float);
+      glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(bytes));
+    } else {
+      glVertexAttrib4fv(index, constant);
+    }
+  };
+  static constexpr float white[4] = {1, 1, 1, 1}, zero[4] = {0, 0, 0, 1};
+  array(attribute_position, l.position, 3, zero);
+  array(attribute_normal, l.normal, 3, zero);
+  array(attribute_color, l.color, 4, white);
+  array(attribute_texcoord, l.texcoord, 2, zero);
+  array(attribute_light_position, l.light_position, 3, zero);
+}
+
+// Draws mesh indices [first, first + count): glDrawArrays for meshes without
+// indices and flat variants, else each batch's share of the range.
+void Gles2Backend::State::draw_batches(const Gles2Mesh& mesh, const GpuMesh& gpu, bool flat, std::uint32_t first,
+                                       std::uint32_t count) {
+  const GLenum mode = gl_mode(mesh.data.topology);
+  const VertexLayout layout = flat ? flat_vertex_layout : mesh.data.layout;
+  gl.bind_array_buffer(gpu.vertices);
+  if (gpu.batches.empty()) {
+    set_attributes(layout, 0);
+    glDrawArrays(mode, GLint(first), GLsizei(count));
+    return;
+  }
+  gl.bind_element_buffer(gpu.indices);
+  const std::uint32_t index_size = gpu.index_type == GL_UNSIGNED_INT ? 4 : 2;
+  const std::uint32_t end = first + count;
+  for (const IndexBatch& b : gpu.batches) {
+    const std::uint32_t from = std::max(first, b.first), to = std::min(end, b.first + b.count);
+    if (from >= to) continue;
+    set_attributes(layout, b.vertex_base);
+    const std::size_t offset = b.index_offset_bytes + std::size_t(from - b.first) * index_size;
+    glDrawElements(mode, GLsizei(to - from), gpu.index_type, reinterpret_cast<const void*>(offset));
+  }
+}
+
+void Gles2Backend::draw(const DrawDesc& d) {
+  State& st = *state_;
+  FACET_CHECK(st.in_frame, "draw: outside begin_frame/end_frame");
+  Gles2Mesh* mesh = st.meshes.get(d.mesh.id);
+  FACET_CHECK(mesh, "draw: not a live mesh handle");
+  const MaterialDesc* material = st.materials.get(d.material.id);
+  FACET_CHECK(material, "draw: not a live material handle");
+  const std::uint32_t count = resolved_index_count(d, mesh->index_count);
+  FACET_CHECK(d.first_index <= mesh->index_count && count <= mesh->index_count - d.first_index,
+              "draw: index range outside the mesh");
+  const std::uint32_t per_primitive = indices_per_primitive(mesh->data.topology);
+  FACET_CHECK(count % per_primitive == 0 && d.first_index % per_primitive == 0,
+              "draw: index range is not whole primitives");
+  const Gles2Texture* texture =
+      material->base_color_texture ? st.textures.get(material->base_color_texture.id) : nullptr;
+  FACET_CHECK(!material->base_color_texture || texture, "draw: the material's texture was destroyed");
+  ++st.stats.draws;
+  if (mesh->data.topology == PrimitiveTopology::triangles) st.stats.triangles_submitted += count / 3;
+  if (count == 0) return;
+
+  bool use_flat = false;
+  const ShaderFeatures features = st.features_of(*mesh, *material, use_flat);
+  if (!mesh->gpu.vertices || (texture && !texture->gpu.texture))
+    return st.fail(make_error(ErrorCode::device_unavailable,
+                              "gles2: the context was lost with " +
+                                  (mesh->gpu.vertices ? "texture '" + texture->data.label : "mesh '" + mesh->data.label) +
+                                  "', which has no copy to upload again (Gles2BackendDesc::keep_copies)"));
+  if (use_flat && !mesh->flat_ready) {
+    if (Status s = st.upload_flat(*mesh); !s) return st.fail(std::move(s));
+    st.gl.reset();
+    st.update_memory();
+  }
+  const std::uint32_t built = st.shaders.built();
+  Result<ShaderProgram*> program = st.shaders.get(features);
+  if (!program) return st.fail(program.error());
+  if (st.shaders.built() != built) {
+    st.gl.reset();  // linking left the new program current
+    st.info.programs_built = st.shaders.built();
+  }
+  st.gl.use_program((*program)->program);
+  st.gl.set_pipeline(pipeline_of(*material, d.mirrored));
+  st.set_uniforms(**program, d, *material, texture);
+  st.draw_batches(*mesh, use_flat ? mesh->flat : mesh->gpu, use_flat, d.first_index, count);
+}
+
+Status Gles2Backend::end_frame() {
+  State& st = *state_;
+  FACET_CHECK(st.in_frame, "end_frame: no frame was begun");
+  st.in_frame = false;
+  st.offscreen.read_back(st.target, st.region, st.k);
+  st.info.state_changes_made = st.gl.made();
+  st.info.state_changes_skipped = st.gl.skipped();
+  const GLenum error = glGetError();
+  if (st.error && error != GL_NO_ERROR)
+    st.error = make_error(ErrorCode::device_unavailable, "gles2: GL error " + std::to_string(error) + " in the frame");
+  return std::exchange(st.error, Status{});
+}
+
+BackendStats Gles2Backend::stats() const { return state_->stats; }
+const Gles2Info& Gles2Backend::info() const { return state_->info; }
+GlContext& Gles2Backend::context() { return *state_->context; }
+
+}  // namespace facet::gles2

@@ -1,0 +1,154 @@
+// facet::gles2: the OpenGL ES 2.0 renderer behind the backend contract, drawing
+// the material model of docs/MATERIALS.md with GLSL ES 1.00 shaders built per
+// material feature set (shader_source.h) and cached (shader_cache.h).
+//
+// A frame is drawn into a framebuffer object of the target's size (RGBA8
+// colour, 16- or 24-bit depth), then read back, rows flipped to image order and
+// encoded into the target's pixel format (565 dithered as the software backend
+// dithers) inside its scissor. With ClearDesc::color false the target's pixels
+// are uploaded first, so a frame draws over them; with ClearDesc::depth false the
+// framebuffer keeps its depth from the frame before (the target's depth surface
+// is not used: GL ES 2.0 cannot read depth back). Anti-aliased frames
+// (FrameDesc::anti_aliasing) render k x k times the size and resolve on the CPU
+// as the software backend does (rounded mean of stored values).
+//
+// Strictly OpenGL ES 2.0: the optional extensions below are used where the driver
+// has them, each with a fallback, and Gles2BackendDesc::strict (or the
+// environment's FACET_GLES2_STRICT=1) masks them all and holds the shaders to
+// ES 2.0's minimum limits, so the fallbacks are tested on drivers that have
+// everything (llvmpipe).
+//
+// Resources are uploaded once and kept while they live; a copy of each stays on
+// the CPU (Gles2BackendDesc::keep_copies), from which they are uploaded again
+// when the context was lost. Draws go to GL in the order they come; state the
+// GL already has is not set again (gl_state.h).
+//
+// Stats: draws and triangles_submitted as counted; GL reports neither what it
+// culled nor the pixels it wrote, so triangles_rasterized and pixels_written
+// stay 0.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "backends/gles2/gl_context.h"
+#include "runtime/render/backend.h"
+
+namespace facet::gles2 {
+
+// Optional extensions, as bits: Gles2BackendDesc::disabled_extensions masks them,
+// Gles2Info::extensions says which are in use.
+enum Gles2Extension : std::uint32_t {
+  // OES_element_index_uint: 32-bit indices. Without: a mesh's 32-bit indices are
+  // narrowed, or split into batches of at most 65536 vertices each.
+  extension_element_index_uint = 1u << 0,
+  // OES_texture_npot: repeat and mipmaps on any size. Without: a non-power-of-two
+  // texture that repeats or mipmaps is resized to the next powers of two.
+  extension_texture_npot = 1u << 1,
+  // OES_depth24: 24-bit depth for d32 targets. Without: 16-bit.
+  extension_depth24 = 1u << 2,
+  // EXT_texture_filter_anisotropic: used only when max_anisotropy > 1. Without: none.
+  extension_texture_filter_anisotropic = 1u << 3,
+  // OES_fragment_precision_high (GL_FRAGMENT_PRECISION_HIGH): highp fragment
+  // shaders. Without: mediump.
+  extension_fragment_highp = 1u << 4,
+  extensions_all = (1u << 5) - 1,
+};
+
+// Names of the extension bits in `extensions`, space-separated ("" for none).
+std::string extension_names(std::uint32_t extensions);
+
+// The limits the shaders are held to: the driver's, or ES 2.0's minimums
+// (strict). A feature set over them is drawn with fewer features (Phong lighting
+// falls back to Gouraud), counted in Gles2Info::phong_fallbacks.
+struct Gles2Limits {
+  std::uint32_t vertex_attributes = 8;
+  std::uint32_t vertex_uniform_vectors = 128;
+  std::uint32_t fragment_uniform_vectors = 16;
+  std::uint32_t varying_vectors = 8;
+  std::uint32_t texture_size = 64;
+  std::uint32_t renderbuffer_size = 64;
+};
+
+struct Gles2BackendDesc {
+  std::uint32_t max_meshes = 256;     // 0: 256
+  std::uint32_t max_textures = 256;   // 0: 256
+  std::uint32_t max_materials = 256;  // 0: 256
+  // The context to render with, owned by the caller and outliving the backend;
+  // nullptr: the backend opens a headless EGL one of its own (egl_context.h).
+  GlContext* context = nullptr;
+  // Gles2Extension bits treated as absent.
+  std::uint32_t disabled_extensions = 0;
+  // Every optional extension masked and ES 2.0's minimum limits (8 vertex
+  // attributes, 128 vertex and 16 fragment uniform vectors, 8 varyings, mediump
+  // fragment shaders). Also on when the environment has FACET_GLES2_STRICT=1.
+  bool strict = false;
+  // Anisotropic filtering of mipmapped textures, 1 (off, as the software
+  // backend) to 16, where the driver has EXT_texture_filter_anisotropic.
+  float max_anisotropy = 1.0f;
+  // Keep each resource's data on the CPU to upload it again after a context
+  // loss. false saves that memory; a lost context's resources then fail to draw
+  // (end_frame says so) until the application creates them again.
+  bool keep_copies = true;
+};
+
+// What the backend found and did: for --stats, logs and tests.
+struct Gles2Info {
+  std::string context;    // GlContext::name()
+  std::string renderer;   // GL_RENDERER
+  std::string version;    // GL_VERSION
+  std::uint32_t extensions = 0;  // Gles2Extension bits in use
+  bool strict = false;
+  Gles2Limits limits;
+  std::uint32_t programs_built = 0;           // shader programs compiled and linked
+  std::uint32_t phong_fallbacks = 0;          // draws lit per vertex because per-pixel lighting was over the limits
+  std::uint32_t index_batches_split = 0;      // 16-bit batches made from 32-bit indices (no element_index_uint)
+  std::uint32_t textures_resized = 0;         // non-power-of-two textures resized (no texture_npot)
+  std::uint32_t contexts_restored = 0;        // times resources were uploaded again after a context loss
+  std::uint64_t state_changes_skipped = 0;    // GL calls not made because the state was already set
+  std::uint64_t state_changes_made = 0;
+  std::size_t resource_copy_bytes = 0;        // CPU copies kept for a context loss
+  std::size_t gpu_bytes = 0;                  // buffers, textures and the framebuffer, as uploaded
+};
+
+class Gles2Backend final : public Backend {
+ public:
+  // device_unavailable, naming the EGL or GL call, where there is no GL ES 2.0
+  // context to be had (no EGL display, no driver) or the driver lacks what ES 2.0
+  // guarantees.
+  static Result<std::unique_ptr<Gles2Backend>> create(const Gles2BackendDesc& desc = {});
+  ~Gles2Backend() override;
+  Gles2Backend(const Gles2Backend&) = delete;
+  Gles2Backend& operator=(const Gles2Backend&) = delete;
+
+  const char* name() const override { return "gles2"; }
+
+  Result<MeshHandle> create_mesh(const MeshDesc& desc) override;
+  void destroy_mesh(MeshHandle mesh) override;
+  Result<TextureHandle> create_texture(const TextureDesc& desc) override;
+  void destroy_texture(TextureHandle texture) override;
+  Result<MaterialHandle> create_material(const MaterialDesc& desc) override;
+  void destroy_material(MaterialHandle material) override;
+
+  // Makes the context current (recreating it and uploading every resource again
+  // where it was lost) and sizes the framebuffer to the target.
+  Status begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
+  // Issues the draw. Errors (a shader that does not compile, a resource lost
+  // with its copy) are kept and returned by end_frame.
+  void draw(const DrawDesc& draw) override;
+  // Reads the framebuffer back into the target.
+  Status end_frame() override;
+
+  BackendStats stats() const override;
+  const Gles2Info& info() const;
+  GlContext& context();
+
+ private:
+  struct State;
+  explicit Gles2Backend(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace facet::gles2

@@ -1,0 +1,308 @@
+#include "backends/gles2/shader_source.h"
+
+namespace facet::gles2 {
+namespace {
+
+// Light uniforms are vec4 arrays, per light: directional (to the light, 0),
+// (colour, 0); point (view position, range), (colour, 0); spot as point, then
+// (to the light along the axis, outer cosine), with the cone scale
+// 1 / max(inner - outer, 0.001) in the colour's w. Range 0 is no window.
+constexpr const char* lighting_source = R"(
+#if DIRECTIONAL_LIGHTS > 0
+uniform vec4 u_directional[2 * DIRECTIONAL_LIGHTS];
+#endif
+#if POINT_LIGHTS > 0
+uniform vec4 u_point[2 * POINT_LIGHTS];
+#endif
+#if SPOT_LIGHTS > 0
+uniform vec4 u_spot[3 * SPOT_LIGHTS];
+#endif
+uniform vec3 u_ambient;
+uniform vec3 u_emissive;
+#ifdef SPECULAR
+uniform vec4 u_specular;  // rgb, shininess
+#endif
+
+struct Received {
+  vec3 diffuse;
+  vec3 specular;
+};
+
+float highlight(vec3 n, vec3 l, vec3 v) {
+#ifdef SPECULAR
+  return pow(max(dot(n, normalize(l + v)), 0.0), u_specular.w);
+#else
+  return 0.0;
+#endif
+}
+
+// A point or spot light at distance d (at least 1/16) in direction l, times
+// factor: the range window, then the cone, then colour / d / d (MATERIALS.md).
+vec3 reaching(vec4 position_range, vec4 color_scale, vec4 toward_outer, bool spot, float d, vec3 l, float factor) {
+  if (position_range.w > 0.0) {
+    float r = d / position_range.w;
+    if (r >= 1.0) return vec3(0.0);
+    factor *= 1.0 - r * r * r * r;
+  }
+  if (spot) {
+    float cone = clamp((dot(toward_outer.xyz, l) - toward_outer.w) * color_scale.w, 0.0, 1.0);
+    factor *= cone * cone;
+  }
+  return color_scale.rgb / d / d * factor;
+}
+
+void add_local(inout Received r, vec4 position_range, vec4 color_scale, vec4 toward_outer, bool spot, vec3 p, vec3 n,
+               vec3 v) {
+  vec3 to_light = position_range.xyz - p;
+  float distance = length(to_light);
+  if (!(distance > 0.0)) return;
+  vec3 l = to_light / distance;
+  float d = max(distance, 0.0625);
+  float lambert = dot(n, l);
+  r.diffuse += reaching(position_range, color_scale, toward_outer, spot, d, l, max(lambert, 0.0));
+#ifdef SPECULAR
+  if (lambert > 0.0) r.specular += reaching(position_range, color_scale, toward_outer, spot, d, l, highlight(n, l, v));
+#endif
+}
+
+// The lit colour of surface colour c at view position p, unit normal n:
+// c x clamp(diffuse) + specular x highlights + emissive, clamped.
+vec4 lit(vec4 c, vec3 p, vec3 n) {
+  Received r;
+  r.diffuse = u_ambient;
+  r.specular = vec3(0.0);
+  vec3 v = normalize(-p);
+#if DIRECTIONAL_LIGHTS > 0
+  for (int i = 0; i < DIRECTIONAL_LIGHTS; ++i) {
+    vec3 l = u_directional[2 * i].xyz;
+    float lambert = dot(n, l);
+    r.diffuse += u_directional[2 * i + 1].rgb * max(lambert, 0.0);
+#ifdef SPECULAR
+    if (lambert > 0.0) r.specular += u_directional[2 * i + 1].rgb * highlight(n, l, v);
+#endif
+  }
+#endif
+#if POINT_LIGHTS > 0
+  for (int i = 0; i < POINT_LIGHTS; ++i)
+    add_local(r, u_point[2 * i], u_point[2 * i + 1], vec4(0.0), false, p, n, v);
+#endif
+#if SPOT_LIGHTS > 0
+  for (int i = 0; i < SPOT_LIGHTS; ++i)
+    add_local(r, u_spot[3 * i], u_spot[3 * i + 1], u_spot[3 * i + 2], true, p, n, v);
+#endif
+  vec3 rgb = c.rgb * clamp(r.diffuse, 0.0, 1.0) + u_emissive;
+#ifdef SPECULAR
+  rgb += u_specular.rgb * r.specular;
+#endif
+  return vec4(clamp(rgb, 0.0, 1.0), c.a);
+}
+)";
+
+constexpr const char* vertex_main = R"(
+attribute vec3 a_position;
+attribute vec4 a_color;
+attribute vec2 a_texcoord;
+uniform mat4 u_model_view_projection;
+uniform vec4 u_base_color;
+varying vec4 v_color;
+varying vec2 v_texcoord;
+#ifdef POINT_SIZE
+uniform float u_point_size;
+#endif
+#if defined(LIT_PER_VERTEX) || defined(LIT_PER_PIXEL)
+attribute vec3 a_normal;
+uniform mat4 u_model_view;
+uniform mat3 u_normal_to_view;
+#endif
+#ifdef LIT_PER_FACE
+attribute vec3 a_light_position;
+#endif
+#ifdef LIT_PER_PIXEL
+varying vec3 v_position;
+varying vec3 v_normal;
+#endif
+#if defined(TWO_SIDED) && defined(LIT_PER_VERTEX)
+varying vec4 v_back_color;
+#endif
+
+void main() {
+  gl_Position = u_model_view_projection * vec4(a_position, 1.0);
+#ifdef POINT_SIZE
+  gl_PointSize = u_point_size;
+#endif
+  vec4 c = clamp(u_base_color * a_color, 0.0, 1.0);
+  v_texcoord = a_texcoord;
+#ifdef LIT_PER_PIXEL
+  v_position = (u_model_view * vec4(a_position, 1.0)).xyz;
+  // Unit per vertex, interpolated, unit again per pixel (the software backend's Phong).
+  vec3 to_view = u_normal_to_view * a_normal;
+  v_normal = dot(to_view, to_view) > 0.0 ? normalize(to_view) : vec3(0.0);
+  v_color = c;
+#elif defined(LIT_PER_VERTEX)
+#ifdef LIT_PER_FACE
+  vec3 p = (u_model_view * vec4(a_light_position, 1.0)).xyz;
+#else
+  vec3 p = (u_model_view * vec4(a_position, 1.0)).xyz;
+#endif
+  vec3 to_view = u_normal_to_view * a_normal;
+  vec3 n = dot(to_view, to_view) > 0.0 ? normalize(to_view) : vec3(0.0);
+  v_color = lit(c, p, n);
+#ifdef TWO_SIDED
+  v_back_color = lit(c, p, -n);
+#endif
+#else
+  v_color = c;
+#endif
+}
+)";
+
+constexpr const char* fragment_main = R"(
+varying vec4 v_color;
+varying vec2 v_texcoord;
+#ifdef TEXTURED
+uniform sampler2D u_texture;
+uniform bool u_texture_srgb;
+#endif
+#ifdef ALPHA_TEST
+uniform float u_alpha_cutoff;  // the least 8-bit alpha kept
+#endif
+#ifdef LIT_PER_PIXEL
+varying vec3 v_position;
+varying vec3 v_normal;
+#endif
+#if defined(TWO_SIDED) && defined(LIT_PER_VERTEX)
+varying vec4 v_back_color;
+#endif
+
+// IEC 61966-2-1, exactly.
+vec3 srgb_to_linear(vec3 s) {
+  vec3 low = s / 12.92;
+  vec3 high = pow((s + 0.055) / 1.055, vec3(2.4));
+  return vec3(s.r <= 0.04045 ? low.r : high.r, s.g <= 0.04045 ? low.g : high.g, s.b <= 0.04045 ? low.b : high.b);
+}
+
+vec3 linear_to_srgb(vec3 l) {
+  l = clamp(l, 0.0, 1.0);
+  vec3 low = 12.92 * l;
+  vec3 high = 1.055 * pow(l, vec3(1.0 / 2.4)) - 0.055;
+  return vec3(l.r <= 0.0031308 ? low.r : high.r, l.g <= 0.0031308 ? low.g : high.g,
+              l.b <= 0.0031308 ? low.b : high.b);
+}
+
+void main() {
+#if defined(TWO_SIDED) && defined(LIT_PER_VERTEX)
+  vec4 c = gl_FrontFacing ? v_color : v_back_color;
+#else
+  vec4 c = v_color;
+#endif
+#ifdef LIT_PER_PIXEL
+  vec3 n = dot(v_normal, v_normal) > 0.0 ? normalize(v_normal) : vec3(0.0);
+#ifdef TWO_SIDED
+  if (!gl_FrontFacing) n = -n;
+#endif
+  c = lit(c, v_position, n);
+#endif
+#ifdef TEXTURED
+  // Filtered on stored values, then decoded (MATERIALS.md, colour pipeline).
+  vec4 texel = texture2D(u_texture, v_texcoord);
+  c = vec4(c.rgb * (u_texture_srgb ? srgb_to_linear(texel.rgb) : texel.rgb), c.a * texel.a);
+#endif
+#ifdef ALPHA_TEST
+  if (floor(c.a * 255.0 + 0.5) < u_alpha_cutoff) discard;
+#endif
+  gl_FragColor = vec4(linear_to_srgb(c.rgb), c.a);
+}
+)";
+
+std::string light_defines(const ShaderFeatures& f) {
+  return "#define DIRECTIONAL_LIGHTS " + std::to_string(f.directional_lights) + "\n#define POINT_LIGHTS " +
+         std::to_string(f.point_lights) + "\n#define SPOT_LIGHTS " + std::to_string(f.spot_lights) + "\n";
+}
+
+std::string feature_defines(const ShaderFeatures& f) {
+  std::string d;
+  const auto define = [&d](bool on, const char* name) {
+    if (on) d += std::string("#define ") + name + "\n";
+  };
+  define(f.lighting == Lighting::vertex || f.lighting == Lighting::face, "LIT_PER_VERTEX");
+  define(f.lighting == Lighting::face, "LIT_PER_FACE");
+  define(f.lighting == Lighting::pixel, "LIT_PER_PIXEL");
+  define(f.textured, "TEXTURED");
+  define(f.alpha_test, "ALPHA_TEST");
+  define(f.lighting != Lighting::none && f.two_sided, "TWO_SIDED");
+  define(f.lighting != Lighting::none && f.specular, "SPECULAR");
+  define(f.point_size, "POINT_SIZE");
+  return d + light_defines(f);
+}
+
+std::uint32_t light_vectors(const ShaderFeatures& f) {
+  // ambient, emissive, the highlight's colour and power, and the lights.
+  return 2u + (f.specular ? 1u : 0u) + 2u * f.directional_lights + 2u * f.point_lights + 3u * f.spot_lights;
+}
+
+}  // namespace
+
+std::uint32_t ShaderFeatures::key() const {
+  return std::uint32_t(lighting) | std::uint32_t(textured) << 2 | std::uint32_t(alpha_test) << 3 |
+         std::uint32_t(two_sided) << 4 | std::uint32_t(specular) << 5 | std::uint32_t(point_size) << 6 |
+         std::uint32_t(mediump) << 7 | std::uint32_t(directional_lights) << 8 | std::uint32_t(point_lights) << 12 |
+         std::uint32_t(spot_lights) << 16;
+}
+
+std::string describe(const ShaderFeatures& f) {
+  static constexpr const char* lighting_names[] = {"unlit", "gouraud", "phong", "flat"};
+  std::string text = lighting_names[static_cast<int>(f.lighting)];
+  const auto add = [&text](bool on, const char* name) {
+    if (on) text += std::string(" ") + name;
+  };
+  add(f.textured, "textured");
+  add(f.alpha_test, "alpha_test");
+  add(f.two_sided, "two_sided");
+  add(f.specular, "specular");
+  add(f.point_size, "points");
+  add(f.mediump, "mediump");
+  if (f.directional_lights) text += " " + std::to_string(f.directional_lights) + " directional";
+  if (f.point_lights) text += " " + std::to_string(f.point_lights) + " point";
+  if (f.spot_lights) text += " " + std::to_string(f.spot_lights) + " spot";
+  return text;
+}
+
+std::uint32_t vertex_uniform_vectors(const ShaderFeatures& f) {
+  std::uint32_t n = 4 + 1;  // model-view-projection, base colour
+  if (f.point_size) n += 1;
+  if (f.lighting != Lighting::none) n += 4 + 3;  // model-view, normal-to-view
+  if (f.lighting == Lighting::vertex || f.lighting == Lighting::face) n += light_vectors(f);
+  return n;
+}
+
+std::uint32_t fragment_uniform_vectors(const ShaderFeatures& f) {
+  std::uint32_t n = 0;
+  if (f.textured) n += 1;    // u_texture_srgb (the sampler is not a vector)
+  if (f.alpha_test) n += 1;  // u_alpha_cutoff
+  if (f.lighting == Lighting::pixel) n += light_vectors(f);
+  return n;
+}
+
+std::uint32_t varying_vectors(const ShaderFeatures& f) {
+  std::uint32_t n = 2;  // colour, texcoord
+  if (f.lighting == Lighting::pixel) n += 2;
+  if (f.two_sided && (f.lighting == Lighting::vertex || f.lighting == Lighting::face)) n += 1;
+  return n;
+}
+
+std::string vertex_shader_source(const ShaderFeatures& f) {
+  std::string s = "#version 100\nprecision highp float;\n" + feature_defines(f);
+  if (f.lighting == Lighting::vertex || f.lighting == Lighting::face) s += lighting_source;
+  return s + vertex_main;
+}
+
+std::string fragment_shader_source(const ShaderFeatures& f) {
+  // highp is optional in ES 2.0 fragment shaders: mediump where the driver lacks
+  // it or strict mode holds the shaders to the minimum.
+  std::string s = std::string("#version 100\nprecision ") + (f.mediump ? "mediump" : "highp") + " float;\n" +
+                  feature_defines(f);
+  if (f.lighting == Lighting::pixel) s += lighting_source;
+  return s + fragment_main;
+}
+
+}  // namespace facet::gles2
