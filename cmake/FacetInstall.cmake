@@ -1,9 +1,11 @@
 # What `cmake --install` puts under the prefix, and the .deb CPack makes of it:
-#   lib/                       libfacet_runtime.a, libfacet_null.a, libfacet_soft.a, libfacet_png.a, libfacet_gltf.a
+#   lib/                       libfacet_runtime.a, libfacet_null.a, libfacet_soft.a, libfacet_png.a, libfacet_gltf.a,
+#                              and where built libfacet_gles2.a (EGL) and libfacet_gles2_osmesa.a (OSMesa)
 #   include/facet/runtime/...  headers, same tree as the sources, so a consumer writes
 #   include/facet/backends/... #include "runtime/render/backend.h" as facet itself does
 #   lib/cmake/facet/           facetConfig.cmake: find_package(facet) -> facet::runtime, ...
-#   lib/pkgconfig/facet.pc     for builds without CMake
+#   lib/pkgconfig/facet.pc     for builds without CMake; facet-gles2.pc, facet-gles2-osmesa.pc
+#                              add one GLES2 backend (a program links one of the two, never both)
 #   bin/                       facet-render, facet-bench, facet-info
 # Build choices that change the API or the link (FACET_FIXED_POINT, FACET_SANITIZE,
 # FACET_WITH_PNG) travel with the package, so a consumer cannot mix them up.
@@ -19,7 +21,16 @@ foreach(library facet_png facet_gltf facet_soft facet_null facet_runtime)
   endif()
 endforeach()
 
-install(TARGETS ${facet_installed_libraries}
+# The GLES2 backends: in the CMake package, but not in facet.pc, which every
+# consumer links (a software-only device has no libEGL).
+set(facet_gl_libraries)
+foreach(library facet_gles2 facet_gles2_osmesa)
+  if(TARGET ${library})
+    list(APPEND facet_gl_libraries ${library})
+  endif()
+endforeach()
+
+install(TARGETS ${facet_installed_libraries} ${facet_gl_libraries}
   EXPORT facetTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -27,7 +38,11 @@ install(TARGETS ${facet_installed_libraries}
 
 # Each library's headers live beside its sources; install them at the same path
 # relative to the project root.
-foreach(library IN LISTS facet_installed_libraries)
+set(facet_first_gl_library)  # both are built from backends/gles2: its headers once
+if(facet_gl_libraries)
+  list(GET facet_gl_libraries 0 facet_first_gl_library)
+endif()
+foreach(library IN LISTS facet_installed_libraries facet_first_gl_library)
   get_target_property(library_source_dir ${library} SOURCE_DIR)
   file(RELATIVE_PATH library_include_subdir ${PROJECT_SOURCE_DIR} ${library_source_dir})
   install(DIRECTORY ${library_source_dir}/
@@ -81,6 +96,18 @@ if(FACET_SANITIZE)
 endif()
 configure_file(cmake/facet.pc.in ${PROJECT_BINARY_DIR}/facet.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/facet.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+foreach(library IN LISTS facet_gl_libraries)
+  if(library STREQUAL "facet_gles2")
+    set(FACET_GL_PC_NAME facet-gles2)
+    set(FACET_GL_PC_REQUIRES "egl glesv2")
+  else()
+    set(FACET_GL_PC_NAME facet-gles2-osmesa)
+    set(FACET_GL_PC_REQUIRES "osmesa")
+  endif()
+  set(FACET_GL_PC_LIBRARY ${library})
+  configure_file(cmake/facet-gles2.pc.in ${PROJECT_BINARY_DIR}/${FACET_GL_PC_NAME}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/${FACET_GL_PC_NAME}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
 
 foreach(app facet-render facet-bench facet-info)
   if(TARGET ${app})
@@ -112,6 +139,12 @@ endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev")
 if(TARGET facet_png)
   string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libpng-dev")
+endif()
+if(TARGET facet_gles2)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libegl-dev, libgles-dev")
+endif()
+if(TARGET facet_gles2_osmesa)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libosmesa6-dev")
 endif()
 # The apps' shared-library dependencies. dpkg-shlibdeps looks them up in this
 # machine's dpkg database, which knows the target's libraries only when they are

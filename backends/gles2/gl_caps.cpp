@@ -47,6 +47,8 @@ std::uint32_t driver_extensions(GlApi api) {
   if (desktop || names_extension(list, "GL_OES_depth24")) found |= extension_depth24;
   if (names_extension(list, "GL_EXT_texture_filter_anisotropic")) found |= extension_texture_filter_anisotropic;
   if (fragment_highp()) found |= extension_fragment_highp;
+  // Desktop GL has derivatives in core; Mesa takes the ES directive there too.
+  if (desktop || names_extension(list, "GL_OES_standard_derivatives")) found |= extension_standard_derivatives;
   return found;
 }
 
@@ -73,6 +75,7 @@ std::string extension_names(std::uint32_t extensions) {
       {extension_depth24, "OES_depth24"},
       {extension_texture_filter_anisotropic, "EXT_texture_filter_anisotropic"},
       {extension_fragment_highp, "fragment_highp"},
+      {extension_standard_derivatives, "OES_standard_derivatives"},
   };
   std::string text;
   for (const auto& n : names) {

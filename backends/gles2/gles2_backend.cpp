@@ -118,7 +118,10 @@ PipelineState pipeline_of(const MaterialDesc& m, bool mirrored) {
   p.depth_write = m.depth_write;
   p.cull = m.cull != CullMode::none;
   p.cull_face = m.cull == CullMode::front ? GL_FRONT : GL_BACK;
-  p.front_face = mirrored ? GL_CW : GL_CCW;  // a mirrored draw's front faces wind clockwise
+  // Counter-clockwise is the front in y-up NDC; GL draws the image y-down
+  // (shader_source.cpp, on_pixel_grid), which turns it clockwise, and a
+  // mirrored draw turns it back.
+  p.front_face = mirrored ? GL_CCW : GL_CW;
   return p;
 }
 
@@ -143,17 +146,7 @@ bool env_says_strict() {
   return value && std::strcmp(value, "1") == 0;
 }
 
-// A frame's target in GL's window coordinates: y up from the framebuffer's
-// bottom row, k samples a pixel.
-struct GlRect {
-  GLint x, y;
-  GLsizei width, height;
-};
-
-GlRect gl_rect(const Rect& surface_rect, std::int32_t surface_height, std::int32_t k) {
-  return {surface_rect.x * k, (surface_height - surface_rect.y - surface_rect.height) * k, surface_rect.width * k,
-          surface_rect.height * k};
-}
+Rect scaled(const Rect& r, std::int32_t k) { return {r.x * k, r.y * k, r.width * k, r.height * k}; }
 
 }  // namespace
 
@@ -176,6 +169,7 @@ struct Gles2Backend::State {
   RenderTarget target;
   FrameDesc frame;
   Rect region;  // the target's pixels the frame may write, in surface coordinates
+  glm::vec4 viewport{0.0f};  // the shaders' u_viewport
   std::int32_t k = 1;
   FrameLights lights;
   std::uint64_t frame_id = 0;
@@ -431,11 +425,14 @@ Status Gles2Backend::begin_frame(const RenderTarget& target, const FrameDesc& fr
   const Rect logical_region = target.scissor.empty() ? surface : intersect(surface, target.scissor);
   const auto to_surface = [&](const Rect& r) { return Rect{r.x - target.origin_x, r.y - target.origin_y, r.width, r.height}; };
   st.region = to_surface(logical_region);
-  const GlRect vp = gl_rect(to_surface(logical_viewport), target.color.height, k);
-  const GlRect sc = gl_rect(st.region, target.color.height, k);
+  // GL's rows are the image's, top first (shader_source.cpp, on_pixel_grid), in
+  // samples.
+  const Rect vp = scaled(to_surface(logical_viewport), k), sc = scaled(st.region, k);
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(sc.x, sc.y, sc.width, sc.height);
+  st.viewport = glm::vec4(0.5f * float(vp.width), -0.5f * float(vp.height), float(vp.x) + 0.5f * float(vp.width),
+                          float(vp.y) + 0.5f * float(vp.height));
 
   // An anti-aliased frame has no earlier picture to draw over (as the software backend).
   const bool clear_color = frame.clear.color || k > 1, clear_depth = frame.clear.depth || k > 1;
@@ -496,6 +493,8 @@ ShaderFeatures Gles2Backend::State::features_of(const Gles2Mesh& mesh, const Mat
   }
   f.point_size = mesh.data.topology == PrimitiveTopology::points;
   f.mediump = !caps.has(extension_fragment_highp);
+  f.area_lod = f.textured && caps.has(extension_standard_derivatives);
+  f.slant_lod = f.textured && !f.area_lod && triangles && (mesh.has_normals || use_flat);
   // Per-pixel lighting over the fragment stage's limits is done per vertex.
   if (f.lighting == Lighting::pixel && (fragment_uniform_vectors(f) > caps.limits.fragment_uniform_vectors ||
                                         varying_vectors(f) > caps.limits.varying_vectors)) {
@@ -510,6 +509,7 @@ void Gles2Backend::State::set_uniforms(ShaderProgram& p, const DrawDesc& d, cons
   const glm::mat4 model_view = frame.camera.view * d.model;
   const glm::mat4 mvp = frame.camera.projection * model_view;
   glUniformMatrix4fv(p.model_view_projection, 1, GL_FALSE, glm::value_ptr(mvp));
+  glUniform4fv(p.viewport, 1, glm::value_ptr(viewport));
   glUniform4fv(p.base_color, 1, glm::value_ptr(m.base_color));
   if (p.model_view >= 0) glUniformMatrix4fv(p.model_view, 1, GL_FALSE, glm::value_ptr(model_view));
   if (p.normal_to_view >= 0) {
@@ -517,6 +517,8 @@ void Gles2Backend::State::set_uniforms(ShaderProgram& p, const DrawDesc& d, cons
     glUniformMatrix3fv(p.normal_to_view, 1, GL_FALSE, glm::value_ptr(normal_to_view));
   }
   if (p.point_size >= 0) glUniform1f(p.point_size, float(k));
+  // A perspective projection puts -z into w (its [2][3] is -1); an orthographic one 0.
+  if (p.perspective >= 0) glUniform1f(p.perspective, frame.camera.projection[2][3] != 0.0f ? 1.0f : 0.0f);
   if (p.emissive >= 0) glUniform3fv(p.emissive, 1, glm::value_ptr(m.emissive));
   if (p.specular >= 0) {
     const glm::vec3 s = glm::clamp(m.specular, glm::vec3(0.0f), glm::vec3(1.0f));
@@ -532,6 +534,7 @@ void Gles2Backend::State::set_uniforms(ShaderProgram& p, const DrawDesc& d, cons
   if (p.alpha_cutoff >= 0) glUniform1f(p.alpha_cutoff, alpha_cutoff_8(m.alpha_cutoff));
   if (texture) {
     glUniform1i(p.texture_srgb, texture->data.desc.color_space == TextureColorSpace::srgb ? 1 : 0);
+    if (p.texture_size >= 0) glUniform2f(p.texture_size, float(texture->gpu.width), float(texture->gpu.height));
     gl.bind_texture(texture->gpu.texture);
   }
 }
@@ -630,7 +633,8 @@ Status Gles2Backend::end_frame() {
   State& st = *state_;
   FACET_CHECK(st.in_frame, "end_frame: no frame was begun");
   st.in_frame = false;
-  st.offscreen.read_back(st.target, st.region, st.k);
+  const bool cleared = st.frame.clear.color || st.k > 1;
+  st.offscreen.read_back(st.target, st.region, st.k, cleared ? &st.frame.clear.color_value : nullptr);
   st.info.state_changes_made = st.gl.made();
   st.info.state_changes_skipped = st.gl.skipped();
   const GLenum error = glGetError();

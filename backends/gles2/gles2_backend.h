@@ -54,7 +54,12 @@ enum Gles2Extension : std::uint32_t {
   // OES_fragment_precision_high (GL_FRAGMENT_PRECISION_HIGH): highp fragment
   // shaders. Without: mediump.
   extension_fragment_highp = 1u << 4,
-  extensions_all = (1u << 5) - 1,
+  // OES_standard_derivatives: the level of detail of the software backend
+  // (log2 of texel area over pixel area, MATERIALS.md), per pixel, as a bias on
+  // GL's own (log2 of the longer footprint axis). Without: GL's own, which
+  // picks blurrier levels on surfaces seen at a grazing angle.
+  extension_standard_derivatives = 1u << 5,
+  extensions_all = (1u << 6) - 1,
 };
 
 // Names of the extension bits in `extensions`, space-separated ("" for none).

@@ -54,8 +54,7 @@ void OffscreenTarget::upload(const RenderTarget& target, const Rect& region) {
     const auto* row = static_cast<const std::uint8_t*>(s.pixels) + std::size_t(region.y + y) * stride +
                       std::size_t(region.x) * bytes_per_pixel(s.format);
     decode_row(s.format, row, region.width, colors_.data());
-    // GL row 0 is the bottom one.
-    std::uint8_t* out = &rows_[std::size_t(region.height - 1 - y) * region.width * 4];
+    std::uint8_t* out = &rows_[std::size_t(y) * region.width * 4];
     for (std::int32_t x = 0; x < region.width; ++x) {
       const Rgba8 c = colors_[std::size_t(x)];
       out[4 * x] = c.r;
@@ -66,38 +65,42 @@ void OffscreenTarget::upload(const RenderTarget& target, const Rect& region) {
   }
   glBindTexture(GL_TEXTURE_2D, color_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, region.x, height_ - region.y - region.height, region.width, region.height,
-                  GL_RGBA, GL_UNSIGNED_BYTE, rows_.data());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, region.x, region.y, region.width, region.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                  rows_.data());
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-void OffscreenTarget::read_back(const RenderTarget& target, const Rect& region, std::int32_t k) {
+void OffscreenTarget::read_back(const RenderTarget& target, const Rect& region, std::int32_t k, const Rgba8* clear) {
   if (region.empty()) return;
   const ColorSurface& s = target.color;
   const std::int32_t w = region.width * k, h = region.height * k;
   rows_.resize(std::size_t(w) * h * 4);
   colors_.resize(std::size_t(region.width));
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(region.x * k, height_ - (region.y + region.height) * k, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows_.data());
+  glReadPixels(region.x * k, region.y * k, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows_.data());
   const std::int32_t stride = s.stride_bytes ? s.stride_bytes : s.width * bytes_per_pixel(s.format);
   const bool dither = target.dither && bytes_per_pixel(s.format) == 2;
   const std::uint32_t samples = std::uint32_t(k * k);
+  // Anti-aliased frames dither every pixel, the clear colour too (sample_resolve).
+  const bool keep_background = dither && k == 1;
+  before_.resize(keep_background && !clear ? std::size_t(region.width) : 0);
   for (std::int32_t y = 0; y < region.height; ++y) {
+    auto* out = static_cast<std::uint8_t*>(s.pixels) + std::size_t(region.y + y) * stride +
+                std::size_t(region.x) * bytes_per_pixel(s.format);
+    if (!before_.empty()) decode_row(s.format, out, region.width, before_.data());
     for (std::int32_t x = 0; x < region.width; ++x) {
       std::uint32_t sum[4] = {0, 0, 0, 0};
       for (std::int32_t sy = 0; sy < k; ++sy) {
-        // Image row y's samples are GL rows counted from the top of the region.
-        const std::uint8_t* row = &rows_[std::size_t(h - 1 - (y * k + sy)) * w * 4];
+        const std::uint8_t* row = &rows_[std::size_t(y * k + sy) * w * 4];
         for (std::int32_t sx = 0; sx < k; ++sx)
           for (int c = 0; c < 4; ++c) sum[c] += row[std::size_t(x * k + sx) * 4 + c];
       }
       Rgba8 c{std::uint8_t((sum[0] + samples / 2) / samples), std::uint8_t((sum[1] + samples / 2) / samples),
               std::uint8_t((sum[2] + samples / 2) / samples), std::uint8_t((sum[3] + samples / 2) / samples)};
-      if (dither) c = dither_565(c, region.x + x + target.origin_x, region.y + y + target.origin_y);
+      const bool background = keep_background && c == (clear ? *clear : before_[std::size_t(x)]);
+      if (dither && !background) c = dither_565(c, region.x + x + target.origin_x, region.y + y + target.origin_y);
       colors_[std::size_t(x)] = c;
     }
-    auto* out = static_cast<std::uint8_t*>(s.pixels) + std::size_t(region.y + y) * stride +
-                std::size_t(region.x) * bytes_per_pixel(s.format);
     encode_row(s.format, colors_.data(), region.width, out);
   }
 }

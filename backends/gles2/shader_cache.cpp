@@ -44,10 +44,12 @@ void bind_attributes(GLuint program) {
 void find_uniforms(ShaderProgram& p) {
   const GLuint g = p.program;
   p.model_view_projection = glGetUniformLocation(g, "u_model_view_projection");
+  p.viewport = glGetUniformLocation(g, "u_viewport");
   p.model_view = glGetUniformLocation(g, "u_model_view");
   p.normal_to_view = glGetUniformLocation(g, "u_normal_to_view");
   p.base_color = glGetUniformLocation(g, "u_base_color");
   p.point_size = glGetUniformLocation(g, "u_point_size");
+  p.perspective = glGetUniformLocation(g, "u_perspective");
   p.ambient = glGetUniformLocation(g, "u_ambient");
   p.emissive = glGetUniformLocation(g, "u_emissive");
   p.specular = glGetUniformLocation(g, "u_specular");
@@ -56,6 +58,7 @@ void find_uniforms(ShaderProgram& p) {
   p.spot = glGetUniformLocation(g, "u_spot");
   p.texture = glGetUniformLocation(g, "u_texture");
   p.texture_srgb = glGetUniformLocation(g, "u_texture_srgb");
+  p.texture_size = glGetUniformLocation(g, "u_texture_size");
   p.alpha_cutoff = glGetUniformLocation(g, "u_alpha_cutoff");
 }
 

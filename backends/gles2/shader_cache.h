@@ -17,11 +17,11 @@ namespace facet::gles2 {
 struct ShaderProgram {
   ShaderFeatures features;
   GLuint program = 0;
-  GLint model_view_projection = -1, model_view = -1, normal_to_view = -1;
-  GLint base_color = -1, point_size = -1;
+  GLint model_view_projection = -1, viewport = -1, model_view = -1, normal_to_view = -1;
+  GLint base_color = -1, point_size = -1, perspective = -1;
   GLint ambient = -1, emissive = -1, specular = -1;
   GLint directional = -1, point = -1, spot = -1;
-  GLint texture = -1, texture_srgb = -1, alpha_cutoff = -1;
+  GLint texture = -1, texture_srgb = -1, texture_size = -1, alpha_cutoff = -1;
   std::uint64_t lights_frame = 0;  // the frame whose lights the program holds
 };
 

@@ -103,16 +103,33 @@ attribute vec3 a_position;
 attribute vec4 a_color;
 attribute vec2 a_texcoord;
 uniform mat4 u_model_view_projection;
+uniform vec4 u_viewport;  // window position = NDC x xy + zw, in image pixels (y down)
 uniform vec4 u_base_color;
 varying vec4 v_color;
 varying vec2 v_texcoord;
 #ifdef POINT_SIZE
 uniform float u_point_size;
 #endif
-#if defined(LIT_PER_VERTEX) || defined(LIT_PER_PIXEL)
+#if defined(LIT_PER_VERTEX) || defined(LIT_PER_PIXEL) || defined(SLANT_LOD)
 attribute vec3 a_normal;
 uniform mat4 u_model_view;
 uniform mat3 u_normal_to_view;
+#endif
+#ifdef SLANT_LOD
+uniform float u_perspective;  // 1: a perspective camera, 0: orthographic
+varying float v_lod_bias;
+
+// Without derivatives, the software backend's level of detail is estimated from
+// the surface's slant: a pixel's footprint on a plane at angle theta to the line
+// of sight is 1 / cos(theta) times longer one way than the other, so log2 of
+// its area, halved, is log2 of its longer axis (GL's level of detail) plus
+// log2(cos(theta)) / 2. Exact where the texture maps the surface without
+// stretching it.
+float slant_lod_bias(vec3 p, vec3 n) {
+  vec3 sight = u_perspective > 0.5 ? -p : vec3(0.0, 0.0, 1.0);
+  if (!(dot(sight, sight) > 0.0) || !(dot(n, n) > 0.0)) return 0.0;
+  return 0.5 * log2(max(abs(dot(normalize(n), normalize(sight))), 1.0 / 4096.0));
+}
 #endif
 #ifdef LIT_PER_FACE
 attribute vec3 a_light_position;
@@ -125,13 +142,29 @@ varying vec3 v_normal;
 varying vec4 v_back_color;
 #endif
 
+// The clip position GL is given: a vertex in front of the eye snapped to the
+// software backend's 1/16-pixel grid (book 4.2: 28.4 window coordinates, ties up),
+// so both rasterize the same edges; y negated, so that GL's row 0 is the
+// image's top row and both break ties at edges towards the same side.
+vec4 on_pixel_grid(vec4 clip) {
+  if (clip.w > 0.0) {
+    vec2 window = clip.xy / clip.w * u_viewport.xy + u_viewport.zw;
+    window = floor(window * 16.0 + 0.5) / 16.0;
+    clip.xy = (window - u_viewport.zw) / u_viewport.xy * clip.w;
+  }
+  return vec4(clip.x, -clip.y, clip.zw);
+}
+
 void main() {
-  gl_Position = u_model_view_projection * vec4(a_position, 1.0);
+  gl_Position = on_pixel_grid(u_model_view_projection * vec4(a_position, 1.0));
 #ifdef POINT_SIZE
   gl_PointSize = u_point_size;
 #endif
   vec4 c = clamp(u_base_color * a_color, 0.0, 1.0);
   v_texcoord = a_texcoord;
+#ifdef SLANT_LOD
+  v_lod_bias = slant_lod_bias((u_model_view * vec4(a_position, 1.0)).xyz, u_normal_to_view * a_normal);
+#endif
 #ifdef LIT_PER_PIXEL
   v_position = (u_model_view * vec4(a_position, 1.0)).xyz;
   // Unit per vertex, interpolated, unit again per pixel (the software backend's Phong).
@@ -162,6 +195,24 @@ varying vec2 v_texcoord;
 #ifdef TEXTURED
 uniform sampler2D u_texture;
 uniform bool u_texture_srgb;
+#endif
+#ifdef SLANT_LOD
+varying float v_lod_bias;
+#endif
+#ifdef AREA_LOD
+uniform vec2 u_texture_size;
+
+// The bias that turns GL's level of detail, log2 of the longer axis of the
+// pixel's footprint in texels, into the software backend's, log2 of the
+// footprint's area over the pixel's, halved (MATERIALS.md, "Level of detail").
+float area_lod_bias(vec2 texcoord) {
+  vec2 t = texcoord * u_texture_size;
+  vec2 dx = dFdx(t), dy = dFdy(t);
+  float longer = max(dot(dx, dx), dot(dy, dy));
+  float area = abs(dx.x * dy.y - dx.y * dy.x);
+  if (!(longer > 0.0) || !(area > 0.0)) return 0.0;
+  return 0.5 * (log2(area) - log2(longer));
+}
 #endif
 #ifdef ALPHA_TEST
 uniform float u_alpha_cutoff;  // the least 8-bit alpha kept
@@ -204,7 +255,13 @@ void main() {
 #endif
 #ifdef TEXTURED
   // Filtered on stored values, then decoded (MATERIALS.md, colour pipeline).
+#ifdef AREA_LOD
+  vec4 texel = texture2D(u_texture, v_texcoord, area_lod_bias(v_texcoord));
+#elif defined(SLANT_LOD)
+  vec4 texel = texture2D(u_texture, v_texcoord, v_lod_bias);
+#else
   vec4 texel = texture2D(u_texture, v_texcoord);
+#endif
   c = vec4(c.rgb * (u_texture_srgb ? srgb_to_linear(texel.rgb) : texel.rgb), c.a * texel.a);
 #endif
 #ifdef ALPHA_TEST
@@ -232,6 +289,8 @@ std::string feature_defines(const ShaderFeatures& f) {
   define(f.lighting != Lighting::none && f.two_sided, "TWO_SIDED");
   define(f.lighting != Lighting::none && f.specular, "SPECULAR");
   define(f.point_size, "POINT_SIZE");
+  define(f.textured && f.area_lod, "AREA_LOD");
+  define(f.textured && !f.area_lod && f.slant_lod, "SLANT_LOD");
   return d + light_defines(f);
 }
 
@@ -246,7 +305,7 @@ std::uint32_t ShaderFeatures::key() const {
   return std::uint32_t(lighting) | std::uint32_t(textured) << 2 | std::uint32_t(alpha_test) << 3 |
          std::uint32_t(two_sided) << 4 | std::uint32_t(specular) << 5 | std::uint32_t(point_size) << 6 |
          std::uint32_t(mediump) << 7 | std::uint32_t(directional_lights) << 8 | std::uint32_t(point_lights) << 12 |
-         std::uint32_t(spot_lights) << 16;
+         std::uint32_t(spot_lights) << 16 | std::uint32_t(area_lod) << 20 | std::uint32_t(slant_lod) << 21;
 }
 
 std::string describe(const ShaderFeatures& f) {
@@ -261,6 +320,8 @@ std::string describe(const ShaderFeatures& f) {
   add(f.specular, "specular");
   add(f.point_size, "points");
   add(f.mediump, "mediump");
+  add(f.area_lod, "area_lod");
+  add(f.slant_lod, "slant_lod");
   if (f.directional_lights) text += " " + std::to_string(f.directional_lights) + " directional";
   if (f.point_lights) text += " " + std::to_string(f.point_lights) + " point";
   if (f.spot_lights) text += " " + std::to_string(f.spot_lights) + " spot";
@@ -268,9 +329,11 @@ std::string describe(const ShaderFeatures& f) {
 }
 
 std::uint32_t vertex_uniform_vectors(const ShaderFeatures& f) {
-  std::uint32_t n = 4 + 1;  // model-view-projection, base colour
+  std::uint32_t n = 4 + 2;  // model-view-projection, viewport, base colour
   if (f.point_size) n += 1;
-  if (f.lighting != Lighting::none) n += 4 + 3;  // model-view, normal-to-view
+  const bool slant_lod = f.textured && !f.area_lod && f.slant_lod;
+  if (f.lighting != Lighting::none || slant_lod) n += 4 + 3;  // model-view, normal-to-view
+  if (slant_lod) n += 1;                                       // perspective
   if (f.lighting == Lighting::vertex || f.lighting == Lighting::face) n += light_vectors(f);
   return n;
 }
@@ -278,6 +341,7 @@ std::uint32_t vertex_uniform_vectors(const ShaderFeatures& f) {
 std::uint32_t fragment_uniform_vectors(const ShaderFeatures& f) {
   std::uint32_t n = 0;
   if (f.textured) n += 1;    // u_texture_srgb (the sampler is not a vector)
+  if (f.textured && f.area_lod) n += 1;  // u_texture_size
   if (f.alpha_test) n += 1;  // u_alpha_cutoff
   if (f.lighting == Lighting::pixel) n += light_vectors(f);
   return n;
@@ -287,6 +351,7 @@ std::uint32_t varying_vectors(const ShaderFeatures& f) {
   std::uint32_t n = 2;  // colour, texcoord
   if (f.lighting == Lighting::pixel) n += 2;
   if (f.two_sided && (f.lighting == Lighting::vertex || f.lighting == Lighting::face)) n += 1;
+  if (f.textured && !f.area_lod && f.slant_lod) n += 1;
   return n;
 }
 
@@ -299,8 +364,9 @@ std::string vertex_shader_source(const ShaderFeatures& f) {
 std::string fragment_shader_source(const ShaderFeatures& f) {
   // highp is optional in ES 2.0 fragment shaders: mediump where the driver lacks
   // it or strict mode holds the shaders to the minimum.
-  std::string s = std::string("#version 100\nprecision ") + (f.mediump ? "mediump" : "highp") + " float;\n" +
-                  feature_defines(f);
+  std::string s = std::string("#version 100\n") +
+                  (f.textured && f.area_lod ? "#extension GL_OES_standard_derivatives : enable\n" : "") +
+                  "precision " + (f.mediump ? "mediump" : "highp") + " float;\n" + feature_defines(f);
   if (f.lighting == Lighting::pixel) s += lighting_source;
   return s + fragment_main;
 }

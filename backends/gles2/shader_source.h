@@ -40,6 +40,8 @@ struct ShaderFeatures {
   bool specular = false;    // lit: a Blinn-Phong highlight
   bool point_size = false;  // points: gl_PointSize from u_point_size
   bool mediump = false;     // fragment shader in mediump (no highp, or strict)
+  bool area_lod = false;    // textured: the software backend's level of detail (OES_standard_derivatives)
+  bool slant_lod = false;   // textured, without area_lod: that level of detail estimated from the normal
   std::uint8_t directional_lights = 0, point_lights = 0, spot_lights = 0;  // lit only
 
   std::uint32_t key() const;
