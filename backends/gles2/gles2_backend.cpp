@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 #include <string>
+#include <vector>
 
 #include "backends/gles2/gl_caps.h"
 #include "backends/gles2/gl_state.h"
@@ -334,8 +335,8 @@ Result<MeshHandle> Gles2Backend::create_mesh(const MeshDesc& desc) {
   if (!mesh.has_normals && mesh.data.topology == PrimitiveTopology::triangles)
     if (Status s = st.upload_flat(mesh); !s) return s.error();
   if (!st.desc.keep_copies) {
-    mesh.data.vertices = {};
-    mesh.data.indices = {};
+    std::vector<float>().swap(mesh.data.vertices);  // = {} would keep the capacity
+    std::vector<std::uint32_t>().swap(mesh.data.indices);
     mesh.has_copy = false;
   }
   st.gl.reset();  // uploads bound buffers behind the cache
@@ -367,7 +368,7 @@ Result<TextureHandle> Gles2Backend::create_texture(const TextureDesc& desc) {
   texture.data = std::move(*data);
   if (Status s = st.upload(texture); !s) return s.error();
   if (!st.desc.keep_copies) {
-    texture.data.pixels = {};
+    std::vector<std::uint8_t>().swap(texture.data.pixels);
     texture.has_copy = false;
   }
   st.gl.reset();

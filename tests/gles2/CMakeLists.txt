@@ -1,0 +1,85 @@
+# The GLES2 backend's tests, label gles2: its unit tests and its agreement with
+# the software backend's golden pictures. Each test is registered twice: as is,
+# and with FACET_GLES2_STRICT=1 (prefix "strict."), the backend's strict mode:
+# every optional extension masked and ES 2.0's minimum limits, so the fallbacks
+# run on a driver that has everything. Both on Mesa held to ES 2.0 in software.
+# Not labelled golden: the golden comparison count is checked across CPUs, and
+# these are host-only. Without a GL ES 2.0 device the tests skip, or fail where
+# FACET_REQUIRE_GLES2=1 (gles2_fixture.h).
+set(gles2_env MESA_GLES_VERSION_OVERRIDE=2.0 LIBGL_ALWAYS_SOFTWARE=1 EGL_PLATFORM=surfaceless)
+# image_diff.cpp is compiled in, not linked: bench/ comes after tests/ and may be off.
+set(image_diff ${PROJECT_SOURCE_DIR}/bench/mesa_reference/image_diff.cpp)
+
+# Labels and environment go on through a ctest include file once ctest knows the
+# discovered tests (as facet_add_test's labels do: gtest_discover_tests'
+# PROPERTIES would flatten the list of variables).
+function(facet_gles2_properties name test_list)
+  set(file "${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake")
+  file(WRITE "${file}" "if(${test_list})\n  set_tests_properties(\${${test_list}} PROPERTIES LABELS gles2 "
+                       "ENVIRONMENT \"${ARGN}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${file}")
+endfunction()
+
+# facet_gles2_register(<target> <prefix> <environment...>): one more registration
+# of the target's tests, named <prefix><test>.
+function(facet_gles2_register target prefix)
+  string(MAKE_C_IDENTIFIER "${target}_${prefix}" list)
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 TEST_PREFIX "${prefix}"
+    TEST_LIST ${list}_TESTS)
+  facet_gles2_properties(${list} ${list}_TESTS ${ARGN})
+endfunction()
+
+# facet_gles2_test(<name> SOURCES <files...> LIBS <targets...>): built once,
+# registered as is and strict.
+function(facet_gles2_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  facet_add_test(${name} SOURCES ${ARG_SOURCES} ${image_diff} LIBS ${ARG_LIBS} LABELS gles2)
+  facet_gles2_properties(${name} ${name}_TESTS ${gles2_env})
+  facet_gles2_register(${name} "strict." ${gles2_env} FACET_GLES2_STRICT=1)
+endfunction()
+
+# The corpus models are compared where the corpus is (tests/apps/CMakeLists.txt).
+set(FACET_GLTF_CORPUS "${PROJECT_SOURCE_DIR}/../shared/gltf" CACHE PATH "glTF test corpus (sample-assets/, validator/)")
+function(facet_agreement_definitions target)
+  target_compile_definitions(${target} PRIVATE
+    FACET_AGREEMENT_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/${target}_images")
+  if(IS_DIRECTORY "${FACET_GLTF_CORPUS}/sample-assets")
+    target_compile_definitions(${target} PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}")
+  endif()
+endfunction()
+
+if(TARGET facet_gles2)
+  facet_gles2_test(facet_gles2_backend_test SOURCES gles2_backend_test.cpp LIBS facet::gles2)
+  # A binary of its own: the counting operator new replaces the global one.
+  facet_gles2_test(facet_gles2_allocation_test SOURCES allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/soft/every_path_scene.cpp
+    LIBS facet::gles2 facet_counting_allocator)
+  if(TARGET facet_demo AND TARGET facet::png AND TARGET facet::gltf)
+    facet_gles2_test(facet_gles2_agreement_test SOURCES agreement_test.cpp
+      LIBS facet::gles2 facet_demo facet::gltf facet::png)
+    facet_agreement_definitions(facet_gles2_agreement_test)
+  endif()
+
+  # No EGL vendor for glvnd to load: create() must say device_unavailable and
+  # name the EGL call, not crash. The filter must find the one test.
+  add_test(NAME gles2.no_egl
+    COMMAND facet_gles2_backend_test --gtest_filter=Gles2Create.WithoutAnEglDriverCreateNamesTheEglCallThatFailed)
+  set_tests_properties(gles2.no_egl PROPERTIES LABELS gles2
+    ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${CMAKE_CURRENT_BINARY_DIR}/no-such-vendor.json;FACET_EXPECT_NO_EGL=1"
+    PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")
+endif()
+
+# The same agreement on Mesa's OSMesa context: its own executable, since
+# facet::gles2_osmesa's desktop GL must never meet libGLESv2 in one binary. Not
+# facet_add_test, whose registration has no prefix for its tests to tell them
+# from the EGL executable's: the same lines with "osmesa." and "osmesa.strict.".
+if(TARGET facet_gles2_osmesa AND TARGET facet_demo AND TARGET facet::png AND TARGET facet::gltf)
+  add_executable(facet_gles2_osmesa_agreement_test agreement_test.cpp ${image_diff})
+  facet_target_options(facet_gles2_osmesa_agreement_test)
+  target_link_libraries(facet_gles2_osmesa_agreement_test PRIVATE facet::gles2_osmesa facet_demo facet::gltf
+    facet::png GTest::gtest GTest::gtest_main)
+  target_compile_definitions(facet_gles2_osmesa_agreement_test PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  facet_agreement_definitions(facet_gles2_osmesa_agreement_test)
+  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa." LIBGL_ALWAYS_SOFTWARE=1)
+  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa.strict." LIBGL_ALWAYS_SOFTWARE=1
+    FACET_GLES2_STRICT=1)
+endif()
