@@ -26,7 +26,6 @@ option(FACET_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(FACET_FUZZ "Also build libFuzzer targets (needs clang)" OFF)
 set(FACET_WITH_GLES2 AUTO CACHE STRING "Build facet::gles2, the OpenGL ES 2.0 backend over EGL: ON, OFF, or AUTO (ON where pkg-config finds egl and glesv2)")
 set(FACET_WITH_OSMESA AUTO CACHE STRING "Build facet::gles2_osmesa, the GLES2 backend on Mesa's OSMesa context: ON, OFF, or AUTO (ON where pkg-config finds osmesa)")
-set(FACET_BUILD_MESA_REFERENCE AUTO CACHE STRING "Build bench/mesa_reference, the Mesa EGL+GLES2 peer: ON, OFF, or AUTO (ON where pkg-config finds egl and glesv2)")
 
 include(GNUInstallDirs)
 include(cmake/FacetCompileOptions.cmake)

@@ -1,6 +1,6 @@
 # facet-microbench: Google Benchmark microbenchmarks of the software rasterizer
 # (fill and triangle rates). A tool to run by hand, not a test. mesa_reference/:
-# the Mesa peer picture and timing (FACET_BUILD_MESA_REFERENCE).
+# facet-image-diff and the software backend against its GLES2 backend on Mesa.
 find_package(benchmark REQUIRED)
 add_executable(facet-microbench raster_rate_bench.cpp)
 facet_target_options(facet-microbench)

@@ -17,8 +17,10 @@ for scene in cube icosphere triangles sphere10k; do
   echo "demo: wrote out/$scene.png"
 done
 # What a 320x240 SPI panel would get: RGB565 with ordered dither.
-"$render" --scene cube --size 320x240 --format RGB565 --dither --out out/cube-rgb565.png
-echo "demo: wrote out/cube-rgb565.png"
+for scene in cube handheld; do
+  "$render" --scene "$scene" --size 320x240 --format RGB565 --dither --out "out/$scene-rgb565.png"
+  echo "demo: wrote out/$scene-rgb565.png"
+done
 
 corpus=${FACET_GLTF_CORPUS:-../shared/gltf}
 if [[ ! -d $corpus/sample-assets ]]; then

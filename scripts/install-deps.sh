@@ -9,7 +9,10 @@ packages=(
   libglm-dev libpng-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   valgrind
-  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
+  # The GLES2 backend: facet::gles2 builds on EGL + GLESv2 and its tests run on
+  # Mesa's EGL (surfaceless platform) with the llvmpipe/softpipe DRI driver;
+  # facet::gles2_osmesa builds on OSMesa (libosmesa6-dev brings libosmesa6).
+  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
 )
 
 if ! command -v dpkg-query >/dev/null; then

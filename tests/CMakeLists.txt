@@ -28,6 +28,9 @@ function(facet_add_test name)
   endif()
 endfunction()
 
+# What a test that runs Mesa needs (FACET_MESA_ENVIRONMENT): tests/apps and tests/gles2.
+include(${CMAKE_CURRENT_SOURCE_DIR}/mesa_test_environment.cmake)
+
 add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(math)

@@ -1,5 +1,5 @@
 # facet_demo: the built-in demo scenes and what every facet-* tool shares (exit
-# statuses, option parsing, backend creation, drawing a loaded glTF scene). Used by
+# statuses, option parsing, drawing a loaded glTF scene). Used by
 # the apps, tests and bench.
 add_library(facet_demo STATIC
   color_option.cpp
@@ -7,6 +7,7 @@ add_library(facet_demo STATIC
   gltf_view.cpp
   scene_cube.cpp
   scene_fixture_f.cpp
+  scene_handheld.cpp
   scene_icosphere.cpp
   scene_overdraw.cpp
   scene_procedural.cpp
@@ -16,3 +17,17 @@ add_library(facet_demo STATIC
   tool_options.cpp)
 facet_target_options(facet_demo)
 target_link_libraries(facet_demo PUBLIC facet::runtime facet::soft)
+
+# facet_tool_backend: the backends --backend names (tool_backend.h), for
+# facet-render and facet-bench only. GLES2 where the build has it; kept out of
+# facet_demo, which tests link with facet::gles2_osmesa (desktop GL must never
+# meet libGLESv2 in one binary).
+add_library(facet_tool_backend STATIC tool_backend.cpp)
+facet_target_options(facet_tool_backend)
+target_link_libraries(facet_tool_backend PUBLIC facet::runtime facet::soft)
+if(TARGET facet_gles2)
+  target_link_libraries(facet_tool_backend PRIVATE facet::gles2)
+  target_compile_definitions(facet_tool_backend PRIVATE FACET_HAVE_GLES2=1)
+else()
+  target_compile_definitions(facet_tool_backend PRIVATE FACET_HAVE_GLES2=0)
+endif()

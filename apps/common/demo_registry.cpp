@@ -7,7 +7,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::array<DemoScene, 7> scenes = {{
+constexpr std::array<DemoScene, 8> scenes = {{
     {"cube", "a rotating cube, one colour per face, lit per vertex (Gouraud)", load_cube_scene},
     {"icosphere", "three rotating 320-triangle icospheres, lit flat, Gouraud and Phong (left to right)", load_icosphere_scene},
     {"triangles", "200 seeded random triangles with vertex colours, overlapping in depth, unlit",
@@ -19,6 +19,10 @@ constexpr std::array<DemoScene, 7> scenes = {{
      load_procedural_scene},
     {"overdraw", "eight large lit spheres in a row, drawn farthest first: each pixel drawn over several times",
      load_overdraw_scene},
+    {"handheld",
+     "a 320x240 handheld screen: a textured cube and an orb over a flat-shaded tiled floor, two lights, a "
+     "translucent status bar; RGB565 textures",
+     load_handheld_scene},
 }};
 
 }  // namespace

@@ -1,6 +1,6 @@
-// Frame timing shared by the timing tools (facet-bench, facet-mesa-reference):
-// the clock, the times they keep, and the key=value fields both print, so the
-// two lines are read, and compared, the same way.
+// Frame timing shared by the tools that time frames (facet-bench, facet-render
+// --stats): the clock, the times they keep, the median, and facet-bench's
+// key=value timing fields, the same for every backend it times.
 #pragma once
 
 #include <algorithm>

@@ -4,14 +4,22 @@
 
 namespace facet::apps {
 
+// Materials first: they may sample the textures.
 SceneResources::~SceneResources() {
   for (MaterialHandle material : materials_) backend_.destroy_material(material);
+  for (TextureHandle texture : textures_) backend_.destroy_texture(texture);
   for (MeshHandle mesh : meshes_) backend_.destroy_mesh(mesh);
 }
 
 Result<MeshHandle> SceneResources::add_mesh(const MeshData& mesh, const char* label) {
   Result<MeshHandle> handle = backend_.create_mesh(mesh.desc(label));
   if (handle) meshes_.push_back(*handle);
+  return handle;
+}
+
+Result<TextureHandle> SceneResources::add_texture(const TextureDesc& desc) {
+  Result<TextureHandle> handle = backend_.create_texture(desc);
+  if (handle) textures_.push_back(*handle);
   return handle;
 }
 

@@ -1,5 +1,5 @@
-// What every demo scene does with its backend: create meshes and materials, keep
-// their handles, release them all when the scene goes; the aspect ratio of the
+// What every demo scene does with its backend: create meshes, textures and
+// materials, keep their handles, release them all when the scene goes; the aspect ratio of the
 // target it is asked to draw into; the angle of an animation at a frame.
 #pragma once
 
@@ -22,11 +22,13 @@ class SceneResources {
 
   Backend& backend() { return backend_; }
   Result<MeshHandle> add_mesh(const MeshData& mesh, const char* label);
+  Result<TextureHandle> add_texture(const TextureDesc& desc);
   Result<MaterialHandle> add_material(const MaterialDesc& desc);
 
  private:
   Backend& backend_;
   std::vector<MeshHandle> meshes_;
+  std::vector<TextureHandle> textures_;
   std::vector<MaterialHandle> materials_;
 };
 

@@ -109,11 +109,4 @@ std::optional<Rotation> parse_rotation(std::string_view text) {
 
 std::span<const char* const> backend_names() { return backends; }
 
-Result<std::unique_ptr<Backend>> create_backend(std::string_view name, const soft::SoftBackendDesc& soft) {
-  if (name == "soft") return std::unique_ptr<Backend>(std::make_unique<soft::SoftBackend>(soft));
-  if (name == "gles2")
-    return make_error(ErrorCode::backend_unavailable, "backend 'gles2' is not available in this build yet");
-  return make_error(ErrorCode::invalid_argument, "unknown backend '" + std::string(name) + "' (known: soft, gles2)");
-}
-
 }  // namespace facet::apps

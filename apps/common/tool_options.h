@@ -1,9 +1,8 @@
 // Option values every facet-* tool parses the same way: a size "WxH", a pixel
-// format name, and a backend name.
+// format name, the output options, and the backend names.
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -56,11 +55,8 @@ std::optional<DepthFormat> parse_depth_format(std::string_view text);
 // --rotate: 0, 90, 180 or 270. nullopt for anything else.
 std::optional<Rotation> parse_rotation(std::string_view text);
 
-// Backend names a tool accepts on its command line; only "soft" exists today.
+// Backend names a tool accepts on its command line: soft, gles2 (tool_backend.h
+// makes them, where the build has them).
 std::span<const char* const> backend_names();
-// backend_unavailable for a known backend this build lacks (gles2),
-// invalid_argument for a name that is no backend. `soft` configures the
-// software backend (visibility, threads, the band flush).
-Result<std::unique_ptr<Backend>> create_backend(std::string_view name, const soft::SoftBackendDesc& soft = {});
 
 }  // namespace facet::apps

@@ -2,7 +2,7 @@
 // one line of key=value timings, for scripts and for comparing with the peer study
 // (SOFT-PEERS.md §1 times the SPHERE10K scene: 10 warm-up + 100 timed frames).
 //
-//   facet-bench [SCENE] [--backend soft] [--size WxH] [--frames N] [--format F] [--warmup K]
+//   facet-bench [SCENE] [--backend soft|gles2] [--size WxH] [--frames N] [--format F] [--warmup K]
 //               [--visibility full|band:N|scanline[:N]] [--threads N] [--aa none|2x2|4x4] [--depth d32|d16]
 //
 // SCENE is a glTF file when it ends in .gltf or .glb or names an existing file, and
@@ -20,9 +20,20 @@
 // sizing the backend's buffers. median_ms, min_ms and
 // fps (1000 / median) cover the timed frames only. triangles (rasterized, after
 // culling and clipping) and pixels (written) are the last frame's backend stats;
-// memory_bytes what the software backend holds for rendering (SoftMemory).
+// memory_bytes what the backend holds for rendering (apps/common/tool_backend.h:
+// soft: SoftMemory, its buffers and scratch; gles2: Gles2Info::gpu_bytes +
+// resource_copy_bytes, which count the scene's buffers and textures too).
 // --visibility, --threads and --aa are facet-render's: the band modes render
 // into band buffers copied to the image as each band is done.
+//
+// --backend gles2 prints the same line. A frame there is begin_frame, the draws
+// and end_frame, which reads the framebuffer back into the image (so each
+// timed frame waits for GL to finish it). GL counts neither the triangles it
+// culled nor the pixels it wrote, so triangles= and pixels= are 0. The driver
+// is Mesa's choice (LIBGL_ALWAYS_SOFTWARE=1, GALLIUM_DRIVER=llvmpipe|softpipe,
+// LP_NUM_THREADS; scripts/bench-gles2.sh). --visibility and --threads are the
+// software backend's and are refused with gles2 (exit 2); no EGL/GL ES 2.0 on
+// the machine is exit 5, naming the EGL call that failed.
 // Exit statuses as for every facet-* tool (apps/common/exit_status.h).
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -37,6 +48,7 @@
 #include "apps/common/exit_status.h"
 #include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
+#include "apps/common/tool_backend.h"
 #include "apps/common/tool_options.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/render/image.h"
@@ -64,8 +76,11 @@ int fail(ExitStatus status, const std::string& message) {
   return exit_code(status);
 }
 
+// The times, and the backend's stats and memory after the last frame, taken
+// while the scene's resources are alive (the GLES2 backend's memory counts them).
 struct Timings : FrameTimes {
   BackendStats last_stats;
+  std::size_t memory_bytes = 0;
 };
 
 // Renders the warm-up and the timed frames, each by render_frame(frame number);
@@ -83,17 +98,18 @@ Status run_frames(RenderFrame&& render_frame, Backend& backend, const Options& o
     if (timed) timings.frame_ms.push_back(ms);
   }
   timings.last_stats = backend.stats();
+  timings.memory_bytes = backend_memory_bytes(backend);
   return {};
 }
 
-void print_line(const Options& o, PixelFormat format, Size size, const Timings& t, std::size_t memory) {
+void print_line(const Options& o, PixelFormat format, Size size, const Timings& t) {
   std::printf(
       "facet-bench scene=%s backend=%s size=%dx%d format=%s frames=%u warmup=%u visibility=%s threads=%u aa=%s %s "
       "triangles=%llu pixels=%llu memory_bytes=%zu\n",
       o.scene.c_str(), o.backend.c_str(), size.width, size.height, pixel_format_name(format), o.frames, o.warmup,
       o.visibility.c_str(), o.threads, o.aa.c_str(), timing_fields(t).c_str(),
       static_cast<unsigned long long>(t.last_stats.triangles_rasterized),
-      static_cast<unsigned long long>(t.last_stats.pixels_written), memory);
+      static_cast<unsigned long long>(t.last_stats.pixels_written), t.memory_bytes);
 }
 
 bool is_gltf_path(const std::string& scene) {
@@ -134,6 +150,8 @@ std::optional<Request> check(const Options& o, int& status) {
   if (!visibility) return refuse("--visibility '" + o.visibility + "' is not full, band:N or scanline[:N]");
   request.visibility = *visibility;
   if (o.threads < 1 || o.threads > 16) return refuse("--threads must be 1..16");
+  if (o.backend != "soft" && (visibility->mode != soft::Visibility::full || o.threads > 1))
+    return refuse("--visibility and --threads are options of the soft backend, not of --backend " + o.backend);
   if (o.threads > 1 && visibility->mode == soft::Visibility::full)
     return refuse("--threads renders bands at once: it needs --visibility band:N or scanline");
   const std::optional<AntiAliasing> aa = parse_anti_aliasing(o.aa);
@@ -200,8 +218,7 @@ int bench(const Options& o) {
   }
   if (Status s = time_scene(o, *request, **backend, target, load_start, timings); !s)
     return fail(exit_status_for(s.code()), s.message());
-  const auto* soft_backend = dynamic_cast<const soft::SoftBackend*>(backend->get());
-  print_line(o, request->format, request->size, timings, soft_backend ? soft_backend->memory().total() : 0);
+  print_line(o, request->format, request->size, timings);
   return exit_code(ExitStatus::success);
 }
 
@@ -210,7 +227,8 @@ int run(int argc, char** argv) {
   Options o;
   app.add_option("scene", o.scene, "glTF file (.gltf, .glb) or built-in scene: " + demo_scene_names())
       ->capture_default_str();
-  app.add_option("--backend", o.backend, "renderer: soft (gles2 comes later)")->capture_default_str();
+  app.add_option("--backend", o.backend, "renderer: soft, or gles2 (OpenGL ES 2.0 on a headless EGL context)")
+      ->capture_default_str();
   app.add_option("--size", o.size, "image size WIDTHxHEIGHT, each 1..8192")->capture_default_str();
   app.add_option("--frames", o.frames, "timed frames")->capture_default_str();
   app.add_option("--warmup", o.warmup, "untimed frames before them")->capture_default_str();
@@ -224,7 +242,8 @@ int run(int argc, char** argv) {
       "A SCENE ending in .gltf or .glb, or naming a file, is a glTF file, drawn with\n"
       "facet-render's default camera and lights.\n"
       "Exit status: 0 success, 2 bad command line, 3 scene that cannot be loaded or\n"
-      "rendered, 5 backend unavailable.");
+      "rendered, 5 backend unavailable (gles2: not in this build, or no EGL/OpenGL ES 2.0\n"
+      "on this machine).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,9 +3,9 @@
 //
 //   facet-render SCENE.gltf|SCENE.glb --out FILE.png [--size WxH] [--camera N] [--scene N]
 //                [--background RRGGBB[AA]] [--shading material|gouraud|phong] [--format NAME]
-//                [--backend soft] [--dither] [OUTPUT OPTIONS]
+//                [--backend soft|gles2] [--dither] [OUTPUT OPTIONS]
 //   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME] [--frame N]
-//                [--backend soft] [--dither] [OUTPUT OPTIONS]
+//                [--backend soft|gles2] [--dither] [OUTPUT OPTIONS]
 //   OUTPUT OPTIONS: [--visibility full|band:N|scanline[:N]] [--threads N] [--aa none|2x2|4x4]
 //                   [--depth d32|d16] [--rotate 0|90|180|270] [--stats]
 //
@@ -45,6 +45,22 @@
 // memory_bytes is what the backend holds for rendering beyond the scene's own
 // resources (SoftMemory), the others its terms; peak_rss_kb the process's.
 //
+// --backend gles2 draws through the OpenGL ES 2.0 backend (backends/gles2) on a
+// headless EGL context: Mesa's llvmpipe with LIBGL_ALWAYS_SOFTWARE=1, else the
+// machine's GPU driver. --aa, --depth, --format, --dither and --rotate work as
+// with soft (the picture is read back, then turned as soft's is); --visibility
+// and --threads are the software backend's and are refused with gles2 (exit 2).
+// Where EGL or GL ES 2.0 cannot start (no EGL vendor, no display, no driver) it
+// exits 5 naming the EGL call that failed. Its --stats line is
+//
+//   facet-render stats backend=gles2 aa=none first_frame_ms=.. median_ms=.. memory_bytes=..
+//     draws=.. triangles_submitted=.. context="EGL surfaceless" renderer="llvmpipe (..)"
+//     version=".." extensions=".." strict=0 max_vertex_attributes=.. ... programs_built=..
+//     ... gpu_bytes=.. resource_copy_bytes=.. peak_rss_kb=..
+//
+// with Gles2Info's fields (apps/common/tool_backend.h); memory_bytes there is
+// gpu_bytes + resource_copy_bytes, which count the scene's resources too.
+//
 // Exit statuses are those of every facet-* tool (apps/common/exit_status.h): 2 for a
 // bad command line (a malformed --background included), 3 for a file that cannot be
 // loaded and for a --camera or --scene the file does not have; each failure names
@@ -57,12 +73,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "apps/common/color_option.h"
 #include "apps/common/demo_scene.h"
 #include "apps/common/exit_status.h"
 #include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
+#include "apps/common/tool_backend.h"
 #include "apps/common/tool_options.h"
 #include "backends/display/png/png_io.h"
 #include "runtime/assets/gltf/gltf_loader.h"
@@ -132,7 +150,7 @@ std::string help_footer() {
   text +=
       "\nExit status: 0 success, 2 bad command line, 3 input that cannot be rendered\n"
       "(also a --camera or --scene the file lacks), 4 output not writable, 5 backend\n"
-      "unavailable.\n";
+      "unavailable (gles2: not in this build, or no EGL/OpenGL ES 2.0 on this machine).\n";
   return text;
 }
 
@@ -150,7 +168,8 @@ void add_options(CLI::App& app, Options& o) {
                                     "material, gouraud or phong: per-vertex or per-pixel lighting for every "
                                     "lit material, glTF only")
                          ->capture_default_str();
-  app.add_option("--backend", o.backend, "renderer: soft (gles2 comes later)")->capture_default_str();
+  app.add_option("--backend", o.backend, "renderer: soft, or gles2 (OpenGL ES 2.0 on a headless EGL context)")
+      ->capture_default_str();
   app.add_flag("--dither", o.dither, "ordered dither when rendering to a 565 format");
   app.add_option("--visibility", o.visibility, "soft backend: full (one depth buffer), band:N (bands of N rows) or scanline[:N]")
       ->capture_default_str();
@@ -234,10 +253,10 @@ std::optional<Request> check(const Options& o, int& status) {
     return refuse("--visibility '" + o.visibility + "' is not full, band:N or scanline[:N] (N in 1..8192)");
   request.visibility = *visibility;
   if (o.threads < 1 || o.threads > 16) return refuse("--threads must be 1..16");
+  if (o.backend != "soft" && (visibility->mode != soft::Visibility::full || o.threads > 1))
+    return refuse("--visibility and --threads are options of the soft backend, not of --backend " + o.backend);
   if (o.threads > 1 && visibility->mode == soft::Visibility::full)
     return refuse("--threads renders bands at once: it needs --visibility band:N or scanline");
-  if (o.backend != "soft" && (visibility->mode != soft::Visibility::full || o.threads > 1))
-    return refuse("--visibility and --threads are options of the soft backend");
   const std::optional<Rotation> rotation = parse_rotation(o.rotate);
   if (!rotation) return refuse("--rotate '" + o.rotate + "' is not 0, 90, 180 or 270");
   request.rotation = *rotation;
@@ -251,33 +270,45 @@ std::optional<Request> check(const Options& o, int& status) {
   return request;
 }
 
-// Renders frames times with render_frame(), timing each into `times`.
+// The frames' times, and what the backend held and counted after the last one,
+// taken while the scene's resources were still alive (the GLES2 backend's memory
+// counts them; they are released before --stats prints).
+struct Measured : FrameTimes {
+  std::size_t memory_bytes = 0;
+  BackendStats stats;
+  std::string gles2_fields;  // gles2_info_fields
+};
+
+// Renders frames times with render_frame(), timing each into `measured`.
 template <class RenderFrame>
-Status render_frames(std::uint32_t frames, FrameTimes& times, RenderFrame&& render_frame) {
+Status render_frames(std::uint32_t frames, const Backend& backend, Measured& measured, RenderFrame&& render_frame) {
   for (std::uint32_t i = 0; i < frames; ++i) {
     const FrameClock::time_point start = FrameClock::now();
     if (Status s = render_frame(); !s) return s;
     const double ms = ms_between(start, FrameClock::now());
-    if (i == 0) times.first_frame_ms = ms;
-    else times.frame_ms.push_back(ms);
+    if (i == 0) measured.first_frame_ms = ms;
+    else measured.frame_ms.push_back(ms);
   }
+  measured.memory_bytes = backend_memory_bytes(backend);
+  measured.stats = backend.stats();
+  measured.gles2_fields = gles2_info_fields(backend);
   return {};
 }
 
 // The built-in scene's frame o.frame into `target`, `frames` times.
 Status render_demo(const Options& o, const Request& request, Backend& backend, const RenderTarget& target,
-                   std::uint32_t frames, FrameTimes& times) {
+                   std::uint32_t frames, Measured& measured) {
   Result<std::unique_ptr<DemoInstance>> scene = request.demo->load(backend);
   if (!scene) return make_error(scene.code(), "scene '" + o.scene + "': " + scene.error().message);
   (*scene)->anti_aliasing = request.anti_aliasing;
-  if (Status s = render_frames(frames, times, [&] { return (*scene)->render(target, o.frame); }); !s)
+  if (Status s = render_frames(frames, backend, measured, [&] { return (*scene)->render(target, o.frame); }); !s)
     return make_error(s.code(), "scene '" + o.scene + "': " + s.message());
   return {};
 }
 
 // The file loaded, its warnings printed, and a frame of it into `target`, `frames` times.
 Status render_gltf(const Options& o, const Request& request, Backend& backend, const RenderTarget& target,
-                   std::uint32_t frames, FrameTimes& times) {
+                   std::uint32_t frames, Measured& measured) {
   Result<LoadedScene> loaded = load_gltf(o.gltf_path);
   if (!loaded) return loaded.status();
   for (const std::string& warning : loaded->warnings) warn(warning);
@@ -288,24 +319,40 @@ Status render_gltf(const Options& o, const Request& request, Backend& backend, c
   if (view.lighting().ignored > 0)
     warn(o.gltf_path + ": " + std::to_string(view.lighting().ignored) +
          " light(s) not drawn: degenerate, or past the " + std::to_string(max_lights) + " a frame takes");
-  if (Status s = render_frames(frames, times, [&] { return view.render(target); }); !s)
+  if (Status s = render_frames(frames, backend, measured, [&] { return view.render(target); }); !s)
     return make_error(s.code(), o.gltf_path + ": " + s.message());
   return {};
 }
 
-// "facet-render stats ..." (see the top of this file).
-void print_stats(const Request& request, const Backend& backend, const FrameTimes& times) {
-  const auto* soft = dynamic_cast<const soft::SoftBackend*>(&backend);
-  const soft::SoftMemory m = soft ? soft->memory() : soft::SoftMemory{};
+long peak_rss_kb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
+  return long(usage.ru_maxrss);
+}
+
+// "facet-render stats backend=gles2 ..." (see the top of this file).
+void print_gles2_stats(const Request& request, const Measured& measured) {
+  std::printf(
+      "facet-render stats backend=gles2 aa=%s first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu draws=%llu "
+      "triangles_submitted=%llu %s peak_rss_kb=%ld\n",
+      anti_aliasing_name(request.anti_aliasing), measured.first_frame_ms, median(measured.frame_ms),
+      measured.memory_bytes, static_cast<unsigned long long>(measured.stats.draws),
+      static_cast<unsigned long long>(measured.stats.triangles_submitted), measured.gles2_fields.c_str(),
+      peak_rss_kb());
+}
+
+// "facet-render stats ..." (see the top of this file).
+void print_stats(const Request& request, const Backend& backend, const Measured& measured) {
+  if (std::string_view(backend.name()) == "gles2") return print_gles2_stats(request, measured);
+  const auto* soft = dynamic_cast<const soft::SoftBackend*>(&backend);
+  const soft::SoftMemory m = soft ? soft->memory() : soft::SoftMemory{};
   std::printf(
       "facet-render stats visibility=%s threads=%u aa=%s first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu "
       "color=%zu depth=%zu samples=%zu ids=%zu vertices=%zu triangles=%zu tiles=%zu draws=%zu pipeline=%zu "
       "peak_rss_kb=%ld\n",
       visibility_name(request.visibility).c_str(), soft ? soft->threads() : 1u, anti_aliasing_name(request.anti_aliasing),
-      times.first_frame_ms, median(times.frame_ms), m.total(), m.color, m.depth, m.samples, m.ids, m.vertices,
-      m.triangles, m.tiles, m.draws, m.pipeline, long(usage.ru_maxrss));
+      measured.first_frame_ms, median(measured.frame_ms), m.total(), m.color, m.depth, m.samples, m.ids, m.vertices,
+      m.triangles, m.tiles, m.draws, m.pipeline, peak_rss_kb());
 }
 
 // The output image, the size the rotation turns the logical one to.
@@ -347,14 +394,14 @@ int render(const Options& o, const Request& request) {
   target.dither = o.dither;
   target.depth.format = request.depth;
   const std::uint32_t frames = o.stats ? 11 : 1;
-  FrameTimes times;
-  const Status rendered = request.demo ? render_demo(o, request, **backend, target, frames, times)
-                                       : render_gltf(o, request, **backend, target, frames, times);
+  Measured measured;
+  const Status rendered = request.demo ? render_demo(o, request, **backend, target, frames, measured)
+                                       : render_gltf(o, request, **backend, target, frames, measured);
   if (!rendered) return fail(exit_status_for(rendered.code()), rendered.message());
   if (logical)
     copy_rotated(turned, logical->pixels.data(), logical->stride_bytes, {0, 0, logical->width, logical->height});
   if (Status s = write_png(o.out, output->surface()); !s) return fail(exit_status_for(s.code()), s.message());
-  if (o.stats) print_stats(request, **backend, times);
+  if (o.stats) print_stats(request, **backend, measured);
   return exit_code(ExitStatus::success);
 }
 

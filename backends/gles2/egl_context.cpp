@@ -7,6 +7,8 @@
 #include <mutex>
 #include <string>
 
+#include "backends/gles2/gl_caps.h"
+
 namespace facet::gles2 {
 namespace {
 
@@ -16,14 +18,6 @@ Error egl_error(const char* call, EGLint code) {
   return make_error(ErrorCode::device_unavailable, std::string("EGL: ") + call + " failed (EGL error " + text + ")");
 }
 Error egl_error(const char* call) { return egl_error(call, eglGetError()); }
-
-bool names_extension(const char* list, const char* extension) {
-  if (!list) return false;
-  const std::size_t length = std::strlen(extension);
-  for (const char* p = std::strstr(list, extension); p; p = std::strstr(p + 1, extension))
-    if ((p == list || p[-1] == ' ') && (p[length] == ' ' || p[length] == '\0')) return true;
-  return false;
-}
 
 // The surfaceless platform needs no window system; older Mesa and other
 // vendors' EGL offer only the default display.

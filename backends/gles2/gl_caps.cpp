@@ -9,14 +9,6 @@
 namespace facet::gles2 {
 namespace {
 
-bool names_extension(const char* list, const char* extension) {
-  if (!list) return false;
-  const std::size_t length = std::strlen(extension);
-  for (const char* p = std::strstr(list, extension); p; p = std::strstr(p + 1, extension))
-    if ((p == list || p[-1] == ' ') && (p[length] == ' ' || p[length] == '\0')) return true;
-  return false;
-}
-
 std::uint32_t get_uint(GLenum name) {
   GLint value = 0;
   glGetIntegerv(name, &value);
@@ -64,6 +56,14 @@ Gles2Limits driver_limits() {
 }
 
 }  // namespace
+
+bool names_extension(const char* list, const char* extension) {
+  if (!list) return false;
+  const std::size_t length = std::strlen(extension);
+  for (const char* p = std::strstr(list, extension); p; p = std::strstr(p + 1, extension))
+    if ((p == list || p[-1] == ' ') && (p[length] == ' ' || p[length] == '\0')) return true;
+  return false;
+}
 
 std::string extension_names(std::uint32_t extensions) {
   static constexpr struct {

@@ -20,6 +20,10 @@ struct GlCaps {
   bool has(Gles2Extension e) const { return (extensions & e) != 0; }
 };
 
+// Whether the space-separated extension list names `extension` exactly (not as
+// a prefix of a longer name). False for a null list.
+bool names_extension(const char* list, const char* extension);
+
 // ES 2.0's guaranteed minimums (OpenGL ES 2.0.25, table 6.20), but for texture
 // and renderbuffer sizes, which stay the driver's (the minimums, 64 and 1, would
 // shrink every texture and frame of a real application).

@@ -419,7 +419,9 @@ Status Gles2Backend::begin_frame(const RenderTarget& target, const FrameDesc& fr
   Status restored;
   if (st.generation != st.context->generation()) restored = st.restore();
   const bool depth24 = target.depth.format == DepthFormat::d32 && st.caps.has(extension_depth24);
+  const std::size_t framebuffer_bytes = st.offscreen.gpu_bytes();
   if (Status s = st.offscreen.prepare(width, height, depth24); !s) return s;
+  if (st.offscreen.gpu_bytes() != framebuffer_bytes) st.update_memory();
 
   const Rect surface{target.origin_x, target.origin_y, target.color.width, target.color.height};
   const Rect logical_viewport = target.viewport.empty() ? surface : target.viewport;

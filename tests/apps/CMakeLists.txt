@@ -6,7 +6,7 @@ if(NOT TARGET facet_demo)
   return()
 endif()
 facet_add_test(facet_demo_scenes_test SOURCES demo_scenes_test.cpp LIBS facet_demo facet::null LABELS apps)
-facet_add_test(facet_tool_options_test SOURCES tool_options_test.cpp LIBS facet_demo LABELS apps)
+facet_add_test(facet_tool_options_test SOURCES tool_options_test.cpp LIBS facet_demo facet_tool_backend LABELS apps)
 facet_add_test(facet_gltf_view_test SOURCES gltf_view_test.cpp color_option_test.cpp LIBS facet_demo facet::null
   LABELS apps)
 
@@ -31,10 +31,14 @@ else()
 endif()
 
 # facet_tool_test(<name> TOOL <target> STATUS <exit status> [ARGS <args...>]
-#                 [STDOUT <regex>] [STDERR <regex>] [FILE <png it must write> [SIZE <its WxH>]])
+#                 [STDOUT <regex>] [STDERR <regex>] [FILE <png it must write> [SIZE <its WxH>]]
+#                 [MESA [SKIP_STATUS <status>]] [ENV <NAME=VALUE...>])
 # Runs the tool through run_tool.cmake, which checks its exit status and output.
+# MESA: the tool runs the GLES2 backend: Mesa's environment
+# (../mesa_test_environment.cmake), label gles2 too, and SKIP_STATUS (an exit
+# status that skips the test: the machine has no EGL). ENV: more variables.
 function(facet_tool_test name)
-  cmake_parse_arguments(ARG "" "TOOL;STATUS;STDOUT;STDERR;FILE;SIZE" "ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "MESA" "TOOL;STATUS;STDOUT;STDERR;FILE;SIZE;SKIP_STATUS" "ARGS;ENV" ${ARGN})
   list(JOIN ARG_ARGS "|" joined_args)
   set(checks -DEXPECT_STATUS=${ARG_STATUS})
   foreach(check STDOUT STDERR FILE SIZE)
@@ -42,10 +46,20 @@ function(facet_tool_test name)
       list(APPEND checks "-DEXPECT_${check}=${ARG_${check}}")
     endif()
   endforeach()
+  if(DEFINED ARG_SKIP_STATUS)
+    list(APPEND checks -DSKIP_STATUS=${ARG_SKIP_STATUS})
+  endif()
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${ARG_TOOL}> "-DARGS=${joined_args}"
       "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" ${checks} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
   set_tests_properties(${name} PROPERTIES LABELS apps)
+  if(ARG_MESA)
+    set_tests_properties(${name} PROPERTIES LABELS "apps;gles2" SKIP_REGULAR_EXPRESSION "run_tool: skipped")
+    facet_mesa_test_properties(${name})
+  endif()
+  if(ARG_ENV)
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT ${ARG_ENV})
+  endif()
 endfunction()
 
 set(out ${CMAKE_CURRENT_BINARY_DIR})
@@ -71,8 +85,6 @@ if(TARGET facet-render)
     ARGS --scene cube --backend vulkan --out ${out}/x.png STDERR "vulkan")
   facet_tool_test(facet_render.unwritable_output TOOL facet-render STATUS 4
     ARGS --scene cube --out ${out}/no-such-directory/x.png STDERR "no-such-directory")
-  facet_tool_test(facet_render.gles2_unavailable TOOL facet-render STATUS 5
-    ARGS --scene cube --backend gles2 --out ${out}/x.png STDERR "gles2")
   facet_tool_test(facet_render.help_gltf TOOL facet-render STATUS 0 ARGS --help
     STDOUT "gltf TEXT.*--camera UINT.*--background TEXT.*--scene N picks scene N.*headlight")
   facet_tool_test(facet_render.camera_without_file TOOL facet-render STATUS 2
@@ -173,7 +185,51 @@ facet_tool_test(facet_bench.one_line TOOL facet-bench STATUS 0 ARGS cube --size 
   STDOUT "^facet-bench scene=cube backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 visibility=full threads=1 aa=none load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[0-9]+ pixels=[1-9][0-9]* memory_bytes=[0-9]+\n$")
 facet_tool_test(facet_bench.unknown_scene TOOL facet-bench STATUS 2 ARGS teapot STDERR "unknown scene 'teapot'")
 facet_tool_test(facet_bench.zero_frames TOOL facet-bench STATUS 2 ARGS --frames 0 STDERR "--frames")
-facet_tool_test(facet_bench.gles2_unavailable TOOL facet-bench STATUS 5 ARGS --backend gles2 STDERR "gles2")
+
+# --backend gles2. Where the build has it: no EGL vendor for glvnd to load is
+# exit 5 naming the EGL call; where EGL starts, the tools render, turn, print
+# their lines (skipped, exit 5, where it does not start); the software backend's
+# options are refused before any EGL call. Without it in the build: exit 5
+# saying so.
+set(no_egl_vendor "__EGL_VENDOR_LIBRARY_FILENAMES=${out}/no-such-vendor.json")
+set(names_egl_call "backend 'gles2': EGL: egl[A-Za-z/]+ failed")
+if(TARGET facet_gles2 AND TARGET facet-render)
+  facet_tool_test(facet_render.gles2_no_egl TOOL facet-render STATUS 5 MESA ENV ${no_egl_vendor}
+    ARGS --scene cube --backend gles2 --out ${out}/x.png STDERR "${names_egl_call}")
+  facet_tool_test(facet_render.gles2_handheld TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
+    ARGS --scene handheld --backend gles2 --size 320x240 --format RGB565 --dither --frame 30
+      --out ${out}/handheld_gles2.png
+    FILE ${out}/handheld_gles2.png SIZE 320x240)
+  facet_tool_test(facet_render.gles2_stats TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
+    ARGS --scene procedural --backend gles2 --size 64x48 --aa 2x2 --stats --out ${out}/procedural_gles2.png
+    STDOUT "^facet-render stats backend=gles2 aa=2x2 first_frame_ms=[0-9.]+ median_ms=[0-9.]+ memory_bytes=[1-9][0-9]* draws=1 triangles_submitted=12 context=\"EGL [a-z]+\" renderer=\"[^\"]+\" version=\"OpenGL ES [^\"]+\" extensions=\"[^\"]*\" strict=0 max_vertex_attributes=[0-9]+ .* programs_built=[1-9][0-9]* .* gpu_bytes=[1-9][0-9]* resource_copy_bytes=[1-9][0-9]* peak_rss_kb=[0-9]+\n$"
+    FILE ${out}/procedural_gles2.png)
+  facet_tool_test(facet_render.gles2_rotate_270 TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
+    ARGS --scene fixture_f --backend gles2 --size 61x37 --depth d16 --rotate 270 --out ${out}/fixture_f_gles2_270.png
+    FILE ${out}/fixture_f_gles2_270.png SIZE 37x61)
+  facet_tool_test(facet_render.gles2_refuses_visibility TOOL facet-render STATUS 2 ENV ${no_egl_vendor}
+    ARGS --scene cube --backend gles2 --visibility band:16 --out ${out}/x.png
+    STDERR "--visibility and --threads are options of the soft backend, not of --backend gles2")
+  facet_tool_test(facet_render.gles2_refuses_threads TOOL facet-render STATUS 2 ENV ${no_egl_vendor}
+    ARGS --scene cube --backend gles2 --threads 2 --out ${out}/x.png
+    STDERR "--visibility and --threads are options of the soft backend")
+elseif(TARGET facet-render)
+  facet_tool_test(facet_render.gles2_not_built TOOL facet-render STATUS 5
+    ARGS --scene cube --backend gles2 --out ${out}/x.png STDERR "backend 'gles2' is not in this build")
+endif()
+if(TARGET facet_gles2)
+  facet_tool_test(facet_bench.gles2_no_egl TOOL facet-bench STATUS 5 MESA ENV ${no_egl_vendor}
+    ARGS --backend gles2 --frames 1 STDERR "${names_egl_call}")
+  facet_tool_test(facet_bench.gles2_one_line TOOL facet-bench STATUS 0 MESA SKIP_STATUS 5
+    ARGS handheld --backend gles2 --size 320x240 --frames 3 --warmup 1
+    STDOUT "^facet-bench scene=handheld backend=gles2 size=320x240 format=XRGB8888 frames=3 warmup=1 visibility=full threads=1 aa=none load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=0 pixels=0 memory_bytes=[1-9][0-9]*\n$")
+  facet_tool_test(facet_bench.gles2_refuses_visibility TOOL facet-bench STATUS 2 ENV ${no_egl_vendor}
+    ARGS --backend gles2 --visibility scanline
+    STDERR "--visibility and --threads are options of the soft backend, not of --backend gles2")
+else()
+  facet_tool_test(facet_bench.gles2_not_built TOOL facet-bench STATUS 5 ARGS --backend gles2
+    STDERR "backend 'gles2' is not in this build")
+endif()
 
 if(TARGET embed-rgb565)
   facet_tool_test(embed_rgb565.writes_png TOOL embed-rgb565 STATUS 0 ARGS ${out}/embed-rgb565.png

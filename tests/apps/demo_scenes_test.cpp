@@ -38,15 +38,16 @@ class DemoScenesTest : public ::testing::Test {
 };
 
 TEST(DemoRegistry, ListsEveryScene) {
-  const char* expected[] = {"cube", "icosphere", "triangles", "sphere10k", "fixture_f", "procedural", "overdraw"};
+  const char* expected[] = {"cube",       "icosphere", "triangles", "sphere10k",
+                            "fixture_f",  "procedural", "overdraw", "handheld"};
   ASSERT_EQ(demo_scenes().size(), std::size(expected));
   for (std::size_t i = 0; i < std::size(expected); ++i) {
     EXPECT_STREQ(demo_scenes()[i].name, expected[i]);
     EXPECT_EQ(find_demo_scene(expected[i]), &demo_scenes()[i]);
     EXPECT_NE(std::string(demo_scenes()[i].summary), "");
   }
-  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f, procedural, overdraw");
-  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f|procedural|overdraw");
+  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f, procedural, overdraw, handheld");
+  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f|procedural|overdraw|handheld");
 }
 
 TEST(DemoRegistry, UnknownNamesAreNotFound) {
@@ -70,6 +71,7 @@ TEST_F(DemoScenesTest, EverySceneRendersAndReleasesItsResources) {
       EXPECT_EQ(backend_.frames_ended(), ended + 3) << scene.name;
     }
     EXPECT_EQ(backend_.live_meshes(), 0u) << scene.name;
+    EXPECT_EQ(backend_.live_textures(), 0u) << scene.name;
     EXPECT_EQ(backend_.live_materials(), 0u) << scene.name;
   }
 }
@@ -86,7 +88,8 @@ TEST_F(DemoScenesTest, ARefusedTargetIsReported) {
 
 TEST_F(DemoScenesTest, TriangleCounts) {
   const std::pair<const char*, std::uint64_t> expected[] = {
-      {"cube", 12}, {"icosphere", 960}, {"triangles", 200}, {"sphere10k", 10000}, {"fixture_f", 8}, {"procedural", 12}};
+      {"cube", 12},     {"icosphere", 960}, {"triangles", 200}, {"sphere10k", 10000},
+      {"fixture_f", 8}, {"procedural", 12}, {"handheld", 532}};
   for (const auto& [name, triangles] : expected) {
     std::unique_ptr<DemoInstance> instance = load(name);
     ASSERT_NE(instance, nullptr);
@@ -97,7 +100,7 @@ TEST_F(DemoScenesTest, TriangleCounts) {
 
 TEST_F(DemoScenesTest, AnimationIsAFunctionOfTheFrameNumber) {
   const std::pair<const char*, std::uint32_t> turns[] = {
-      {"cube", 120}, {"icosphere", 180}, {"triangles", 360}, {"sphere10k", 100}, {"procedural", 150}};
+      {"cube", 120}, {"icosphere", 180}, {"triangles", 360}, {"sphere10k", 100}, {"procedural", 150}, {"handheld", 240}};
   for (const auto& [name, frames_per_turn] : turns) {
     std::unique_ptr<DemoInstance> instance = load(name);
     ASSERT_NE(instance, nullptr);
@@ -108,6 +111,37 @@ TEST_F(DemoScenesTest, AnimationIsAFunctionOfTheFrameNumber) {
     ASSERT_TRUE(instance->render(target_, 5 + frames_per_turn).ok());
     EXPECT_EQ(backend_.recorded_draws().at(0).model, at5) << name << " after one turn";
   }
+}
+
+// Cube 12 + orb 224 + floor 288 triangles, then the bar and its three icons (2
+// each), blended over everything without depth; two lights and ambient; two
+// RGB565 textures; the whole frame repeats after 240 frames.
+TEST_F(DemoScenesTest, HandheldDrawsItsObjectsThenTheStatusBar) {
+  std::unique_ptr<DemoInstance> instance = load("handheld");
+  ASSERT_NE(instance, nullptr);
+  EXPECT_EQ(backend_.live_textures(), 2u);
+  ASSERT_TRUE(instance->render(target_, 17).ok());
+  const std::vector<DrawDesc> at17 = backend_.recorded_draws();
+  ASSERT_EQ(at17.size(), 7u);
+  EXPECT_EQ(backend_.material_desc(at17[0].material)->shading, Shading::gouraud);
+  EXPECT_TRUE(backend_.material_desc(at17[0].material)->base_color_texture);
+  EXPECT_EQ(backend_.material_desc(at17[1].material)->shading, Shading::phong);
+  EXPECT_EQ(backend_.material_desc(at17[2].material)->shading, Shading::flat);
+  for (std::size_t i = 3; i < at17.size(); ++i) {
+    const MaterialDesc& hud = *backend_.material_desc(at17[i].material);
+    EXPECT_TRUE(hud.unlit) << i;
+    EXPECT_EQ(hud.blend, BlendMode::alpha) << i;
+    EXPECT_FALSE(hud.depth_test) << i;
+  }
+  const LightSet& lights = backend_.recorded_frame().lights;
+  ASSERT_EQ(lights.count, 3u);
+  EXPECT_EQ(lights.lights[0].type, LightType::directional);
+  EXPECT_EQ(lights.lights[1].type, LightType::point);
+  EXPECT_EQ(lights.lights[2].type, LightType::ambient);
+  ASSERT_TRUE(instance->render(target_, 17 + 240).ok());
+  for (std::size_t i = 0; i < at17.size(); ++i) EXPECT_EQ(backend_.recorded_draws()[i].model, at17[i].model) << i;
+  ASSERT_TRUE(instance->render(target_, 18).ok());
+  EXPECT_NE(backend_.recorded_draws()[1].model, at17[1].model) << "the orb does not move";
 }
 
 TEST_F(DemoScenesTest, FixtureFIsStillAndUsesIdentityCamera) {

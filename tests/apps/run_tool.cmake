@@ -7,6 +7,10 @@
 #   EXPECT_STDERR   optional: a regular expression stderr must match
 #   EXPECT_FILE     optional: a PNG file it must create (removed before the run)
 #   EXPECT_SIZE     optional, with EXPECT_FILE: the PNG's WIDTHxHEIGHT (from its IHDR)
+#   SKIP_STATUS     optional: an exit status that means "cannot run here" (5: no
+#                   EGL/GL ES 2.0 on this machine). It prints "run_tool: skipped"
+#                   and returns, for the test's SKIP_REGULAR_EXPRESSION, unless the
+#                   environment has FACET_REQUIRE_GLES2=1, where it fails.
 string(REPLACE "|" ";" args "${ARGS}")
 if(EXPECT_FILE)
   file(REMOVE "${EXPECT_FILE}")
@@ -14,6 +18,10 @@ endif()
 execute_process(COMMAND ${EMULATOR} "${TOOL}" ${args}
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "exit status ${status}\nstdout:\n${out}\nstderr:\n${err}")
+if(DEFINED SKIP_STATUS AND status STREQUAL SKIP_STATUS AND NOT "$ENV{FACET_REQUIRE_GLES2}" STREQUAL "1")
+  message(STATUS "run_tool: skipped: exit status ${status} says the tool cannot run on this machine")
+  return()
+endif()
 if(NOT status STREQUAL EXPECT_STATUS)
   message(FATAL_ERROR "exit status ${status}, expected ${EXPECT_STATUS}")
 endif()

@@ -1,9 +1,11 @@
-// Option parsing shared by the facet-* tools, and the exit status table.
+// Option parsing shared by the facet-* tools, the backends they make, and the
+// exit status table.
 #include "apps/common/tool_options.h"
 
 #include <gtest/gtest.h>
 
 #include "apps/common/exit_status.h"
+#include "apps/common/tool_backend.h"
 
 namespace facet::apps {
 namespace {
@@ -74,13 +76,35 @@ TEST(ParseOutputOptions, AntiAliasingDepthAndRotation) {
     EXPECT_FALSE(parse_rotation(text).has_value()) << "'" << text << "'";
 }
 
-TEST(CreateBackend, SoftExistsGles2IsUnavailableOthersAreUnknown) {
+TEST(CreateBackend, SoftExistsOthersAreUnknown) {
   Result<std::unique_ptr<Backend>> soft = create_backend("soft");
   ASSERT_TRUE(soft.ok());
   EXPECT_STREQ((*soft)->name(), "soft");
-  EXPECT_EQ(create_backend("gles2").code(), ErrorCode::backend_unavailable);
+  EXPECT_TRUE(backend_built("soft"));
+  EXPECT_FALSE(backend_built("vulkan"));
   EXPECT_EQ(create_backend("vulkan").code(), ErrorCode::invalid_argument);
   EXPECT_NE(create_backend("vulkan").error().message.find("vulkan"), std::string::npos);
+  const std::span<const char* const> names = backend_names();
+  ASSERT_EQ(names.size(), 2u);
+  EXPECT_STREQ(names[0], "soft");
+  EXPECT_STREQ(names[1], "gles2");
+}
+
+// Made only where the build lacks it: where it has it, creating it starts EGL,
+// which the tool tests (tests/apps/CMakeLists.txt) do with the environment set.
+TEST(CreateBackend, Gles2OutsideItsBuildIsUnavailableAndSaysWhy) {
+  if (backend_built("gles2")) GTEST_SKIP() << "this build has gles2";
+  const Result<std::unique_ptr<Backend>> gles2 = create_backend("gles2");
+  EXPECT_EQ(gles2.code(), ErrorCode::backend_unavailable);
+  EXPECT_NE(gles2.error().message.find("libegl-dev libgles-dev"), std::string::npos) << gles2.error().message;
+}
+
+TEST(BackendMemory, SoftIsItsSoftMemoryAndHasNoGles2Fields) {
+  Result<std::unique_ptr<Backend>> backend = create_backend("soft");
+  ASSERT_TRUE(backend.ok());
+  const auto& soft = dynamic_cast<const soft::SoftBackend&>(**backend);
+  EXPECT_EQ(backend_memory_bytes(soft), soft.memory().total());
+  EXPECT_EQ(gles2_info_fields(soft), "");
 }
 
 TEST(ExitStatus, TableValues) {

@@ -6,7 +6,9 @@
 # Not labelled golden: the golden comparison count is checked across CPUs, and
 # these are host-only. Without a GL ES 2.0 device the tests skip, or fail where
 # FACET_REQUIRE_GLES2=1 (gles2_fixture.h).
-set(gles2_env MESA_GLES_VERSION_OVERRIDE=2.0 LIBGL_ALWAYS_SOFTWARE=1 EGL_PLATFORM=surfaceless)
+# ../mesa_test_environment.cmake: llvmpipe held to ES 2.0, surfaceless EGL, and
+# in sanitizer builds what LeakSanitizer needs to leave Mesa's caches alone.
+set(gles2_env ${FACET_MESA_ENVIRONMENT})
 # image_diff.cpp is compiled in, not linked: bench/ comes after tests/ and may be off.
 set(image_diff ${PROJECT_SOURCE_DIR}/bench/mesa_reference/image_diff.cpp)
 
@@ -15,8 +17,12 @@ set(image_diff ${PROJECT_SOURCE_DIR}/bench/mesa_reference/image_diff.cpp)
 # PROPERTIES would flatten the list of variables).
 function(facet_gles2_properties name test_list)
   set(file "${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake")
+  set(modification "")
+  if(FACET_MESA_ENVIRONMENT_MODIFICATION)
+    set(modification " ENVIRONMENT_MODIFICATION \"${FACET_MESA_ENVIRONMENT_MODIFICATION}\"")
+  endif()
   file(WRITE "${file}" "if(${test_list})\n  set_tests_properties(\${${test_list}} PROPERTIES LABELS gles2 "
-                       "ENVIRONMENT \"${ARGN}\")\nendif()\n")
+                       "ENVIRONMENT \"${ARGN}\"${modification})\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${file}")
 endfunction()
 
@@ -66,6 +72,7 @@ if(TARGET facet_gles2)
   set_tests_properties(gles2.no_egl PROPERTIES LABELS gles2
     ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${CMAKE_CURRENT_BINARY_DIR}/no-such-vendor.json;FACET_EXPECT_NO_EGL=1"
     PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")
+  facet_mesa_test_properties(gles2.no_egl)
 endif()
 
 # The same agreement on Mesa's OSMesa context: its own executable, since
@@ -79,7 +86,6 @@ if(TARGET facet_gles2_osmesa AND TARGET facet_demo AND TARGET facet::png AND TAR
     facet::png GTest::gtest GTest::gtest_main)
   target_compile_definitions(facet_gles2_osmesa_agreement_test PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   facet_agreement_definitions(facet_gles2_osmesa_agreement_test)
-  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa." LIBGL_ALWAYS_SOFTWARE=1)
-  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa.strict." LIBGL_ALWAYS_SOFTWARE=1
-    FACET_GLES2_STRICT=1)
+  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa." ${gles2_env})
+  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa.strict." ${gles2_env} FACET_GLES2_STRICT=1)
 endif()
