@@ -495,6 +495,7 @@ ShaderFeatures Gles2Backend::State::features_of(const Gles2Mesh& mesh, const Mat
     f.spot_lights = lights.spot_count;
   }
   f.point_size = mesh.data.topology == PrimitiveTopology::points;
+  f.lines = lines;
   f.mediump = !caps.has(extension_fragment_highp);
   f.area_lod = f.textured && caps.has(extension_standard_derivatives);
   f.slant_lod = f.textured && !f.area_lod && triangles && (mesh.has_normals || use_flat);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <new>
 
+#include "runtime/render/mipmaps.h"
 #include "runtime/render/validate.h"
 
 namespace facet::gles2 {
@@ -118,6 +119,30 @@ std::vector<std::uint8_t> shrink_to_fit(std::vector<std::uint8_t> rgba, std::uin
   return rgba;
 }
 
+// Uploads `texels` (width x height of `format`) as level 0 and, with `mipmaps`,
+// every level below it built by the software backend's rule
+// (runtime/render/mipmaps.h) rather than glGenerateMipmap's own filter. Returns
+// the bytes uploaded.
+std::size_t upload_levels(TextureFormat format, const std::uint8_t* texels, std::uint32_t width, std::uint32_t height,
+                          bool mipmaps) {
+  const GlFormat f = gl_format(format);
+  const std::size_t texel_bytes = texture_bytes_per_texel(format);
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.format), GLsizei(width), GLsizei(height), 0, f.format, f.type, texels);
+  std::size_t bytes = std::size_t(width) * height * texel_bytes;
+  std::vector<std::uint8_t> above(texels, texels + bytes), below;
+  for (GLint level = 1; mipmaps && (width > 1 || height > 1); ++level) {
+    const std::uint32_t w = next_mip_size(width), h = next_mip_size(height);
+    below.resize(std::size_t(w) * h * texel_bytes);
+    reduce_mip_level(format, above.data(), width, height, below.data());
+    glTexImage2D(GL_TEXTURE_2D, level, GLint(f.format), GLsizei(w), GLsizei(h), 0, f.format, f.type, below.data());
+    bytes += below.size();
+    above.swap(below);
+    width = w;
+    height = h;
+  }
+  return bytes;
+}
+
 void set_sampler(const TextureDesc& d, bool mipmaps, float anisotropy) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(gl_wrap(d.wrap_s)));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(gl_wrap(d.wrap_t)));
@@ -197,18 +222,9 @@ Result<GpuTexture> upload_texture(const TextureData& t, const GlCaps& caps, floa
       gpu.height = h;
     }
     gpu.resized = true;
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, GLsizei(gpu.width), GLsizei(gpu.height), 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 rgba.data());
-    gpu.bytes = rgba.size();
+    gpu.bytes = upload_levels(TextureFormat::rgba8, rgba.data(), gpu.width, gpu.height, mipmaps);
   } else {
-    const GlFormat f = gl_format(d.format);
-    glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.format), GLsizei(d.width), GLsizei(d.height), 0, f.format, f.type,
-                 t.pixels.data());
-    gpu.bytes = t.pixels.size();
-  }
-  if (mipmaps) {
-    glGenerateMipmap(GL_TEXTURE_2D);
-    gpu.bytes += gpu.bytes / 3;
+    gpu.bytes = upload_levels(d.format, t.pixels.data(), d.width, d.height, mipmaps);
   }
   const float anisotropy = caps.has(extension_texture_filter_anisotropic) ? std::min(max_anisotropy, caps.max_anisotropy) : 1.0f;
   set_sampler(d, mipmaps, anisotropy);

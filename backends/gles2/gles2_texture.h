@@ -1,5 +1,6 @@
 // A texture as GL ES 2.0 samples it: its stored values uploaded as they are
-// (RGBA8, RGB565, L8, LA88 are all ES 2.0 formats), mipmaps by glGenerateMipmap.
+// (RGBA8, RGB565, L8, LA88 are all ES 2.0 formats), each mipmap level built on
+// the CPU by the rule both backends share (runtime/render/mipmaps.h).
 // Without OES_texture_npot a texture whose sides are not powers of two may only
 // clamp and not mipmap: one that clamps loses its mipmaps, one that repeats is
 // resized to the next powers of two (bilinear on stored values, as RGBA8). One

@@ -150,6 +150,13 @@ vec4 on_pixel_grid(vec4 clip) {
   if (clip.w > 0.0) {
     vec2 window = clip.xy / clip.w * u_viewport.xy + u_viewport.zw;
     window = floor(window * 16.0 + 0.5) / 16.0;
+#if defined(POINT_SIZE) || defined(LINES)
+    // Ties (book 4.9.1, backends/soft/line_rasterizer.h): a line through the
+    // corner two pixels' diamonds share, or a point on a pixel edge, goes to the
+    // pixel below and to the right, as GL's "tiny perturbation" leaves open:
+    // nudged by GL's own sub-pixel step, a sixteenth of the software grid's.
+    window += vec2(1.0 / 256.0);
+#endif
     clip.xy = (window - u_viewport.zw) / u_viewport.xy * clip.w;
   }
   return vec4(clip.x, -clip.y, clip.zw);
@@ -289,6 +296,7 @@ std::string feature_defines(const ShaderFeatures& f) {
   define(f.lighting != Lighting::none && f.two_sided, "TWO_SIDED");
   define(f.lighting != Lighting::none && f.specular, "SPECULAR");
   define(f.point_size, "POINT_SIZE");
+  define(f.lines, "LINES");
   define(f.textured && f.area_lod, "AREA_LOD");
   define(f.textured && !f.area_lod && f.slant_lod, "SLANT_LOD");
   return d + light_defines(f);
@@ -305,7 +313,7 @@ std::uint32_t ShaderFeatures::key() const {
   return std::uint32_t(lighting) | std::uint32_t(textured) << 2 | std::uint32_t(alpha_test) << 3 |
          std::uint32_t(two_sided) << 4 | std::uint32_t(specular) << 5 | std::uint32_t(point_size) << 6 |
          std::uint32_t(mediump) << 7 | std::uint32_t(directional_lights) << 8 | std::uint32_t(point_lights) << 12 |
-         std::uint32_t(spot_lights) << 16 | std::uint32_t(area_lod) << 20 | std::uint32_t(slant_lod) << 21;
+         std::uint32_t(spot_lights) << 16 | std::uint32_t(area_lod) << 20 | std::uint32_t(slant_lod) << 21 | std::uint32_t(lines) << 22;
 }
 
 std::string describe(const ShaderFeatures& f) {
@@ -319,6 +327,7 @@ std::string describe(const ShaderFeatures& f) {
   add(f.two_sided, "two_sided");
   add(f.specular, "specular");
   add(f.point_size, "points");
+  add(f.lines, "lines");
   add(f.mediump, "mediump");
   add(f.area_lod, "area_lod");
   add(f.slant_lod, "slant_lod");

@@ -39,6 +39,7 @@ struct ShaderFeatures {
   bool two_sided = false;   // lit: back faces lit with the normal reversed
   bool specular = false;    // lit: a Blinn-Phong highlight
   bool point_size = false;  // points: gl_PointSize from u_point_size
+  bool lines = false;       // lines: ties at pixel corners broken as the software backend breaks them
   bool mediump = false;     // fragment shader in mediump (no highp, or strict)
   bool area_lod = false;    // textured: the software backend's level of detail (OES_standard_derivatives)
   bool slant_lod = false;   // textured, without area_lod: that level of detail estimated from the normal

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "backends/soft/texture_sampler.h"
+#include "runtime/render/mipmaps.h"
 #include "runtime/render/validate.h"
 
 namespace facet::soft {
@@ -18,61 +19,29 @@ std::size_t lay_out_levels(SoftTexture& t, bool mipmapped) {
     t.levels[t.level_count++] = {w, h, offset};
     offset += std::size_t(w) * h;
     if (!mipmapped || (w == 1 && h == 1)) break;
-    w = std::max<std::uint32_t>(1, w / 2);
-    h = std::max<std::uint32_t>(1, h / 2);
+    w = next_mip_size(w);
+    h = next_mip_size(h);
   }
   return offset;
 }
 
-// The rounded mean of four stored channel values.
-std::uint32_t mean4(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) { return (a + b + c + d + 2) >> 2; }
-
-// Calls average(dst, s00, s10, s01, s11) with the texel indices of each texel of
-// dst and its 2x2 box in src (second column/row clamped to src's last).
-template <class Average>
-void reduce_level(const MipLevel& src, const MipLevel& dst, Average average) {
-  for (std::uint32_t y = 0; y < dst.height; ++y) {
-    const std::size_t row0 = src.offset + std::size_t(std::min(2 * y, src.height - 1)) * src.width;
-    const std::size_t row1 = src.offset + std::size_t(std::min(2 * y + 1, src.height - 1)) * src.width;
-    for (std::uint32_t x = 0; x < dst.width; ++x) {
-      const std::size_t x0 = std::min(2 * x, src.width - 1), x1 = std::min(2 * x + 1, src.width - 1);
-      average(dst.offset + std::size_t(y) * dst.width + x, row0 + x0, row0 + x1, row1 + x0, row1 + x1);
-    }
-  }
-}
-
-std::uint16_t mean565(std::uint16_t a, std::uint16_t b, std::uint16_t c, std::uint16_t d) {
-  auto field = [&](int shift, std::uint32_t mask) {
-    return mean4((a >> shift) & mask, (b >> shift) & mask, (c >> shift) & mask, (d >> shift) & mask) << shift;
-  };
-  return std::uint16_t(field(11, 0x1F) | field(5, 0x3F) | field(0, 0x1F));
-}
-
+// Each level from the one above, by the shared rule (runtime/render/mipmaps.h).
 void build_mipmaps(SoftTexture& t) {
+  static_assert(sizeof(Rgba8) == 4, "an Rgba8 is the four bytes of an rgba8 texel");
   for (std::uint32_t k = 1; k < t.level_count; ++k) {
     const MipLevel& src = t.levels[k - 1];
     const MipLevel& dst = t.levels[k];
     switch (t.format) {
       case TextureFormat::rgba8:
-        reduce_level(src, dst, [&](std::size_t o, std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
-          const Rgba8 *pa = &t.rgba8[a], *pb = &t.rgba8[b], *pc = &t.rgba8[c], *pd = &t.rgba8[d];
-          t.rgba8[o] = {std::uint8_t(mean4(pa->r, pb->r, pc->r, pd->r)), std::uint8_t(mean4(pa->g, pb->g, pc->g, pd->g)),
-                        std::uint8_t(mean4(pa->b, pb->b, pc->b, pd->b)), std::uint8_t(mean4(pa->a, pb->a, pc->a, pd->a))};
-        });
+        reduce_mip_level(t.format, &t.rgba8[src.offset], src.width, src.height, &t.rgba8[dst.offset]);
         break;
       case TextureFormat::rgb565:
-        reduce_level(src, dst, [&](std::size_t o, std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
-          t.rgb565[o] = mean565(t.rgb565[a], t.rgb565[b], t.rgb565[c], t.rgb565[d]);
-        });
+        reduce_mip_level(t.format, &t.rgb565[src.offset], src.width, src.height, &t.rgb565[dst.offset]);
         break;
       case TextureFormat::l8:
       case TextureFormat::la88: {
-        const std::size_t n = t.format == TextureFormat::l8 ? 1 : 2;  // channels a texel
-        reduce_level(src, dst, [&](std::size_t o, std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
-          const std::uint8_t* p = t.bytes8.data();
-          for (std::size_t i = 0; i < n; ++i)
-            t.bytes8[o * n + i] = std::uint8_t(mean4(p[a * n + i], p[b * n + i], p[c * n + i], p[d * n + i]));
-        });
+        const std::size_t n = t.format == TextureFormat::l8 ? 1 : 2;  // bytes a texel
+        reduce_mip_level(t.format, &t.bytes8[src.offset * n], src.width, src.height, &t.bytes8[dst.offset * n]);
         break;
       }
     }

@@ -56,6 +56,8 @@ endfunction()
 
 if(TARGET facet_gles2)
   facet_gles2_test(facet_gles2_backend_test SOURCES gles2_backend_test.cpp LIBS facet::gles2)
+  facet_gles2_test(facet_gles2_shader_test SOURCES shader_test.cpp ${PROJECT_SOURCE_DIR}/tests/soft/every_path_scene.cpp
+    LIBS facet::gles2 facet::soft facet::png)
   # A binary of its own: the counting operator new replaces the global one.
   facet_gles2_test(facet_gles2_allocation_test SOURCES allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/soft/every_path_scene.cpp
     LIBS facet::gles2 facet_counting_allocator)
