@@ -88,6 +88,10 @@ if(TARGET facet_gles2_osmesa AND TARGET facet_demo AND TARGET facet::png AND TAR
     facet::png GTest::gtest GTest::gtest_main)
   target_compile_definitions(facet_gles2_osmesa_agreement_test PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   facet_agreement_definitions(facet_gles2_osmesa_agreement_test)
-  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa." ${gles2_env})
-  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa.strict." ${gles2_env} FACET_GLES2_STRICT=1)
+  # Not the DRI driver preloaded for EGL's sake: OSMesa carries its own gallium,
+  # and the two in one process break each other.
+  set(osmesa_env ${gles2_env})
+  list(FILTER osmesa_env EXCLUDE REGEX "^LD_PRELOAD=")
+  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa." ${osmesa_env})
+  facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa.strict." ${osmesa_env} FACET_GLES2_STRICT=1)
 endif()

@@ -19,6 +19,12 @@ namespace {
 constexpr std::int32_t width = 97, height = 61;
 
 void frames_allocate_nothing(AntiAliasing aa) {
+#if defined(__SANITIZE_ADDRESS__)
+  // Mesa dlopens LLVM after start-up; its operator new then binds to ASan's and
+  // its delete to the counting one, which ASan reports as a mismatch. The
+  // release, fixed and cross builds run this test.
+  GTEST_SKIP() << "the counting operator new does not mix with ASan's in Mesa's LLVM";
+#endif
   std::unique_ptr<Gles2Backend> backend = test::create_backend_or_skip();
   if (!backend) return;
   facet::test::EveryPathScene scene(*backend);
