@@ -98,6 +98,23 @@ vec4 lit(vec4 c, vec3 p, vec3 n) {
 }
 )";
 
+// What the vertex stage hands the fragment stage: one declaration for both, so
+// the two can never disagree.
+constexpr const char* varyings_source = R"(
+varying vec4 v_color;
+varying vec2 v_texcoord;
+#ifdef SLANT_LOD
+varying float v_lod_bias;
+#endif
+#ifdef LIT_PER_PIXEL
+varying vec3 v_position;
+varying vec3 v_normal;
+#endif
+#if defined(TWO_SIDED) && defined(LIT_PER_VERTEX)
+varying vec4 v_back_color;
+#endif
+)";
+
 constexpr const char* vertex_main = R"(
 attribute vec3 a_position;
 attribute vec4 a_color;
@@ -105,8 +122,6 @@ attribute vec2 a_texcoord;
 uniform mat4 u_model_view_projection;
 uniform vec4 u_viewport;  // window position = NDC x xy + zw, in image pixels (y down)
 uniform vec4 u_base_color;
-varying vec4 v_color;
-varying vec2 v_texcoord;
 #ifdef POINT_SIZE
 uniform float u_point_size;
 #endif
@@ -117,7 +132,6 @@ uniform mat3 u_normal_to_view;
 #endif
 #ifdef SLANT_LOD
 uniform float u_perspective;  // 1: a perspective camera, 0: orthographic
-varying float v_lod_bias;
 
 // Without derivatives, the software backend's level of detail is estimated from
 // the surface's slant: a pixel's footprint on a plane at angle theta to the line
@@ -133,13 +147,6 @@ float slant_lod_bias(vec3 p, vec3 n) {
 #endif
 #ifdef LIT_PER_FACE
 attribute vec3 a_light_position;
-#endif
-#ifdef LIT_PER_PIXEL
-varying vec3 v_position;
-varying vec3 v_normal;
-#endif
-#if defined(TWO_SIDED) && defined(LIT_PER_VERTEX)
-varying vec4 v_back_color;
 #endif
 
 // The clip position GL is given: a vertex in front of the eye snapped to the
@@ -197,14 +204,9 @@ void main() {
 )";
 
 constexpr const char* fragment_main = R"(
-varying vec4 v_color;
-varying vec2 v_texcoord;
 #ifdef TEXTURED
 uniform sampler2D u_texture;
 uniform bool u_texture_srgb;
-#endif
-#ifdef SLANT_LOD
-varying float v_lod_bias;
 #endif
 #ifdef AREA_LOD
 uniform vec2 u_texture_size;
@@ -223,13 +225,6 @@ float area_lod_bias(vec2 texcoord) {
 #endif
 #ifdef ALPHA_TEST
 uniform float u_alpha_cutoff;  // the least 8-bit alpha kept
-#endif
-#ifdef LIT_PER_PIXEL
-varying vec3 v_position;
-varying vec3 v_normal;
-#endif
-#if defined(TWO_SIDED) && defined(LIT_PER_VERTEX)
-varying vec4 v_back_color;
 #endif
 
 // IEC 61966-2-1, exactly.
@@ -367,7 +362,7 @@ std::uint32_t varying_vectors(const ShaderFeatures& f) {
 std::string vertex_shader_source(const ShaderFeatures& f) {
   std::string s = "#version 100\nprecision highp float;\n" + feature_defines(f);
   if (f.lighting == Lighting::vertex || f.lighting == Lighting::face) s += lighting_source;
-  return s + vertex_main;
+  return s + varyings_source + vertex_main;
 }
 
 std::string fragment_shader_source(const ShaderFeatures& f) {
@@ -377,7 +372,7 @@ std::string fragment_shader_source(const ShaderFeatures& f) {
                   (f.textured && f.area_lod ? "#extension GL_OES_standard_derivatives : enable\n" : "") +
                   "precision " + (f.mediump ? "mediump" : "highp") + " float;\n" + feature_defines(f);
   if (f.lighting == Lighting::pixel) s += lighting_source;
-  return s + fragment_main;
+  return s + varyings_source + fragment_main;
 }
 
 }  // namespace facet::gles2

@@ -18,45 +18,13 @@
 #include "runtime/render/image.h"
 #include "tests/apps/output_modes.h"
 #include "tests/golden/golden.h"
+#include "tests/golden/golden_cases.h"
 
 namespace facet::apps {
 namespace {
 
-struct ModelCase {
-  const char* name;  // of the reference
-  const char* path;  // under the corpus directory
-  std::optional<std::uint32_t> camera;
-  std::optional<std::uint32_t> scene;
-  std::int32_t width = 201, height = 151;  // odd: no row a multiple of 4 or 8 bytes
-};
-
-void PrintTo(const ModelCase& c, std::ostream* out) { *out << c.name; }
-
-const ModelCase model_cases[] = {
-    {"box", "sample-assets/Box/glTF/Box.gltf", {}, {}},
-    {"box_textured", "sample-assets/BoxTextured/glTF-Binary/BoxTextured.glb", {}, {}},
-    {"box_vertex_colors", "sample-assets/BoxVertexColors/glTF/BoxVertexColors.gltf", {}, {}},
-    {"duck", "sample-assets/Duck/glTF-Binary/Duck.glb", {}, {}},
-    {"duck_quantized", "sample-assets/Duck/glTF-Quantized/Duck.gltf", {}, {}},
-    {"cameras_perspective", "sample-assets/Cameras/glTF/Cameras.gltf", 0u, {}},
-    {"cameras_orthographic", "sample-assets/Cameras/glTF/Cameras.gltf", 1u, {}},
-    {"mesh_primitive_modes", "sample-assets/MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf", {}, {}},
-    {"multiple_scenes_0", "sample-assets/MultipleScenes/glTF/MultipleScenes.gltf", {}, 0u},  // not the default scene
-    {"orientation", "sample-assets/OrientationTest/glTF-Binary/OrientationTest.glb", {}, {}},
-    {"sparse_accessor", "sample-assets/SimpleSparseAccessor/glTF/SimpleSparseAccessor.gltf", {}, {}},
-    {"texture_coordinates", "sample-assets/TextureCoordinateTest/glTF/TextureCoordinateTest.gltf", {}, {}},
-    {"texture_settings", "sample-assets/TextureSettingsTest/glTF-Binary/TextureSettingsTest.glb", {}, {}},
-    {"texture_transform", "sample-assets/TextureTransformTest/glTF/TextureTransformTest.gltf", {}, {}},
-    {"two_sided_plane", "sample-assets/TwoSidedPlane/glTF/TwoSidedPlane.gltf", {}, {}},
-    {"unlit", "sample-assets/UnlitTest/glTF-Binary/UnlitTest.glb", {}, {}},
-    {"vertex_color", "sample-assets/VertexColorTest/glTF/VertexColorTest.gltf", {}, {}},
-    // glTF BLEND: alpha from the factor; from vertex colour times texture; from all three.
-    {"alpha_blend_factor", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_02.gltf", {}, {}},
-    {"alpha_blend_vertex_texture", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_03.gltf", {}, {}},
-    {"alpha_blend_all", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_06.gltf", {}, {}},
-    // Its camera's aspect ratio is 5:3 (the peers' 800x480), which the image keeps.
-    {"sphere10k_textured", "../bench/sphere10k-textured.gltf", {}, {}, 205, 123},
-};
+using test::ModelCase;
+using test::model_cases;
 
 class GltfGolden : public ::testing::TestWithParam<ModelCase> {};
 

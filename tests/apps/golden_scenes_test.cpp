@@ -23,15 +23,13 @@
 #include "runtime/render/image.h"
 #include "tests/apps/output_modes.h"
 #include "tests/golden/golden.h"
+#include "tests/golden/golden_cases.h"
 
 namespace facet::apps {
 namespace {
 
-struct SceneCase {
-  const char* scene;
-  std::int32_t width, height;
-  std::uint32_t frame;
-};
+using test::SceneCase;
+using test::scene_cases;
 
 struct Variant {
   const char* name;
@@ -40,16 +38,7 @@ struct Variant {
   const char* reference_suffix;  // which reference it compares with
 };
 
-void PrintTo(const SceneCase& c, std::ostream* out) { *out << c.scene << " " << c.width << "x" << c.height; }
 void PrintTo(const Variant& v, std::ostream* out) { *out << v.name; }
-
-constexpr SceneCase scene_cases[] = {
-    {"fixture_f", 61, 37, 0},
-    {"cube", 161, 121, 2},
-    {"icosphere", 201, 113, 11},
-    {"triangles", 177, 99, 13},
-    {"procedural", 163, 119, 9},
-};
 
 // Every target format, each compared in its own bytes with the one reference.
 constexpr Variant variants[] = {

@@ -27,6 +27,7 @@
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/render/image.h"
 #include "tests/gles2/gles2_fixture.h"
+#include "tests/golden/golden_cases.h"
 
 namespace facet::gles2::test {
 namespace {
@@ -98,11 +99,8 @@ void expect_agreement(const std::string& name, const Image& actual) {
 
 // ---- the demo scenes, as tests/apps/golden_scenes_test.cpp draws them ----------
 
-struct SceneCase {
-  const char* scene;
-  std::int32_t width, height;
-  std::uint32_t frame;
-};
+using facet::test::SceneCase;
+using facet::test::scene_cases;
 
 struct Variant {
   const char* name;
@@ -111,16 +109,7 @@ struct Variant {
   const char* reference_suffix;
 };
 
-void PrintTo(const SceneCase& c, std::ostream* out) { *out << c.scene << " " << c.width << "x" << c.height; }
 void PrintTo(const Variant& v, std::ostream* out) { *out << v.name; }
-
-constexpr SceneCase scene_cases[] = {
-    {"fixture_f", 61, 37, 0},
-    {"cube", 161, 121, 2},
-    {"icosphere", 201, 113, 11},
-    {"triangles", 177, 99, 13},
-    {"procedural", 163, 119, 9},
-};
 
 // The two variants that have references of their own: every other format of
 // the golden test re-encodes the XRGB8888 one.
@@ -166,39 +155,8 @@ INSTANTIATE_TEST_SUITE_P(Gles2, SceneAgreement,
 // ---- the corpus models, as tests/apps/gltf_golden_test.cpp draws them ----------
 #ifdef FACET_GLTF_CORPUS
 
-struct ModelCase {
-  const char* name;  // of the reference
-  const char* path;  // under the corpus directory
-  std::optional<std::uint32_t> camera;
-  std::optional<std::uint32_t> scene;
-  std::int32_t width = 201, height = 151;
-};
-
-void PrintTo(const ModelCase& c, std::ostream* out) { *out << c.name; }
-
-const ModelCase model_cases[] = {
-    {"box", "sample-assets/Box/glTF/Box.gltf", {}, {}},
-    {"box_textured", "sample-assets/BoxTextured/glTF-Binary/BoxTextured.glb", {}, {}},
-    {"box_vertex_colors", "sample-assets/BoxVertexColors/glTF/BoxVertexColors.gltf", {}, {}},
-    {"duck", "sample-assets/Duck/glTF-Binary/Duck.glb", {}, {}},
-    {"duck_quantized", "sample-assets/Duck/glTF-Quantized/Duck.gltf", {}, {}},
-    {"cameras_perspective", "sample-assets/Cameras/glTF/Cameras.gltf", 0u, {}},
-    {"cameras_orthographic", "sample-assets/Cameras/glTF/Cameras.gltf", 1u, {}},
-    {"mesh_primitive_modes", "sample-assets/MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf", {}, {}},
-    {"multiple_scenes_0", "sample-assets/MultipleScenes/glTF/MultipleScenes.gltf", {}, 0u},
-    {"orientation", "sample-assets/OrientationTest/glTF-Binary/OrientationTest.glb", {}, {}},
-    {"sparse_accessor", "sample-assets/SimpleSparseAccessor/glTF/SimpleSparseAccessor.gltf", {}, {}},
-    {"texture_coordinates", "sample-assets/TextureCoordinateTest/glTF/TextureCoordinateTest.gltf", {}, {}},
-    {"texture_settings", "sample-assets/TextureSettingsTest/glTF-Binary/TextureSettingsTest.glb", {}, {}},
-    {"texture_transform", "sample-assets/TextureTransformTest/glTF/TextureTransformTest.gltf", {}, {}},
-    {"two_sided_plane", "sample-assets/TwoSidedPlane/glTF/TwoSidedPlane.gltf", {}, {}},
-    {"unlit", "sample-assets/UnlitTest/glTF-Binary/UnlitTest.glb", {}, {}},
-    {"vertex_color", "sample-assets/VertexColorTest/glTF/VertexColorTest.gltf", {}, {}},
-    {"alpha_blend_factor", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_02.gltf", {}, {}},
-    {"alpha_blend_vertex_texture", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_03.gltf", {}, {}},
-    {"alpha_blend_all", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_06.gltf", {}, {}},
-    {"sphere10k_textured", "../bench/sphere10k-textured.gltf", {}, {}, 205, 123},
-};
+using facet::test::ModelCase;
+using facet::test::model_cases;
 
 class ModelAgreement : public ::testing::TestWithParam<ModelCase> {};
 
