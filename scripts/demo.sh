@@ -22,6 +22,20 @@ for scene in cube handheld; do
   echo "demo: wrote out/$scene-rgb565.png"
 done
 
+# Animation (docs/ANIMATION.md), from the models in tests/data/animation: contact
+# sheets of a keyframed box, a skinned mesh and morph targets, and a numbered
+# sequence of the skinned one.
+animated=tests/data/animation/sample-assets
+for model in BoxAnimated RiggedSimple AnimatedMorphCube; do
+  "$render" "$animated/$model/$model.gltf" --sheet 4x2 --fps 2 --size 200x150 --background 404040 \
+    --out "out/anim-$model-sheet.png"
+  echo "demo: wrote out/anim-$model-sheet.png"
+done
+mkdir -p out/rigged-simple
+"$render" "$animated/RiggedSimple/RiggedSimple.gltf" --frames 24 --fps 12 --size 320x240 --background 404040 \
+  --out 'out/rigged-simple/frame_%04d.png'
+echo "demo: wrote out/rigged-simple/frame_0000.png .. frame_0023.png"
+
 corpus=${FACET_GLTF_CORPUS:-../shared/gltf}
 if [[ ! -d $corpus/sample-assets ]]; then
   echo "demo: no glTF corpus at $corpus (set FACET_GLTF_CORPUS); skipping the glTF models"

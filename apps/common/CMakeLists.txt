@@ -4,6 +4,7 @@
 add_library(facet_demo STATIC
   color_option.cpp
   demo_registry.cpp
+  frame_sequence.cpp
   gltf_view.cpp
   scene_cube.cpp
   scene_fixture_f.cpp
@@ -13,6 +14,7 @@ add_library(facet_demo STATIC
   scene_procedural.cpp
   scene_resources.cpp
   scene_sphere10k.cpp
+  scene_tentacle.cpp
   scene_triangles.cpp
   tool_options.cpp)
 facet_target_options(facet_demo)

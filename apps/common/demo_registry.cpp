@@ -7,7 +7,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::array<DemoScene, 8> scenes = {{
+constexpr std::array<DemoScene, 9> scenes = {{
     {"cube", "a rotating cube, one colour per face, lit per vertex (Gouraud)", load_cube_scene},
     {"icosphere", "three rotating 320-triangle icospheres, lit flat, Gouraud and Phong (left to right)", load_icosphere_scene},
     {"triangles", "200 seeded random triangles with vertex colours, overlapping in depth, unlit",
@@ -23,6 +23,10 @@ constexpr std::array<DemoScene, 8> scenes = {{
      "a 320x240 handheld screen: a textured cube and an orb over a flat-shaded tiled floor, two lights, a "
      "translucent status bar; RGB565 textures",
      load_handheld_scene},
+    {"tentacle",
+     "a skinned tube swaying on a chain of 12 joints and breathing through a morph target, keyframed from "
+     "code; --frame N is N / 30 s",
+     load_tentacle_scene},
 }};
 
 }  // namespace

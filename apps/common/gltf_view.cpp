@@ -40,8 +40,9 @@ Result<CameraDesc> camera_at_node(const Scene& scene, std::uint32_t node, float 
   return camera;
 }
 
-Result<CameraDesc> framing(const Scene& scene, std::uint32_t scene_index, float aspect) {
-  const std::optional<Aabb> bounds = scene_world_bounds(scene, scene_index);
+Result<CameraDesc> framing(const Scene& scene, std::uint32_t scene_index, float aspect,
+                           const std::optional<Aabb>& framed_bounds) {
+  const std::optional<Aabb> bounds = framed_bounds ? framed_bounds : scene_world_bounds(scene, scene_index);
   return framing_camera(bounds ? *bounds : Aabb{{-1, -1, -1}, {1, 1, 1}}, aspect);
 }
 
@@ -103,10 +104,11 @@ Result<std::uint32_t> choose_scene(const Scene& scene, std::optional<std::uint32
 }
 
 Result<CameraDesc> choose_camera(const Scene& scene, std::uint32_t scene_index, std::optional<std::uint32_t> camera,
-                                 float aspect) {
+                                 float aspect, const std::optional<Aabb>& framed_bounds) {
   if (!camera) {
     const std::uint32_t node = first_camera_node(scene, scene_index);
-    return node == scene_no_index ? framing(scene, scene_index, aspect) : camera_at_node(scene, node, aspect);
+    return node == scene_no_index ? framing(scene, scene_index, aspect, framed_bounds)
+                                  : camera_at_node(scene, node, aspect);
   }
   if (*camera >= scene.cameras.size())
     return make_error(ErrorCode::invalid_argument, "camera " + std::to_string(*camera) + " is not a camera: " +
@@ -141,7 +143,7 @@ Status GltfView::prepare(const Scene& scene, const GltfViewOptions& options, flo
   const Result<std::uint32_t> index = choose_scene(scene, options.scene);
   if (!index) return index.status();
   if (Status s = front_end_.upload(scene, *index); !s) return s;
-  const Result<CameraDesc> camera = choose_camera(scene, *index, options.camera, aspect);
+  const Result<CameraDesc> camera = choose_camera(scene, *index, options.camera, aspect, options.framed_bounds);
   if (!camera) {
     front_end_.release();
     return camera.status();

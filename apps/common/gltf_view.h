@@ -45,6 +45,9 @@ struct GltfViewOptions {
   Rgba8 background = {0, 0, 0, 0xFF};   // in the target's encoding, written unchanged
   ShadingOverride shading = ShadingOverride::none;  // FrameDesc::shading_override
   AntiAliasing anti_aliasing = AntiAliasing::none;  // FrameDesc::anti_aliasing
+  // The framing camera (no camera chosen) frames these world bounds instead of
+  // the scene's as it stands: an animation's whole motion (frame_sequence.h).
+  std::optional<Aabb> framed_bounds;
 };
 
 // The headlight's parts (see the rules above).
@@ -61,7 +64,7 @@ Result<std::uint32_t> choose_scene(const Scene& scene, std::optional<std::uint32
 // scene; out_of_range for a camera node whose transform gives no usable view (a
 // zero scale) or bounds that cannot be framed.
 Result<CameraDesc> choose_camera(const Scene& scene, std::uint32_t scene_index, std::optional<std::uint32_t> camera,
-                                 float aspect);
+                                 float aspect, const std::optional<Aabb>& framed_bounds = std::nullopt);
 
 struct SceneLighting {
   LightSet lights;

@@ -17,6 +17,7 @@ Result<std::unique_ptr<DemoInstance>> load_fixture_f_scene(Backend& backend);
 Result<std::unique_ptr<DemoInstance>> load_procedural_scene(Backend& backend);
 Result<std::unique_ptr<DemoInstance>> load_overdraw_scene(Backend& backend);
 Result<std::unique_ptr<DemoInstance>> load_handheld_scene(Backend& backend);
+Result<std::unique_ptr<DemoInstance>> load_tentacle_scene(Backend& backend);
 
 // Constructs Scene(backend) and runs its create(), which makes its resources.
 template <class Scene>

@@ -44,15 +44,19 @@ std::string limit_fields(const gles2::Gles2Limits& l) {
 }
 
 std::string counter_fields(const gles2::Gles2Info& info) {
-  char text[384];
+  using ull = unsigned long long;
+  char text[768];
   std::snprintf(text, sizeof text,
                 "programs_built=%u phong_fallbacks=%u index_batches_split=%u textures_resized=%u "
                 "contexts_restored=%u state_changes_made=%llu state_changes_skipped=%llu gpu_bytes=%zu "
-                "resource_copy_bytes=%zu",
+                "resource_copy_bytes=%zu palette_joints=%u joint_batches_split=%u skinned_batches_drawn=%llu "
+                "gpu_morphed_draws=%llu cpu_morphed_draws=%llu cpu_deformed_flat_draws=%llu "
+                "deformation_scratch_bytes=%zu",
                 info.programs_built, info.phong_fallbacks, info.index_batches_split, info.textures_resized,
-                info.contexts_restored, static_cast<unsigned long long>(info.state_changes_made),
-                static_cast<unsigned long long>(info.state_changes_skipped), info.gpu_bytes,
-                info.resource_copy_bytes);
+                info.contexts_restored, ull(info.state_changes_made), ull(info.state_changes_skipped), info.gpu_bytes,
+                info.resource_copy_bytes, info.palette_joints, info.joint_batches_split, ull(info.skinned_batches_drawn),
+                ull(info.gpu_morphed_draws), ull(info.cpu_morphed_draws), ull(info.cpu_deformed_flat_draws),
+                info.deformation_scratch_bytes);
   return text;
 }
 

@@ -24,8 +24,12 @@
 //   scenes: 1
 //   scene 0: roots=1 nodes=3
 //   default scene: 0
-//   animations: N (checked, not played yet)
-//   memory: vertex=.. index=.. texture=.. total=.. bytes
+//   skins: 1
+//   skin 0: joints=19
+//   morph targets: primitives=1 targets=2
+//   animations: 1
+//   animation 0: name=Walk channels=57 samplers=57 keys=2280 duration=1.25s
+//   memory: vertex=.. index=.. texture=.. animation=.. total=.. bytes
 //   peak load estimate: .. bytes
 //   warnings: 0
 //
@@ -38,8 +42,9 @@
 // aspect=none uses the target's; zfar=infinite is glTF's infinite projection. A
 // light line: type=directional|point|spot color=R,G,B intensity=I, plus range=
 // (0: infinite) for point and spot lights. Then "warning: ..." once per loader
-// warning. Numbers are printed with %g. Animations are not loaded yet, so that
-// line always says 0.
+// warning. Numbers are printed with %g. "morph targets" counts the primitives
+// that have targets and their targets; an animation's keys are summed over its
+// samplers and its duration is its last key.
 //
 // Exit statuses as for every facet-* tool (apps/common/exit_status.h): 2 for a bad
 // command line, 3 for a file that cannot be loaded (the message says why).
@@ -178,6 +183,26 @@ void print_scenes(const Scene& scene) {
   std::printf("default scene: %s\n", has_default ? std::to_string(scene.default_scene).c_str() : "none");
 }
 
+// Skins, morph targets and animations (docs/ANIMATION.md).
+void print_animation(const Scene& scene) {
+  std::printf("skins: %zu\n", scene.skins.size());
+  for (std::size_t i = 0; i < scene.skins.size(); ++i) std::printf("skin %zu: joints=%zu\n", i, scene.skins[i].joints.size());
+  std::size_t morphed = 0, targets = 0;
+  for (const SceneMesh& mesh : scene.meshes)
+    for (const ScenePrimitive& p : mesh.primitives)
+      if (!p.data.morph_targets.empty()) ++morphed, targets += p.data.morph_targets.size();
+  std::printf("morph targets: primitives=%zu targets=%zu\n", morphed, targets);
+  std::printf("animations: %zu\n", scene.animations.size());
+  for (std::size_t i = 0; i < scene.animations.size(); ++i) {
+    const AnimationClip& clip = scene.animations[i];
+    std::size_t keys = 0;
+    for (const AnimationSampler& s : clip.samplers) keys += s.times.size();
+    std::printf("animation %zu: name=%s channels=%zu samplers=%zu keys=%zu duration=%gs\n", i,
+                clip.name.empty() ? "none" : clip.name.c_str(), clip.channels.size(), clip.samplers.size(), keys,
+                seconds_from_ticks(clip.duration));
+  }
+}
+
 void print_summary(const std::string& path, const LoadedScene& loaded) {
   const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
   std::printf("file: %s\n", one_line(path).c_str());
@@ -186,10 +211,10 @@ void print_summary(const std::string& path, const LoadedScene& loaded) {
   print_cameras(loaded.scene);
   print_lights(loaded.scene);
   print_scenes(loaded.scene);
-  std::printf("animations: %u (checked, not played yet)\n", loaded.animations_in_file);
+  print_animation(loaded.scene);
   const SceneMemory& m = loaded.memory;
-  std::printf("memory: vertex=%llu index=%llu texture=%llu total=%llu bytes\n", u(m.vertex_bytes), u(m.index_bytes),
-              u(m.texture_bytes), u(m.total()));
+  std::printf("memory: vertex=%llu index=%llu texture=%llu animation=%llu total=%llu bytes\n", u(m.vertex_bytes),
+              u(m.index_bytes), u(m.texture_bytes), u(m.animation_bytes), u(m.total()));
   std::printf("peak load estimate: %llu bytes\n", u(loaded.peak_load_bytes));
   std::printf("warnings: %zu\n", loaded.warnings.size());
   for (const std::string& warning : loaded.warnings) std::printf("warning: %s\n", one_line(warning).c_str());

@@ -3,11 +3,25 @@
 //
 //   facet-render SCENE.gltf|SCENE.glb --out FILE.png [--size WxH] [--camera N] [--scene N]
 //                [--background RRGGBB[AA]] [--shading material|gouraud|phong] [--format NAME]
-//                [--backend soft|gles2] [--dither] [OUTPUT OPTIONS]
+//                [--time SECONDS] [--animation N] [--backend soft|gles2] [--dither]
+//                [SEQUENCE OPTIONS] [OUTPUT OPTIONS]
 //   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME] [--frame N]
-//                [--backend soft|gles2] [--dither] [OUTPUT OPTIONS]
+//                [--backend soft|gles2] [--dither] [SEQUENCE OPTIONS] [OUTPUT OPTIONS]
+//   SEQUENCE OPTIONS: [--frames N] [--fps F] [--sheet COLSxROWS]
 //   OUTPUT OPTIONS: [--visibility full|band:N|scanline[:N]] [--threads N] [--aa none|2x2|4x4]
 //                   [--depth d32|d16] [--rotate 0|90|180|270] [--stats]
+//
+// Animation (runtime/animation): --time renders a file with every animation
+// sampled at that time in seconds (all play from 0, holding their first and
+// last poses outside their keys; later animations win where two animate the
+// same property); --animation N samples only animation N. --frames N renders
+// N frames, 1/F s apart (--fps, default 30) from --time (a built-in scene:
+// frames --frame, --frame + 1, ...), into files named by --out's pattern, one
+// printf conversion %d or %0Nd ("frame_%04d.png", frame numbers from 0); a
+// terminal shows a progress bar. --sheet COLSxROWS writes the frames as tiles
+// of one contact-sheet PNG at --out instead, left to right, top to bottom
+// (--frames defaults to COLS x ROWS; unused tiles are the background). The
+// camera is chosen for the pose of the first frame and stays put.
 //
 // With a file, --scene is a glTF scene index (default: the file's default scene),
 // --camera a glTF camera index, and the scene, camera and lights follow
@@ -69,7 +83,9 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -78,6 +94,7 @@
 #include "apps/common/color_option.h"
 #include "apps/common/demo_scene.h"
 #include "apps/common/exit_status.h"
+#include "apps/common/frame_sequence.h"
 #include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
 #include "apps/common/tool_backend.h"
@@ -108,7 +125,15 @@ struct Options {
   std::string aa = "none";
   std::string depth = "d32";
   bool stats = false;
+  double time = 0.0;
+  std::uint32_t animation = 0;
+  std::uint32_t frames = 1;
+  double fps = 30.0;
+  std::string sheet;
   // Which of the options that depend on the kind of scene were given.
+  CLI::Option* time_option = nullptr;
+  CLI::Option* animation_option = nullptr;
+  CLI::Option* frames_option = nullptr;
   CLI::Option* frame_option = nullptr;
   CLI::Option* camera_option = nullptr;
   CLI::Option* background_option = nullptr;
@@ -125,6 +150,12 @@ struct Request {
   Rotation rotation = Rotation::none;
   AntiAliasing anti_aliasing = AntiAliasing::none;
   DepthFormat depth = DepthFormat::d32;
+  // Animation and sequences.
+  bool animated = false;  // a file posed at frame times (--time, --animation or --frames)
+  std::optional<std::uint32_t> animation;
+  std::uint32_t frames = 1;
+  std::optional<FramePattern> pattern;  // --frames > 1 without --sheet
+  std::optional<SheetLayout> sheet;
 };
 
 int fail(ExitStatus status, const std::string& message) {
@@ -179,6 +210,11 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--depth", o.depth, "depth buffer: d32 or d16 bits a pixel")->capture_default_str();
   app.add_option("--rotate", o.rotate, "turn the output clockwise: 0, 90, 180 or 270")->capture_default_str();
   app.add_flag("--stats", o.stats, "render 10 more frames and print memory and time per frame");
+  o.time_option = app.add_option("--time", o.time, "glTF: seconds at which every animation is sampled");
+  o.animation_option = app.add_option("--animation", o.animation, "glTF: sample only animation N");
+  o.frames_option = app.add_option("--frames", o.frames, "frames to render, 1..10000, into --out's %04d pattern");
+  app.add_option("--fps", o.fps, "frames a second of a sequence")->capture_default_str();
+  app.add_option("--sheet", o.sheet, "write the frames as one COLSxROWS contact sheet at --out");
   app.footer(help_footer());
 }
 
@@ -195,7 +231,7 @@ std::optional<GltfViewOptions> check_gltf(const Options& o, int& status) {
     status = fail(ExitStatus::bad_command_line, message);
     return std::nullopt;
   };
-  if (o.frame_option->count()) return refuse("--frame is for built-in scenes; a glTF file has no animation yet");
+  if (o.frame_option->count()) return refuse("--frame is for built-in scenes; a glTF file's animations take --time");
   GltfViewOptions view;
   if (!o.scene.empty()) {
     view.scene = parse_index(o.scene);
@@ -220,10 +256,41 @@ const DemoScene* check_demo(const Options& o, int& status) {
   if (o.camera_option->count() || o.background_option->count())
     return refuse("--camera and --background need a glTF file");
   if (o.shading_option->count()) return refuse("--shading needs a glTF file");
+  if (o.time_option->count() || o.animation_option->count())
+    return refuse("--time and --animation are for glTF files; a built-in scene takes --frame");
   if (o.scene.empty()) return refuse("--scene or a glTF file is required (try --help)");
   const DemoScene* demo = find_demo_scene(o.scene);
   if (!demo) return refuse("unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");
   return demo;
+}
+
+// --time, --animation, --frames, --fps and --sheet; false has reported why.
+bool check_sequence(const Options& o, Request& request, int& status) {
+  auto refuse = [&status](const std::string& message) {
+    status = fail(ExitStatus::bad_command_line, message);
+    return false;
+  };
+  if (!std::isfinite(o.time)) return refuse("--time must be a number of seconds");
+  if (!(o.fps > 0.0 && o.fps <= 1000.0)) return refuse("--fps must be above 0 and at most 1000");
+  if (o.animation_option->count()) request.animation = o.animation;
+  request.frames = o.frames;
+  if (!o.sheet.empty()) {
+    request.sheet = parse_sheet_layout(o.sheet);
+    if (!request.sheet) return refuse("--sheet '" + o.sheet + "' is not COLSxROWS with each in 1..64");
+    const std::uint32_t tiles = request.sheet->columns * request.sheet->rows;
+    if (!o.frames_option->count()) request.frames = tiles;
+    if (request.frames > tiles)
+      return refuse("--frames " + std::to_string(request.frames) + " do not fit a " + o.sheet + " sheet");
+  }
+  if (request.frames < 1 || request.frames > 10000) return refuse("--frames must be 1..10000");
+  if (request.frames > 1 && !request.sheet) {
+    request.pattern = parse_frame_pattern(o.out);
+    if (!request.pattern)
+      return refuse("--out '" + o.out + "': a sequence needs a file name with one %d or %0Nd (frame_%04d.png)");
+  }
+  if (o.stats && (request.frames > 1 || request.sheet)) return refuse("--stats times one frame; not with --frames or --sheet");
+  request.animated = !o.gltf_path.empty() && (o.time_option->count() || o.animation_option->count() || request.frames > 1);
+  return true;
 }
 
 // The checks CLI11 does not do; an empty optional has already reported why.
@@ -267,6 +334,7 @@ std::optional<Request> check(const Options& o, int& status) {
   const std::optional<DepthFormat> depth = parse_depth_format(o.depth);
   if (!depth) return refuse("--depth '" + o.depth + "' is not d32 or d16");
   request.depth = *depth;
+  if (!check_sequence(o, request, status)) return std::nullopt;
   return request;
 }
 
@@ -279,47 +347,84 @@ struct Measured : FrameTimes {
   std::string gles2_fields;  // gles2_info_fields
 };
 
-// Renders frames times with render_frame(), timing each into `measured`.
+// What happens to each finished frame: written to its file, or placed on the sheet.
+using FrameDone = std::function<Status(std::uint32_t frame)>;
+
+// Renders `count` frames with render_frame(i), timing each into `measured`, and
+// hands frames below request.frames to done(i) (--stats renders one frame 11
+// times and keeps it once).
 template <class RenderFrame>
-Status render_frames(std::uint32_t frames, const Backend& backend, Measured& measured, RenderFrame&& render_frame) {
-  for (std::uint32_t i = 0; i < frames; ++i) {
+Status render_frames(std::uint32_t count, std::uint32_t kept, const Backend& backend, Measured& measured,
+                     RenderFrame&& render_frame, const FrameDone& done) {
+  ProgressBar progress(stderr, "facet-render", kept);
+  for (std::uint32_t i = 0; i < count; ++i) {
     const FrameClock::time_point start = FrameClock::now();
-    if (Status s = render_frame(); !s) return s;
+    if (Status s = render_frame(i); !s) return s;
     const double ms = ms_between(start, FrameClock::now());
     if (i == 0) measured.first_frame_ms = ms;
     else measured.frame_ms.push_back(ms);
+    if (i < kept) {
+      if (Status s = done(i); !s) return s;
+      progress.update(i + 1);
+    }
   }
+  progress.finish();
   measured.memory_bytes = backend_memory_bytes(backend);
   measured.stats = backend.stats();
   measured.gles2_fields = gles2_info_fields(backend);
   return {};
 }
 
-// The built-in scene's frame o.frame into `target`, `frames` times.
+std::uint32_t frames_to_render(const Options& o, const Request& request) { return o.stats ? 11 : request.frames; }
+
+// The built-in scene's frames o.frame, o.frame + 1, ... into `target`.
 Status render_demo(const Options& o, const Request& request, Backend& backend, const RenderTarget& target,
-                   std::uint32_t frames, Measured& measured) {
+                   Measured& measured, const FrameDone& done) {
   Result<std::unique_ptr<DemoInstance>> scene = request.demo->load(backend);
   if (!scene) return make_error(scene.code(), "scene '" + o.scene + "': " + scene.error().message);
   (*scene)->anti_aliasing = request.anti_aliasing;
-  if (Status s = render_frames(frames, backend, measured, [&] { return (*scene)->render(target, o.frame); }); !s)
+  const std::uint32_t kept = std::min(request.frames, frames_to_render(o, request));
+  auto frame = [&](std::uint32_t i) { return (*scene)->render(target, o.stats ? o.frame : o.frame + i); };
+  if (Status s = render_frames(frames_to_render(o, request), kept, backend, measured, frame, done); !s)
     return make_error(s.code(), "scene '" + o.scene + "': " + s.message());
   return {};
 }
 
-// The file loaded, its warnings printed, and a frame of it into `target`, `frames` times.
+// The pose of frame i (--time, --fps, --animation) into the scene's nodes.
+void pose_scene(const Options& o, const Request& request, Scene& scene, std::uint32_t i) {
+  if (request.animated) pose_scene_at(scene, frame_time(o.time, o.fps, i), request.animation);
+}
+
+// The file loaded, its warnings printed, and its frames into `target`.
 Status render_gltf(const Options& o, const Request& request, Backend& backend, const RenderTarget& target,
-                   std::uint32_t frames, Measured& measured) {
+                   Measured& measured, const FrameDone& done) {
   Result<LoadedScene> loaded = load_gltf(o.gltf_path);
   if (!loaded) return loaded.status();
   for (const std::string& warning : loaded->warnings) warn(warning);
+  Scene& scene = loaded->scene;
+  if (request.animation && *request.animation >= scene.animations.size())
+    return make_error(ErrorCode::invalid_argument, o.gltf_path + ": --animation " + std::to_string(*request.animation) +
+                                                       ": the file has " + std::to_string(scene.animations.size()) +
+                                                       " animation(s)");
+  // A framing camera frames the whole motion of the frames rendered, and stays put.
+  GltfViewOptions view_options = request.view;
+  if (request.animated) {
+    const Result<std::uint32_t> index = choose_scene(scene, request.view.scene);
+    if (index) view_options.framed_bounds = bounds_over_frames(scene, *index, o.time, o.fps, request.frames, request.animation);
+  }
   GltfView view(backend);
   const float aspect = static_cast<float>(request.size.width) / static_cast<float>(request.size.height);
-  if (Status s = view.prepare(loaded->scene, request.view, aspect); !s)
+  if (Status s = view.prepare(scene, view_options, aspect); !s)
     return make_error(s.code(), o.gltf_path + ": " + s.message());
   if (view.lighting().ignored > 0)
     warn(o.gltf_path + ": " + std::to_string(view.lighting().ignored) +
          " light(s) not drawn: degenerate, or past the " + std::to_string(max_lights) + " a frame takes");
-  if (Status s = render_frames(frames, backend, measured, [&] { return view.render(target); }); !s)
+  const std::uint32_t kept = std::min(request.frames, frames_to_render(o, request));
+  auto frame = [&](std::uint32_t i) {
+    pose_scene(o, request, scene, o.stats ? 0 : i);
+    return view.render(target);
+  };
+  if (Status s = render_frames(frames_to_render(o, request), kept, backend, measured, frame, done); !s)
     return make_error(s.code(), o.gltf_path + ": " + s.message());
   return {};
 }
@@ -362,6 +467,23 @@ Result<Image> create_output(const Request& request) {
   return Image::create(turned ? s.height : s.width, turned ? s.width : s.height, request.format);
 }
 
+// Where finished frames go: one PNG, a numbered PNG each, or tiles of a sheet.
+struct Delivery {
+  const Options& o;
+  const Request& request;
+  Image& output;
+  std::optional<ContactSheet> sheet;
+
+  Status operator()(std::uint32_t frame) {
+    if (sheet) {
+      sheet->place(frame, output.surface());
+      return {};
+    }
+    return write_png(request.pattern ? frame_path(*request.pattern, frame) : o.out, output.surface());
+  }
+  Status finish() { return sheet ? write_png(o.out, sheet->image().surface()) : Status{}; }
+};
+
 int render(const Options& o, const Request& request) {
   Result<Image> output = create_output(request);
   if (!output) return fail(ExitStatus::unrenderable_input, output.error().message);
@@ -393,14 +515,23 @@ int render(const Options& o, const Request& request) {
   }
   target.dither = o.dither;
   target.depth.format = request.depth;
-  const std::uint32_t frames = o.stats ? 11 : 1;
+  Delivery delivery{o, request, *output, std::nullopt};
+  if (request.sheet) {
+    Result<ContactSheet> sheet =
+        ContactSheet::create(*request.sheet, output->width, output->height, request.format, request.view.background);
+    if (!sheet) return fail(ExitStatus::bad_command_line, "--sheet: " + sheet.error().message);
+    delivery.sheet = std::move(*sheet);
+  }
+  const FrameDone done = [&](std::uint32_t frame) -> Status {
+    if (logical)
+      copy_rotated(turned, logical->pixels.data(), logical->stride_bytes, {0, 0, logical->width, logical->height});
+    return delivery(frame);
+  };
   Measured measured;
-  const Status rendered = request.demo ? render_demo(o, request, **backend, target, frames, measured)
-                                       : render_gltf(o, request, **backend, target, frames, measured);
+  const Status rendered = request.demo ? render_demo(o, request, **backend, target, measured, done)
+                                       : render_gltf(o, request, **backend, target, measured, done);
   if (!rendered) return fail(exit_status_for(rendered.code()), rendered.message());
-  if (logical)
-    copy_rotated(turned, logical->pixels.data(), logical->stride_bytes, {0, 0, logical->width, logical->height});
-  if (Status s = write_png(o.out, output->surface()); !s) return fail(exit_status_for(s.code()), s.message());
+  if (Status s = delivery.finish(); !s) return fail(exit_status_for(s.code()), s.message());
   if (o.stats) print_stats(request, **backend, measured);
   return exit_code(ExitStatus::success);
 }

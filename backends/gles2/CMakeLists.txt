@@ -4,6 +4,7 @@
 # never meet in one binary. Built where pkg-config finds them (FACET_WITH_GLES2,
 # FACET_WITH_OSMESA; ../CMakeLists.txt).
 set(facet_gles2_sources
+  cpu_deform.cpp
   gl_caps.cpp
   gl_state.cpp
   gles2_backend.cpp

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "backends/gles2/cpu_deform.h"
 #include "backends/gles2/gl_caps.h"
 #include "backends/gles2/gl_state.h"
 #include "backends/gles2/gles2_mesh.h"
@@ -164,6 +165,8 @@ struct Gles2Backend::State {
   GlState gl;
   OffscreenTarget offscreen;
   std::uint32_t generation = 0;  // the context generation the GL objects belong to
+  std::uint32_t morph_attributes = 0;  // attributes from attribute_morph_first on, for GPU morphing
+  std::vector<glm::vec4> joint_rows;   // a palette's upload: 3 rows a joint, palette_joints joints
 
   // The frame.
   bool in_frame = false;
@@ -193,9 +196,16 @@ struct Gles2Backend::State {
     if (error) error = std::move(s);
   }
   ShaderFeatures features_of(const Gles2Mesh& mesh, const MaterialDesc& material, bool& use_flat);
+  void add_deformation(ShaderFeatures& f, const Gles2Mesh& mesh);
+  void morph_on_cpu(Gles2Mesh& mesh, const DrawDesc& d);
+  void deform_flat(Gles2Mesh& mesh, const DrawDesc& d);
   void set_uniforms(ShaderProgram& p, const DrawDesc& d, const MaterialDesc& m, const Gles2Texture* texture);
-  void set_attributes(const VertexLayout& layout, std::uint32_t vertex_base);
-  void draw_batches(const Gles2Mesh& mesh, const GpuMesh& gpu, bool flat, std::uint32_t first, std::uint32_t count);
+  void upload_palette(const ShaderProgram& p, const std::uint16_t* joints, std::uint32_t count,
+                      const glm::mat4* matrices);
+  void set_attributes(const VertexLayout& layout, const GpuMesh& gpu, std::uint32_t morphed_floats,
+                      std::uint32_t vertex_base);
+  void draw_batches(const Gles2Mesh& mesh, const GpuMesh& gpu, bool flat, std::uint32_t first, std::uint32_t count,
+                    const ShaderProgram& p, const glm::mat4* joints);
   void update_memory();
   void release_all();
 };
@@ -249,16 +259,32 @@ void Gles2Backend::State::query() {
   info.extensions = caps.extensions;
   info.strict = desc.strict;
   info.limits = caps.limits;
+  info.palette_joints = palette_joints(caps.limits.vertex_uniform_vectors);
+  morph_attributes = caps.limits.vertex_attributes > attribute_morph_first
+                         ? caps.limits.vertex_attributes - attribute_morph_first
+                         : 0u;
+  joint_rows.assign(3 * std::size_t(info.palette_joints), glm::vec4(0.0f));
   // We dither 565 targets ourselves at read back, keyed to logical pixels.
   glDisable(GL_DITHER);
   if (context->api() == GlApi::desktop_gl) glEnable(0x8642);  // GL_VERTEX_PROGRAM_POINT_SIZE: gl_PointSize counts
 }
 
 Status Gles2Backend::State::upload(Gles2Mesh& mesh) {
-  Result<GpuMesh> gpu = upload_mesh(mesh.data, caps.has(extension_element_index_uint));
+  UploadOptions options;
+  options.uint_indices = caps.has(extension_element_index_uint);
+  options.palette_joints = info.palette_joints;
+  Result<GpuMesh> gpu = upload_mesh(mesh.data, options);
   if (!gpu) return gpu.error();
   mesh.gpu = std::move(*gpu);
-  if (mesh.gpu.batches.size() > 1) info.index_batches_split += static_cast<std::uint32_t>(mesh.gpu.batches.size());
+  const auto batches = static_cast<std::uint32_t>(mesh.gpu.batches.size());
+  if (mesh.gpu.joint_split)
+    info.joint_batches_split += batches;
+  else if (batches > 1)
+    info.index_batches_split += batches;
+  // The CPU's morphing writes here, sized now so that draws allocate nothing.
+  if (mesh.data.morph.mode == MorphMode::cpu)
+    mesh.morphed.resize(std::size_t(mesh.gpu.vertex_count) * morphed_floats(mesh.data));
+  mesh.morphed_current = false;
   return {};
 }
 
@@ -266,10 +292,19 @@ Status Gles2Backend::State::upload_flat(Gles2Mesh& mesh) {
   if (!mesh.has_copy)
     return make_error(ErrorCode::unsupported, "gles2: mesh '" + mesh.data.label +
                                                   "' is drawn flat, which needs its copy (Gles2BackendDesc::keep_copies)");
-  Result<GpuMesh> gpu = upload_mesh(flat_variant(mesh.data), true);
+  MeshData flat = flat_variant(mesh.data);
+  UploadOptions options;
+  options.uint_indices = true;  // not indexed
+  options.dynamic = mesh.deformed_mesh();
+  Result<GpuMesh> gpu = upload_mesh(flat, options);
   if (!gpu) return gpu.error();
   mesh.flat = std::move(*gpu);
   mesh.flat_ready = true;
+  // A deformed mesh's flat faces are placed again by each draw (deform_flat).
+  if (mesh.deformed_mesh()) {
+    mesh.flat_vertices = std::move(flat.vertices);
+    mesh.deformed.resize(std::size_t(mesh.data.vertex_count) * 6);
+  }
   return {};
 }
 
@@ -307,11 +342,14 @@ Status Gles2Backend::State::restore() {
 }
 
 void Gles2Backend::State::update_memory() {
-  std::size_t copies = 0, gpu = offscreen.gpu_bytes();
+  std::size_t copies = 0, gpu = offscreen.gpu_bytes(), scratch = 0;
   meshes.for_each([&](const Gles2Mesh& m) {
-    copies += m.data.vertices.capacity() * sizeof(float) + m.data.indices.capacity() * sizeof(std::uint32_t);
+    copies += m.data.vertices.capacity() * sizeof(float) + m.data.indices.capacity() * sizeof(std::uint32_t) +
+              m.data.morph.deltas.capacity() * sizeof(float);
+    scratch += (m.morphed.capacity() + m.deformed.capacity() + m.flat_vertices.capacity()) * sizeof(float);
     gpu += m.gpu.bytes + m.flat.bytes;
   });
+  info.deformation_scratch_bytes = scratch;
   textures.for_each([&](const Gles2Texture& t) {
     copies += t.data.pixels.capacity();
     gpu += t.gpu.bytes;
@@ -322,11 +360,12 @@ void Gles2Backend::State::update_memory() {
 
 Result<MeshHandle> Gles2Backend::create_mesh(const MeshDesc& desc) {
   State& st = *state_;
-  Result<MeshData> data = copy_mesh(desc);
+  Result<MeshData> data = copy_mesh(desc, st.morph_attributes);
   if (!data) return data.error();
   if (Status s = st.make_current(); !s) return s.error();
   Gles2Mesh mesh;
   mesh.data = std::move(*data);
+  mesh.morph_target_count = desc.morph_target_count;
   mesh.index_count = mesh.data.indices.empty() ? mesh.data.vertex_count
                                                : static_cast<std::uint32_t>(mesh.data.indices.size());
   mesh.has_normals = desc.normals != nullptr;
@@ -334,7 +373,7 @@ Result<MeshHandle> Gles2Backend::create_mesh(const MeshDesc& desc) {
   // Without normals a lit face is always flat: its variant is needed anyway.
   if (!mesh.has_normals && mesh.data.topology == PrimitiveTopology::triangles)
     if (Status s = st.upload_flat(mesh); !s) return s.error();
-  if (!st.desc.keep_copies) {
+  if (!st.desc.keep_copies && !mesh.deformed_mesh()) {  // a deformed mesh's CPU paths read its copy
     std::vector<float>().swap(mesh.data.vertices);  // = {} would keep the capacity
     std::vector<std::uint32_t>().swap(mesh.data.indices);
     mesh.has_copy = false;
@@ -536,6 +575,10 @@ void Gles2Backend::State::set_uniforms(ShaderProgram& p, const DrawDesc& d, cons
     if (p.spot >= 0) glUniform4fv(p.spot, 3 * lights.spot_count, &lights.spot[0].x);
   }
   if (p.alpha_cutoff >= 0) glUniform1f(p.alpha_cutoff, alpha_cutoff_8(m.alpha_cutoff));
+  if (p.morph_weights >= 0) {
+    const MorphWeights weights = morph_weights_of(d);
+    glUniform4fv(p.morph_weights, GLsizei((p.features.morph_targets + 3) / 4), weights.data());
+  }
   if (texture) {
     glUniform1i(p.texture_srgb, texture->data.desc.color_space == TextureColorSpace::srgb ? 1 : 0);
     if (p.texture_size >= 0) glUniform2f(p.texture_size, float(texture->gpu.width), float(texture->gpu.height));
@@ -543,36 +586,107 @@ void Gles2Backend::State::set_uniforms(ShaderProgram& p, const DrawDesc& d, cons
   }
 }
 
+// The vertex shader's deformation of a mesh drawn as it is (not flat): its
+// palette, and its targets where they are attributes.
+void Gles2Backend::State::add_deformation(ShaderFeatures& f, const Gles2Mesh& mesh) {
+  f.skinned = mesh.data.joint_count > 0;
+  f.joints = static_cast<std::uint16_t>(mesh.gpu.palette_size);
+  const MorphData& morph = mesh.data.morph;
+  if (morph.mode != MorphMode::gpu) return;
+  f.morph_targets = static_cast<std::uint8_t>(morph.targets);
+  f.morph_positions = morph.positions;
+  f.morph_normals = morph.normals;
+}
+
+// Morphs into the mesh's morphed buffer, unless it holds these weights already.
+void Gles2Backend::State::morph_on_cpu(Gles2Mesh& mesh, const DrawDesc& d) {
+  ++info.cpu_morphed_draws;
+  const MorphWeights weights = morph_weights_of(d);
+  if (mesh.morphed_current && weights == mesh.morphed_weights) return;
+  morph_vertices(mesh.data, mesh.gpu, weights, mesh.morphed.data());
+  gl.bind_array_buffer(mesh.gpu.morphed);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(mesh.morphed.size() * sizeof(float)), mesh.morphed.data());
+  mesh.morphed_weights = weights;
+  mesh.morphed_current = true;
+}
+
+// A deformed mesh drawn flat: every vertex deformed on the CPU, then the flat
+// faces placed from the deformed positions (face normals) and normals (lines).
+void Gles2Backend::State::deform_flat(Gles2Mesh& mesh, const DrawDesc& d) {
+  ++info.cpu_deformed_flat_draws;
+  const glm::mat4* joints = mesh.data.joint_count > 0 ? d.joint_matrices : nullptr;
+  deform_vertices(mesh.data, morph_weights_of(d), joints, mesh.deformed.data());
+  const float* normals = mesh.data.layout.normal >= 0 ? mesh.deformed.data() + 3 : nullptr;
+  place_flat(mesh.data, mesh.deformed.data(), normals, 6, mesh.flat_vertices.data());
+  gl.bind_array_buffer(mesh.flat.vertices);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(mesh.flat_vertices.size() * sizeof(float)),
+                  mesh.flat_vertices.data());
+}
+
+// The palette's joints' matrices as the shader takes them: the top three rows
+// of each (the bottom one is 0 0 0 1, backend.h).
+void Gles2Backend::State::upload_palette(const ShaderProgram& p, const std::uint16_t* joints, std::uint32_t count,
+                                         const glm::mat4* matrices) {
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const glm::mat4& m = matrices[joints[i]];
+    glm::vec4* rows = &joint_rows[3 * std::size_t(i)];
+    for (int r = 0; r < 3; ++r) rows[r] = glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
+  }
+  glUniform4fv(p.joints, GLsizei(3 * count), &joint_rows[0].x);
+  ++info.skinned_batches_drawn;
+}
+
 // Attribute arrays of the layout, from vertex `vertex_base` on; an attribute the
-// mesh lacks reads a constant (white, no normal, texcoord 0).
-void Gles2Backend::State::set_attributes(const VertexLayout& l, std::uint32_t vertex_base) {
-  const GLsizei stride = GLsizei(l.stride * sizeof(float));
-  const auto array = [&](std::uint32_t index, std::int32_t offset, GLint size, const float* constant) {
+// mesh lacks reads a constant (white, no normal, texcoord 0), and the
+// deformation's, unused, are off. morphed_floats > 0: the positions (and
+// normals) come from the CPU's morphed buffer, that many floats a vertex.
+void Gles2Backend::State::set_attributes(const VertexLayout& l, const GpuMesh& gpu, std::uint32_t morphed_floats,
+                                         std::uint32_t vertex_base) {
+  const auto array = [&](std::uint32_t index, std::int32_t offset, std::int32_t stride, GLint size,
+                         const float* constant) {
     gl.enable_attribute_array(index, offset >= 0);
     if (offset >= 0) {
-      const std::size_t bytes = (std::size_t(vertex_base) * std::size_t(l.stride) + std::size_t(offset)) * sizeof(float);
-      glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(bytes));
-    } else {
+      const std::size_t bytes = (std::size_t(vertex_base) * std::size_t(stride) + std::size_t(offset)) * sizeof(float);
+      glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, GLsizei(stride * std::int32_t(sizeof(float))),
+                            reinterpret_cast<const void*>(bytes));
+    } else if (constant) {
       glVertexAttrib4fv(index, constant);
     }
   };
   static constexpr float white[4] = {1, 1, 1, 1}, zero[4] = {0, 0, 0, 1};
-  array(attribute_position, l.position, 3, zero);
-  array(attribute_normal, l.normal, 3, zero);
-  array(attribute_color, l.color, 4, white);
-  array(attribute_texcoord, l.texcoord, 2, zero);
-  array(attribute_light_position, l.light_position, 3, zero);
+  const auto morphed_stride = std::int32_t(morphed_floats);
+  if (morphed_floats > 0) {
+    gl.bind_array_buffer(gpu.morphed);
+    array(attribute_position, 0, morphed_stride, 3, zero);
+    array(attribute_normal, morphed_floats == 6 ? 3 : -1, morphed_stride, 3, zero);
+  }
+  gl.bind_array_buffer(gpu.vertices);
+  if (morphed_floats == 0) {
+    array(attribute_position, l.position, l.stride, 3, zero);
+    array(attribute_normal, l.normal, l.stride, 3, zero);
+  }
+  array(attribute_color, l.color, l.stride, 4, white);
+  array(attribute_texcoord, l.texcoord, l.stride, 2, zero);
+  array(attribute_light_position, l.light_position, l.stride, 3, zero);
+  array(attribute_joints, l.joints, l.stride, 4, nullptr);
+  array(attribute_weights, l.weights, l.stride, 4, nullptr);
+  for (std::uint32_t slot = 0; slot < 2 * max_morph_targets && attribute_morph_first + slot < caps.limits.vertex_attributes;
+       ++slot)
+    array(attribute_morph_first + slot, std::int32_t(slot) < l.morph_slots ? l.morph + 3 * std::int32_t(slot) : -1,
+          l.stride, 3, nullptr);
 }
 
 // Draws mesh indices [first, first + count): glDrawArrays for meshes without
-// indices and flat variants, else each batch's share of the range.
+// indices and flat variants, else each batch's share of the range, each batch
+// with its palette where `joints` (the draw's joint matrices) are given.
 void Gles2Backend::State::draw_batches(const Gles2Mesh& mesh, const GpuMesh& gpu, bool flat, std::uint32_t first,
-                                       std::uint32_t count) {
+                                       std::uint32_t count, const ShaderProgram& p, const glm::mat4* joints) {
   const GLenum mode = gl_mode(mesh.data.topology);
   const VertexLayout layout = flat ? flat_vertex_layout : mesh.data.layout;
-  gl.bind_array_buffer(gpu.vertices);
+  const std::uint32_t morphed = !flat && mesh.data.morph.mode == MorphMode::cpu ? morphed_floats(mesh.data) : 0u;
   if (gpu.batches.empty()) {
-    set_attributes(layout, 0);
+    set_attributes(layout, gpu, morphed, 0);
+    if (joints) upload_palette(p, gpu.palette.data(), static_cast<std::uint32_t>(gpu.palette.size()), joints);
     glDrawArrays(mode, GLint(first), GLsizei(count));
     return;
   }
@@ -582,7 +696,8 @@ void Gles2Backend::State::draw_batches(const Gles2Mesh& mesh, const GpuMesh& gpu
   for (const IndexBatch& b : gpu.batches) {
     const std::uint32_t from = std::max(first, b.first), to = std::min(end, b.first + b.count);
     if (from >= to) continue;
-    set_attributes(layout, b.vertex_base);
+    set_attributes(layout, gpu, morphed, b.vertex_base);
+    if (joints) upload_palette(p, gpu.palette.data() + b.palette_first, b.palette_count, joints);
     const std::size_t offset = b.index_offset_bytes + std::size_t(from - b.first) * index_size;
     glDrawElements(mode, GLsizei(to - from), gpu.index_type, reinterpret_cast<const void*>(offset));
   }
@@ -604,12 +719,16 @@ void Gles2Backend::draw(const DrawDesc& d) {
   const Gles2Texture* texture =
       material->base_color_texture ? st.textures.get(material->base_color_texture.id) : nullptr;
   FACET_CHECK(!material->base_color_texture || texture, "draw: the material's texture was destroyed");
+  check_draw_deformation(d, mesh->data.joint_count > 0, mesh->morph_target_count);
   ++st.stats.draws;
   if (mesh->data.topology == PrimitiveTopology::triangles) st.stats.triangles_submitted += count / 3;
   if (count == 0) return;
 
   bool use_flat = false;
-  const ShaderFeatures features = st.features_of(*mesh, *material, use_flat);
+  ShaderFeatures features = st.features_of(*mesh, *material, use_flat);
+  // Flat faces of a deformed mesh come deformed from the CPU (deform_flat).
+  const bool deform_on_cpu = use_flat && mesh->deformed_mesh();
+  if (!use_flat) st.add_deformation(features, *mesh);
   if (!mesh->gpu.vertices || (texture && !texture->gpu.texture))
     return st.fail(make_error(ErrorCode::device_unavailable,
                               "gles2: the context was lost with " +
@@ -620,6 +739,12 @@ void Gles2Backend::draw(const DrawDesc& d) {
     st.gl.reset();
     st.update_memory();
   }
+  if (deform_on_cpu)
+    st.deform_flat(*mesh, d);
+  else if (mesh->data.morph.mode == MorphMode::cpu)
+    st.morph_on_cpu(*mesh, d);
+  else if (features.morph_targets > 0)
+    ++st.info.gpu_morphed_draws;
   const std::uint32_t built = st.shaders.built();
   Result<ShaderProgram*> program = st.shaders.get(features);
   if (!program) return st.fail(program.error());
@@ -630,7 +755,8 @@ void Gles2Backend::draw(const DrawDesc& d) {
   st.gl.use_program((*program)->program);
   st.gl.set_pipeline(pipeline_of(*material, d.mirrored));
   st.set_uniforms(**program, d, *material, texture);
-  st.draw_batches(*mesh, use_flat ? mesh->flat : mesh->gpu, use_flat, d.first_index, count);
+  const glm::mat4* joints = features.skinned ? d.joint_matrices : nullptr;
+  st.draw_batches(*mesh, use_flat ? mesh->flat : mesh->gpu, use_flat, d.first_index, count, **program, joints);
 }
 
 Status Gles2Backend::end_frame() {

@@ -23,6 +23,17 @@
 // when the context was lost. Draws go to GL in the order they come; state the
 // GL already has is not set again (gl_state.h).
 //
+// Deformation (backend.h, MeshDesc): skinning in the vertex shader, the
+// joints' matrices uniforms (a palette of 3 vectors a joint); a mesh with more
+// joints than the vertex uniforms hold (palette_joints, 28 under ES 2.0's
+// minimums) is split at creation into batches of whole primitives that each
+// reference at most that many, drawn in order, each with its own palette.
+// Morph targets are vertex attributes where the driver has enough of them, and
+// are morphed on the CPU into a vertex buffer made at creation where it has not
+// (strict: 8 attributes leave 1). Flat faces of a deformed mesh are deformed on
+// the CPU, their normals from the deformed positions. A skinned or morphed mesh
+// keeps its copy whatever keep_copies says: those CPU paths read it per draw.
+//
 // Stats: draws and triangles_submitted as counted; GL reports neither what it
 // culled nor the pixels it wrote, so triangles_rasterized and pixels_written
 // stay 0.
@@ -116,6 +127,14 @@ struct Gles2Info {
   std::uint64_t state_changes_made = 0;
   std::size_t resource_copy_bytes = 0;        // CPU copies kept for a context loss
   std::size_t gpu_bytes = 0;                  // buffers, textures and the framebuffer, as uploaded
+  // Deformation.
+  std::uint32_t palette_joints = 0;           // most joints a skinned batch references (the vertex uniforms')
+  std::uint32_t joint_batches_split = 0;      // batches made of skinned meshes with more joints than that
+  std::uint64_t skinned_batches_drawn = 0;    // glDraw* calls with a joint palette
+  std::uint64_t gpu_morphed_draws = 0;        // draws morphed in the vertex shader
+  std::uint64_t cpu_morphed_draws = 0;        // draws morphed on the CPU (too few attributes for the targets)
+  std::uint64_t cpu_deformed_flat_draws = 0;  // flat draws of deformed meshes, deformed on the CPU
+  std::size_t deformation_scratch_bytes = 0;  // CPU memory those take, sized once per mesh
 };
 
 class Gles2Backend final : public Backend {

@@ -5,10 +5,22 @@
 // into a range of at most 65536 of their own. Flat faces (and lit faces of
 // meshes without normals) need each face's vertices to carry its face normal
 // and first vertex: a de-indexed variant, made on first use (`flat`).
+//
+// Deformation (backend.h, MeshDesc). A skinned vertex carries its 4 joints and
+// weights; a skinned mesh whose joints are more than a palette holds (the
+// vertex uniforms left, palette_joints) is split the same way, into batches
+// of whole primitives that each reference at most that many joints, their
+// vertices copied with the joints renumbered into the batch's own palette
+// (GpuMesh::palette). Morph targets' displacements are attributes of the
+// vertex where the driver has attributes enough for them (MorphMode::gpu);
+// otherwise they stay on the CPU, which morphs the positions and normals into
+// a second vertex buffer made at creation (MorphMode::cpu) before the shader
+// skins them.
 #pragma once
 
 #include <GLES2/gl2.h>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,11 +33,31 @@ namespace facet::gles2 {
 // Where each attribute is in an interleaved vertex, in floats; -1 where absent.
 struct VertexLayout {
   std::int32_t position = 0, normal = -1, color = -1, texcoord = -1, light_position = -1;
+  std::int32_t joints = -1, weights = -1;  // skinned: 4 joints (integers as floats), 4 weights
+  std::int32_t morph = -1;                 // MorphMode::gpu: morph_slots displacements, 3 floats each
+  std::int32_t morph_slots = 0;
   std::int32_t stride = 3;  // floats a vertex
 };
 
 // The flat variant's vertices: position, normal, colour, texcoord, light position.
-constexpr VertexLayout flat_vertex_layout{0, 3, 6, 10, 12, 15};
+constexpr VertexLayout flat_vertex_layout{
+    .position = 0, .normal = 3, .color = 6, .texcoord = 10, .light_position = 12, .stride = 15};
+
+enum class MorphMode : std::uint8_t {
+  none = 0,  // no targets, or none displacing anything
+  gpu,       // displacements are vertex attributes, weights uniforms
+  cpu,       // morphed on the CPU into GpuMesh::morphed
+};
+
+// The morph targets as kept: which of positions and normals any target
+// displaces (a target lacking one displaces it by 0), and where.
+struct MorphData {
+  std::uint32_t targets = 0;
+  bool positions = false, normals = false;  // normals only where the mesh has normals
+  MorphMode mode = MorphMode::none;
+  std::uint32_t slots = 0;    // displacements a vertex: targets x (positions + normals)
+  std::vector<float> deltas;  // cpu: per vertex, `slots` xyz displacements (morph_slot order)
+};
 
 // The CPU copy: what is uploaded, kept to upload again after a context loss.
 struct MeshData {
@@ -35,41 +67,84 @@ struct MeshData {
   std::vector<std::uint32_t> indices;  // empty: vertices in order
   PrimitiveTopology topology = PrimitiveTopology::triangles;
   std::string label;
+  std::uint32_t joint_count = 0;  // skinned: joints are the mesh's own indices, weight-0 ones 0
+  MorphData morph;
 };
 
 // A run of the mesh's index list drawn with one set of attribute pointers.
 struct IndexBatch {
-  std::uint32_t first = 0, count = 0;    // in the mesh's index list
-  std::uint32_t vertex_base = 0;         // first vertex of the batch's range in the vertex buffer
-  std::uint32_t index_offset_bytes = 0;  // where its indices start in the index buffer
+  std::uint32_t first = 0, count = 0;                  // in the mesh's index list
+  std::uint32_t vertex_base = 0;                       // first vertex of the batch's range in the vertex buffer
+  std::uint32_t index_offset_bytes = 0;                // where its indices start in the index buffer
+  std::uint32_t palette_first = 0, palette_count = 0;  // skinned: its joints in GpuMesh::palette
 };
 
 struct GpuMesh {
   GLuint vertices = 0, indices = 0;
+  GLuint morphed = 0;     // MorphMode::cpu: morphed positions (and normals), morphed_floats a vertex
   GLenum index_type = 0;  // GL_UNSIGNED_SHORT, GL_UNSIGNED_INT; 0: none (glDrawArrays)
   std::vector<IndexBatch> batches;
+  // Skinned: the mesh joints of each batch's palette, batch after batch (all
+  // the mesh's, in order, where it is not split for its joints).
+  std::vector<std::uint16_t> palette;
+  std::uint32_t palette_size = 0;  // the shader's palette: the largest batch's, rounded up
+  bool joint_split = false;        // batches made for their joints
+  // The mesh vertex each vertex of the buffer copies, where batches copied
+  // them; empty: vertex i is mesh vertex i.
+  std::vector<std::uint32_t> source_vertices;
+  std::uint32_t vertex_count = 0;  // in the buffer
   std::size_t bytes = 0;
 };
 
+struct UploadOptions {
+  bool uint_indices = false;  // the driver takes 32-bit indices
+  // Most joints a batch may reference (palette_joints); a skinned mesh with
+  // more is split. A primitive references up to 12.
+  std::uint32_t palette_joints = max_mesh_joints;
+  bool dynamic = false;  // vertices rewritten by draws (GL_DYNAMIC_DRAW)
+};
+
 struct Gles2Mesh {
-  MeshData data;       // emptied after upload without keep_copies
+  MeshData data;       // emptied after upload without keep_copies (kept where deformed)
   bool has_copy = true;
   std::uint32_t index_count = 0;  // of the mesh as described (vertex_count without indices)
   bool has_normals = false;
   GpuMesh gpu;
   GpuMesh flat;  // de-indexed, made by upload_flat on first use
   bool flat_ready = false;
+  std::uint32_t morph_target_count = 0;  // as described, for check_draw_deformation
+  // CPU work of deformed meshes, sized once (creation, first flat draw) so
+  // that draws allocate nothing: morphed (MorphMode::cpu), the last weights
+  // it holds; deformed (flat draws: every mesh vertex morphed and skinned,
+  // position then normal) and the flat variant's vertices rewritten from it.
+  std::vector<float> morphed;
+  std::array<float, max_morph_targets> morphed_weights{};
+  bool morphed_current = false;  // `morphed` holds morphed_weights' result, uploaded
+  std::vector<float> deformed, flat_vertices;
+  bool deformed_mesh() const { return data.joint_count > 0 || data.morph.mode != MorphMode::none; }
 };
 
-// Validated (runtime/render/validate.h) and interleaved.
-Result<MeshData> copy_mesh(const MeshDesc& desc);
-// Uploads `data`; `uint_indices`: the driver takes 32-bit indices. Returns the
-// batches split (1 where nothing was split).
-Result<GpuMesh> upload_mesh(const MeshData& data, bool uint_indices);
+// Validated (runtime/render/validate.h) and interleaved; morph targets as
+// attributes where they take at most `morph_attributes` (the driver's
+// attributes from attribute_morph_first on), else kept for the CPU.
+Result<MeshData> copy_mesh(const MeshDesc& desc, std::uint32_t morph_attributes);
+// Uploads `data` in batches as needed (see above); with MorphMode::cpu also
+// the buffer of morphed vertices.
+Result<GpuMesh> upload_mesh(const MeshData& data, const UploadOptions& options);
 // The flat variant: per index, its own vertex, with the primitive's first
 // vertex's normal (triangles: the face normal), colour and position as the
 // light position.
 MeshData flat_variant(const MeshData& data);
+// Rewrites the flat variant's positions, normals and light positions from
+// xyz positions and normals (null: none) `stride` floats apart, indexed as
+// the mesh's vertices: the flat faces of a deformed mesh.
+void place_flat(const MeshData& data, const float* positions, const float* normals, std::size_t stride,
+                float* flat_vertices);
+// Floats a vertex of GpuMesh::morphed: position, and normal where the mesh has normals.
+std::uint32_t morphed_floats(const MeshData& data);
+// Target t's displacement of mesh vertex v's position (normal), or null where
+// no target displaces it.
+const float* morph_delta(const MeshData& data, std::uint32_t v, std::uint32_t t, bool normal);
 void release(GpuMesh& mesh);
 
 }  // namespace facet::gles2

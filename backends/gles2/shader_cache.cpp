@@ -1,7 +1,16 @@
 #include "backends/gles2/shader_cache.h"
 
+#include <algorithm>
+#include <cstdio>
+
+#include "runtime/render/backend.h"
+
 namespace facet::gles2 {
 namespace {
+
+// One past the last location a morph attribute may take: a position and a
+// normal for each of the most targets a mesh has.
+constexpr GLint morph_locations_end = GLint(attribute_morph_first + 2 * max_morph_targets);
 
 std::string info_log(GLuint object, bool program) {
   GLint length = 0;
@@ -39,6 +48,17 @@ void bind_attributes(GLuint program) {
   glBindAttribLocation(program, attribute_color, "a_color");
   glBindAttribLocation(program, attribute_texcoord, "a_texcoord");
   glBindAttribLocation(program, attribute_light_position, "a_light_position");
+  glBindAttribLocation(program, attribute_joints, "a_joints");
+  glBindAttribLocation(program, attribute_weights, "a_weights");
+  // Only locations the driver has: a location past them is an error even for
+  // a name the program lacks.
+  GLint most = 0;
+  glGetIntegerv(GL_MAX_VERTEX_ATTRIBS, &most);
+  for (GLint location = attribute_morph_first; location < std::min(most, morph_locations_end); ++location) {
+    char name[16];
+    std::snprintf(name, sizeof name, "a_morph%d", int(location - attribute_morph_first));
+    glBindAttribLocation(program, GLuint(location), name);
+  }
 }
 
 void find_uniforms(ShaderProgram& p) {
@@ -60,6 +80,8 @@ void find_uniforms(ShaderProgram& p) {
   p.texture_srgb = glGetUniformLocation(g, "u_texture_srgb");
   p.texture_size = glGetUniformLocation(g, "u_texture_size");
   p.alpha_cutoff = glGetUniformLocation(g, "u_alpha_cutoff");
+  p.joints = glGetUniformLocation(g, "u_joints");
+  p.morph_weights = glGetUniformLocation(g, "u_morph_weights");
 }
 
 }  // namespace

@@ -6,8 +6,8 @@
 #include <GLES2/gl2.h>
 
 #include <cstdint>
-#include <string>
 #include <deque>
+#include <string>
 
 #include "backends/gles2/shader_source.h"
 #include "runtime/core/error.h"
@@ -22,6 +22,7 @@ struct ShaderProgram {
   GLint ambient = -1, emissive = -1, specular = -1;
   GLint directional = -1, point = -1, spot = -1;
   GLint texture = -1, texture_srgb = -1, texture_size = -1, alpha_cutoff = -1;
+  GLint joints = -1, morph_weights = -1;
   std::uint64_t lights_frame = 0;  // the frame whose lights the program holds
 };
 

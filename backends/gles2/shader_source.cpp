@@ -1,5 +1,9 @@
 #include "backends/gles2/shader_source.h"
 
+#include <algorithm>
+
+#include "runtime/render/backend.h"
+
 namespace facet::gles2 {
 namespace {
 
@@ -115,6 +119,39 @@ varying vec4 v_back_color;
 #endif
 )";
 
+// Linear-blend skinning (backend.h): the joints' matrices blended by the
+// weights first, sum_i w_i J[j_i], then applied once, which is the same sum.
+// A weight-0 influence's index was made 0 at creation (gles2_mesh.cpp), so it
+// adds 0 x a palette entry.
+constexpr const char* skinning_source = R"(
+#ifdef SKINNED
+attribute vec4 a_joints;  // palette indices, integers held as floats
+attribute vec4 a_weights;
+uniform vec4 u_joints[3 * JOINTS];  // per joint, the top three rows of its affine matrix
+
+struct Skin {
+  vec4 x, y, z;  // rows
+};
+
+Skin skin_matrix() {
+  ivec4 k = ivec4(a_joints + 0.5) * 3;
+  vec4 w = a_weights;
+  Skin s;
+  s.x = w.x * u_joints[k.x] + w.y * u_joints[k.y] + w.z * u_joints[k.z] + w.w * u_joints[k.w];
+  s.y = w.x * u_joints[k.x + 1] + w.y * u_joints[k.y + 1] + w.z * u_joints[k.z + 1] + w.w * u_joints[k.w + 1];
+  s.z = w.x * u_joints[k.x + 2] + w.y * u_joints[k.y + 2] + w.z * u_joints[k.z + 2] + w.w * u_joints[k.w + 2];
+  return s;
+}
+
+vec3 skin_point(Skin s, vec3 p) {
+  vec4 h = vec4(p, 1.0);
+  return vec3(dot(s.x, h), dot(s.y, h), dot(s.z, h));
+}
+
+vec3 skin_direction(Skin s, vec3 n) { return vec3(dot(s.x.xyz, n), dot(s.y.xyz, n), dot(s.z.xyz, n)); }
+#endif
+)";
+
 constexpr const char* vertex_main = R"(
 attribute vec3 a_position;
 attribute vec4 a_color;
@@ -125,7 +162,7 @@ uniform vec4 u_base_color;
 #ifdef POINT_SIZE
 uniform float u_point_size;
 #endif
-#if defined(LIT_PER_VERTEX) || defined(LIT_PER_PIXEL) || defined(SLANT_LOD)
+#ifdef HAS_NORMAL
 attribute vec3 a_normal;
 uniform mat4 u_model_view;
 uniform mat3 u_normal_to_view;
@@ -170,28 +207,42 @@ vec4 on_pixel_grid(vec4 clip) {
 }
 
 void main() {
-  gl_Position = on_pixel_grid(u_model_view_projection * vec4(a_position, 1.0));
+  // The deformed vertex (backend.h): morphed, then skinned.
+  vec3 position = a_position;
+  morph_position(position);
+#ifdef HAS_NORMAL
+  vec3 normal = a_normal;
+  morph_normal(normal);
+#endif
+#ifdef SKINNED
+  Skin skin = skin_matrix();
+  position = skin_point(skin, position);
+#ifdef HAS_NORMAL
+  normal = skin_direction(skin, normal);
+#endif
+#endif
+  gl_Position = on_pixel_grid(u_model_view_projection * vec4(position, 1.0));
 #ifdef POINT_SIZE
   gl_PointSize = u_point_size;
 #endif
   vec4 c = clamp(u_base_color * a_color, 0.0, 1.0);
   v_texcoord = a_texcoord;
 #ifdef SLANT_LOD
-  v_lod_bias = slant_lod_bias((u_model_view * vec4(a_position, 1.0)).xyz, u_normal_to_view * a_normal);
+  v_lod_bias = slant_lod_bias((u_model_view * vec4(position, 1.0)).xyz, u_normal_to_view * normal);
 #endif
 #ifdef LIT_PER_PIXEL
-  v_position = (u_model_view * vec4(a_position, 1.0)).xyz;
+  v_position = (u_model_view * vec4(position, 1.0)).xyz;
   // Unit per vertex, interpolated, unit again per pixel (the software backend's Phong).
-  vec3 to_view = u_normal_to_view * a_normal;
+  vec3 to_view = u_normal_to_view * normal;
   v_normal = dot(to_view, to_view) > 0.0 ? normalize(to_view) : vec3(0.0);
   v_color = c;
 #elif defined(LIT_PER_VERTEX)
 #ifdef LIT_PER_FACE
   vec3 p = (u_model_view * vec4(a_light_position, 1.0)).xyz;
 #else
-  vec3 p = (u_model_view * vec4(a_position, 1.0)).xyz;
+  vec3 p = (u_model_view * vec4(position, 1.0)).xyz;
 #endif
-  vec3 to_view = u_normal_to_view * a_normal;
+  vec3 to_view = u_normal_to_view * normal;
   vec3 n = dot(to_view, to_view) > 0.0 ? normalize(to_view) : vec3(0.0);
   v_color = lit(c, p, n);
 #ifdef TWO_SIDED
@@ -273,6 +324,33 @@ void main() {
 }
 )";
 
+// Whether the vertex shader reads the normal: lit, or estimating the level of
+// detail from the slant.
+bool uses_normal(const ShaderFeatures& f) {
+  return f.lighting != Lighting::none || (f.textured && !f.area_lod && f.slant_lod);
+}
+
+// GPU morphing, written out per target (GLSL ES 1.00 has no attribute arrays):
+// the weights as vec4s, an attribute a_morph<slot> a displacement (morph_slot),
+// and morph_position / morph_normal adding sum_t w_t d_t (empty without).
+std::string morph_source(const ShaderFeatures& f) {
+  std::string declarations, positions, normals;
+  const std::uint32_t targets = f.morph_targets;
+  if (targets > 0) declarations = "uniform vec4 u_morph_weights[" + std::to_string((targets + 3) / 4) + "];\n";
+  const auto add = [&](std::uint32_t t, bool normal, std::string& body) {
+    const std::string slot = std::to_string(morph_slot(t, normal, f.morph_positions, f.morph_normals));
+    declarations += "attribute vec3 a_morph" + slot + ";\n";
+    body += std::string("  ") + (normal ? "n" : "p") + " += u_morph_weights[" + std::to_string(t / 4) + "]." +
+            "xyzw"[t % 4] + " * a_morph" + slot + ";\n";
+  };
+  for (std::uint32_t t = 0; t < targets; ++t) {
+    if (f.morph_positions) add(t, false, positions);
+    if (f.morph_normals && uses_normal(f)) add(t, true, normals);
+  }
+  return declarations + "void morph_position(inout vec3 p) {\n" + positions + "}\nvoid morph_normal(inout vec3 n) {\n" +
+         normals + "}\n";
+}
+
 std::string light_defines(const ShaderFeatures& f) {
   return "#define DIRECTIONAL_LIGHTS " + std::to_string(f.directional_lights) + "\n#define POINT_LIGHTS " +
          std::to_string(f.point_lights) + "\n#define SPOT_LIGHTS " + std::to_string(f.spot_lights) + "\n";
@@ -294,6 +372,9 @@ std::string feature_defines(const ShaderFeatures& f) {
   define(f.lines, "LINES");
   define(f.textured && f.area_lod, "AREA_LOD");
   define(f.textured && !f.area_lod && f.slant_lod, "SLANT_LOD");
+  define(uses_normal(f), "HAS_NORMAL");
+  define(f.skinned, "SKINNED");
+  if (f.skinned) d += "#define JOINTS " + std::to_string(f.joints) + "\n";
   return d + light_defines(f);
 }
 
@@ -304,8 +385,11 @@ std::uint32_t light_vectors(const ShaderFeatures& f) {
 
 }  // namespace
 
-std::uint32_t ShaderFeatures::key() const {
-  return std::uint32_t(lighting) | std::uint32_t(textured) << 2 | std::uint32_t(alpha_test) << 3 |
+std::uint64_t ShaderFeatures::key() const {
+  const std::uint64_t deformation = std::uint64_t(skinned) | std::uint64_t(joints) << 1 |
+                                    std::uint64_t(morph_targets) << 12 | std::uint64_t(morph_positions) << 16 |
+                                    std::uint64_t(morph_normals) << 17;
+  return deformation << 32 | std::uint32_t(lighting) | std::uint32_t(textured) << 2 | std::uint32_t(alpha_test) << 3 |
          std::uint32_t(two_sided) << 4 | std::uint32_t(specular) << 5 | std::uint32_t(point_size) << 6 |
          std::uint32_t(mediump) << 7 | std::uint32_t(directional_lights) << 8 | std::uint32_t(point_lights) << 12 |
          std::uint32_t(spot_lights) << 16 | std::uint32_t(area_lod) << 20 | std::uint32_t(slant_lod) << 21 | std::uint32_t(lines) << 22;
@@ -329,6 +413,10 @@ std::string describe(const ShaderFeatures& f) {
   if (f.directional_lights) text += " " + std::to_string(f.directional_lights) + " directional";
   if (f.point_lights) text += " " + std::to_string(f.point_lights) + " point";
   if (f.spot_lights) text += " " + std::to_string(f.spot_lights) + " spot";
+  if (f.skinned) text += " skinned " + std::to_string(f.joints);
+  if (f.morph_targets)
+    text += " morph " + std::to_string(f.morph_targets) + (f.morph_positions ? " positions" : "") +
+            (f.morph_normals ? " normals" : "");
   return text;
 }
 
@@ -339,7 +427,19 @@ std::uint32_t vertex_uniform_vectors(const ShaderFeatures& f) {
   if (f.lighting != Lighting::none || slant_lod) n += 4 + 3;  // model-view, normal-to-view
   if (slant_lod) n += 1;                                       // perspective
   if (f.lighting == Lighting::vertex || f.lighting == Lighting::face) n += light_vectors(f);
+  if (f.skinned) n += 3u * f.joints;
+  n += (f.morph_targets + 3u) / 4u;  // the weights, four a vector
   return n;
+}
+
+std::uint32_t palette_joints(std::uint32_t limit) {
+  ShaderFeatures most;
+  most.lighting = Lighting::vertex;
+  most.specular = most.point_size = most.textured = most.slant_lod = true;
+  most.spot_lights = max_lights;
+  most.morph_targets = max_morph_targets;
+  const std::uint32_t rest = vertex_uniform_vectors(most);
+  return limit > rest ? std::min((limit - rest) / 3u, max_mesh_joints) : 0u;
 }
 
 std::uint32_t fragment_uniform_vectors(const ShaderFeatures& f) {
@@ -362,7 +462,7 @@ std::uint32_t varying_vectors(const ShaderFeatures& f) {
 std::string vertex_shader_source(const ShaderFeatures& f) {
   std::string s = "#version 100\nprecision highp float;\n" + feature_defines(f);
   if (f.lighting == Lighting::vertex || f.lighting == Lighting::face) s += lighting_source;
-  return s + varyings_source + vertex_main;
+  return s + varyings_source + morph_source(f) + skinning_source + vertex_main;
 }
 
 std::string fragment_shader_source(const ShaderFeatures& f) {

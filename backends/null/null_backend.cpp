@@ -14,7 +14,8 @@ NullBackend::NullBackend(const NullBackendDesc& desc)
 Result<MeshHandle> NullBackend::create_mesh(const MeshDesc& desc) {
   if (Status s = validate_mesh_desc(desc); !s) return s.error();
   const bool indexed = desc.indices16 || desc.indices32;
-  auto id = meshes_.insert({desc.vertex_count, indexed ? desc.index_count : desc.vertex_count, desc.topology});
+  auto id = meshes_.insert({desc.vertex_count, indexed ? desc.index_count : desc.vertex_count, desc.topology,
+                            desc.joints ? desc.joint_count : 0, desc.morph_target_count});
   if (!id) return id.error();
   return MeshHandle{*id};
 }
@@ -68,6 +69,7 @@ void NullBackend::draw(const DrawDesc& draw) {
   FACET_CHECK(draw.first_index <= mesh->index_count && count <= mesh->index_count - draw.first_index,
               "draw: index range outside the mesh");
   FACET_CHECK(count % indices_per_primitive(mesh->topology) == 0, "draw: index count is not whole primitives");
+  check_draw_deformation(draw, mesh->joint_count > 0, mesh->morph_targets);
   ++stats_.draws;
   if (mesh->topology == PrimitiveTopology::triangles) stats_.triangles_submitted += count / 3;
   if (draws_.size() < max_recorded_draws_) draws_.push_back(draw);

@@ -24,6 +24,8 @@ class NullBackend final : public Backend {
     std::uint32_t vertex_count = 0;
     std::uint32_t index_count = 0;
     PrimitiveTopology topology = PrimitiveTopology::triangles;
+    std::uint32_t joint_count = 0;  // skinned: its joints
+    std::uint32_t morph_targets = 0;
   };
 
   explicit NullBackend(const NullBackendDesc& desc = {});

@@ -2,6 +2,9 @@
 add_library(facet_soft
   band_workers.cpp
   clipper.cpp
+  deform.cpp
+  deform_arena.cpp
+  deform_math.cpp
   depth_tiles.cpp
   color_pipeline.cpp
   line_rasterizer.cpp

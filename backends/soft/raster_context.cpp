@@ -321,13 +321,16 @@ bool order_free(const RasterState& raster, const RasterTarget& target) {
 // The mesh's triangle from index i on, its vertices idx; back: lit as its back
 // face. Its polygon id follows from i, so that every pass of scanline mode
 // gives a triangle the same id, in whatever order it draws the triangles.
-inline void RasterContext::draw_mesh_triangle(const SoftMesh& mesh, std::uint32_t i, const std::uint32_t idx[3],
+inline void RasterContext::draw_mesh_triangle(const MeshView& mesh, std::uint32_t i, const std::uint32_t idx[3],
                                               const DrawTransform& t, const TriangleRasterizer& rasterize,
                                               RasterState& raster, CullMode cull, bool back) {
   const rvec4 white(real(1), real(1), real(1), real(1));
   if (raster.flat && raster.pass != VisibilityPass::resolve) {
-    const rvec4& base = mesh.colors.empty() ? white : mesh.colors[idx[0]];
-    const rvec3& n = mesh.face_normals[i / 3];
+    const rvec4& base = !mesh.colors ? white : mesh.colors[idx[0]];
+    // A deformed draw's faces turn with it: their normals come from its positions.
+    const rvec3 n = mesh.face_normals
+                        ? mesh.face_normals[i / 3]
+                        : face_normal(mesh.positions[idx[0]], mesh.positions[idx[1]], mesh.positions[idx[2]]);
     // A flat face is lit once, at its first vertex (as GL's provoking vertex).
     set_flat_color(raster, snap_color(light_color(t, frame_.lights, mesh.positions[idx[0]], back ? -n : n, base)));
   }
@@ -370,7 +373,7 @@ bool depth_tiles_pay(std::uint32_t triangles, const Rect& region) {
 // built over it once the near side is drawn. Each group keeps the submission
 // order. Only fragments at exactly the same depth, one of a front and one of a
 // back face, can come out otherwise than in submission order.
-void RasterContext::draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
+void RasterContext::draw_triangles(const MeshView& mesh, std::uint32_t first, std::uint32_t count,
                                    const DrawTransform& t, RasterState& raster, CullMode cull, const Sides& sides) {
   stats_.triangles_submitted += count / 3;
   // Facing is decided before clipping, where a flat or Gouraud colour is chosen;
@@ -442,7 +445,7 @@ std::int32_t RasterContext::sample_offset(int i) const { return (2 * i - (sample
 
 // Flat lines take the colour of their first vertex (the provoking vertex, first
 // as for flat triangles), computed per vertex like every line colour.
-void RasterContext::draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster) {
+void RasterContext::draw_lines(const MeshView& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster) {
   for (std::uint32_t i = first; i < first + count; i += 2) {
     const std::uint32_t idx[2] = {mesh.index(i), mesh.index(i + 1)};
     if (raster.flat) {
@@ -455,7 +458,7 @@ void RasterContext::draw_lines(const SoftMesh& mesh, std::uint32_t first, std::u
 
 // A point outside any plane is dropped whole: outside near or far it is not
 // drawn, and outside the guard band it is outside the viewport too.
-void RasterContext::draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
+void RasterContext::draw_points(const MeshView& mesh, std::uint32_t first, std::uint32_t count,
                                 const RasterState& raster) {
   for (std::uint32_t i = first; i < first + count; ++i) {
     const std::uint32_t v = mesh.index(i);
@@ -494,7 +497,7 @@ bool RasterContext::covers_every_row() const {
 // positions_kept: the scratch already holds this draw's positions, outcodes
 // and needed vertices for this band (scanline mode's shading pass right after
 // its resolve pass of the same draw).
-void RasterContext::prepare_band_vertices(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count,
+void RasterContext::prepare_band_vertices(const MeshView& mesh, std::uint32_t first, std::uint32_t count,
                                           const DrawTransform& t, VertexLighting lighting, bool back_colors,
                                           int read_varyings, bool positions_kept) {
   if (!positions_kept) {
@@ -528,8 +531,15 @@ void RasterContext::prepare_band_vertices(const SoftMesh& mesh, std::uint32_t fi
 // The draw was checked by SoftBackend::draw. The visibility pass of scanline
 // mode computes only what decides depth: unlit vertices, no varyings, no
 // light per face or per pixel.
-void RasterContext::draw(const DrawDesc& draw, VisibilityPass pass, std::uint32_t id_base) {
-  const SoftMesh* mesh = res_.meshes.get(draw.mesh.id);
+void RasterContext::draw(const DrawDesc& draw, VisibilityPass pass, std::uint32_t id_base,
+                         const DeformedVertices& deformed) {
+  MeshView view = res_.meshes.get(draw.mesh.id)->view();
+  if (deformed.positions) {
+    view.positions = deformed.positions;
+    view.normals = deformed.normals;
+    view.face_normals = nullptr;
+  }
+  const MeshView* mesh = &view;
   const MaterialDesc* material = res_.materials.get(draw.material.id);
   const std::uint32_t count = resolved_index_count(draw, mesh->index_count);
   const bool resolve = pass == VisibilityPass::resolve;
@@ -544,7 +554,7 @@ void RasterContext::draw(const DrawDesc& draw, VisibilityPass pass, std::uint32_
   // colour is per vertex (Phong too), lit where the mesh has normals and unlit
   // (base colour x vertex colour) where it has none, as glTF asks of points and
   // lines without normals.
-  const bool lit_per_face = triangles && (shading == Shading::flat || (t.lit && mesh->normals.empty()));
+  const bool lit_per_face = triangles && (shading == Shading::flat || (t.lit && !mesh->normals));
   const bool lit_per_pixel = triangles && !lit_per_face && t.lit && shading == Shading::phong;
   const VertexLighting lighting = lit_per_face    ? VertexLighting::per_face
                                   : lit_per_pixel ? VertexLighting::per_pixel

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "backends/soft/deform.h"
 #include "backends/soft/depth_tiles.h"
 #include "backends/soft/pixel_lighting.h"
 #include "backends/soft/raster_target.h"
@@ -99,8 +100,11 @@ class RasterContext {
 
   // pass: how its fragments are tested and coloured (VisibilityPass); its
   // triangles' polygon ids start at id_base, ids_per_triangle apart in index
-  // order (resolve and shade).
-  void draw(const DrawDesc& draw, VisibilityPass pass = VisibilityPass::draw, std::uint32_t id_base = 0);
+  // order (resolve and shade). deformed: a deformed draw's positions and
+  // normals, read in place of the mesh's (its face normals then come from
+  // them); the draw's joint matrices and morph weights are not read.
+  void draw(const DrawDesc& draw, VisibilityPass pass = VisibilityPass::draw, std::uint32_t id_base = 0,
+            const DeformedVertices& deformed = {});
 
   const BackendStats& stats() const { return stats_; }
   ContextMemory memory() const;
@@ -115,19 +119,19 @@ class RasterContext {
                      CullMode cull, bool back, std::uint32_t id);
   void raster_polygon(const SnappedVertex* poly, int count, const TriangleRasterizer& rasterize,
                       const RasterState& raster, CullMode cull, std::uint32_t id);
-  void draw_triangles(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
+  void draw_triangles(const MeshView& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
                       RasterState& raster, CullMode cull, const Sides& sides);
-  [[gnu::always_inline]] void draw_mesh_triangle(const SoftMesh& mesh, std::uint32_t i, const std::uint32_t idx[3],
+  [[gnu::always_inline]] void draw_mesh_triangle(const MeshView& mesh, std::uint32_t i, const std::uint32_t idx[3],
                                                  const DrawTransform& t, const TriangleRasterizer& rasterize,
                                                  RasterState& raster, CullMode cull, bool back);
   std::int32_t sample_offset(int i) const;
   bool covers_every_row() const;
   bool needs_triangle(const std::uint32_t idx[3]) const;
-  void prepare_band_vertices(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
+  void prepare_band_vertices(const MeshView& mesh, std::uint32_t first, std::uint32_t count, const DrawTransform& t,
                              VertexLighting lighting, bool back_colors, int read_varyings, bool positions_kept);
   void draw_line(const std::uint32_t idx[2], const RasterState& raster);
-  void draw_lines(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster);
-  void draw_points(const SoftMesh& mesh, std::uint32_t first, std::uint32_t count, const RasterState& raster);
+  void draw_lines(const MeshView& mesh, std::uint32_t first, std::uint32_t count, RasterState& raster);
+  void draw_points(const MeshView& mesh, std::uint32_t first, std::uint32_t count, const RasterState& raster);
 
   const SoftResources& res_;
   const FrameSettings& frame_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "backends/soft/band_workers.h"
+#include "backends/soft/deform_arena.h"
 #include "backends/soft/raster_context.h"
 #include "backends/soft/sample_resolve.h"
 #include "runtime/core/check.h"
@@ -38,14 +39,17 @@ struct DrawRows {
   std::int32_t first = INT32_MIN, last = INT32_MAX;
 };
 
-DrawRows rows_of(const SoftMesh& mesh, const DrawDesc& draw, const CameraDesc& camera, const Rect& viewport) {
-  if (mesh.positions.empty()) return {};
+// An object-space box: a mesh's, or a deformed draw's (deform.h bounds_of).
+struct Box {
+  glm::vec3 min{0.0f}, max{0.0f};
+};
+
+DrawRows rows_of(const Box& box, const DrawDesc& draw, const CameraDesc& camera, const Rect& viewport) {
   const glm::mat4 mvp = camera.projection * camera.view * draw.model;
   float lo = 0, hi = 0;
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec4 p = mvp * glm::vec4(corner & 1 ? mesh.box_max.x : mesh.box_min.x,
-                                        corner & 2 ? mesh.box_max.y : mesh.box_min.y,
-                                        corner & 4 ? mesh.box_max.z : mesh.box_min.z, 1.0f);
+    const glm::vec4 p = mvp * glm::vec4(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y,
+                                        corner & 4 ? box.max.z : box.min.z, 1.0f);
     if (!(p.w > 1e-6f)) return {};
     const float y = p.y / p.w;
     lo = corner ? std::min(lo, y) : y;
@@ -84,6 +88,8 @@ struct SoftBackend::State {
   Rect scissored;               // the target's pixels inside its scissor: what bands flush
   std::vector<DrawDesc> draws;  // reserved at construction, or grown by the largest frame
   std::vector<DrawRows> draw_rows;  // each recorded draw's
+  std::vector<std::uint32_t> draw_deformed;  // each recorded draw's run of the arena, or DeformArena::none
+  DeformArena deform;  // deformed draws' vertices: the scratch of the draw at hand, the arena of a recorded frame
   bool draws_overflowed = false;
   std::mutex band_mutex;  // guards next_band
   std::uint32_t next_band = 0;
@@ -99,10 +105,12 @@ struct SoftBackend::State {
         max_draws(d.max_draws),
         flush(d.flush),
         flush_user(d.flush_user),
-        workers(d.visibility != Visibility::full ? std::min(or_default(d.threads, 1), max_threads) : 1) {
+        workers(d.visibility != Visibility::full ? std::min(or_default(d.threads, 1), max_threads) : 1),
+        deform(d.max_deformed_vertices, d.visibility != Visibility::full) {
     for (std::uint32_t i = 0; i < workers.threads(); ++i)
       contexts.push_back(std::make_unique<RasterContext>(res, frame, d.visibility != Visibility::full));
-    if (visibility != Visibility::full) draws.reserve(max_draws), draw_rows.reserve(max_draws);
+    if (visibility != Visibility::full)
+      draws.reserve(max_draws), draw_rows.reserve(max_draws), draw_deformed.reserve(max_draws);
   }
 
   // Rows a band: full mode records only anti-aliased frames, as one band.
@@ -128,6 +136,9 @@ struct SoftBackend::State {
   void draw_samples(RasterContext& context, const Rect& rows, const Rect& flushed, const PixelRows& to);
   void finish_band(RasterContext& context, const Rect& rows, const Rect& flushed, const PixelRows& to);
   std::uint32_t draw_triangles(const DrawDesc& d) const;
+  DeformedVertices deform_now(const SoftMesh& mesh, const DrawDeformation& deformation);
+  void record(const SoftMesh& mesh, const DrawDesc& draw, const DrawDeformation& deformation);
+  DeformedVertices deformed_of(std::size_t i) const;
   std::uint32_t order_free_prefix() const;
   static void render_bands(std::uint32_t thread, void* user);
 };
@@ -144,6 +155,7 @@ Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
   Result<std::uint32_t> id = state_->res.meshes.insert(std::move(*mesh));
   if (!id) return id.error();
   State& st = *state_;
+  st.deform.reserve_mesh(*st.res.meshes.get(*id));
   st.max_vertices = std::max(st.max_vertices, vertices);
   for (const std::unique_ptr<RasterContext>& context : st.contexts)
     context->reserve_mesh(vertices, triangles, st.back_sides);
@@ -257,6 +269,8 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   st.scissored = target.scissor.empty() ? surface : intersect(surface, target.scissor);
   st.draws.clear();
   st.draw_rows.clear();
+  st.draw_deformed.clear();
+  st.deform.begin_frame();
   st.draws_overflowed = false;
   return {};
 }
@@ -276,18 +290,55 @@ void SoftBackend::draw(const DrawDesc& draw) {
               "draw: index range is not whole primitives");
   FACET_CHECK(!material->base_color_texture || st.res.textures.get(material->base_color_texture.id),
               "draw: the material's texture was destroyed");
+  check_draw_deformation(draw, mesh->skinned(), std::uint32_t(mesh->morph_targets.size()));
+  const DrawDeformation deformation =
+      mesh->deformable() ? prepare_deformation(*mesh, draw, st.deform.joints()) : DrawDeformation{};
   if (!st.recorded) {
-    st.contexts[0]->draw(draw);
+    st.contexts[0]->draw(draw, VisibilityPass::draw, 0,
+                         deformation.deforms() ? st.deform_now(*mesh, deformation) : DeformedVertices{});
     return;
   }
   if (st.max_draws && st.draws.size() == st.max_draws) {
     st.draws_overflowed = true;
     return;
   }
-  st.draws.push_back(draw);
-  st.draw_rows.push_back(rows_of(*mesh, draw, st.frame.camera, st.viewport));
-  ++st.stats.draws;
-  if (mesh->topology == PrimitiveTopology::triangles) st.stats.triangles_submitted += count / 3;
+  st.record(*mesh, draw, deformation);
+}
+
+// Full mode draws at once: the scratch holds one draw's vertices.
+DeformedVertices SoftBackend::State::deform_now(const SoftMesh& mesh, const DrawDeformation& deformation) {
+  deform_vertices(mesh, deformation, deform.scratch_positions(), deform.scratch_normals());
+  return deform.scratch(!mesh.normals.empty());
+}
+
+// A recorded draw: a deformed one in its own run of the arena, which lives
+// until end_frame (none left: the frame fails there), its rows from the
+// deformed positions. The record keeps no pointer of the caller's.
+void SoftBackend::State::record(const SoftMesh& mesh, const DrawDesc& draw, const DrawDeformation& deformation) {
+  std::uint32_t run = DeformArena::none;
+  Box box{mesh.box_min, mesh.box_max};
+  if (deformation.deforms()) {
+    run = deform.take(mesh.vertex_count());
+    if (run == DeformArena::none) return;
+    deform_vertices(mesh, deformation, deform.positions_at(run), deform.normals_at(run));
+    bounds_of(deform.positions_at(run), mesh.vertex_count(), box.min, box.max);
+  }
+  DrawDesc recorded = draw;
+  recorded.joint_matrices = nullptr;
+  recorded.morph_weights = nullptr;
+  recorded.morph_weight_count = 0;
+  draws.push_back(recorded);
+  draw_rows.push_back(mesh.positions.empty() ? DrawRows{} : rows_of(box, draw, frame.camera, viewport));
+  draw_deformed.push_back(run);
+  ++stats.draws;
+  if (mesh.topology == PrimitiveTopology::triangles)
+    stats.triangles_submitted += resolved_index_count(draw, mesh.index_count) / 3;
+}
+
+// Recorded draw i's deformed vertices (none: its mesh's own).
+DeformedVertices SoftBackend::State::deformed_of(std::size_t i) const {
+  if (draw_deformed[i] == DeformArena::none) return {};
+  return deform.at(draw_deformed[i], !res.meshes.get(draws[i].mesh.id)->normals.empty());
 }
 
 // The recorded draws into one band's target: scanline mode's resolve and
@@ -302,12 +353,12 @@ void SoftBackend::State::draw_band(RasterContext& context, const RenderTarget& r
   for (const VisibilityPass pass : {VisibilityPass::resolve, VisibilityPass::shade}) {
     std::uint32_t id = 1;
     for (std::uint32_t i = 0; i < resolved_draws; ++i) {
-      if (reaches(i)) context.draw(draws[i], pass, id);
+      if (reaches(i)) context.draw(draws[i], pass, id, deformed_of(i));
       id += draw_triangles(draws[i]) * ids_per_triangle;
     }
   }
   for (std::size_t i = resolved_draws; i < draws.size(); ++i)
-    if (reaches(i)) context.draw(draws[i]);
+    if (reaches(i)) context.draw(draws[i], VisibilityPass::draw, 0, deformed_of(i));
 }
 
 // Band b: its rows of the logical image, cleared, the recorded draws, and its
@@ -451,6 +502,11 @@ Status SoftBackend::end_frame() {
     return make_error(ErrorCode::out_of_memory, "soft backend: the frame has more than " +
                                                     std::to_string(st.max_draws) +
                                                     " draws (SoftBackendDesc::max_draws); nothing was drawn");
+  if (st.deform.overflowed())
+    return make_error(ErrorCode::out_of_memory,
+                      "soft backend: the frame's skinned and morphed draws deform more than " +
+                          std::to_string(st.deform.capacity()) +
+                          " vertices (SoftBackendDesc::max_deformed_vertices); nothing was drawn");
   const bool scanline = st.visibility == Visibility::scanline;
   RasterContext::BandSize size;
   size.width = st.target.color.width;
@@ -486,7 +542,9 @@ SoftMemory SoftBackend::memory() const {
     m.ids += c.ids;
     m.pipeline += c.pipeline;
   }
-  m.draws = st.draws.capacity() * sizeof(DrawDesc) + st.draw_rows.capacity() * sizeof(DrawRows);
+  m.draws = st.draws.capacity() * sizeof(DrawDesc) + st.draw_rows.capacity() * sizeof(DrawRows) +
+            st.draw_deformed.capacity() * sizeof(std::uint32_t);
+  m.deform = st.deform.bytes();
   m.pipeline += sizeof(FrameSettings);
   return m;
 }

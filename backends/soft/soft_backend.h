@@ -32,6 +32,8 @@
 // wide; stats count samples written. Band modes and anti-aliased frames draw
 // nothing over an earlier picture: they always start from the clear colour
 // and depth (ClearDesc's color and depth false are taken as true).
+// Skinned and morphed meshes are deformed on the CPU at draw() (deform.h), so
+// a draw's joint matrices and morph weights need only live for the call.
 // memory() reports the bytes each mode holds (docs/ARCHITECTURE.md, "Memory").
 //
 // Stats: `draws` counts every draw; `triangles_submitted` and
@@ -82,6 +84,13 @@ struct SoftBackendDesc {
   // error at end_frame); 0: as many as come, the list growing on a frame with
   // more than any before.
   std::uint32_t max_draws = 0;
+  // Skinned and morphed draws (deform.h) are deformed at draw(); a recorded
+  // frame (band modes, anti-aliasing) keeps each one's vertices until
+  // end_frame. The vertices one such frame may deform, all its deformed draws'
+  // meshes' vertex counts summed, reserved at construction in the band modes
+  // (more: an error at end_frame); 0: the room grows on a frame needing more
+  // than any before. Frames drawn as they go (full mode) need none of it.
+  std::uint32_t max_deformed_vertices = 0;
   BandFlush flush = nullptr;      // band: required
   void* flush_user = nullptr;
 };
@@ -98,8 +107,9 @@ struct SoftMemory {
   std::size_t samples = 0;    // anti-aliasing: the samples of a band (full mode: of the image)
   std::size_t draws = 0;      // band, scanline: the recorded draw list
   std::size_t pipeline = 0;   // the frame's settings and each thread's state (set-up triangle, lighting)
+  std::size_t deform = 0;     // skinned and morphed draws' vertices and joint matrices (deform_arena.h)
   std::size_t total() const {
-    return color + depth + vertices + triangles + tiles + ids + samples + draws + pipeline;
+    return color + depth + vertices + triangles + tiles + ids + samples + draws + pipeline + deform;
   }
 };
 

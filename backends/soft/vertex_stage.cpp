@@ -254,9 +254,9 @@ void store_surface(const DrawTransform& t, const rvec3& p, const rvec3& normal, 
 
 // Vertex v's Gouraud colour from its unlit colour, and its back colour into
 // back_colors[v] where given.
-rvec4 gouraud_color(const SoftMesh& mesh, std::uint32_t v, const DrawTransform& t, const FrameLights& lights,
+rvec4 gouraud_color(const MeshView& mesh, std::uint32_t v, const DrawTransform& t, const FrameLights& lights,
                     const rvec4& unlit, rvec4* back_colors) {
-  if (!t.lit || mesh.normals.empty()) {
+  if (!t.lit || !mesh.normals) {
     if (back_colors) back_colors[v] = unlit;
     return unlit;
   }
@@ -272,13 +272,13 @@ namespace {
 
 // Vertex v's varyings, its position already in o: the colour as `lighting`
 // says (and its back colour), the texcoords, and Phong's surface.
-[[gnu::always_inline]] inline void shade_vertex(const SoftMesh& mesh, std::uint32_t v, const DrawTransform& t,
+[[gnu::always_inline]] inline void shade_vertex(const MeshView& mesh, std::uint32_t v, const DrawTransform& t,
                                                 const FrameLights& lights, VertexLighting lighting,
                                                 const rvec4& unlit_white, ClipVertex& o, rvec4* back_colors) {
   const rvec4 white(real(1), real(1), real(1), real(1));
   const rvec3& p = mesh.positions[v];
-  const rvec4 base = mesh.colors.empty() ? white : mesh.colors[v];
-  const auto unlit = [&] { return mesh.colors.empty() ? unlit_white : unlit_color(t, base); };
+  const rvec4 base = !mesh.colors ? white : mesh.colors[v];
+  const auto unlit = [&] { return !mesh.colors ? unlit_white : unlit_color(t, base); };
   // Flat shading lights each face later, from its face normal; Phong each pixel.
   rvec4 c = base;
   if (lighting == VertexLighting::per_pixel) {
@@ -291,7 +291,7 @@ namespace {
   o.varyings[varying_g] = c.y;
   o.varyings[varying_b] = c.z;
   o.varyings[varying_a] = c.w;
-  const rvec2 uv = mesh.texcoords.empty() ? rvec2(real(0), real(0)) : mesh.texcoords[v];
+  const rvec2 uv = !mesh.texcoords ? rvec2(real(0), real(0)) : mesh.texcoords[v];
   o.varyings[varying_u] = uv.x;
   o.varyings[varying_v] = uv.y;
 }
@@ -303,7 +303,7 @@ rvec4 unlit_white_of(const DrawTransform& t) {
 
 }  // namespace
 
-void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights,
+void transform_vertices(const MeshView& mesh, const DrawTransform& t, const FrameLights& lights,
                         VertexLighting lighting, ClipVertex* out, rvec4* back_colors) {
   const rvec4 unlit_white = unlit_white_of(t);
   for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
@@ -313,14 +313,14 @@ void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const Fram
   }
 }
 
-void transform_positions(const SoftMesh& mesh, const DrawTransform& t, ClipVertex* out) {
+void transform_positions(const MeshView& mesh, const DrawTransform& t, ClipVertex* out) {
   for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
     const rvec3& p = mesh.positions[v];
     out[v].position = t.model_view_projection * rvec4(p.x, p.y, p.z, real(1));
   }
 }
 
-void shade_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights, VertexLighting lighting,
+void shade_vertices(const MeshView& mesh, const DrawTransform& t, const FrameLights& lights, VertexLighting lighting,
                     const std::uint8_t* needed, ClipVertex* out, rvec4* back_colors) {
   const rvec4 unlit_white = unlit_white_of(t);
   for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v)

@@ -116,15 +116,15 @@ enum class VertexLighting : std::uint8_t {
 // A lit Gouraud or Phong draw needs normals: the backend draws meshes without
 // them flat. back_colors (per_vertex only, may be null): the colour each vertex
 // has on the back of a face, lit with the normal reversed (two-sided lighting).
-void transform_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights,
+void transform_vertices(const MeshView& mesh, const DrawTransform& t, const FrameLights& lights,
                         VertexLighting lighting, ClipVertex* out, rvec4* back_colors = nullptr);
 
 // transform_vertices in two steps, for a band of the image that needs the
 // colours of only the vertices of its triangles: every vertex's clip-space
 // position, then the rest for the vertices with needed[v] != 0. Together they
 // give those vertices transform_vertices' values, bit for bit.
-void transform_positions(const SoftMesh& mesh, const DrawTransform& t, ClipVertex* out);
-void shade_vertices(const SoftMesh& mesh, const DrawTransform& t, const FrameLights& lights, VertexLighting lighting,
+void transform_positions(const MeshView& mesh, const DrawTransform& t, ClipVertex* out);
+void shade_vertices(const MeshView& mesh, const DrawTransform& t, const FrameLights& lights, VertexLighting lighting,
                     const std::uint8_t* needed, ClipVertex* out, rvec4* back_colors = nullptr);
 
 }  // namespace facet::soft

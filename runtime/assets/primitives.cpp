@@ -47,7 +47,7 @@ std::uint32_t MeshData::index(std::uint32_t k) const {
   return k;
 }
 
-MeshDesc MeshData::desc(const char* label) const {
+MeshDesc MeshData::desc(const char* label, std::vector<MorphTargetDesc>* targets) const {
   const std::uint32_t vertices = vertex_count();
   MeshDesc d;
   d.positions = positions.data();
@@ -60,6 +60,20 @@ MeshDesc MeshData::desc(const char* label) const {
   d.index_count = indices16.empty() && indices32.empty() ? 0 : element_count();
   d.topology = topology;
   d.label = label;
+  if (joints.size() == 4 * std::size_t{vertices} && weights.size() == joints.size()) {
+    d.joints = joints.data();
+    d.weights = weights.data();
+    d.joint_count = joint_count;
+  }
+  if (!morph_targets.empty()) {
+    FACET_CHECK(targets, "MeshData::desc: a mesh with morph targets needs their descriptor array");
+    targets->clear();
+    for (const MorphTargetData& t : morph_targets)
+      targets->push_back({t.positions.size() == 3 * std::size_t{vertices} ? t.positions.data() : nullptr,
+                          t.normals.size() == 3 * std::size_t{vertices} ? t.normals.data() : nullptr});
+    d.morph_targets = targets->data();
+    d.morph_target_count = std::uint32_t(targets->size());
+  }
   return d;
 }
 

@@ -14,11 +14,23 @@
 
 namespace facet {
 
+// One morph target (glTF "Morph Targets"): displacements added to the base
+// mesh, weighted by the draw's morph weights.
+struct MorphTargetData {
+  std::vector<float> positions;  // xyz per vertex, or empty (no displacement)
+  std::vector<float> normals;    // xyz per vertex, or empty
+};
+
 struct MeshData {
   std::vector<float> positions;  // xyz per vertex
   std::vector<float> normals;    // xyz per vertex, or empty
   std::vector<float> colors;     // linear rgba per vertex, or empty
   std::vector<float> texcoords;  // uv per vertex, or empty
+  // Skinning (MeshDesc::joints): 4 joint indices and 4 weights per vertex, or both empty.
+  std::vector<std::uint16_t> joints;
+  std::vector<float> weights;
+  std::uint32_t joint_count = 0;  // joints index [0, joint_count): the skin's joints
+  std::vector<MorphTargetData> morph_targets;
   // At most one of the two is filled; both empty: vertices 0, 1, 2, ... in order.
   std::vector<std::uint16_t> indices16;
   std::vector<std::uint32_t> indices32;
@@ -35,7 +47,9 @@ struct MeshData {
   std::uint32_t index(std::uint32_t k) const;
 
   // A descriptor pointing into this data; valid while the MeshData lives unchanged.
-  MeshDesc desc(const char* label = nullptr) const;
+  // `targets` receives one MorphTargetDesc per morph target (the descriptor points
+  // into it); it may be null only when there are none.
+  MeshDesc desc(const char* label = nullptr, std::vector<MorphTargetDesc>* targets = nullptr) const;
 };
 
 // Axis-aligned cube centred on the origin: 24 vertices (4 per face, so each face

@@ -1,6 +1,7 @@
 // Range reduction to [-pi/4, pi/4] and Taylor polynomials (see trig.h).
 #include "runtime/math/trig.h"
 
+#include <cmath>
 #include <cstdint>
 
 namespace facet::math {
@@ -62,7 +63,34 @@ bool reducible(float x) { return x <= largest_reducible && x >= -largest_reducib
 
 constexpr float not_a_number = __builtin_nanf("");
 
+// asin(y) for |y| <= 1/2: its Taylor series to y^19 in double (each term
+// (2n)! / (4^n (n!)^2 (2n+1)) y^(2n+1)); the first left out is below 4e-9.
+double asin_series(double y) {
+  const double z = y * y;
+  double sum = 0.0;
+  double coefficient = 1.0;  // (2n)! / (4^n (n!)^2)
+  double power = y;
+  for (int n = 0; n <= 9; ++n) {
+    sum += coefficient * power / double(2 * n + 1);
+    coefficient *= double(2 * n + 1) / double(2 * n + 2);
+    power *= z;
+  }
+  return sum;
+}
+
+constexpr double pi_wide = 3.141592653589793;
+
 }  // namespace
+
+float acos(float x) {
+  if (!(x >= -1.0f && x <= 1.0f)) return not_a_number;
+  const double d = x;
+  // acos(x) = pi/2 - asin(x) near 0; 2 asin(sqrt((1 - x) / 2)) towards 1, which
+  // keeps the series' argument at or below 1/2 (sqrt is correctly rounded everywhere).
+  if (d <= 0.5 && d >= -0.5) return float(pi_wide / 2 - asin_series(d));
+  if (d > 0.5) return float(2.0 * asin_series(std::sqrt((1.0 - d) / 2.0)));
+  return float(pi_wide - 2.0 * asin_series(std::sqrt((1.0 + d) / 2.0)));
+}
 
 float sin(float x) {
   if (!reducible(x)) return not_a_number;

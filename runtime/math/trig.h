@@ -16,5 +16,8 @@ namespace facet::math {
 float sin(float x);
 float cos(float x);
 float tan(float x);
+// acos for x in [-1, 1], within 1e-7 rad of the exact value (a series in double
+// and sqrt, which IEEE rounds correctly on every CPU); NaN outside.
+float acos(float x);
 
 }  // namespace facet::math

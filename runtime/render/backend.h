@@ -31,9 +31,26 @@ enum class PrimitiveTopology : std::uint8_t {
   points,         // every index a point, one pixel
 };
 
+// One morph target's displacements (glTF "Morph Targets").
+struct MorphTargetDesc {
+  const float* positions = nullptr;  // xyz per vertex, or null (none)
+  const float* normals = nullptr;    // xyz per vertex, or null (none)
+};
+
+// Most morph targets a mesh may have, and most joints a skinned mesh may index.
+constexpr std::uint32_t max_morph_targets = 8;
+constexpr std::uint32_t max_mesh_joints = 1024;
+
 // Vertex data is copied (and converted to facet::real) at creation; the pointers
 // need only live for the call. Triangles are counter-clockwise when front-facing,
 // as in glTF and OpenGL.
+//
+// Deformation (book 6.3, glTF 2.0 "Skins" and "Morph Targets"), per draw:
+// morphing first, p' = p + sum_t w_t dp_t and n' = n + sum_t w_t dn_t (w_t the
+// draw's morph weights), then linear-blend skinning, p'' = sum_i w_i J[j_i] p'
+// and n'' = sum_i w_i J[j_i] n' through the upper 3x3 of each joint matrix, n''
+// normalized where it is lit. A mesh with joints needs joint matrices in every
+// draw; face normals of flat shading come from the deformed positions.
 struct MeshDesc {
   const float* positions = nullptr;  // xyz per vertex; required
   const float* normals = nullptr;    // xyz per vertex; optional (lighting needs them)
@@ -45,6 +62,14 @@ struct MeshDesc {
   std::uint32_t index_count = 0;             // a multiple of 3 (triangles) or 2 (lines)
   PrimitiveTopology topology = PrimitiveTopology::triangles;
   const char* label = nullptr;               // named in error messages
+  // Skinning: 4 joint indices (each < joint_count) and 4 weights (finite, >= 0,
+  // not all 0, summing to about 1: they are used as given) per vertex, or both
+  // null. An influence of weight 0 is ignored whatever its joint.
+  const std::uint16_t* joints = nullptr;
+  const float* weights = nullptr;
+  std::uint32_t joint_count = 0;  // 1..max_mesh_joints with joints
+  const MorphTargetDesc* morph_targets = nullptr;  // morph_target_count of them
+  std::uint32_t morph_target_count = 0;            // 0..max_morph_targets
 };
 
 enum class TextureFormat : std::uint8_t {
@@ -197,6 +222,15 @@ struct DrawDesc {
   // The model matrix mirrors (negative determinant), so front faces wind
   // clockwise: culling swaps back and front (glTF 2.0, "Transformations").
   bool mirrored = false;
+  // A skinned mesh's joint matrices, the mesh's joint_count of them, each
+  // joint -> object space for `model` (the front end passes world(joint) x
+  // inverse bind matrix, with model the identity). Affine: the bottom row is
+  // taken as (0, 0, 0, 1). Read during draw() only.
+  const glm::mat4* joint_matrices = nullptr;
+  // Morph weights, morph_weight_count (at most the mesh's targets) of them,
+  // missing ones 0; null: all 0, the base mesh. Read during draw() only.
+  const float* morph_weights = nullptr;
+  std::uint32_t morph_weight_count = 0;
 };
 
 // The triangle counters count triangles only; line and point draws add to

@@ -5,6 +5,7 @@
 #include <glm/matrix.hpp>
 #include <string>
 
+#include "runtime/animation/skinning.h"
 #include "runtime/core/check.h"
 #include "runtime/scene/validate_scene.h"
 
@@ -134,7 +135,8 @@ Status RenderFrontEnd::upload_meshes(const Scene& scene) {
     const SceneMesh& mesh = scene.meshes[m];
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const std::string what = "mesh " + std::to_string(m) + " primitive " + std::to_string(p);
-      Result<MeshHandle> handle = backend_.create_mesh(mesh.primitives[p].data.desc(what.c_str()));
+      std::vector<MorphTargetDesc> targets;
+      Result<MeshHandle> handle = backend_.create_mesh(mesh.primitives[p].data.desc(what.c_str(), &targets));
       if (!handle) return upload_error(what, handle.error());
       primitives_.push_back(*handle);
     }
@@ -146,6 +148,8 @@ Status RenderFrontEnd::upload_meshes(const Scene& scene) {
 void RenderFrontEnd::collect_draw_items(const Scene& scene, std::uint32_t scene_index) {
   const std::vector<std::uint32_t>& roots = scene.scenes[scene_index].nodes;
   std::vector<std::uint32_t> pending(roots.rbegin(), roots.rend());
+  palettes_.clear();
+  joint_matrices_.clear();
   while (!pending.empty()) {
     const std::uint32_t n = pending.back();
     pending.pop_back();
@@ -161,11 +165,66 @@ void RenderFrontEnd::collect_draw_items(const Scene& scene, std::uint32_t scene_
         item.material = material(primitive.material);
         item.blend = has_material && scene.materials[primitive.material].alpha_mode == AlphaMode::blend;
         item.bounds = primitive.bounds;
+        if (primitive.data.joint_count > 0) {
+          item.palette = palette_for(scene, n, primitive.data.joint_count);
+          item.joint_count = primitive.data.joint_count;
+        }
+        item.first_target = static_cast<std::uint32_t>(target_bounds_.size());
+        item.targets = static_cast<std::uint32_t>(primitive.data.morph_targets.size());
+        item.default_weights = &scene.meshes[node.mesh].weights;
+        for (const MorphTargetData& target : primitive.data.morph_targets)
+          target_bounds_.push_back(aabb_of_points(target.positions.data(), std::uint32_t(target.positions.size() / 3)));
         items_.push_back(item);
       }
     }
     pending.insert(pending.end(), node.children.rbegin(), node.children.rend());
   }
+}
+
+// The node's palette, shared by its primitives: its skin's joints, or (no skin)
+// as many joints as the primitive indexes, all at the node.
+std::uint32_t RenderFrontEnd::palette_for(const Scene& scene, std::uint32_t node, std::uint32_t joint_count) {
+  for (std::uint32_t i = 0; i < palettes_.size(); ++i)
+    if (palettes_[i].node == node && palettes_[i].count >= joint_count) return palettes_[i].first;
+  Palette p;
+  p.node = node;
+  p.skin = scene.nodes[node].skin;
+  p.count = p.skin != scene_no_index ? std::uint32_t(scene.skins[p.skin].joints.size()) : joint_count;
+  p.first = static_cast<std::uint32_t>(joint_matrices_.size());
+  joint_matrices_.resize(joint_matrices_.size() + p.count);
+  palettes_.push_back(p);
+  return p.first;
+}
+
+void RenderFrontEnd::update_palettes() {
+  for (const Palette& p : palettes_) {
+    glm::mat4* out = &joint_matrices_[p.first];
+    if (p.skin != scene_no_index)
+      compute_joint_matrices(*scene_, scene_->skins[p.skin], out);
+    else
+      std::fill(out, out + p.count, scene_->nodes[p.node].world);
+  }
+}
+
+std::span<const float> RenderFrontEnd::morph_weights(const DrawItem& item) const {
+  if (item.targets == 0) return {};
+  const std::vector<float>& own = scene_->nodes[item.node].weights;
+  const std::vector<float>& w = own.empty() ? *item.default_weights : own;
+  return {w.data(), std::min<std::size_t>(w.size(), item.targets)};
+}
+
+// Bounds that hold the deformed primitive (see front_end.h), in world space.
+Aabb RenderFrontEnd::world_bounds(const DrawItem& item) const {
+  Aabb box = item.bounds;
+  const std::span<const float> weights = morph_weights(item);
+  for (std::size_t t = 0; t < weights.size(); ++t) {
+    const Aabb& d = target_bounds_[item.first_target + t];
+    const float w = weights[t];
+    box.min += glm::min(w * d.min, w * d.max);
+    box.max += glm::max(w * d.min, w * d.max);
+  }
+  if (item.palette != no_palette) return skinned_bounds(box, &joint_matrices_[item.palette], item.joint_count);
+  return transform_aabb(box, scene_->nodes[item.node].world);
 }
 
 void RenderFrontEnd::release() {
@@ -179,6 +238,9 @@ void RenderFrontEnd::release() {
   default_material_ = {};
   textures_.clear();
   items_.clear();
+  palettes_.clear();
+  joint_matrices_.clear();
+  target_bounds_.clear();
   queue_.clear();
   scene_ = nullptr;
   stats_ = {};
@@ -189,12 +251,12 @@ void RenderFrontEnd::queue_visible_draws(const CameraDesc& camera) {
   queue_.clear();
   for (std::uint32_t i = 0; i < items_.size(); ++i) {
     const DrawItem& item = items_[i];
-    const Aabb world_bounds = transform_aabb(item.bounds, scene_->nodes[item.node].world);
-    if (outside_frustum(frustum, world_bounds)) {
+    const Aabb bounds = world_bounds(item);
+    if (outside_frustum(frustum, bounds)) {
       ++stats_.culled;
       continue;
     }
-    float depth = -(camera.view * glm::vec4(world_bounds.center(), 1.0f)).z;
+    float depth = -(camera.view * glm::vec4(bounds.center(), 1.0f)).z;
     if (depth != depth) depth = 0.0f;  // NaN bounds would break the ordering's strict weak order
     queue_.push_back({item.blend, item.blend ? -depth : depth, i});
   }
@@ -206,6 +268,7 @@ Status RenderFrontEnd::render(const RenderTarget& target, const FrameDesc& frame
   stats_ = {};
   stats_.candidates = static_cast<std::uint32_t>(items_.size());
   if (Status s = backend_.begin_frame(target, frame); !s) return s;
+  update_palettes();
   queue_visible_draws(frame.camera);
   std::sort(queue_.begin(), queue_.end(), [](const QueuedDraw& a, const QueuedDraw& b) { return draws_before(a, b); });
   for (const QueuedDraw& queued : queue_) {
@@ -214,7 +277,18 @@ Status RenderFrontEnd::render(const RenderTarget& target, const FrameDesc& frame
     draw.mesh = item.mesh;
     draw.material = item.material;
     draw.model = scene_->nodes[item.node].world;
-    draw.mirrored = glm::determinant(glm::mat3(draw.model)) < 0.0f;
+    if (item.palette != no_palette) {
+      // Skinned: the joints place the vertices in the world (glTF ignores the
+      // skinned node's transform); a mirroring first joint mirrors the mesh.
+      draw.model = glm::mat4(1.0f);
+      draw.joint_matrices = &joint_matrices_[item.palette];
+      draw.mirrored = glm::determinant(glm::mat3(joint_matrices_[item.palette])) < 0.0f;
+    } else {
+      draw.mirrored = glm::determinant(glm::mat3(draw.model)) < 0.0f;
+    }
+    const std::span<const float> weights = morph_weights(item);
+    draw.morph_weights = weights.empty() ? nullptr : weights.data();
+    draw.morph_weight_count = static_cast<std::uint32_t>(weights.size());
     backend_.draw(draw);
   }
   stats_.drawn = static_cast<std::uint32_t>(queue_.size());

@@ -9,11 +9,22 @@
 // bounds' centre, then BLEND primitives back to front; equal depths keep scene order
 // (depth-first node order from the scene's roots, then primitive order in the mesh).
 //
+// Animation (runtime/animation/): a skinned node's primitives are drawn with the
+// identity as model matrix and its skin's joint matrices (skinning.h),
+// recomputed each frame from the joints' world transforms; a primitive with
+// joints on a node without a skin is drawn rigidly, every joint at the node. A
+// node's morph weights (SceneNode::weights, else the mesh's) go with each draw.
+// Culling uses bounds that hold the deformed mesh: each morph target's
+// displacement box scaled by its weight added to the primitive's bounds, then,
+// skinned, the union through every joint matrix.
+//
 // Memory is decided at upload: the draw list holds one entry per (node, primitive)
-// of the scene, so frames allocate nothing.
+// of the scene and the joint matrices one per joint of each skinned node, so
+// frames allocate nothing.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "runtime/core/error.h"
@@ -56,6 +67,8 @@ class RenderFrontEnd {
   FrontEndStats stats() const { return stats_; }
   // Entries of the draw list, fixed at upload.
   std::uint32_t draw_capacity() const { return static_cast<std::uint32_t>(items_.size()); }
+  // Joint matrices the front end keeps for the skinned nodes, fixed at upload.
+  std::uint32_t joint_matrix_capacity() const { return static_cast<std::uint32_t>(joint_matrices_.size()); }
   // The backend resources of the scene's objects, for tests and tools.
   MeshHandle primitive_mesh(std::uint32_t mesh, std::uint32_t primitive) const;
   MaterialHandle material(std::uint32_t material) const;  // scene_no_index: the default material
@@ -68,6 +81,22 @@ class RenderFrontEnd {
     MaterialHandle material;
     bool blend = false;
     Aabb bounds;  // object space
+    // Skinned (or a mesh with joints on a node without a skin): its palette in
+    // joint_matrices_, joint_count of them; no_palette otherwise.
+    std::uint32_t palette = no_palette;
+    std::uint32_t joint_count = 0;
+    // Morph targets: their displacement boxes in target_bounds_ from first_target.
+    std::uint32_t first_target = 0;
+    std::uint32_t targets = 0;
+    const std::vector<float>* default_weights = nullptr;  // the mesh's
+  };
+  static constexpr std::uint32_t no_palette = 0xFFFFFFFFu;
+  // A node whose joint matrices are computed once a frame for all its primitives.
+  struct Palette {
+    std::uint32_t node = 0;
+    std::uint32_t skin = scene_no_index;  // none: every joint at the node (rigid)
+    std::uint32_t first = 0;              // into joint_matrices_
+    std::uint32_t count = 0;
   };
   // A draw that survived culling, with the depth it sorts by.
   struct QueuedDraw {
@@ -80,6 +109,10 @@ class RenderFrontEnd {
   Status upload_materials(const Scene& scene);
   Status upload_meshes(const Scene& scene);
   void collect_draw_items(const Scene& scene, std::uint32_t scene_index);
+  std::uint32_t palette_for(const Scene& scene, std::uint32_t node, std::uint32_t joint_count);
+  void update_palettes();
+  Aabb world_bounds(const DrawItem& item) const;
+  std::span<const float> morph_weights(const DrawItem& item) const;
   void queue_visible_draws(const CameraDesc& camera);
 
   Backend& backend_;
@@ -90,6 +123,9 @@ class RenderFrontEnd {
   std::vector<MeshHandle> primitives_;               // every mesh's primitives, mesh after mesh
   std::vector<std::uint32_t> first_primitive_;       // per mesh, into primitives_
   std::vector<DrawItem> items_;
+  std::vector<Palette> palettes_;
+  std::vector<glm::mat4> joint_matrices_;
+  std::vector<Aabb> target_bounds_;                  // per morph target of each item
   std::vector<QueuedDraw> queue_;  // capacity items_.size(), reserved at upload
   FrontEndStats stats_;
 };

@@ -1,6 +1,9 @@
 #include "runtime/render/validate.h"
 
+#include <cmath>
 #include <string>
+
+#include "runtime/core/check.h"
 
 namespace facet {
 namespace {
@@ -63,7 +66,51 @@ Status validate_mesh_desc(const MeshDesc& desc) {
                                                      std::to_string(i) + " is not below vertex_count " +
                                                      std::to_string(desc.vertex_count));
   }
+  return validate_mesh_deformation(desc);
+}
+
+Status validate_mesh_deformation(const MeshDesc& desc) {
+  const std::string what = label_of(desc.label, "mesh");
+  if (bool(desc.joints) != bool(desc.weights)) return invalid(what, "joints and weights come together");
+  if (desc.joints) {
+    if (desc.joint_count == 0 || desc.joint_count > max_mesh_joints)
+      return make_error(ErrorCode::out_of_range, what + ": joint_count " + std::to_string(desc.joint_count) +
+                                                     " is not in 1.." + std::to_string(max_mesh_joints));
+    for (std::uint32_t i = 0; i < 4 * desc.vertex_count; ++i) {
+      const float w = desc.weights[i];
+      if (!(w >= 0.0f) || !std::isfinite(w))
+        return invalid(what, "weight " + std::to_string(i % 4) + " of vertex " + std::to_string(i / 4) +
+                                 " is not a finite number >= 0");
+      if (w > 0.0f && desc.joints[i] >= desc.joint_count)
+        return make_error(ErrorCode::out_of_range, what + ": joint " + std::to_string(desc.joints[i]) + " of vertex " +
+                                                       std::to_string(i / 4) + " is not below joint_count " +
+                                                       std::to_string(desc.joint_count));
+      // All four 0 would put the vertex at the origin whatever the pose.
+      if (i % 4 == 3 && !(desc.weights[i - 3] + desc.weights[i - 2] + desc.weights[i - 1] + w > 0.0f))
+        return invalid(what, "the weights of vertex " + std::to_string(i / 4) + " are all 0");
+    }
+  } else if (desc.joint_count != 0) {
+    return invalid(what, "joint_count given without joints");
+  }
+  if (desc.morph_target_count > max_morph_targets)
+    return make_error(ErrorCode::out_of_range, what + ": " + std::to_string(desc.morph_target_count) +
+                                                   " morph targets, at most " + std::to_string(max_morph_targets));
+  if (desc.morph_target_count && !desc.morph_targets) return invalid(what, "morph_target_count given without targets");
+  for (std::uint32_t t = 0; t < desc.morph_target_count; ++t) {
+    for (const float* values : {desc.morph_targets[t].positions, desc.morph_targets[t].normals}) {
+      for (std::uint32_t i = 0; values && i < 3 * desc.vertex_count; ++i)
+        if (!std::isfinite(values[i]))
+          return invalid(what, "morph target " + std::to_string(t) + " has a value that is not finite at vertex " +
+                                   std::to_string(i / 3));
+    }
+  }
   return {};
+}
+
+void check_draw_deformation(const DrawDesc& draw, bool skinned, std::uint32_t morph_targets) {
+  FACET_CHECK(!skinned || draw.joint_matrices, "draw: a skinned mesh needs joint matrices");
+  FACET_CHECK(draw.morph_weight_count <= morph_targets, "draw: more morph weights than the mesh has targets");
+  FACET_CHECK(draw.morph_weight_count == 0 || draw.morph_weights, "draw: morph_weight_count without weights");
 }
 
 Status validate_texture_desc(const TextureDesc& desc) {

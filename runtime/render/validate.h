@@ -8,8 +8,16 @@
 namespace facet {
 
 // Positions present, a known topology, counts consistent (whole triangles or
-// lines), every index below vertex_count.
+// lines), every index below vertex_count, then validate_mesh_deformation.
 Status validate_mesh_desc(const MeshDesc& desc);
+// Joints and weights together, joint_count in 1..max_mesh_joints, every weight
+// finite and >= 0 and not all 4 of a vertex 0, the joint of every non-zero
+// weight below joint_count; at
+// most max_morph_targets targets, every displacement finite.
+Status validate_mesh_deformation(const MeshDesc& desc);
+// FACET_CHECKs of a draw of a mesh (skinned: it has joints; morph_targets: its
+// count): joint matrices present when skinned, no more weights than targets.
+void check_draw_deformation(const DrawDesc& draw, bool skinned, std::uint32_t morph_targets);
 // Pixels present, a size within the limits, a known format, wrap modes and filters.
 Status validate_texture_desc(const TextureDesc& desc);
 // Known blend mode and shading; alpha cutoff, specular and shininess 0 or more

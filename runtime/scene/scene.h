@@ -1,6 +1,7 @@
 // The scene model: plain data, no rendering and no I/O. It has the shape of a
 // glTF 2.0 document (nodes, meshes of primitives, materials, textures, samplers,
-// images, cameras, KHR_lights_punctual lights, several scenes of root nodes) so
+// images, cameras, KHR_lights_punctual lights, skins, animations, several scenes
+// of root nodes) so
 // that the glTF loader fills it directly, and procedural scenes are built by hand.
 // Everything refers to everything else by index into the Scene's arrays; a mesh
 // may be referenced by many nodes. The render front end (runtime/render/
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/animation/clip.h"
 #include "runtime/assets/primitives.h"
 #include "runtime/scene/bounds.h"
 
@@ -96,6 +98,22 @@ struct ScenePrimitive {
 struct SceneMesh {
   std::string name;
   std::vector<ScenePrimitive> primitives;
+  // Default morph target weights (glTF mesh.weights), one a target; every
+  // primitive has this many targets. Empty: no targets, or all weights 0.
+  std::vector<float> weights;
+};
+
+// ---- skins --------------------------------------------------------------------
+
+// glTF skin: the joints' nodes and their inverse bind matrices (identity when the
+// file has none). A skinned vertex lands in world space at
+// sum_i w_i * world(joints[j_i]) * inverse_bind_matrices[j_i] * p, the skinned
+// node's own transform ignored (glTF 2.0 "Skins"). Joint matrices are affine.
+struct SceneSkin {
+  std::string name;
+  std::vector<std::uint32_t> joints;
+  std::vector<glm::mat4> inverse_bind_matrices;  // one per joint
+  std::uint32_t skeleton = scene_no_index;       // the common root, informative only
 };
 
 // ---- cameras and lights -----------------------------------------------------
@@ -143,6 +161,10 @@ struct SceneNode {
   std::uint32_t mesh = scene_no_index;
   std::uint32_t camera = scene_no_index;
   std::uint32_t light = scene_no_index;
+  std::uint32_t skin = scene_no_index;  // with a mesh whose primitives carry joints and weights
+  // Morph target weights of the node's mesh (glTF node.weights, else the mesh's
+  // defaults): what "weights" animation channels write. Empty: the mesh's own.
+  std::vector<float> weights;
 
   // Filled by link_node_hierarchy / update_world_transforms (hierarchy.h).
   std::uint32_t parent = scene_no_index;
@@ -164,6 +186,8 @@ struct Scene {
   std::vector<SceneImage> images;
   std::vector<SceneCamera> cameras;
   std::vector<SceneLight> lights;
+  std::vector<SceneSkin> skins;
+  std::vector<AnimationClip> animations;
   std::vector<SceneRoots> scenes;
   std::uint32_t default_scene = 0;
 

@@ -77,6 +77,15 @@ std::optional<Aabb> scene_world_bounds(const Scene& scene, std::uint32_t scene_i
     if (node.mesh == scene_no_index) continue;
     for (const ScenePrimitive& primitive : scene.meshes[node.mesh].primitives) {
       if (primitive.data.vertex_count() == 0) continue;  // draws nothing; its bounds are a point at the origin
+      if (node.skin != scene_no_index && primitive.data.joint_count > 0) {
+        // Skinned: the mesh follows its joints, not its node (as the front end draws it).
+        const SceneSkin& skin = scene.skins[node.skin];
+        for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+          const Aabb box = transform_aabb(primitive.bounds, scene.nodes[skin.joints[j]].world * skin.inverse_bind_matrices[j]);
+          bounds = bounds ? union_of(*bounds, box) : box;
+        }
+        continue;
+      }
       const Aabb box = transform_aabb(primitive.bounds, node.world);
       bounds = bounds ? union_of(*bounds, box) : box;
     }

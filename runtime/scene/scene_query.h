@@ -30,8 +30,10 @@ std::uint32_t first_camera_node(const Scene& scene, std::uint32_t scene_index);
 
 // The world-space box around everything scene `scene_index` draws: the union of
 // every primitive's bounds moved by its node's world matrix (transform_aabb), over
-// every node that has a mesh and every primitive with vertices. nullopt when the
-// scene draws nothing. Needs up-to-date world transforms (FACET_CHECK).
+// every node that has a mesh and every primitive with vertices; a skinned
+// primitive's bounds through each of its skin's joint matrices instead (morph
+// targets at their rest weights are not added). nullopt when the scene draws
+// nothing. Needs up-to-date world transforms (FACET_CHECK).
 std::optional<Aabb> scene_world_bounds(const Scene& scene, std::uint32_t scene_index);
 
 // The framing camera's vertical field of view: 45 degrees.

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "runtime/animation/pose.h"
 #include "runtime/render/validate.h"
 
 namespace facet {
@@ -25,7 +26,62 @@ Status validate_nodes(const Scene& scene) {
       return scene_error("node " + n(i) + ": camera " + n(node.camera) + " is not a camera");
     if (!optional_names_one_of(node.light, scene.lights.size()))
       return scene_error("node " + n(i) + ": light " + n(node.light) + " is not a light");
+    if (!optional_names_one_of(node.skin, scene.skins.size()))
+      return scene_error("node " + n(i) + ": skin " + n(node.skin) + " is not a skin");
   }
+  return {};
+}
+
+// A mesh's morph target count: its primitives', else its default weights'.
+std::size_t morph_targets_of(const SceneMesh& mesh) {
+  return mesh.primitives.empty() ? mesh.weights.size() : mesh.primitives[0].data.morph_targets.size();
+}
+
+// What a node asks of its mesh: joints enough in its skin for every primitive,
+// one morph weight a target.
+Status validate_node_deformation(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    const SceneNode& node = scene.nodes[i];
+    if (node.mesh == scene_no_index) {
+      if (node.skin != scene_no_index) return scene_error("node " + n(i) + ": a skin without a mesh");
+      continue;
+    }
+    const SceneMesh& mesh = scene.meshes[node.mesh];
+    if (!node.weights.empty() && node.weights.size() != morph_targets_of(mesh))
+      return scene_error("node " + n(i) + ": " + n(node.weights.size()) + " morph weights for the " +
+                         n(morph_targets_of(mesh)) + " targets of mesh " + n(node.mesh));
+    if (node.skin == scene_no_index) continue;
+    const std::size_t joints = scene.skins[node.skin].joints.size();
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+      if (mesh.primitives[p].data.joint_count > joints)
+        return scene_error("node " + n(i) + ": mesh " + n(node.mesh) + " primitive " + n(p) + " indexes " +
+                           n(mesh.primitives[p].data.joint_count) + " joints, skin " + n(node.skin) + " has " + n(joints));
+  }
+  return {};
+}
+
+Status validate_skins(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.skins.size(); ++i) {
+    const SceneSkin& skin = scene.skins[i];
+    const std::string what = "skin " + n(i);
+    if (skin.joints.empty() || skin.joints.size() > max_mesh_joints)
+      return scene_error(what + ": " + n(skin.joints.size()) + " joints, not in 1.." + n(max_mesh_joints));
+    for (std::size_t j = 0; j < skin.joints.size(); ++j)
+      if (!names_one_of(skin.joints[j], scene.nodes.size()))
+        return scene_error(what + ": joint " + n(j) + " is node " + n(skin.joints[j]) + ", which is not a node");
+    if (skin.inverse_bind_matrices.size() != skin.joints.size())
+      return scene_error(what + ": " + n(skin.inverse_bind_matrices.size()) + " inverse bind matrices for " +
+                         n(skin.joints.size()) + " joints");
+    if (!optional_names_one_of(skin.skeleton, scene.nodes.size()))
+      return scene_error(what + ": skeleton " + n(skin.skeleton) + " is not a node");
+  }
+  return {};
+}
+
+Status validate_animations(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.animations.size(); ++i)
+    if (Status s = validate_clip(scene.animations[i], scene); !s)
+      return scene_error("animation " + n(i) + ": " + s.message());
   return {};
 }
 
@@ -40,16 +96,32 @@ Status validate_primitive_data(const MeshData& data, const std::string& what) {
     return scene_error(what + ": texcoords do not match the positions");
   if (!data.indices16.empty() && !data.indices32.empty())
     return scene_error(what + ": both 16-bit and 32-bit indices");
-  if (Status s = validate_mesh_desc(data.desc(what.c_str())); !s) return scene_error(s.message());
+  if (!data.joints.empty() && (data.joints.size() != 4 * vertices || data.weights.size() != 4 * vertices))
+    return scene_error(what + ": joints and weights are not 4 a vertex");
+  if (data.joints.empty() && !data.weights.empty()) return scene_error(what + ": weights without joints");
+  for (std::size_t t = 0; t < data.morph_targets.size(); ++t) {
+    const MorphTargetData& target = data.morph_targets[t];
+    if ((!target.positions.empty() && target.positions.size() != 3 * vertices) ||
+        (!target.normals.empty() && target.normals.size() != 3 * vertices))
+      return scene_error(what + ": morph target " + n(t) + " does not match the positions");
+  }
+  std::vector<MorphTargetDesc> targets;
+  if (Status s = validate_mesh_desc(data.desc(what.c_str(), &targets)); !s) return scene_error(s.message());
   return {};
 }
 
 Status validate_meshes(const Scene& scene) {
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const SceneMesh& mesh = scene.meshes[m];
+    if (!mesh.weights.empty() && mesh.weights.size() != morph_targets_of(mesh))
+      return scene_error("mesh " + n(m) + ": " + n(mesh.weights.size()) + " default weights for " +
+                         n(morph_targets_of(mesh)) + " morph targets");
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const std::string what = "mesh " + n(m) + " primitive " + n(p);
       const ScenePrimitive& primitive = mesh.primitives[p];
+      if (primitive.data.morph_targets.size() != morph_targets_of(mesh))
+        return scene_error(what + ": " + n(primitive.data.morph_targets.size()) + " morph targets, primitive 0 has " +
+                           n(morph_targets_of(mesh)));
       if (!optional_names_one_of(primitive.material, scene.materials.size()))
         return scene_error(what + ": material " + n(primitive.material) + " is not a material");
       if (Status s = validate_primitive_data(primitive.data, what); !s) return s;
@@ -120,7 +192,7 @@ Status validate_scene_roots(const Scene& scene) {
 
 Status validate_scene(const Scene& scene) {
   for (auto check : {validate_nodes, validate_meshes, validate_materials_and_textures, validate_cameras,
-                     validate_scene_roots})
+                     validate_skins, validate_node_deformation, validate_scene_roots, validate_animations})
     if (Status s = check(scene); !s) return s;
   return {};
 }

@@ -3,6 +3,12 @@
 // checking. The glTF loader calls it after link_node_hierarchy (hierarchy.h); a
 // scene built by hand should pass it too. Failures are bad_format with a message
 // naming the object ("node 4: mesh 9 is not a mesh").
+//
+// Deformation: every primitive of a mesh has the same number of morph targets,
+// and the mesh's and each node's weights are empty or one a target; a skin has
+// 1..max_mesh_joints joints that are nodes and one inverse bind matrix each; a
+// node's skin (only with a mesh) has at least the joint_count of each primitive;
+// every animation passes validate_clip (runtime/animation/pose.h).
 #pragma once
 
 #include "runtime/core/error.h"

@@ -202,7 +202,7 @@ if(TARGET facet_gles2 AND TARGET facet-render)
     FILE ${out}/handheld_gles2.png SIZE 320x240)
   facet_tool_test(facet_render.gles2_stats TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
     ARGS --scene procedural --backend gles2 --size 64x48 --aa 2x2 --stats --out ${out}/procedural_gles2.png
-    STDOUT "^facet-render stats backend=gles2 aa=2x2 first_frame_ms=[0-9.]+ median_ms=[0-9.]+ memory_bytes=[1-9][0-9]* draws=1 triangles_submitted=12 context=\"EGL [a-z]+\" renderer=\"[^\"]+\" version=\"OpenGL ES [^\"]+\" extensions=\"[^\"]*\" strict=0 max_vertex_attributes=[0-9]+ .* programs_built=[1-9][0-9]* .* gpu_bytes=[1-9][0-9]* resource_copy_bytes=[1-9][0-9]* peak_rss_kb=[0-9]+\n$"
+    STDOUT "^facet-render stats backend=gles2 aa=2x2 first_frame_ms=[0-9.]+ median_ms=[0-9.]+ memory_bytes=[1-9][0-9]* draws=1 triangles_submitted=12 context=\"EGL [a-z]+\" renderer=\"[^\"]+\" version=\"OpenGL ES [^\"]+\" extensions=\"[^\"]*\" strict=0 max_vertex_attributes=[0-9]+ .* programs_built=[1-9][0-9]* .* gpu_bytes=[1-9][0-9]* resource_copy_bytes=[1-9][0-9]* palette_joints=[1-9][0-9]* .* deformation_scratch_bytes=[0-9]+ peak_rss_kb=[0-9]+\n$"
     FILE ${out}/procedural_gles2.png)
   facet_tool_test(facet_render.gles2_rotate_270 TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
     ARGS --scene fixture_f --backend gles2 --size 61x37 --depth d16 --rotate 270 --out ${out}/fixture_f_gles2_270.png
@@ -240,4 +240,48 @@ if(TARGET facet_golden_harness)
   facet_add_test(facet_golden_scenes_test SOURCES golden_scenes_test.cpp output_modes.cpp
     LIBS facet_demo facet_golden_harness
     LABELS apps golden bitexact)
+endif()
+
+# Animated models copied into tests/data/animation: run everywhere, corpus or not.
+if(TARGET facet_golden_harness AND TARGET facet_gltf)
+  facet_add_test(facet_animated_golden_test SOURCES animated_golden_test.cpp output_modes.cpp
+    LIBS facet_demo facet::gltf facet_golden_harness
+    LABELS apps gltf golden bitexact animation)
+endif()
+
+# facet-render's animation and sequence options, on the models of tests/data/animation.
+if(TARGET facet-render AND TARGET facet_gltf)
+  set(animated ${PROJECT_SOURCE_DIR}/tests/data/animation/sample-assets)
+  set(seq ${CMAKE_CURRENT_BINARY_DIR}/sequence)
+  facet_tool_test(facet_render.animation_time TOOL facet-render STATUS 0
+    ARGS ${animated}/BoxAnimated/BoxAnimated.gltf --time 1.25 --size 64x48 --out ${seq}/box_time.png
+    FILE ${seq}/box_time.png SIZE 64x48)
+  facet_tool_test(facet_render.animation_frames TOOL facet-render STATUS 0
+    ARGS ${animated}/RiggedSimple/RiggedSimple.gltf --frames 3 --fps 10 --size 40x30 --out ${seq}/rigged_%03d.png
+    FILE ${seq}/rigged_002.png SIZE 40x30)
+  facet_tool_test(facet_render.animation_sheet TOOL facet-render STATUS 0
+    ARGS ${animated}/SimpleMorph/SimpleMorph.gltf --sheet 3x2 --fps 2 --size 40x30 --out ${seq}/morph_sheet.png
+    FILE ${seq}/morph_sheet.png SIZE 120x60)
+  facet_tool_test(facet_render.animation_sheet_gles2 TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
+    ARGS ${animated}/SimpleSkin/SimpleSkin.gltf --sheet 2x2 --frames 3 --size 40x30 --backend gles2
+      --out ${seq}/skin_sheet_gles2.png
+    FILE ${seq}/skin_sheet_gles2.png SIZE 80x60)
+  facet_tool_test(facet_render.sequence_needs_pattern TOOL facet-render STATUS 2
+    ARGS ${animated}/BoxAnimated/BoxAnimated.gltf --frames 4 --out ${seq}/plain.png
+    STDERR "a sequence needs a file name with one %d")
+  facet_tool_test(facet_render.animation_out_of_range TOOL facet-render STATUS 3
+    ARGS ${animated}/BoxAnimated/BoxAnimated.gltf --animation 4 --out ${seq}/none.png
+    STDERR "--animation 4: the file has 1 animation")
+  facet_tool_test(facet_render.time_needs_a_file TOOL facet-render STATUS 2
+    ARGS --scene cube --time 1 --out ${seq}/none.png STDERR "--time and --animation are for glTF files")
+  facet_tool_test(facet_render.sheet_too_many_frames TOOL facet-render STATUS 2
+    ARGS --scene cube --sheet 2x2 --frames 5 --out ${seq}/none.png STDERR "do not fit a 2x2 sheet")
+  facet_tool_test(facet_render.sheet_layout TOOL facet-render STATUS 2
+    ARGS --scene cube --sheet 65x1 --out ${seq}/none.png STDERR "is not COLSxROWS")
+  facet_tool_test(facet_render.stats_one_frame TOOL facet-render STATUS 2
+    ARGS --scene cube --frames 2 --stats --out ${seq}/c_%d.png STDERR "--stats times one frame")
+  facet_tool_test(facet_render.demo_sequence TOOL facet-render STATUS 0
+    ARGS --scene cube --frames 2 --size 32x24 --visibility band:8 --out ${seq}/cube_%d.png
+    FILE ${seq}/cube_1.png SIZE 32x24)
+  file(MAKE_DIRECTORY ${seq})
 endif()

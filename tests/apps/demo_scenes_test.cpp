@@ -38,16 +38,16 @@ class DemoScenesTest : public ::testing::Test {
 };
 
 TEST(DemoRegistry, ListsEveryScene) {
-  const char* expected[] = {"cube",       "icosphere", "triangles", "sphere10k",
-                            "fixture_f",  "procedural", "overdraw", "handheld"};
+  const char* expected[] = {"cube",       "icosphere", "triangles", "sphere10k", "fixture_f",
+                            "procedural", "overdraw",  "handheld",  "tentacle"};
   ASSERT_EQ(demo_scenes().size(), std::size(expected));
   for (std::size_t i = 0; i < std::size(expected); ++i) {
     EXPECT_STREQ(demo_scenes()[i].name, expected[i]);
     EXPECT_EQ(find_demo_scene(expected[i]), &demo_scenes()[i]);
     EXPECT_NE(std::string(demo_scenes()[i].summary), "");
   }
-  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f, procedural, overdraw, handheld");
-  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f|procedural|overdraw|handheld");
+  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f, procedural, overdraw, handheld, tentacle");
+  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f|procedural|overdraw|handheld|tentacle");
 }
 
 TEST(DemoRegistry, UnknownNamesAreNotFound) {
@@ -111,6 +111,27 @@ TEST_F(DemoScenesTest, AnimationIsAFunctionOfTheFrameNumber) {
     ASSERT_TRUE(instance->render(target_, 5 + frames_per_turn).ok());
     EXPECT_EQ(backend_.recorded_draws().at(0).model, at5) << name << " after one turn";
   }
+}
+
+// One skinned, morphed draw: the identity as model, 12 joint matrices that
+// sway frame to frame and repeat after the 4 s (120-frame) period, the breath's
+// weight 1 at 1 s and 0 at 2 s.
+TEST_F(DemoScenesTest, TentacleIsSkinnedMorphedAndLoops) {
+  std::unique_ptr<DemoInstance> instance = load("tentacle");
+  ASSERT_NE(instance, nullptr);
+  ASSERT_TRUE(instance->render(target_, 30).ok());
+  ASSERT_EQ(backend_.recorded_draws().size(), 1u);
+  const DrawDesc at30 = backend_.recorded_draws()[0];
+  EXPECT_EQ(at30.model, glm::mat4(1.0f));
+  ASSERT_NE(at30.joint_matrices, nullptr);
+  ASSERT_EQ(at30.morph_weight_count, 1u);
+  EXPECT_FLOAT_EQ(at30.morph_weights[0], 1.0f);
+  const glm::mat4 tip30 = at30.joint_matrices[11];
+  ASSERT_TRUE(instance->render(target_, 60).ok());
+  EXPECT_FLOAT_EQ(backend_.recorded_draws()[0].morph_weights[0], 0.0f);
+  EXPECT_NE(backend_.recorded_draws()[0].joint_matrices[11], tip30);
+  ASSERT_TRUE(instance->render(target_, 150).ok());
+  EXPECT_EQ(backend_.recorded_draws()[0].joint_matrices[11], tip30);
 }
 
 // Cube 12 + orb 224 + floor 288 triangles, then the bar and its three icons (2

@@ -33,7 +33,8 @@ if(TARGET facet_gltf)
   facet_add_fuzz_target(gltf_fuzz SOURCE gltf_fuzz.cpp LIBS facet::gltf)
   # Seeds from the glTF corpus (FACET_GLTF_CORPUS, tests/gltf/CMakeLists.txt):
   # small files that reach every part of the loader (GLB, data URIs, sparse,
-  # every primitive mode, skins, cameras) and validator inputs with odd accessors.
+  # every primitive mode, skins, cameras, animations, morph targets) and validator
+  # inputs with odd accessors.
   # scripts/fuzz-gltf.sh starts libFuzzer from the same list (gltf_seeds.txt).
   set(gltf_seeds
     sample-assets/Box/glTF-Embedded/Box.gltf
@@ -42,6 +43,10 @@ if(TARGET facet_gltf)
     sample-assets/SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf
     sample-assets/MeshPrimitiveModes/glTF-Embedded/MeshPrimitiveModes.gltf
     sample-assets/SimpleSkin/glTF-Embedded/SimpleSkin.gltf
+    sample-assets/SimpleMorph/glTF-Embedded/SimpleMorph.gltf
+    sample-assets/AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb
+    sample-assets/RiggedSimple/glTF-Binary/RiggedSimple.glb
+    sample-assets/BoxAnimated/glTF-Binary/BoxAnimated.glb
     sample-assets/Cameras/glTF-Embedded/Cameras.gltf
     validator/base/data/accessor_data/get_elements_sparse.gltf
     validator/base/data/accessor_data/get_elements_matrix.gltf

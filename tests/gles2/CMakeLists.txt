@@ -56,11 +56,15 @@ endfunction()
 
 if(TARGET facet_gles2)
   facet_gles2_test(facet_gles2_backend_test SOURCES gles2_backend_test.cpp LIBS facet::gles2)
+  facet_gles2_test(facet_gles2_deformation_test SOURCES deformation_test.cpp tube_model.cpp tube_scene.cpp
+    LIBS facet::gles2 facet::png)
+  facet_gles2_test(facet_gles2_deformation_agreement_test SOURCES deformation_agreement_test.cpp tube_model.cpp
+    tube_scene.cpp LIBS facet::gles2 facet::soft facet::png)
   facet_gles2_test(facet_gles2_shader_test SOURCES shader_test.cpp ${PROJECT_SOURCE_DIR}/tests/soft/every_path_scene.cpp
     LIBS facet::gles2 facet::soft facet::png)
   # A binary of its own: the counting operator new replaces the global one.
-  facet_gles2_test(facet_gles2_allocation_test SOURCES allocation_test.cpp ${PROJECT_SOURCE_DIR}/tests/soft/every_path_scene.cpp
-    LIBS facet::gles2 facet_counting_allocator)
+  facet_gles2_test(facet_gles2_allocation_test SOURCES allocation_test.cpp tube_model.cpp
+    ${PROJECT_SOURCE_DIR}/tests/soft/every_path_scene.cpp LIBS facet::gles2 facet_counting_allocator)
   if(TARGET facet_demo AND TARGET facet::png AND TARGET facet::gltf)
     facet_gles2_test(facet_gles2_agreement_test SOURCES agreement_test.cpp
       LIBS facet::gles2 facet_demo facet::gltf facet::png)
@@ -94,4 +98,18 @@ if(TARGET facet_gles2_osmesa AND TARGET facet_demo AND TARGET facet::png AND TAR
   list(FILTER osmesa_env EXCLUDE REGEX "^LD_PRELOAD=")
   facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa." ${osmesa_env})
   facet_gles2_register(facet_gles2_osmesa_agreement_test "osmesa.strict." ${osmesa_env} FACET_GLES2_STRICT=1)
+endif()
+
+# Deformation's agreement with the software backend on OSMesa too: the same
+# shaders and buffers through desktop GL.
+if(TARGET facet_gles2_osmesa AND TARGET facet::png)
+  add_executable(facet_gles2_osmesa_deformation_test deformation_agreement_test.cpp tube_model.cpp tube_scene.cpp
+    ${image_diff})
+  facet_target_options(facet_gles2_osmesa_deformation_test)
+  target_link_libraries(facet_gles2_osmesa_deformation_test PRIVATE facet::gles2_osmesa facet::soft facet::png
+    GTest::gtest GTest::gtest_main)
+  set(osmesa_env ${gles2_env})
+  list(FILTER osmesa_env EXCLUDE REGEX "^LD_PRELOAD=")
+  facet_gles2_register(facet_gles2_osmesa_deformation_test "osmesa." ${osmesa_env})
+  facet_gles2_register(facet_gles2_osmesa_deformation_test "osmesa.strict." ${osmesa_env} FACET_GLES2_STRICT=1)
 endif()

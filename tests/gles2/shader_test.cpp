@@ -56,6 +56,27 @@ std::vector<ShaderFeatures> feature_sets(bool mediump, bool area_lod) {
     // The most a frame has: every light a spot light.
     if (lighting != Lighting::pixel) with([](ShaderFeatures& f) { f.specular = true, f.spot_lights = 8; });
   }
+  // Deformation: every set above skinned by the minimums' palette and morphed
+  // by 4 targets of positions and normals (the GPU's where the driver has 15
+  // attributes), and each kind of lighting skinned alone and morphed within the
+  // minimums' attributes (1 target of positions).
+  const std::size_t undeformed = sets.size();
+  for (std::size_t i = 0; i < undeformed; ++i) {
+    ShaderFeatures f = sets[i];
+    f.skinned = true, f.joints = 28;
+    f.morph_targets = 4, f.morph_positions = f.morph_normals = true;
+    sets.push_back(f);
+    ShaderFeatures base;
+    base.lighting = sets[i].lighting;
+    base.mediump = mediump;
+    if (!(sets[i] == base)) continue;
+    f = base;
+    f.skinned = true, f.joints = 4;
+    sets.push_back(f);
+    f = base;
+    f.morph_targets = 1, f.morph_positions = true;
+    sets.push_back(f);
+  }
   return sets;
 }
 
@@ -69,6 +90,12 @@ TEST(Gles2Shaders, EveryKindOfFeatureSetCompilesAndFitsTheMinimums) {
       Result<ShaderProgram> program = build_program(vertex_shader_source(f), fragment_shader_source(f), describe(f));
       ASSERT_TRUE(program.ok()) << program.error().message;
       EXPECT_GT(program->model_view_projection, -1) << "the position's matrix is a live uniform";
+      if (f.skinned) {
+        EXPECT_GT(program->joints, -1) << "the palette is a live uniform";
+      }
+      if (f.morph_targets) {
+        EXPECT_GT(program->morph_weights, -1) << "the morph weights are a live uniform";
+      }
       glDeleteProgram(program->program);
       EXPECT_LE(vertex_uniform_vectors(f), minimums.vertex_uniform_vectors);
       EXPECT_LE(varying_vectors(f), minimums.varying_vectors);
@@ -108,6 +135,26 @@ TEST(Gles2Shaders, FragmentUniformsCountTheLightsAsTheyArePacked) {
   f.directional_lights = 0;
   f.spot_lights = 8;
   EXPECT_GT(fragment_uniform_vectors(f), 16u);
+}
+
+// The palette takes what the most demanding vertex shader of every other
+// feature leaves, 3 vectors a joint: 28 joints of ES 2.0's 128 vectors, and
+// that shader with a full palette fits them.
+TEST(Gles2Shaders, ThePaletteFillsTheVertexUniformsTheRestLeaves) {
+  EXPECT_EQ(palette_joints(128), 28u);
+  EXPECT_EQ(palette_joints(4096), max_mesh_joints) << "no more than a mesh may have";
+  EXPECT_EQ(palette_joints(40), 0u);
+  ShaderFeatures most;
+  most.lighting = Lighting::vertex;
+  most.specular = most.point_size = most.textured = most.slant_lod = true;
+  most.spot_lights = 8;
+  most.morph_targets = 8, most.morph_positions = true;
+  most.skinned = true;
+  most.joints = std::uint16_t(palette_joints(128));
+  EXPECT_EQ(vertex_uniform_vectors(most), 128u);
+  most.joints = 0;
+  most.skinned = false;
+  EXPECT_EQ(vertex_uniform_vectors(most), 128u - 3u * 28u);
 }
 
 constexpr std::int32_t width = 97, height = 61;

@@ -13,6 +13,29 @@ bool lit(const Scene& scene, const ScenePrimitive& p) {
   return p.material == scene_no_index || !scene.materials[p.material].unlit;
 }
 
+// Skinned vertices: 4 joints and 4 weights each, the weights summing to 1 and
+// their joints below joint_count; morph displacements one xyz a vertex.
+void expect_deformation_invariants(const MeshData& d) {
+  const std::size_t vertices = d.vertex_count();
+  EXPECT_TRUE(d.joints.empty() || d.joints.size() == 4 * vertices) << d.joints.size();
+  EXPECT_EQ(d.weights.size(), d.joints.size());
+  for (std::size_t v = 0; v < d.weights.size() / 4; ++v) {
+    float sum = 0.0f;
+    for (std::size_t k = 0; k < 4; ++k) {
+      sum += d.weights[4 * v + k];
+      EXPECT_GE(d.weights[4 * v + k], 0.0f);
+      if (d.weights[4 * v + k] > 0.0f) {
+        ASSERT_LT(d.joints[4 * v + k], d.joint_count) << "vertex " << v;
+      }
+    }
+    ASSERT_NEAR(sum, 1.0f, 1e-5f) << "vertex " << v;
+  }
+  for (const MorphTargetData& t : d.morph_targets) {
+    EXPECT_TRUE(t.positions.empty() || t.positions.size() == 3 * vertices) << t.positions.size();
+    EXPECT_TRUE(t.normals.empty() || t.normals.size() == 3 * vertices) << t.normals.size();
+  }
+}
+
 void expect_primitive_invariants(const Scene& scene, const ScenePrimitive& p) {
   const MeshData& d = p.data;
   const std::uint32_t vertices = d.vertex_count();
@@ -37,6 +60,7 @@ void expect_primitive_invariants(const Scene& scene, const ScenePrimitive& p) {
       ASSERT_GE(x, p.bounds.min[axis]) << "vertex " << v << " axis " << axis << " below the bounds";
       ASSERT_LE(x, p.bounds.max[axis]) << "vertex " << v << " axis " << axis << " above the bounds";
     }
+  expect_deformation_invariants(d);
 }
 
 // The bytes the scene's arrays hold, counted here independently of the loader.
@@ -45,12 +69,20 @@ SceneMemory counted_memory(const Scene& scene) {
   for (const SceneMesh& mesh : scene.meshes)
     for (const ScenePrimitive& p : mesh.primitives) {
       const MeshData& d = p.data;
-      m.vertex_bytes += sizeof(float) * (d.positions.size() + d.normals.size() + d.colors.size() + d.texcoords.size());
+      m.vertex_bytes += sizeof(float) * (d.positions.size() + d.normals.size() + d.colors.size() + d.texcoords.size() +
+                                         d.weights.size());
+      m.vertex_bytes += sizeof(std::uint16_t) * d.joints.size();
+      for (const MorphTargetData& t : d.morph_targets) m.vertex_bytes += sizeof(float) * (t.positions.size() + t.normals.size());
       m.index_bytes += sizeof(std::uint16_t) * d.indices16.size() + sizeof(std::uint32_t) * d.indices32.size();
     }
   for (const SceneImage& image : scene.images) m.texture_bytes += image.pixels.size();
+  for (const AnimationClip& clip : scene.animations)
+    for (const AnimationSampler& s : clip.samplers)
+      m.animation_bytes += sizeof(Ticks) * s.times.size() + sizeof(float) * s.values.size();
+  for (const SceneSkin& skin : scene.skins) m.animation_bytes += sizeof(glm::mat4) * skin.inverse_bind_matrices.size();
   return m;
 }
+
 
 }  // namespace
 
@@ -74,7 +106,9 @@ void expect_scene_invariants(const LoadedScene& loaded) {
   EXPECT_EQ(loaded.memory.vertex_bytes, counted.vertex_bytes);
   EXPECT_EQ(loaded.memory.index_bytes, counted.index_bytes);
   EXPECT_EQ(loaded.memory.texture_bytes, counted.texture_bytes);
-  EXPECT_EQ(loaded.memory.total(), counted.vertex_bytes + counted.index_bytes + counted.texture_bytes);
+  EXPECT_EQ(loaded.memory.animation_bytes, counted.animation_bytes);
+  EXPECT_EQ(loaded.memory.total(),
+            counted.vertex_bytes + counted.index_bytes + counted.texture_bytes + counted.animation_bytes);
   EXPECT_GT(loaded.peak_load_bytes, 0u);
 }
 

@@ -11,7 +11,9 @@ namespace facet::test {
 // list's element count is a multiple of its topology's (3 triangles, 2 lines);
 // attribute arrays have one entry per vertex; lit triangles have normals; the
 // primitive's bounds hold all its positions; images hold width x height texels
-// of their format; memory.total() is the sum of the arrays' sizes.
+// of their format; skinned vertices have 4 joints below joint_count and 4
+// weights summing to 1, morph targets one displacement a vertex;
+// memory.total() is the sum of the arrays' sizes.
 void expect_scene_invariants(const LoadedScene& loaded);
 
 }  // namespace facet::test

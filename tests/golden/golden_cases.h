@@ -26,6 +26,7 @@ inline constexpr SceneCase scene_cases[] = {
     {"icosphere", 201, 113, 11},
     {"triangles", 177, 99, 13},
     {"procedural", 163, 119, 9},
+    {"tentacle", 121, 161, 30},  // skinned and morphed (the breath at its fullest)
 };
 
 // A corpus model (FACET_GLTF_CORPUS, and the benchmark scene beside it), drawn
@@ -64,6 +65,31 @@ inline const ModelCase model_cases[] = {
     {"alpha_blend_all", "asset-generator/Positive/Material_AlphaBlend/Material_AlphaBlend_06.gltf", {}, {}},
     // Its camera's aspect ratio is 5:3 (the peers' 800x480), which the image keeps.
     {"sphere10k_textured", "../bench/sphere10k-textured.gltf", {}, {}, 205, 123},
+};
+
+// An animated model of tests/data/animation (copied from the corpus with its
+// licence, so these run on every CI machine), drawn as facet-render --sheet
+// draws it: `columns` x `rows` frames of tile_width x tile_height, 1/fps s
+// apart from 0, every animation playing, the camera framing the whole motion.
+struct AnimatedCase {
+  const char* name;  // of the reference, under animated/
+  const char* path;  // under tests/data/animation
+  std::uint32_t columns = 4, rows = 2;
+  double fps = 2.0;
+  std::int32_t tile_width = 81, tile_height = 61;  // odd, as above
+};
+
+inline void PrintTo(const AnimatedCase& c, std::ostream* out) { *out << c.name; }
+
+inline const AnimatedCase animated_cases[] = {
+    {"box_animated", "sample-assets/BoxAnimated/BoxAnimated.gltf", 4, 2, 2.0},
+    {"interpolation_test", "sample-assets/InterpolationTest/InterpolationTest.gltf", 4, 2, 4.5, 121, 91},
+    {"rigged_simple", "sample-assets/RiggedSimple/RiggedSimple.gltf", 4, 2, 3.5},
+    {"simple_skin", "sample-assets/SimpleSkin/SimpleSkin.gltf", 4, 2, 1.5},
+    {"simple_morph", "sample-assets/SimpleMorph/SimpleMorph.gltf", 4, 2, 2.0},
+    {"animated_morph_cube", "sample-assets/AnimatedMorphCube/AnimatedMorphCube.gltf", 4, 2, 2.0},
+    // Rotation keys as normalized shorts.
+    {"sampler_type_short", "asset-generator/Animation_SamplerType/Animation_SamplerType_02.gltf", 4, 2, 2.0},
 };
 
 }  // namespace facet::test

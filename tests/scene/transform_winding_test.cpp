@@ -59,7 +59,7 @@ Scene one_triangle(glm::vec3 scale, bool clockwise) {
   unlit.unlit = true;  // single-sided: back faces are culled
   scene.materials.push_back(unlit);
   primitive.material = 0;
-  scene.meshes.push_back({"triangle", {primitive}});
+  scene.meshes.push_back({"triangle", {primitive}, {}});
   test::add_node(scene, {0, 0, 0}, 0);
   scene.nodes[0].scale = scale;
   scene.scenes.push_back({"main", {0}});

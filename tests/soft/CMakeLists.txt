@@ -6,6 +6,8 @@ facet_add_test(soft_raster_tests
     clear_test.cpp
     color_pipeline_test.cpp
     coverage_test.cpp
+    deform_scene.cpp
+    deform_test.cpp
     depth_tiles_test.cpp
     draw_order_test.cpp
     every_path_scene.cpp
@@ -26,4 +28,7 @@ facet_add_test(soft_raster_tests
   LABELS soft bitexact)
 
 # Its own binary: the counting allocator replaces the global operator new.
-facet_add_test(soft_allocation_tests SOURCES allocation_test.cpp every_path_scene.cpp LIBS facet::soft facet_counting_allocator LABELS soft)
+facet_add_test(soft_allocation_tests SOURCES allocation_test.cpp deform_scene.cpp every_path_scene.cpp LIBS facet::soft facet_counting_allocator LABELS soft)
+
+# Deformation against double: bounds, not bits, each build its own.
+facet_add_test(soft_deform_tests SOURCES deform_precision_test.cpp LIBS facet::soft LABELS soft)

@@ -1,12 +1,15 @@
 // After the first frame, rendering allocates nothing: a counting global operator
 // new watches frames 2..N of the scene that takes every path of the backend
-// (every_path_scene.h), in full mode and in band mode on several threads.
+// (every_path_scene.h), in full mode and in band mode on several threads, and
+// of skinned and morphed draws (deform_scene.h) in full, band and anti-aliased
+// frames.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <vector>
 
 #include "backends/soft/soft_backend.h"
+#include "tests/soft/deform_scene.h"
 #include "tests/soft/every_path_scene.h"
 #include "tests/support/counting_allocator.h"
 
@@ -136,6 +139,51 @@ TEST(Allocation, AntiAliasedFramesAfterTheFirstAllocateNothing) {
   EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 2..10";
   EXPECT_GT(full.stats().pixels_written, 4000u) << "samples were drawn";
   EXPECT_GT(scanline.stats().pixels_written, 4000u);
+}
+
+// Skinned and morphed draws deform at draw(): full mode into one scratch
+// sized at create_mesh, band modes and anti-aliased frames into the arena,
+// grown by the first frame (max_deformed_vertices 0) or reserved at
+// construction; both poses a frame from one joint array.
+TEST(Allocation, DeformedFramesAfterTheFirstAllocateNothing) {
+  std::vector<std::uint16_t> pixels(width * height);
+  soft::SoftBackend full;
+  soft::SoftBackendDesc desc;
+  desc.visibility = soft::Visibility::band;
+  desc.band_lines = 8;
+  desc.threads = 2;
+  desc.flush = [](const soft::Band&, void*) {};
+  soft::SoftBackend grown(desc);
+  desc.max_deformed_vertices = 1000;
+  desc.max_draws = 8;
+  desc.visibility = soft::Visibility::scanline;
+  soft::SoftBackend reserved(desc);
+  test::DeformScene full_scene(full), grown_scene(grown), reserved_scene(reserved);
+  RenderTarget target = target_over(pixels);
+  RenderTarget band_target = target;
+  band_target.color.pixels = nullptr;
+  std::uint64_t drawn = 0;
+  auto render = [&](int f) {
+    FrameDesc frame = full_scene.frame();
+    frame.anti_aliasing = f % 3 == 2 ? AntiAliasing::grid2x2 : AntiAliasing::none;  // recorded in full mode too
+    ASSERT_TRUE(full.begin_frame(target, frame).ok());
+    full_scene.draw(f);
+    drawn = full.stats().pixels_written;
+    ASSERT_TRUE(full.end_frame().ok());
+    for (auto [backend, scene] : {std::pair{&grown, &grown_scene}, std::pair{&reserved, &reserved_scene}}) {
+      ASSERT_TRUE(backend->begin_frame(band_target, frame).ok());
+      scene->draw(f);
+      ASSERT_TRUE(backend->end_frame().ok());
+    }
+  };
+  render(0);
+  render(2);  // the first anti-aliased frame grows full mode's arena
+  ASSERT_TRUE(test::allocations_are_counted());
+  const long before = test::allocation_count();
+  for (int f = 1; f < 15; ++f) render(f);
+  EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 3..16";
+  EXPECT_GT(full.stats().pixels_written + drawn, 500u) << "the arms were drawn";
+  EXPECT_GT(reserved.stats().pixels_written, 500u);
 }
 
 }  // namespace

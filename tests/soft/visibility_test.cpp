@@ -230,8 +230,9 @@ TEST(BandMode, MemoryIsItsFormula) {
     EXPECT_EQ(m.vertices, p * 5 * per_vertex_bytes(two_sided));
     EXPECT_EQ(m.triangles, p * 3 * sizeof(std::uint32_t));
     EXPECT_EQ(m.tiles, p * tile_bytes(w, std::int32_t(n)));
-    EXPECT_EQ(m.draws, 4 * (sizeof(DrawDesc) + 8)) << "a draw and the rows it may reach";
+    EXPECT_EQ(m.draws, 4 * (sizeof(DrawDesc) + 12)) << "a draw, the rows it may reach and its run of the deformed vertices";
     EXPECT_EQ(m.pipeline, sizeof(soft::FrameSettings) + p * sizeof(soft::RasterContext));
+    EXPECT_EQ(m.deform, 0u) << "no mesh deforms";
     EXPECT_EQ(m.total(), m.color + m.depth + m.vertices + m.triangles + m.tiles + m.draws + m.pipeline);
   }
 }

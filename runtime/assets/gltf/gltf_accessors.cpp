@@ -231,6 +231,7 @@ std::string type_name(int components) {
     case 2: return "VEC2";
     case 3: return "VEC3";
     case 4: return "VEC4";
+    case 16: return "MAT4";
     default: return std::to_string(components) + " components";
   }
 }
@@ -295,7 +296,8 @@ Result<std::vector<float>> read_floats(const ImportContext& ctx, int accessor, c
   if (!names_one_of(accessor, ctx.model.accessors.size()))
     return ctx.fail(pointer, "accessor " + std::to_string(accessor) + " does not exist");
   const tinygltf::Accessor& a = ctx.model.accessors[std::size_t(accessor)];
-  if (components_of(a.type) != components || is_matrix(a.type))
+  // MAT4 is never padded (spec "Data Alignment"), so it reads as 16 components.
+  if (components_of(a.type) != components || (is_matrix(a.type) && a.type != TINYGLTF_TYPE_MAT4))
     return ctx.fail(pointer, "accessor " + std::to_string(accessor) + " is not " + type_name(components));
   bool allowed = false;
   for (int type : allowed_component_types) allowed = allowed || type == a.componentType;
@@ -311,6 +313,12 @@ Result<std::vector<float>> read_floats(const ImportContext& ctx, int accessor, c
   });
   if (!finite) return ctx.fail(pointer, "accessor " + std::to_string(accessor) + " holds a value that is not finite");
   return out;
+}
+
+bool carries_data(const ImportContext& ctx, int accessor) {
+  const tinygltf::Accessor& a = ctx.model.accessors[std::size_t(accessor)];
+  if (a.sparse.isSparse) return true;
+  return a.bufferView >= 0 && !ctx.zero_filled[std::size_t(ctx.model.bufferViews[std::size_t(a.bufferView)].buffer)];
 }
 
 Result<std::vector<std::uint32_t>> read_unsigned(const ImportContext& ctx, int accessor, const std::string& pointer,

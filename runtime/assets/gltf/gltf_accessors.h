@@ -20,10 +20,17 @@ int components_of(int type);
 int component_bytes(int component_type);
 
 // `accessor` (already checked by check_accessors) as floats, `components` a
-// vertex. bad_format, naming `pointer`, when its type does not have that many
-// components, its component type is not in `allowed`, or a value is not finite.
+// vertex (16: a MAT4, column-major). bad_format, naming `pointer`, when its type
+// does not have that many components, its component type is not in `allowed`,
+// or a value is not finite.
 Result<std::vector<float>> read_floats(const ImportContext& ctx, int accessor, const std::string& pointer,
                                        int components, const std::vector<int>& allowed_component_types);
+
+// Whether the file holds the values of `accessor` (an existing one): false for
+// one without a buffer view or sparse values (zeros by the spec, but in practice
+// data an extension was to supply) and for a buffer read as zeros
+// (ImportContext::zero_filled).
+bool carries_data(const ImportContext& ctx, int accessor);
 
 // An index or joint accessor (unsigned byte, short or int scalars, or the
 // vector type given) as 32-bit values.

@@ -138,6 +138,41 @@ void fix_unknown_types(json& doc, DocumentFixups& fixups, bool& changed) {
   }
 }
 
+// tinygltf keeps a channel with an integer sampler and a target holding an
+// integer node and a string path; the spec requires all but the node.
+Status check_channels(const json& doc, const std::string& file, DocumentFixups& fixups,
+                      std::vector<std::string>& warnings) {
+  const auto animations = doc.find("animations");
+  if (animations == doc.end() || !animations->is_array()) return {};
+  for (std::size_t a = 0; a < animations->size(); ++a) {
+    std::vector<std::size_t>& kept = fixups.kept_channels.emplace_back();
+    const json& animation = (*animations)[a];
+    if (!animation.is_object() || !animation.contains("channels") || !animation["channels"].is_array()) continue;
+    const json& channels = animation["channels"];
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      const std::string at = "/animations/" + std::to_string(a) + "/channels/" + std::to_string(c);
+      auto fail = [&](const std::string& where, const char* why) {
+        return make_error(ErrorCode::bad_format, file + ": " + at + where + ": " + why);
+      };
+      const json& channel = channels[c];
+      if (!channel.is_object()) return fail("", "not an object");
+      if (!channel.contains("sampler") || !channel["sampler"].is_number_integer())
+        return fail("/sampler", "needs a sampler index");
+      if (!channel.contains("target") || !channel["target"].is_object()) return fail("/target", "needs a target");
+      const json& target = channel["target"];
+      if (!target.contains("path") || !target["path"].is_string()) return fail("/target/path", "needs a path");
+      if (!target.contains("node")) {
+        warnings.push_back(file + ": " + at + "/target: no node (the target of an extension, such as "
+                                          "KHR_animation_pointer): skipped");
+        continue;
+      }
+      if (!target["node"].is_number_integer()) return fail("/target/node", "not a node index");
+      kept.push_back(c);
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size, bool glb, const std::string& file,
@@ -156,6 +191,7 @@ Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size
   fix_uriless_buffers(doc, glb, file, fixups, warnings, changed);
   if (Status s = fix_viewless_indices(doc, file, fixups, changed); !s) return s.error();
   fix_unknown_types(doc, fixups, changed);
+  if (Status s = check_channels(doc, file, fixups, warnings); !s) return s.error();
   if (changed) {
     if (glb)
       return make_error(ErrorCode::unsupported, file + ": this GLB needs a work-around facet applies to .gltf files only "

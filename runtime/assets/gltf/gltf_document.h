@@ -11,7 +11,9 @@
 // - an accessor of a type glTF does not define, unused: tinygltf refuses the
 //   file; facet marks the accessor unreadable (type -1) and refuses a use of it.
 // It also names the JSON pointer where tinygltf would not: an indices reference
-// to no accessor.
+// to no accessor, an animation channel without a sampler or a target path
+// (tinygltf drops such channels, and those without a target node, silently,
+// which would shift the index of every later channel).
 #pragma once
 
 #include <cstddef>
@@ -40,6 +42,9 @@ struct DocumentFixups {
   };
   std::vector<HiddenIndices> hidden_indices;
   std::vector<std::size_t> unknown_type_accessors;
+  // Per animation, the JSON index of each channel tinygltf keeps: channels
+  // without a target node (allowed for extensions' targets) are skipped, warned.
+  std::vector<std::vector<std::size_t>> kept_channels;
 };
 
 // `json` is the .gltf text or a GLB's JSON chunk. bad_format for JSON that does not

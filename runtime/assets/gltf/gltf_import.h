@@ -46,6 +46,9 @@ struct ImportContext {
   LoadedScene& out;
   std::vector<UvMapping> material_uv;  // per glTF material
   std::vector<bool> zero_filled;       // per buffer: no data in the file, read as zeros (gltf_document.h)
+  // Per animation, the JSON index of each channel tinygltf kept (it drops those
+  // without a target node: gltf_document.h), so that pointers name the file's.
+  std::vector<std::vector<std::size_t>> channel_index;
 
   Error fail(const std::string& pointer, const std::string& why, ErrorCode code = ErrorCode::bad_format) const {
     return make_error(code, file + ": " + pointer + ": " + why);
@@ -80,7 +83,7 @@ Status import_materials(ImportContext& ctx);            // gltf_materials.cpp
 Status import_meshes(ImportContext& ctx);               // gltf_meshes.cpp
 Status import_cameras_lights(ImportContext& ctx);       // gltf_nodes.cpp
 Status import_nodes_scenes(ImportContext& ctx);         // gltf_nodes.cpp
-Status check_skins(const ImportContext& ctx);           // gltf_skins.cpp: joints against the skins
-Status check_animations(const ImportContext& ctx);      // gltf_skins.cpp: references only (played in a later issue)
+Status import_skins(ImportContext& ctx);                // gltf_skins.cpp: skins, joints against them
+Status import_animations(ImportContext& ctx);           // gltf_animations.cpp: clips
 
 }  // namespace facet::gltf

@@ -90,23 +90,37 @@ Status convert(ImportContext& ctx) {
       &import_meshes,
       &import_cameras_lights,
       &import_nodes_scenes,
-      [](ImportContext& c) { return check_skins(c); },
-      [](ImportContext& c) { return check_animations(c); },
+      &import_skins,
+      &import_animations,
   };
   for (Step step : steps)
     if (Status s = step(ctx); !s) return s;
   return {};
 }
 
+std::uint64_t vertex_bytes_of(const MeshData& d) {
+  std::uint64_t floats = d.positions.size() + d.normals.size() + d.colors.size() + d.texcoords.size() + d.weights.size();
+  for (const MorphTargetData& t : d.morph_targets) floats += t.positions.size() + t.normals.size();
+  return floats * sizeof(float) + d.joints.size() * sizeof(std::uint16_t);
+}
+
+std::uint64_t animation_bytes_of(const Scene& scene) {
+  std::uint64_t bytes = 0;
+  for (const AnimationClip& clip : scene.animations)
+    for (const AnimationSampler& s : clip.samplers) bytes += s.times.size() * sizeof(Ticks) + s.values.size() * sizeof(float);
+  for (const SceneSkin& skin : scene.skins) bytes += skin.inverse_bind_matrices.size() * sizeof(glm::mat4);
+  return bytes;
+}
+
 SceneMemory memory_of(const Scene& scene) {
   SceneMemory m;
   for (const SceneMesh& mesh : scene.meshes)
     for (const ScenePrimitive& p : mesh.primitives) {
-      const MeshData& d = p.data;
-      m.vertex_bytes += (d.positions.size() + d.normals.size() + d.colors.size() + d.texcoords.size()) * sizeof(float);
-      m.index_bytes += d.indices16.size() * 2 + d.indices32.size() * 4;
+      m.vertex_bytes += vertex_bytes_of(p.data);
+      m.index_bytes += p.data.indices16.size() * 2 + p.data.indices32.size() * 4;
     }
   for (const SceneImage& image : scene.images) m.texture_bytes += image.pixels.size();
+  m.animation_bytes = animation_bytes_of(scene);
   return m;
 }
 
@@ -157,16 +171,14 @@ Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::
       return s.error();
   restore_fixups(*fixups, model);
 
-  ImportContext ctx{model, file, options, budget, out, {}, std::vector<bool>(model.buffers.size(), false)};
+  ImportContext ctx{model, file, options, budget, out, {}, std::vector<bool>(model.buffers.size(), false),
+                    std::move(fixups->kept_channels)};
   for (const auto& zeros : fixups->zero_buffers) ctx.zero_filled[zeros.buffer] = true;
   if (Status s = check_buffer_views(ctx); !s) return s.error();  // before the images' buffer views are trusted
   out.scene.images = finish_images(images, model.images.size());
   out.warnings.insert(out.warnings.end(), images.warnings.begin(), images.warnings.end());
   if (Status s = convert(ctx); !s) return s.error();
   if (Status s = finish_scene(file, out); !s) return s.error();
-  out.animations_in_file = static_cast<std::uint32_t>(model.animations.size());
-  if (out.animations_in_file > 0)
-    ctx.warn("/animations", std::to_string(out.animations_in_file) + " animation(s) checked but not played (not supported yet)");
   out.peak_load_bytes = budget.used();
   return out;
 }

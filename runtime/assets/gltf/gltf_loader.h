@@ -15,7 +15,18 @@
 // lists (strips, loops and fans expanded), float attributes (normalized integers
 // converted, sparse accessors applied), flat normals where a triangle mesh has
 // none, 16-bit indices where they fit, bounds, a linked and validated hierarchy
-// with world transforms computed, images decoded to the device's texture policy.
+// with world transforms computed, images decoded to the device's texture policy,
+// skins (joints, inverse bind matrices), morph targets with their default
+// weights, and every animation as an AnimationClip (runtime/animation/clip.h,
+// key times in ticks).
+//
+// Skinning attributes: JOINTS_n/WEIGHTS_n sets come in pairs from set 0; with
+// more than one set each vertex keeps its 4 largest influences (warned, once a
+// primitive). Weights are renormalized to sum 1; a vertex whose weights are all 0
+// gets weight 1 on its first joint (JOINTS_0's first), so that it follows that
+// joint rather than collapsing to the origin (warned). MeshData::joint_count is
+// the largest joint index + 1, and every skin a node binds to the mesh has at
+// least that many joints.
 #pragma once
 
 #include <cstddef>
@@ -44,10 +55,11 @@ struct GltfLoadOptions {
 
 // Bytes the loaded scene holds, by kind.
 struct SceneMemory {
-  std::uint64_t vertex_bytes = 0;  // positions, normals, colours, texcoords
+  std::uint64_t vertex_bytes = 0;  // positions, normals, colours, texcoords, joints, weights, morph targets
   std::uint64_t index_bytes = 0;
   std::uint64_t texture_bytes = 0;  // decoded images, as stored
-  std::uint64_t total() const { return vertex_bytes + index_bytes + texture_bytes; }
+  std::uint64_t animation_bytes = 0;  // key times and values of the clips, inverse bind matrices of the skins
+  std::uint64_t total() const { return vertex_bytes + index_bytes + texture_bytes + animation_bytes; }
 };
 
 struct LoadedScene {
@@ -55,7 +67,6 @@ struct LoadedScene {
   std::vector<std::string> warnings;  // each names the file and the JSON pointer
   SceneMemory memory;
   std::uint64_t peak_load_bytes = 0;  // the most the load held at once (file, buffers, images), estimated
-  std::uint32_t animations_in_file = 0;  // checked, not played yet
 };
 
 // Loads `path` (.gltf or .glb, told apart by the GLB magic, not the name).

@@ -2,12 +2,14 @@
 // checked accessors, index values checked against the vertex count, strips, fans
 // and loops expanded into the three list topologies the backends draw, flat
 // normals where a lit triangle mesh has none (the spec's MUST), the material's
-// texture transform baked into the texcoords, 16-bit indices where they fit.
+// texture transform baked into the texcoords, 16-bit indices where they fit;
+// skinning attributes and morph targets through gltf_deformation.h.
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "runtime/assets/gltf/gltf_accessors.h"
+#include "runtime/assets/gltf/gltf_deformation.h"
 #include "runtime/assets/gltf/gltf_import.h"
 #include "runtime/scene/index_narrowing.h"
 
@@ -75,11 +77,12 @@ std::vector<std::uint32_t> as_list(int mode, const std::vector<std::uint32_t>& v
 }
 
 // Each triangle gets three vertices of its own, with the face normal: the only
-// way to shade flat with per-vertex normals when vertices are shared.
+// way to shade flat with per-vertex normals when vertices are shared. Every
+// per-vertex array goes along, skinning and morph displacements included.
 void make_flat(MeshData& mesh, const std::vector<std::uint32_t>& list) {
   MeshData flat;
   flat.topology = mesh.topology;
-  auto copy = [&](const std::vector<float>& from, std::vector<float>& to, std::size_t n) {
+  auto copy = [&](const auto& from, auto& to, std::size_t n) {
     if (from.empty()) return;
     to.reserve(list.size() * n);
     for (std::uint32_t i : list) to.insert(to.end(), from.begin() + std::ptrdiff_t(i * n), from.begin() + std::ptrdiff_t(i * n + n));
@@ -87,6 +90,14 @@ void make_flat(MeshData& mesh, const std::vector<std::uint32_t>& list) {
   copy(mesh.positions, flat.positions, 3);
   copy(mesh.colors, flat.colors, 4);
   copy(mesh.texcoords, flat.texcoords, 2);
+  copy(mesh.joints, flat.joints, 4);
+  copy(mesh.weights, flat.weights, 4);
+  flat.joint_count = mesh.joint_count;
+  for (const MorphTargetData& target : mesh.morph_targets) {
+    MorphTargetData& to = flat.morph_targets.emplace_back();
+    copy(target.positions, to.positions, 3);
+    copy(target.normals, to.normals, 3);
+  }
   flat.normals.reserve(flat.positions.size());
   for (std::size_t t = 0; t + 2 < list.size(); t += 3) {
     const float* p = &flat.positions[3 * t];
@@ -202,6 +213,8 @@ Result<ScenePrimitive> primitive(ImportContext& ctx, const tinygltf::Primitive& 
   const UvMapping uv = out.material != scene_no_index ? ctx.material_uv[out.material] : UvMapping{};
   MeshData& mesh = out.data;
   if (Status s = read_vertex_attributes(ctx, p, at, uv, mesh); !s) return s.error();
+  if (Status s = read_skin_attributes(ctx, p, at, std::uint32_t(vertices), mesh); !s) return s.error();
+  if (Status s = read_morph_targets(ctx, p, at, mesh); !s) return s.error();
   const bool textured =
       out.material != scene_no_index && ctx.out.scene.materials[out.material].base_color_texture != scene_no_index;
   if (textured && mesh.texcoords.empty()) {
@@ -235,6 +248,9 @@ Status import_meshes(ImportContext& ctx) {
     const tinygltf::Mesh& mesh = ctx.model.meshes[m];
     SceneMesh out;
     out.name = mesh.name;
+    Result<std::vector<float>> weights = read_mesh_weights(ctx, mesh, m);
+    if (!weights) return weights.error();
+    out.weights = std::move(*weights);
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       bool drawn = false;
       Result<ScenePrimitive> prim = primitive(ctx, mesh.primitives[p], ptr("meshes", m) + "/primitives/" + std::to_string(p), drawn);

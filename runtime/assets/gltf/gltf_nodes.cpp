@@ -128,6 +128,29 @@ Status read_transform(ImportContext& ctx, const tinygltf::Node& n, const std::st
   return {};
 }
 
+// The node's morph weights (node.weights), else a copy of its mesh's defaults:
+// what a "weights" channel writes and a draw reads (SceneNode::weights).
+Status read_weights(ImportContext& ctx, const tinygltf::Node& n, const std::string& at, SceneNode& out) {
+  if (n.mesh < 0) {
+    if (!n.weights.empty()) ctx.warn(at + "/weights", "weights on a node without a mesh: ignored");
+    return {};
+  }
+  const std::vector<float>& defaults = ctx.out.scene.meshes[std::size_t(n.mesh)].weights;
+  if (n.weights.empty()) {
+    out.weights = defaults;
+    return {};
+  }
+  if (n.weights.size() != defaults.size())
+    return ctx.fail(at + "/weights", std::to_string(n.weights.size()) + " weights for the " +
+                                         std::to_string(defaults.size()) + " morph targets of mesh " +
+                                         std::to_string(n.mesh));
+  for (double w : n.weights) {
+    if (!std::isfinite(w)) return ctx.fail(at + "/weights", "a weight that is not finite");
+    out.weights.push_back(float(w));
+  }
+  return {};
+}
+
 Result<SceneNode> node(ImportContext& ctx, const tinygltf::Node& n, const std::string& at) {
   const tinygltf::Model& m = ctx.model;
   SceneNode out;
@@ -143,6 +166,9 @@ Result<SceneNode> node(ImportContext& ctx, const tinygltf::Node& n, const std::s
   out.mesh = n.mesh >= 0 ? std::uint32_t(n.mesh) : scene_no_index;
   out.camera = n.camera >= 0 ? std::uint32_t(n.camera) : scene_no_index;
   out.light = *light_index >= 0 ? std::uint32_t(*light_index) : scene_no_index;
+  if (n.skin >= 0 && n.mesh < 0) ctx.warn(at + "/skin", "a skin on a node without a mesh: ignored");
+  out.skin = n.skin >= 0 && n.mesh >= 0 ? std::uint32_t(n.skin) : scene_no_index;
+  if (Status s = read_weights(ctx, n, at, out); !s) return s.error();
   for (std::size_t c = 0; c < n.children.size(); ++c) {
     const int child = n.children[c];
     if (!names_one_of(child, m.nodes.size()))

@@ -1,0 +1,136 @@
+#include "apps/common/frame_sequence.h"
+
+#include <unistd.h>
+
+#include <charconv>
+#include <cstring>
+
+#include "apps/common/tool_options.h"
+#include "runtime/animation/pose.h"
+#include "runtime/scene/hierarchy.h"
+#include "runtime/scene/scene_query.h"
+
+namespace facet::apps {
+namespace {
+
+// The conversion at pattern[at] ("%d", "%04d"): its width and its length.
+std::optional<std::pair<int, std::size_t>> conversion_at(std::string_view p, std::size_t at) {
+  std::size_t i = at + 1;
+  int width = 0;
+  if (i < p.size() && p[i] == '0') {
+    ++i;
+    if (i >= p.size() || p[i] < '1' || p[i] > '9') return std::nullopt;
+    width = p[i] - '0';
+    ++i;
+  }
+  if (i >= p.size() || p[i] != 'd') return std::nullopt;
+  return std::pair{width, i + 1 - at};
+}
+
+}  // namespace
+
+std::optional<FramePattern> parse_frame_pattern(std::string_view p) {
+  FramePattern out;
+  bool found = false;
+  std::string* part = &out.before;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p[i] != '%') {
+      *part += p[i];
+      continue;
+    }
+    if (i + 1 < p.size() && p[i + 1] == '%') {
+      *part += '%';
+      ++i;
+      continue;
+    }
+    const auto conversion = conversion_at(p, i);
+    if (!conversion || found) return std::nullopt;
+    found = true;
+    out.width = conversion->first;
+    i += conversion->second - 1;
+    part = &out.after;
+  }
+  if (!found) return std::nullopt;
+  return out;
+}
+
+std::string frame_path(const FramePattern& pattern, std::uint32_t frame) {
+  std::string digits = std::to_string(frame);
+  if (digits.size() < std::size_t(pattern.width)) digits.insert(0, std::size_t(pattern.width) - digits.size(), '0');
+  return pattern.before + digits + pattern.after;
+}
+
+Ticks frame_time(double start_seconds, double fps, std::uint32_t frame) {
+  return ticks_from_seconds(start_seconds + double(frame) / fps);
+}
+
+void pose_scene_at(Scene& scene, Ticks t, std::optional<std::uint32_t> animation) {
+  if (animation) apply_clip(scene.animations[*animation], t, scene);
+  else apply_all_clips(scene, t);
+  update_world_transforms(scene);
+}
+
+std::optional<Aabb> bounds_over_frames(Scene& scene, std::uint32_t scene_index, double start_seconds, double fps,
+                                       std::uint32_t frames, std::optional<std::uint32_t> animation) {
+  std::optional<Aabb> out;
+  for (std::uint32_t i = frames; i-- > 0;) {  // the first frame last: the scene stays posed at it
+    pose_scene_at(scene, frame_time(start_seconds, fps, i), animation);
+    const std::optional<Aabb> b = scene_world_bounds(scene, scene_index);
+    if (!b) continue;
+    out = out ? Aabb{glm::min(out->min, b->min), glm::max(out->max, b->max)} : *b;
+  }
+  return out;
+}
+
+std::optional<SheetLayout> parse_sheet_layout(std::string_view text) {
+  const std::optional<Size> size = parse_size(text);
+  if (!size || size->width > 64 || size->height > 64) return std::nullopt;
+  return SheetLayout{std::uint32_t(size->width), std::uint32_t(size->height)};
+}
+
+Result<ContactSheet> ContactSheet::create(SheetLayout layout, std::int32_t tile_width, std::int32_t tile_height,
+                                          PixelFormat format, Rgba8 background) {
+  const std::int64_t w = std::int64_t(layout.columns) * tile_width, h = std::int64_t(layout.rows) * tile_height;
+  if (w > max_image_size || h > max_image_size)
+    return make_error(ErrorCode::out_of_range, "contact sheet of " + std::to_string(w) + "x" + std::to_string(h) +
+                                                   " pixels: larger than " + std::to_string(max_image_size) +
+                                                   " on a side (fewer tiles or a smaller --size)");
+  Result<Image> image = Image::create(std::int32_t(w), std::int32_t(h), format);
+  if (!image) return image.error();
+  ContactSheet sheet;
+  sheet.layout_ = layout;
+  sheet.tile_width_ = tile_width;
+  sheet.tile_height_ = tile_height;
+  sheet.image_ = std::move(*image);
+  for (std::int32_t y = 0; y < sheet.image_.height; ++y)
+    for (std::int32_t x = 0; x < sheet.image_.width; ++x) sheet.image_.set_pixel(x, y, background);
+  return sheet;
+}
+
+void ContactSheet::place(std::uint32_t index, const ColorSurface& frame) {
+  const std::int32_t x0 = std::int32_t(index % layout_.columns) * tile_width_;
+  const std::int32_t y0 = std::int32_t(index / layout_.columns) * tile_height_;
+  const std::size_t bytes = std::size_t(tile_width_) * bytes_per_pixel(image_.format);
+  for (std::int32_t y = 0; y < tile_height_; ++y)
+    std::memcpy(image_.row(y0 + y) + std::size_t(x0) * bytes_per_pixel(image_.format), surface_row(frame, y), bytes);
+}
+
+ProgressBar::ProgressBar(std::FILE* stream, const char* tool, std::uint32_t total)
+    : stream_(stream), tool_(tool), total_(total), terminal_(isatty(fileno(stream)) != 0) {}
+
+void ProgressBar::update(std::uint32_t done) {
+  if (!terminal_ || total_ < 2) return;
+  constexpr std::uint32_t width = 30;
+  char bar[width + 1];
+  const std::uint32_t filled = done * width / total_;
+  for (std::uint32_t i = 0; i < width; ++i) bar[i] = i < filled ? '#' : ' ';
+  bar[width] = '\0';
+  std::fprintf(stream_, "\r%s: [%s] %u/%u frames", tool_, bar, done, total_);
+  std::fflush(stream_);
+}
+
+void ProgressBar::finish() {
+  if (terminal_ && total_ >= 2) std::fprintf(stream_, "\n");
+}
+
+}  // namespace facet::apps

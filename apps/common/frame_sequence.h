@@ -1,0 +1,83 @@
+// Rendering a sequence of frames from the tools (facet-render --frames, --sheet):
+// the numbered file names, the frame times, a contact sheet of the frames, and
+// the progress bar a terminal shows.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "runtime/animation/clip.h"
+#include "runtime/core/error.h"
+#include "runtime/render/image.h"
+#include "runtime/scene/scene.h"
+
+namespace facet::apps {
+
+// A file name pattern with exactly one printf integer conversion, %d or %0Nd
+// (N 1..9), and no other % but "%%": "frame_%04d.png". nullopt for anything else.
+struct FramePattern {
+  std::string before, after;
+  int width = 0;  // zero-padded digits; 0: as many as the number needs
+};
+std::optional<FramePattern> parse_frame_pattern(std::string_view pattern);
+std::string frame_path(const FramePattern& pattern, std::uint32_t frame);
+
+// Frame i of a sequence starting at `start` seconds, `fps` frames a second:
+// start + i / fps rounded to ticks once (clip.h), so every frame time is exact
+// and the same on every CPU.
+Ticks frame_time(double start_seconds, double fps, std::uint32_t frame);
+
+// The scene posed at time t: animation N only, or every animation (later ones
+// win where two animate one property, pose.h), world transforms updated.
+void pose_scene_at(Scene& scene, Ticks t, std::optional<std::uint32_t> animation = std::nullopt);
+
+// The union of scene `scene_index`'s world bounds (scene_query.h) over the
+// poses of `frames` frames from `start` seconds, `fps` a second, leaving the
+// scene posed at the first: what a fixed camera must frame to see the whole
+// motion. nullopt when the scene draws nothing.
+std::optional<Aabb> bounds_over_frames(Scene& scene, std::uint32_t scene_index, double start_seconds, double fps,
+                                       std::uint32_t frames, std::optional<std::uint32_t> animation = std::nullopt);
+
+// "COLSxROWS", each 1..64. nullopt for anything else.
+struct SheetLayout {
+  std::uint32_t columns = 0, rows = 0;
+};
+std::optional<SheetLayout> parse_sheet_layout(std::string_view text);
+
+// A contact sheet: the frames of a sequence as tiles, left to right then top to
+// bottom, each tile the frame's size; tiles no frame fills stay `background`.
+class ContactSheet {
+ public:
+  // out_of_range when the sheet would be larger than max_image_size on a side.
+  static Result<ContactSheet> create(SheetLayout layout, std::int32_t tile_width, std::int32_t tile_height,
+                                     PixelFormat format, Rgba8 background);
+  // Copies `frame` (the tile's size and the sheet's format) into tile `index`.
+  void place(std::uint32_t index, const ColorSurface& frame);
+  Image& image() { return image_; }
+  std::uint32_t tiles() const { return layout_.columns * layout_.rows; }
+
+ private:
+  SheetLayout layout_;
+  std::int32_t tile_width_ = 0, tile_height_ = 0;
+  Image image_;
+};
+
+// "facet-render: [########            ] 12/48 frames" redrawn in place on a
+// terminal; nothing when the stream is not one (a CI log, a pipe).
+class ProgressBar {
+ public:
+  ProgressBar(std::FILE* stream, const char* tool, std::uint32_t total);
+  void update(std::uint32_t done);
+  void finish();
+
+ private:
+  std::FILE* stream_;
+  const char* tool_;
+  std::uint32_t total_;
+  bool terminal_;
+};
+
+}  // namespace facet::apps
