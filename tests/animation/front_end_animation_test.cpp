@@ -104,6 +104,40 @@ TEST_F(FrontEndAnimation, MorphWeightsMoveTheBoundsAndGoWithTheDraw) {
   EXPECT_EQ(backend.recorded_draws()[0].morph_weights[0], 0.1f);
 }
 
+// Two nodes draw the one skinned mesh, each with its own skin over the same two
+// joint nodes (joints shared by skins): two draws, each with its skin's matrices.
+TEST(FrontEndSkins, AMeshSharedBySkinnedNodesDrawsEachWithItsOwnSkin) {
+  Scene scene = skinned_scene();
+  SceneSkin second = scene.skins[0];
+  second.inverse_bind_matrices[0] = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -1));
+  scene.skins.push_back(second);
+  scene.nodes.push_back(scene.nodes[0]);
+  scene.nodes[3].skin = 1;
+  scene.nodes[3].children.clear();
+  scene.scenes[0].nodes.push_back(3);
+  scene.nodes[0].translation = {0, 0, 0};
+  ASSERT_TRUE(link_node_hierarchy(scene).ok());
+  update_world_transforms(scene);
+  NullBackend backend;
+  RenderFrontEnd front(backend);
+  ASSERT_TRUE(front.upload(scene, 0).ok());
+  EXPECT_EQ(front.joint_matrix_capacity(), 4u);
+  std::vector<std::uint8_t> pixels(16 * 16 * 4);
+  RenderTarget target;
+  target.color = {pixels.data(), 16 * 4, 16, 16, PixelFormat::xrgb8888};
+  FrameDesc frame;
+  frame.camera.view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
+  frame.camera.projection = glm::perspective(0.8f, 1.0f, 0.1f, 20.0f);
+  ASSERT_TRUE(front.render(target, frame).ok());
+  ASSERT_EQ(backend.recorded_draws().size(), 2u);
+  const glm::mat4 j0 = scene.nodes[1].world;  // skin 0's first inverse bind is the identity
+  const glm::mat4 j0_second = j0 * glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -1));
+  std::vector<glm::mat4> firsts;
+  for (const DrawDesc& d : backend.recorded_draws()) firsts.push_back(d.joint_matrices[0]);
+  EXPECT_TRUE((firsts[0] == j0 && firsts[1] == j0_second) || (firsts[0] == j0_second && firsts[1] == j0));
+  EXPECT_EQ(backend.recorded_draws()[0].mesh, backend.recorded_draws()[1].mesh);
+}
+
 TEST(SkinnedBounds, HoldEveryBlendOfTheJoints) {
   const Aabb box{{-1, -1, -1}, {1, 1, 1}};
   const glm::mat4 joints[2] = {glm::translate(glm::mat4(1.0f), glm::vec3(10, 0, 0)),

@@ -33,23 +33,10 @@ using nlohmann::json;
 using test::GltfBuilder;
 using test::Validity;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-bool any_contains(const std::vector<std::string>& lines, const std::string& part) {
-  for (const std::string& line : lines)
-    if (contains(line, part)) return true;
-  return false;
-}
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const std::string& line : lines) out += line + "\n";
-  return out;
-}
-
-Result<LoadedScene> load_text(const std::string& text, const GltfLoadOptions& options = {}) {
-  return load_gltf_from_memory(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), "test.gltf", "", options);
-}
+using test::any_contains;
+using test::contains;
+using test::joined;
+using test::load_text;
 
 // The counter-clockwise triangle (0,0,0) (1,0,0) (0,1,0), facing +Z, as one mesh
 // on one node; `extra` attributes are added to its primitive.
