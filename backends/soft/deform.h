@@ -27,9 +27,9 @@
 //   coordinates and joint translations within +-1000 and joint scales from
 //   0.01 to 100. Morphing rounds p' to Q16.16 first, as the mesh's own
 //   coordinates are, and the joints then scale that rounding: within 2.3e-5
-//   under rotations, 0.9e-3 under a scale of 100. Normals' directions within
-//   1e-5, morphed 9e-5 (the morphed normal's rounding grows where the blend of
-//   joints shortens it).
+//   under rotations, 1e-3 under a scale of 100. Normals' directions within
+//   1e-5, morphed 2.7e-4 (the morphed normal's rounding grows where the
+//   displacements or the blend of joints shorten it).
 #pragma once
 
 #include <cstdint>

@@ -262,10 +262,12 @@ if(TARGET facet-render AND TARGET facet_gltf)
   facet_tool_test(facet_render.animation_sheet TOOL facet-render STATUS 0
     ARGS ${animated}/SimpleMorph/SimpleMorph.gltf --sheet 3x2 --fps 2 --size 40x30 --out ${seq}/morph_sheet.png
     FILE ${seq}/morph_sheet.png SIZE 120x60)
-  facet_tool_test(facet_render.animation_sheet_gles2 TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
-    ARGS ${animated}/SimpleSkin/SimpleSkin.gltf --sheet 2x2 --frames 3 --size 40x30 --backend gles2
-      --out ${seq}/skin_sheet_gles2.png
-    FILE ${seq}/skin_sheet_gles2.png SIZE 80x60)
+  if(TARGET facet_gles2)
+    facet_tool_test(facet_render.animation_sheet_gles2 TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
+      ARGS ${animated}/SimpleSkin/SimpleSkin.gltf --sheet 2x2 --frames 3 --size 40x30 --backend gles2
+        --out ${seq}/skin_sheet_gles2.png
+      FILE ${seq}/skin_sheet_gles2.png SIZE 80x60)
+  endif()
   facet_tool_test(facet_render.sequence_needs_pattern TOOL facet-render STATUS 2
     ARGS ${animated}/BoxAnimated/BoxAnimated.gltf --frames 4 --out ${seq}/plain.png
     STDERR "a sequence needs a file name with one %d")

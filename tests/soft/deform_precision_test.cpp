@@ -80,7 +80,12 @@ struct Inputs {
       }
     }
     for (glm::mat4& m : matrices) {
-      m = glm::translate(glm::mat4(1.0f), random_vec(r, c.extent)) * math::rotate(uniform(r, -3, 3), random_unit(r)) *
+      // One draw a statement: the order of a call's arguments is the
+      // compiler's, and every CPU must test the same inputs.
+      const glm::vec3 translation = random_vec(r, c.extent);
+      const float angle = uniform(r, -3, 3);
+      const glm::vec3 axis = random_unit(r);
+      m = glm::translate(glm::mat4(1.0f), translation) * math::rotate(angle, axis) *
           glm::scale(glm::mat4(1.0f), glm::vec3(c.scale));
       if (c.non_uniform) m = m * glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 1.0f, 0.5f));
     }
@@ -160,7 +165,9 @@ TEST_P(DeformPrecision, PositionsAndNormalsAgainstDouble) {
       normal_error = std::max(normal_error, direction_error(n, normals[v]));
     }
     const double bound = !real_is_fixed ? c.float_bound : morphed ? c.fixed_morphed_bound : c.fixed_bound;
-    const double normal_bound = !real_is_fixed ? 2e-6 : morphed ? 1.5e-4 : 2e-5;
+    // A morphed normal n + sum w dn may come out short (the displacements nearly
+    // cancel it), which magnifies its Q16.16 rounding in direction.
+    const double normal_bound = !real_is_fixed ? 2e-6 : morphed ? 5e-4 : 2e-5;
     std::printf("%-28s %s %-9s positions %.3g (bound %.3g), normals %.3g (bound %.3g)\n", c.name,
                 real_is_fixed ? "fixed" : "float", morphed ? "morphed" : "unmorphed", position_error, bound,
                 normal_error, normal_bound);
