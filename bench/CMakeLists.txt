@@ -20,3 +20,26 @@ facet_target_options(facet-skinning-bench)
 target_link_libraries(facet-skinning-bench PRIVATE facet::soft benchmark::benchmark)
 
 add_subdirectory(mesa_reference)
+
+# facet-particle-bench: a step of 1,000 particles and building their billboards
+# (runtime/particles/); scripts/bench-particles.sh counts its instructions with
+# callgrind, float against fixed point.
+add_executable(facet-particle-bench particle_bench.cpp)
+facet_target_options(facet-particle-bench)
+target_link_libraries(facet-particle-bench PRIVATE facet::runtime benchmark::benchmark)
+
+# facet-particle-frame-bench: 10,000 additive particles through the render front
+# end, the software backend against the GLES2 backend on Mesa llvmpipe in one
+# run. It needs the apps' facet_tool_backend (the backends by name).
+if(TARGET facet_tool_backend)
+  find_package(CLI11 REQUIRED)
+  add_executable(facet-particle-frame-bench particle_frame_bench.cpp)
+  facet_target_options(facet-particle-frame-bench)
+  target_link_libraries(facet-particle-frame-bench PRIVATE facet_tool_backend facet::runtime CLI11::CLI11)
+  if(TARGET facet::png)
+    target_link_libraries(facet-particle-frame-bench PRIVATE facet::png)
+    target_compile_definitions(facet-particle-frame-bench PRIVATE FACET_PARTICLE_FRAME_PNG=1)
+  else()
+    target_compile_definitions(facet-particle-frame-bench PRIVATE FACET_PARTICLE_FRAME_PNG=0)
+  endif()
+endif()

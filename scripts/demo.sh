@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Renders facet's built-in demo scenes, and glTF sample models where the corpus is
-# beside the checkout (../shared, or FACET_GLTF_CORPUS), on the software backend to
-# PNG files in out/: scripts/demo.sh. Installs missing Debian packages and builds
+# Renders facet's built-in demo scenes, particle systems, and glTF sample models where
+# the corpus is beside the checkout (../shared, or FACET_GLTF_CORPUS), on the software
+# backend to PNG files in out/: scripts/demo.sh. Installs missing Debian packages and builds
 # facet-render (release preset) first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,6 +35,24 @@ mkdir -p out/rigged-simple
 "$render" "$animated/RiggedSimple/RiggedSimple.gltf" --frames 24 --fps 12 --size 320x240 --background 404040 \
   --out 'out/rigged-simple/frame_%04d.png'
 echo "demo: wrote out/rigged-simple/frame_0000.png .. frame_0023.png"
+
+# Particles (runtime/particles): the presets side by side, and the glTF samples
+# of apps/samples/particles (FACET_particle_emitter) 2 s in; contact sheets of
+# the flame carried across by its node's animation, 1/4 s a tile, and of the
+# fireworks bursting, fading and bursting again, 1/2 s a tile.
+"$render" --scene particles --size 640x480 --out out/particles.png
+echo "demo: wrote out/particles.png"
+for sample in apps/samples/particles/*.gltf; do
+  name=$(basename "${sample%.gltf}")
+  "$render" "$sample" --time 2 --size 320x240 --out "out/particles-$name.png"
+  echo "demo: wrote out/particles-$name.png"
+done
+"$render" apps/samples/particles/flame.gltf --time 0.5 --sheet 4x2 --fps 4 --size 200x150 \
+  --out out/particles-flame-sheet.png
+echo "demo: wrote out/particles-flame-sheet.png"
+"$render" apps/samples/particles/fireworks.gltf --time 0.25 --sheet 4x2 --fps 2 --size 200x150 \
+  --out out/particles-fireworks-sheet.png
+echo "demo: wrote out/particles-fireworks-sheet.png"
 
 corpus=${FACET_GLTF_CORPUS:-../shared/gltf}
 if [[ ! -d $corpus/sample-assets ]]; then

@@ -9,6 +9,9 @@ packages=(
   libglm-dev libpng-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   valgrind
+  # tests/gltf/check_particle_schema.py: the FACET_particle_emitter JSON Schema
+  # (draft 2020-12) against the particle samples.
+  python3-jsonschema
   # The GLES2 backend: facet::gles2 builds on EGL + GLESv2 and its tests run on
   # Mesa's EGL (surfaceless platform) with the llvmpipe/softpipe DRI driver;
   # facet::gles2_osmesa builds on OSMesa (libosmesa6-dev brings libosmesa6).

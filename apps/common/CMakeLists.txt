@@ -11,6 +11,7 @@ add_library(facet_demo STATIC
   scene_handheld.cpp
   scene_icosphere.cpp
   scene_overdraw.cpp
+  scene_particles.cpp
   scene_procedural.cpp
   scene_resources.cpp
   scene_sphere10k.cpp

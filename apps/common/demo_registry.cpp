@@ -7,7 +7,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::array<DemoScene, 9> scenes = {{
+constexpr std::array<DemoScene, 16> scenes = {{
     {"cube", "a rotating cube, one colour per face, lit per vertex (Gouraud)", load_cube_scene},
     {"icosphere", "three rotating 320-triangle icospheres, lit flat, Gouraud and Phong (left to right)", load_icosphere_scene},
     {"triangles", "200 seeded random triangles with vertex colours, overlapping in depth, unlit",
@@ -27,6 +27,23 @@ constexpr std::array<DemoScene, 9> scenes = {{
      "a skinned tube swaying on a chain of 12 joints and breathing through a morph target, keyframed from "
      "code; --frame N is N / 30 s",
      load_tentacle_scene},
+    {"particles",
+     "the particle presets over a ground plane: flame, fountain, smoke and sparks carried round a circle, "
+     "fireworks behind, snow over all; --frame N is 4.6 + N / 30 s",
+     load_particles_scene},
+    {"particles_fireworks", "the fireworks preset: an additive burst every 3.5 s; --frame N is 0.8 + N / 30 s",
+     load_fireworks_scene},
+    {"particles_flame", "the flame preset on a pedestal, additive; --frame N is 2 + N / 30 s", load_flame_scene},
+    {"particles_fountain", "the fountain preset, alpha-blended drops bouncing on the ground; --frame N is 2 + N / 30 s",
+     load_fountain_scene},
+    {"particles_smoke", "the smoke preset, alpha-blended puffs drifting in the wind; --frame N is 4 + N / 30 s",
+     load_smoke_scene},
+    {"particles_snow", "the snow preset, alpha-blended flakes falling over the ground; --frame N is 5 + N / 30 s",
+     load_snow_scene},
+    {"particles_sparks",
+     "the sparks preset, additive and stretched, thrown from an emitter carried round a circle; --frame N is "
+     "2 + N / 30 s",
+     load_sparks_scene},
 }};
 
 }  // namespace

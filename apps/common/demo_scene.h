@@ -5,6 +5,7 @@
 // f looks the same on every run, every CPU and every backend.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -24,6 +25,9 @@ class DemoInstance {
   // One whole frame into target: begin_frame, the draws, end_frame. Allocates
   // nothing; fails only where the backend's begin_frame or end_frame fails.
   virtual Status render(const RenderTarget& target, std::uint32_t frame) = 0;
+  // The bytes its particle systems hold (runtime/particles/: the pools and the
+  // front end's geometry buffers), fixed at load; 0 for a scene without any.
+  virtual std::size_t particle_bytes() const { return 0; }
 
   AntiAliasing anti_aliasing = AntiAliasing::none;  // of every frame render() draws
 };

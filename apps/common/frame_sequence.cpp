@@ -70,14 +70,57 @@ void pose_scene_at(Scene& scene, Ticks t, std::optional<std::uint32_t> animation
   update_world_transforms(scene);
 }
 
+namespace {
+
+std::optional<Aabb> merged(const std::optional<Aabb>& a, const std::optional<Aabb>& b) {
+  if (!a) return b;
+  if (!b) return a;
+  return Aabb{glm::min(a->min, b->min), glm::max(a->max, b->max)};
+}
+
+struct PoseUser {
+  std::optional<std::uint32_t> animation;
+};
+
+void pose_step(Scene& scene, Ticks t, void* user) {
+  pose_scene_at(scene, t, static_cast<const PoseUser*>(user)->animation);
+}
+
+}  // namespace
+
+void advance_particles(Scene& scene, SceneParticles& particles, Ticks t, bool pose,
+                       std::optional<std::uint32_t> animation) {
+  if (t < particles.time()) particles.reset();
+  PoseUser user{animation};
+  particles.advance_to(scene, t, pose ? pose_step : nullptr, &user);
+  if (pose) pose_scene_at(scene, t, animation);  // the last step may end before t
+}
+
+std::optional<Aabb> with_particle_bounds(const std::optional<Aabb>& bounds, const SceneParticles& particles) {
+  std::optional<Aabb> out = bounds;
+  for (const SceneParticles::Entry& e : particles.systems())
+    if (!e.system.empty()) out = merged(out, e.system.world_bounds());
+  return out;
+}
+
 std::optional<Aabb> bounds_over_frames(Scene& scene, std::uint32_t scene_index, double start_seconds, double fps,
-                                       std::uint32_t frames, std::optional<std::uint32_t> animation) {
+                                       std::uint32_t frames, std::optional<std::uint32_t> animation,
+                                       SceneParticles* particles) {
   std::optional<Aabb> out;
+  if (particles) {
+    // Particles only go forwards: the frames in increasing time.
+    particles->reset();
+    for (std::uint32_t i = 0; i < frames; ++i) {
+      advance_particles(scene, *particles, frame_time(start_seconds, fps, i), true, animation);
+      out = merged(out, with_particle_bounds(scene_world_bounds(scene, scene_index), *particles));
+    }
+    particles->reset();
+    if (frames > 0) pose_scene_at(scene, frame_time(start_seconds, fps, 0), animation);
+    return out;
+  }
   for (std::uint32_t i = frames; i-- > 0;) {  // the first frame last: the scene stays posed at it
     pose_scene_at(scene, frame_time(start_seconds, fps, i), animation);
-    const std::optional<Aabb> b = scene_world_bounds(scene, scene_index);
-    if (!b) continue;
-    out = out ? Aabb{glm::min(out->min, b->min), glm::max(out->max, b->max)} : *b;
+    out = merged(out, scene_world_bounds(scene, scene_index));
   }
   return out;
 }

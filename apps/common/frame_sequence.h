@@ -11,6 +11,7 @@
 
 #include "runtime/animation/clip.h"
 #include "runtime/core/error.h"
+#include "runtime/particles/scene_particles.h"
 #include "runtime/render/image.h"
 #include "runtime/scene/scene.h"
 
@@ -34,12 +35,31 @@ Ticks frame_time(double start_seconds, double fps, std::uint32_t frame);
 // win where two animate one property, pose.h), world transforms updated.
 void pose_scene_at(Scene& scene, Ticks t, std::optional<std::uint32_t> animation = std::nullopt);
 
+// The scene's particle systems (runtime/particles/scene_particles.h) at time
+// t: stepped on from where they are when t is at or after their time, else
+// reset and replayed from 0 (a frame earlier than the last one). With `pose`,
+// the scene is posed (pose_scene_at, `animation`) at the end of every step
+// before it, so an emitter on an animated node is wherever the node is at
+// that step's time, whatever the frame rate, and left posed at t; without,
+// the scene stays as it is. Frames rendered in increasing time order
+// therefore each cost only the steps since the last.
+void advance_particles(Scene& scene, SceneParticles& particles, Ticks t, bool pose = true,
+                       std::optional<std::uint32_t> animation = std::nullopt);
+
+// The union of the living particles' world bounds (ParticleSystem::world_bounds)
+// with `bounds`; `bounds` when no system has a particle.
+std::optional<Aabb> with_particle_bounds(const std::optional<Aabb>& bounds, const SceneParticles& particles);
+
 // The union of scene `scene_index`'s world bounds (scene_query.h) over the
 // poses of `frames` frames from `start` seconds, `fps` a second, leaving the
 // scene posed at the first: what a fixed camera must frame to see the whole
-// motion. nullopt when the scene draws nothing.
+// motion. With `particles`, the living particles' bounds at each frame too
+// (advance_particles over the frames, in increasing time); the particles are
+// left reset, at time 0. nullopt when the scene draws nothing and no particle
+// lives at any of the frames.
 std::optional<Aabb> bounds_over_frames(Scene& scene, std::uint32_t scene_index, double start_seconds, double fps,
-                                       std::uint32_t frames, std::optional<std::uint32_t> animation = std::nullopt);
+                                       std::uint32_t frames, std::optional<std::uint32_t> animation = std::nullopt,
+                                       SceneParticles* particles = nullptr);
 
 // "COLSxROWS", each 1..64. nullopt for anything else.
 struct SheetLayout {

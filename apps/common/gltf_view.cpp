@@ -143,6 +143,17 @@ Status GltfView::prepare(const Scene& scene, const GltfViewOptions& options, flo
   const Result<std::uint32_t> index = choose_scene(scene, options.scene);
   if (!index) return index.status();
   if (Status s = front_end_.upload(scene, *index); !s) return s;
+  Result<SceneParticles> particles = SceneParticles::create(scene, *index);
+  if (!particles) {
+    front_end_.release();
+    return particles.status();
+  }
+  particles_ = std::move(*particles);
+  if (Status s = front_end_.upload_particles(particles_); !s) {
+    front_end_.release();
+    particles_ = SceneParticles{};
+    return s;
+  }
   const Result<CameraDesc> camera = choose_camera(scene, *index, options.camera, aspect, options.framed_bounds);
   if (!camera) {
     front_end_.release();

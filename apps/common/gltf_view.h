@@ -27,12 +27,19 @@
 // instead: ambient 0.25 plus a white directional light of 0.8 from the camera's
 // upper left, behind it (view-space direction (1, -1, -1) / sqrt 3), so models
 // that bring no lights, as most glTF samples do, are seen with shape.
+//
+// Particles (runtime/particles/): the view makes a SceneParticles for the
+// chosen scene's emitter nodes (FACET_particle_emitter) and hands it to the
+// front end, which draws the systems as they stand at each render. They start
+// at time 0 with no particle; the caller steps them to each frame's time
+// (frame_sequence.h's advance_particles) before rendering it.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 
 #include "runtime/core/error.h"
+#include "runtime/particles/scene_particles.h"
 #include "runtime/render/backend.h"
 #include "runtime/render/front_end.h"
 #include "runtime/scene/scene.h"
@@ -84,7 +91,8 @@ class GltfView {
   // Uploads `scene` and chooses the scene, camera and lights for targets of
   // `aspect` (width / height). The scene must have its hierarchy linked and world
   // transforms up to date (what load_gltf returns), and outlive the view. Fails
-  // with choose_scene's, choose_camera's or the upload's error.
+  // with choose_scene's, choose_camera's, the upload's or the particle systems'
+  // error (SceneParticles::create, upload_particles).
   Status prepare(const Scene& scene, const GltfViewOptions& options, float aspect);
 
   // One frame into `target`, whose aspect should be prepare's. Allocates nothing.
@@ -94,8 +102,14 @@ class GltfView {
   const FrameDesc& frame() const { return frame_; }
   const SceneLighting& lighting() const { return lighting_; }
   const RenderFrontEnd& front_end() const { return front_end_; }
+  // The chosen scene's particle systems (none for a scene without emitters).
+  SceneParticles& particles() { return particles_; }
+  const SceneParticles& particles() const { return particles_; }
+  // What the particles hold: the systems' pools and the front end's geometry buffers.
+  std::size_t particle_bytes() const { return particles_.bytes() + front_end_.particle_bytes(); }
 
  private:
+  SceneParticles particles_;  // before the front end, which draws them until it goes
   RenderFrontEnd front_end_;
   std::uint32_t scene_index_ = 0;
   FrameDesc frame_;

@@ -18,6 +18,14 @@ Result<std::unique_ptr<DemoInstance>> load_procedural_scene(Backend& backend);
 Result<std::unique_ptr<DemoInstance>> load_overdraw_scene(Backend& backend);
 Result<std::unique_ptr<DemoInstance>> load_handheld_scene(Backend& backend);
 Result<std::unique_ptr<DemoInstance>> load_tentacle_scene(Backend& backend);
+// scene_particles.cpp: the presets side by side, and each alone.
+Result<std::unique_ptr<DemoInstance>> load_particles_scene(Backend& backend);
+Result<std::unique_ptr<DemoInstance>> load_fireworks_scene(Backend& backend);
+Result<std::unique_ptr<DemoInstance>> load_flame_scene(Backend& backend);
+Result<std::unique_ptr<DemoInstance>> load_fountain_scene(Backend& backend);
+Result<std::unique_ptr<DemoInstance>> load_smoke_scene(Backend& backend);
+Result<std::unique_ptr<DemoInstance>> load_snow_scene(Backend& backend);
+Result<std::unique_ptr<DemoInstance>> load_sparks_scene(Backend& backend);
 
 // Constructs Scene(backend) and runs its create(), which makes its resources.
 template <class Scene>

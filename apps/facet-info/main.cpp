@@ -29,6 +29,9 @@
 //   morph targets: primitives=1 targets=2
 //   animations: 1
 //   animation 0: name=Walk channels=57 samplers=57 keys=2280 duration=1.25s
+//   particle emitters: 1
+//   particle emitter 0: node=3 name=sparks shape=cone capacity=256 rate=30 bursts=1
+//     affectors=gravity,drag,plane_collision,color_over_life mode=stretched blend=additive bytes=..
 //   memory: vertex=.. index=.. texture=.. animation=.. total=.. bytes
 //   peak load estimate: .. bytes
 //   warnings: 0
@@ -44,18 +47,27 @@
 // (0: infinite) for point and spot lights. Then "warning: ..." once per loader
 // warning. Numbers are printed with %g. "morph targets" counts the primitives
 // that have targets and their targets; an animation's keys are summed over its
-// samplers and its duration is its last key.
+// samplers and its duration is its last key. A "particle emitter E" line (one
+// line, wrapped above) follows "particle emitters" once per node with an emitter
+// (FACET_particle_emitter, docs/PARTICLES.md), in node order: the node, its name,
+// the emitter's shape (point, box, sphere, cone, ring, mesh), capacity, rate
+// (particles a second), number of bursts, affectors in order (none: no
+// affectors), render mode and blend, and the bytes its ParticleSystem holds
+// once created (the pool at full capacity and the emitter's tables).
 //
 // Exit statuses as for every facet-* tool (apps/common/exit_status.h): 2 for a bad
 // command line, 3 for a file that cannot be loaded (the message says why).
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "apps/common/exit_status.h"
 #include "runtime/assets/gltf/gltf_loader.h"
+#include "runtime/particles/particle_system.h"
 
 namespace facet::apps {
 namespace {
@@ -203,6 +215,35 @@ void print_animation(const Scene& scene) {
   }
 }
 
+// Particle emitters (docs/PARTICLES.md), one line per node that has one.
+void print_particles(const Scene& scene) {
+  static const char* const shapes[] = {"point", "box", "sphere", "cone", "ring", "mesh"};
+  static const char* const affectors[] = {"gravity",   "drag",           "wind",           "turbulence",
+                                          "attractor", "color_over_life", "size_over_life", "rotation",
+                                          "flipbook",  "plane_collision"};
+  static const char* const modes[] = {"billboard", "stretched", "points"};
+  static_assert(std::size(shapes) == std::variant_size_v<EmitterShape>);
+  static_assert(std::size(affectors) == std::variant_size_v<AffectorDesc>);
+  std::printf("particle emitters: %zu\n", scene.particle_emitters.size());
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    const SceneNode& node = scene.nodes[i];
+    if (node.particle_emitter == scene_no_index) continue;
+    const ParticleSystemDesc& desc = scene.particle_emitters[node.particle_emitter];
+    std::string kinds;
+    for (const AffectorDesc& a : desc.affectors)
+      kinds += (kinds.empty() ? "" : ",") + std::string(affectors[a.index()]);
+    const Result<ParticleSystem> system = ParticleSystem::create(desc);
+    const std::string bytes = system ? std::to_string(system->bytes()) : "none";
+    std::printf("particle emitter %u: node=%zu name=%s shape=%s capacity=%u rate=%s bursts=%zu affectors=%s mode=%s "
+                "blend=%s bytes=%s\n",
+                node.particle_emitter, i, node.name.empty() ? "none" : one_line(node.name).c_str(),
+                shapes[desc.emitter.shape.index()], desc.capacity, number(desc.emitter.rate).c_str(),
+                desc.emitter.bursts.size(), kinds.empty() ? "none" : kinds.c_str(),
+                modes[static_cast<int>(desc.render.mode)],
+                desc.render.blend == ParticleBlend::additive ? "additive" : "alpha", bytes.c_str());
+  }
+}
+
 void print_summary(const std::string& path, const LoadedScene& loaded) {
   const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
   std::printf("file: %s\n", one_line(path).c_str());
@@ -212,6 +253,7 @@ void print_summary(const std::string& path, const LoadedScene& loaded) {
   print_lights(loaded.scene);
   print_scenes(loaded.scene);
   print_animation(loaded.scene);
+  print_particles(loaded.scene);
   const SceneMemory& m = loaded.memory;
   std::printf("memory: vertex=%llu index=%llu texture=%llu animation=%llu total=%llu bytes\n", u(m.vertex_bytes),
               u(m.index_bytes), u(m.texture_bytes), u(m.animation_bytes), u(m.total()));

@@ -23,6 +23,16 @@
 // (--frames defaults to COLS x ROWS; unused tiles are the background). The
 // camera is chosen for the pose of the first frame and stays put.
 //
+// Particles (runtime/particles/, FACET_particle_emitter): a file's emitter
+// nodes run their particle systems from time 0, and each frame shows them at
+// its time: --time T renders the particles as they are T seconds in (without
+// --time, at 0, before any is born: a warning says so). Before every fixed
+// particle step the scene is posed at that step's time, so an emitter on an
+// animated node moves exactly as the node does whatever --fps is; a sequence's
+// frames step on from the frame before. The framing camera frames the
+// particles at the frames' times too. The built-in particles scenes take
+// --frame as the others do (their --help lines give its time).
+//
 // With a file, --scene is a glTF scene index (default: the file's default scene),
 // --camera a glTF camera index, and the scene, camera and lights follow
 // apps/common/gltf_view.h: camera N at the first node carrying it (depth first),
@@ -54,10 +64,13 @@
 //
 //   facet-render stats visibility=band:16 threads=2 aa=none first_frame_ms=.. median_ms=..
 //     memory_bytes=.. color=.. depth=.. samples=.. ids=.. vertices=.. triangles=.. tiles=..
-//     draws=.. pipeline=.. peak_rss_kb=..
+//     draws=.. pipeline=.. particle_bytes=.. peak_rss_kb=..
 //
 // memory_bytes is what the backend holds for rendering beyond the scene's own
-// resources (SoftMemory), the others its terms; peak_rss_kb the process's.
+// resources (SoftMemory), the others its terms; particle_bytes what the
+// particle systems hold (their pools and tables, SceneParticles::bytes) plus
+// the front end's particle geometry buffers (0 without particles), fixed at
+// load; peak_rss_kb the process's.
 //
 // --backend gles2 draws through the OpenGL ES 2.0 backend (backends/gles2) on a
 // headless EGL context: Mesa's llvmpipe with LIBGL_ALWAYS_SOFTWARE=1, else the
@@ -70,7 +83,7 @@
 //   facet-render stats backend=gles2 aa=none first_frame_ms=.. median_ms=.. memory_bytes=..
 //     draws=.. triangles_submitted=.. context="EGL surfaceless" renderer="llvmpipe (..)"
 //     version=".." extensions=".." strict=0 max_vertex_attributes=.. ... programs_built=..
-//     ... gpu_bytes=.. resource_copy_bytes=.. peak_rss_kb=..
+//     ... gpu_bytes=.. resource_copy_bytes=.. particle_bytes=.. peak_rss_kb=..
 //
 // with Gles2Info's fields (apps/common/tool_backend.h); memory_bytes there is
 // gpu_bytes + resource_copy_bytes, which count the scene's resources too.
@@ -345,6 +358,7 @@ struct Measured : FrameTimes {
   std::size_t memory_bytes = 0;
   BackendStats stats;
   std::string gles2_fields;  // gles2_info_fields
+  std::size_t particle_bytes = 0;  // the particle systems' and their geometry's
 };
 
 // What happens to each finished frame: written to its file, or placed on the sheet.
@@ -387,12 +401,8 @@ Status render_demo(const Options& o, const Request& request, Backend& backend, c
   auto frame = [&](std::uint32_t i) { return (*scene)->render(target, o.stats ? o.frame : o.frame + i); };
   if (Status s = render_frames(frames_to_render(o, request), kept, backend, measured, frame, done); !s)
     return make_error(s.code(), "scene '" + o.scene + "': " + s.message());
+  measured.particle_bytes = (*scene)->particle_bytes();
   return {};
-}
-
-// The pose of frame i (--time, --fps, --animation) into the scene's nodes.
-void pose_scene(const Options& o, const Request& request, Scene& scene, std::uint32_t i) {
-  if (request.animated) pose_scene_at(scene, frame_time(o.time, o.fps, i), request.animation);
 }
 
 // The file loaded, its warnings printed, and its frames into `target`.
@@ -406,11 +416,18 @@ Status render_gltf(const Options& o, const Request& request, Backend& backend, c
     return make_error(ErrorCode::invalid_argument, o.gltf_path + ": --animation " + std::to_string(*request.animation) +
                                                        ": the file has " + std::to_string(scene.animations.size()) +
                                                        " animation(s)");
-  // A framing camera frames the whole motion of the frames rendered, and stays put.
+  // A framing camera frames the whole motion of the frames rendered, the
+  // particles' included, and stays put.
   GltfViewOptions view_options = request.view;
   if (request.animated) {
     const Result<std::uint32_t> index = choose_scene(scene, request.view.scene);
-    if (index) view_options.framed_bounds = bounds_over_frames(scene, *index, o.time, o.fps, request.frames, request.animation);
+    if (index) {
+      Result<SceneParticles> particles = SceneParticles::create(scene, *index);
+      if (!particles) return make_error(particles.code(), o.gltf_path + ": " + particles.error().message);
+      SceneParticles* framed = particles->systems().empty() ? nullptr : &*particles;
+      view_options.framed_bounds =
+          bounds_over_frames(scene, *index, o.time, o.fps, request.frames, request.animation, framed);
+    }
   }
   GltfView view(backend);
   const float aspect = static_cast<float>(request.size.width) / static_cast<float>(request.size.height);
@@ -419,13 +436,20 @@ Status render_gltf(const Options& o, const Request& request, Backend& backend, c
   if (view.lighting().ignored > 0)
     warn(o.gltf_path + ": " + std::to_string(view.lighting().ignored) +
          " light(s) not drawn: degenerate, or past the " + std::to_string(max_lights) + " a frame takes");
+  if (!view.particles().systems().empty() && !request.animated)
+    warn(o.gltf_path + ": " + std::to_string(view.particles().systems().size()) +
+         " particle system(s) drawn at time 0, before any particle is born (try --time 2)");
   const std::uint32_t kept = std::min(request.frames, frames_to_render(o, request));
   auto frame = [&](std::uint32_t i) {
-    pose_scene(o, request, scene, o.stats ? 0 : i);
+    // The particles stepped on to the frame's time, the scene posed at each
+    // step, then at the frame itself; a scene not animated stays as loaded.
+    const std::uint32_t f = o.stats ? 0 : i;
+    advance_particles(scene, view.particles(), frame_time(o.time, o.fps, f), request.animated, request.animation);
     return view.render(target);
   };
   if (Status s = render_frames(frames_to_render(o, request), kept, backend, measured, frame, done); !s)
     return make_error(s.code(), o.gltf_path + ": " + s.message());
+  measured.particle_bytes = view.particle_bytes();
   return {};
 }
 
@@ -439,11 +463,11 @@ long peak_rss_kb() {
 void print_gles2_stats(const Request& request, const Measured& measured) {
   std::printf(
       "facet-render stats backend=gles2 aa=%s first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu draws=%llu "
-      "triangles_submitted=%llu %s peak_rss_kb=%ld\n",
+      "triangles_submitted=%llu %s particle_bytes=%zu peak_rss_kb=%ld\n",
       anti_aliasing_name(request.anti_aliasing), measured.first_frame_ms, median(measured.frame_ms),
       measured.memory_bytes, static_cast<unsigned long long>(measured.stats.draws),
       static_cast<unsigned long long>(measured.stats.triangles_submitted), measured.gles2_fields.c_str(),
-      peak_rss_kb());
+      measured.particle_bytes, peak_rss_kb());
 }
 
 // "facet-render stats ..." (see the top of this file).
@@ -454,10 +478,10 @@ void print_stats(const Request& request, const Backend& backend, const Measured&
   std::printf(
       "facet-render stats visibility=%s threads=%u aa=%s first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu "
       "color=%zu depth=%zu samples=%zu ids=%zu vertices=%zu triangles=%zu tiles=%zu draws=%zu pipeline=%zu "
-      "peak_rss_kb=%ld\n",
+      "particle_bytes=%zu peak_rss_kb=%ld\n",
       visibility_name(request.visibility).c_str(), soft ? soft->threads() : 1u, anti_aliasing_name(request.anti_aliasing),
       measured.first_frame_ms, median(measured.frame_ms), m.total(), m.color, m.depth, m.samples, m.ids, m.vertices,
-      m.triangles, m.tiles, m.draws, m.pipeline, peak_rss_kb());
+      m.triangles, m.tiles, m.draws, m.pipeline, measured.particle_bytes, peak_rss_kb());
 }
 
 // The output image, the size the rotation turns the logical one to.

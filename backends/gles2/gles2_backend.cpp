@@ -192,6 +192,7 @@ struct Gles2Backend::State {
   Status upload(Gles2Mesh& mesh);
   Status upload(Gles2Texture& texture);
   Status upload_flat(Gles2Mesh& mesh);
+  void upload_update(Gles2Mesh& mesh, std::uint32_t vertices, const FlatRange& flat);
   void fail(Status s) {
     if (error) error = std::move(s);
   }
@@ -273,6 +274,7 @@ Status Gles2Backend::State::upload(Gles2Mesh& mesh) {
   UploadOptions options;
   options.uint_indices = caps.has(extension_element_index_uint);
   options.palette_joints = info.palette_joints;
+  options.dynamic = mesh.data.dynamic;
   Result<GpuMesh> gpu = upload_mesh(mesh.data, options);
   if (!gpu) return gpu.error();
   mesh.gpu = std::move(*gpu);
@@ -295,16 +297,15 @@ Status Gles2Backend::State::upload_flat(Gles2Mesh& mesh) {
   MeshData flat = flat_variant(mesh.data);
   UploadOptions options;
   options.uint_indices = true;  // not indexed
-  options.dynamic = mesh.deformed_mesh();
+  options.dynamic = mesh.deformed_mesh() || mesh.data.dynamic;
   Result<GpuMesh> gpu = upload_mesh(flat, options);
   if (!gpu) return gpu.error();
   mesh.flat = std::move(*gpu);
   mesh.flat_ready = true;
-  // A deformed mesh's flat faces are placed again by each draw (deform_flat).
-  if (mesh.deformed_mesh()) {
-    mesh.flat_vertices = std::move(flat.vertices);
-    mesh.deformed.resize(std::size_t(mesh.data.vertex_count) * 6);
-  }
+  // A deformed mesh's flat faces are placed again by each draw (deform_flat),
+  // a dynamic mesh's by each update (refresh_flat).
+  if (options.dynamic) mesh.flat_vertices = std::move(flat.vertices);
+  if (mesh.deformed_mesh()) mesh.deformed.resize(std::size_t(mesh.data.vertex_count) * 6);
   return {};
 }
 
@@ -369,11 +370,13 @@ Result<MeshHandle> Gles2Backend::create_mesh(const MeshDesc& desc) {
   mesh.index_count = mesh.data.indices.empty() ? mesh.data.vertex_count
                                                : static_cast<std::uint32_t>(mesh.data.indices.size());
   mesh.has_normals = desc.normals != nullptr;
+  mesh.labelled = desc.label != nullptr;
   if (Status s = st.upload(mesh); !s) return s.error();
   // Without normals a lit face is always flat: its variant is needed anyway.
   if (!mesh.has_normals && mesh.data.topology == PrimitiveTopology::triangles)
     if (Status s = st.upload_flat(mesh); !s) return s.error();
-  if (!st.desc.keep_copies && !mesh.deformed_mesh()) {  // a deformed mesh's CPU paths read its copy
+  // A deformed mesh's CPU paths read its copy; a dynamic mesh's updates write it.
+  if (!st.desc.keep_copies && !mesh.deformed_mesh() && !mesh.data.dynamic) {
     std::vector<float>().swap(mesh.data.vertices);  // = {} would keep the capacity
     std::vector<std::uint32_t>().swap(mesh.data.indices);
     mesh.has_copy = false;
@@ -396,6 +399,37 @@ void Gles2Backend::destroy_mesh(MeshHandle handle) {
   }
   st.meshes.erase(handle.id);
   st.update_memory();
+}
+
+// The copy first, then GL: a context lost meanwhile (make_current recreates
+// it) has no buffers to send to, and begin_frame uploads the copy again.
+Status Gles2Backend::update_mesh(MeshHandle handle, const MeshUpdateDesc& update) {
+  State& st = *state_;
+  FACET_CHECK(!st.in_frame, "update_mesh: inside a frame (update between end_frame and begin_frame)");
+  Gles2Mesh* mesh = st.meshes.get(handle.id);
+  FACET_CHECK(mesh, "update_mesh: not a live mesh handle");
+  const char* label = mesh->labelled ? mesh->data.label.c_str() : nullptr;
+  if (Status s = validate_mesh_update(update, label, mesh->data.dynamic, mesh->data.vertex_count); !s) return s;
+  const std::uint32_t n = update.vertex_count;
+  if (n == 0 || !(update.positions || update.colors || update.texcoords)) return {};
+  if (Status s = st.make_current(); !s) return s;
+  write_update(mesh->data, update);
+  const FlatRange flat = mesh->flat_ready ? refresh_flat(mesh->data, n, mesh->flat_vertices.data()) : FlatRange{};
+  if (st.generation == st.context->generation()) st.upload_update(*mesh, n, flat);
+  return {};
+}
+
+void Gles2Backend::State::upload_update(Gles2Mesh& mesh, std::uint32_t vertices, const FlatRange& flat) {
+  if (!mesh.gpu.vertices) return;  // a restore that failed: its draws say so
+  gl.bind_array_buffer(mesh.gpu.vertices);
+  info.dynamic_bytes_uploaded += upload_vertices(mesh.data, mesh.gpu, vertices);
+  if (flat.end == flat.first) return;
+  const std::size_t stride = std::size_t(flat_vertex_layout.stride);
+  gl.bind_array_buffer(mesh.flat.vertices);
+  const std::size_t bytes = std::size_t(flat.end - flat.first) * stride * sizeof(float);
+  glBufferSubData(GL_ARRAY_BUFFER, GLintptr(std::size_t(flat.first) * stride * sizeof(float)), GLsizeiptr(bytes),
+                  mesh.flat_vertices.data() + std::size_t(flat.first) * stride);
+  info.dynamic_bytes_uploaded += bytes;
 }
 
 Result<TextureHandle> Gles2Backend::create_texture(const TextureDesc& desc) {

@@ -34,6 +34,12 @@
 // the CPU, their normals from the deformed positions. A skinned or morphed mesh
 // keeps its copy whatever keep_copies says: those CPU paths read it per draw.
 //
+// Dynamic meshes (MeshDesc::dynamic, particle billboards): GL_DYNAMIC_DRAW
+// buffers, and update_mesh sends only the updated vertices (glBufferSubData),
+// with the flat faces that use them. A dynamic mesh keeps its copy whatever
+// keep_copies says: the updates write it first, so a lost context gets the
+// current contents uploaded again.
+//
 // Stats: draws and triangles_submitted as counted; GL reports neither what it
 // culled nor the pixels it wrote, so triangles_rasterized and pixels_written
 // stay 0.
@@ -135,6 +141,7 @@ struct Gles2Info {
   std::uint64_t cpu_morphed_draws = 0;        // draws morphed on the CPU (too few attributes for the targets)
   std::uint64_t cpu_deformed_flat_draws = 0;  // flat draws of deformed meshes, deformed on the CPU
   std::size_t deformation_scratch_bytes = 0;  // CPU memory those take, sized once per mesh
+  std::uint64_t dynamic_bytes_uploaded = 0;   // vertex bytes update_mesh sent (mesh buffers and flat variants)
 };
 
 class Gles2Backend final : public Backend {
@@ -151,6 +158,10 @@ class Gles2Backend final : public Backend {
 
   Result<MeshHandle> create_mesh(const MeshDesc& desc) override;
   void destroy_mesh(MeshHandle mesh) override;
+  // Rewrites a dynamic mesh's copy and sends the updated vertices to GL; it
+  // allocates nothing. Inside a frame it is a caller's bug (FACET_CHECK), as in
+  // every backend. device_unavailable where the context cannot be made current.
+  Status update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
   Result<TextureHandle> create_texture(const TextureDesc& desc) override;
   void destroy_texture(TextureHandle texture) override;
   Result<MaterialHandle> create_material(const MaterialDesc& desc) override;

@@ -31,8 +31,9 @@ VertexLayout layout_of(const MeshDesc& d, const MorphData& morph) {
   VertexLayout l;
   std::int32_t next = 3;
   if (d.normals) l.normal = std::exchange(next, next + 3);
-  if (d.colors) l.color = std::exchange(next, next + 4);
-  if (d.texcoords) l.texcoord = std::exchange(next, next + 2);
+  // A dynamic mesh's updates may give colours and texcoords it was created without.
+  if (d.colors || d.dynamic) l.color = std::exchange(next, next + 4);
+  if (d.texcoords || d.dynamic) l.texcoord = std::exchange(next, next + 2);
   if (d.joints) {
     l.joints = std::exchange(next, next + 4);
     l.weights = std::exchange(next, next + 4);
@@ -228,7 +229,7 @@ void upload_split(const MeshData& data, std::uint32_t max_joints, GLenum usage, 
   Splitter s{data,
              indices_per_primitive(data.topology),
              max_joints,
-             data.morph.mode == MorphMode::cpu,
+             data.morph.mode == MorphMode::cpu || data.dynamic,
              std::vector<std::int32_t>(data.vertex_count, -1),
              {},
              std::vector<std::int32_t>(max_joints ? data.joint_count : 0, -1),
@@ -265,6 +266,7 @@ Result<MeshData> copy_mesh(const MeshDesc& d, std::uint32_t morph_attributes) {
   m.topology = d.topology;
   m.label = d.label ? d.label : "(unnamed)";
   m.joint_count = d.joints ? d.joint_count : 0;
+  m.dynamic = d.dynamic;
   const VertexLayout& l = m.layout;
   try {
     m.vertices.resize(std::size_t(d.vertex_count) * std::size_t(l.stride));
@@ -273,7 +275,10 @@ Result<MeshData> copy_mesh(const MeshDesc& d, std::uint32_t morph_attributes) {
       float* out = &m.vertices[std::size_t(v) * std::size_t(l.stride)];
       put(out, d.positions, v, 3);
       if (d.normals) put(out + l.normal, d.normals, v, 3);
-      if (d.colors) put(out + l.color, d.colors, v, 4);
+      if (d.colors)
+        put(out + l.color, d.colors, v, 4);
+      else if (l.color >= 0)
+        std::fill_n(out + l.color, 4, 1.0f);  // a dynamic mesh's colours start white
       if (d.texcoords) put(out + l.texcoord, d.texcoords, v, 2);
       if (d.joints) put_skin(d, v, out + l.joints, out + l.weights);
       if (m.morph.mode == MorphMode::gpu) put_morph(d, m.morph, v, out + l.morph);
@@ -345,27 +350,51 @@ void face_normal(const float* a, const float* b, const float* c, float* n) {
   n[2] = z * s;
 }
 
+// Primitive `first` (of `per` indices) placed from xyz positions and normals
+// (null: none) `stride` floats apart: each vertex's position, the primitive's
+// normal (triangles: the face normal) and its first vertex's position as the
+// light position.
+void place_primitive(const MeshData& d, std::uint32_t first, std::uint32_t per, const float* positions,
+                     const float* normals, std::size_t stride, float* flat_vertices) {
+  const auto position = [&](std::uint32_t i) { return positions + std::size_t(index_at(d, i)) * stride; };
+  float normal[3] = {0, 0, 0};
+  if (d.topology == PrimitiveTopology::triangles)
+    face_normal(position(first), position(first + 1), position(first + 2), normal);
+  else if (normals)
+    std::copy_n(normals + std::size_t(index_at(d, first)) * stride, 3, normal);
+  for (std::uint32_t k = 0; k < per; ++k) {
+    float* out = flat_vertices + std::size_t(first + k) * std::size_t(flat_vertex_layout.stride);
+    std::copy_n(position(first + k), 3, out);
+    std::copy_n(normal, 3, out + 3);
+    std::copy_n(position(first), 3, out + 12);
+  }
+}
+
+// Primitive `first`'s colours, its first vertex's (white without), and each
+// vertex's own texcoords.
+void colour_primitive(const MeshData& d, std::uint32_t first, std::uint32_t per, float* flat_vertices) {
+  const float* provoking = vertex_of(d, index_at(d, first));
+  for (std::uint32_t k = 0; k < per; ++k) {
+    const float* v = vertex_of(d, index_at(d, first + k));
+    float* out = flat_vertices + std::size_t(first + k) * std::size_t(flat_vertex_layout.stride);
+    if (d.layout.color >= 0)
+      std::copy_n(provoking + d.layout.color, 4, out + 6);
+    else
+      std::fill_n(out + 6, 4, 1.0f);
+    if (d.layout.texcoord >= 0) std::copy_n(v + d.layout.texcoord, 2, out + 10);
+  }
+}
+
+const float* normals_of(const MeshData& d) { return d.layout.normal >= 0 ? d.vertices.data() + d.layout.normal : nullptr; }
+
 }  // namespace
 
 void place_flat(const MeshData& d, const float* positions, const float* normals, std::size_t stride,
                 float* flat_vertices) {
   const std::uint32_t count = index_count_of(d);
   const std::uint32_t per = indices_per_primitive(d.topology);
-  const auto position = [&](std::uint32_t i) { return positions + std::size_t(index_at(d, i)) * stride; };
-  const std::size_t flat_stride = std::size_t(flat_vertex_layout.stride);
-  for (std::uint32_t first = 0; first + per <= count; first += per) {
-    float normal[3] = {0, 0, 0};
-    if (d.topology == PrimitiveTopology::triangles)
-      face_normal(position(first), position(first + 1), position(first + 2), normal);
-    else if (normals)
-      std::copy_n(normals + std::size_t(index_at(d, first)) * stride, 3, normal);
-    for (std::uint32_t k = 0; k < per; ++k) {
-      float* out = flat_vertices + std::size_t(first + k) * flat_stride;
-      std::copy_n(position(first + k), 3, out);
-      std::copy_n(normal, 3, out + 3);
-      std::copy_n(position(first), 3, out + 12);
-    }
-  }
+  for (std::uint32_t first = 0; first + per <= count; first += per)
+    place_primitive(d, first, per, positions, normals, stride, flat_vertices);
 }
 
 MeshData flat_variant(const MeshData& d) {
@@ -376,23 +405,59 @@ MeshData flat_variant(const MeshData& d) {
   const std::uint32_t count = index_count_of(d);
   const std::uint32_t per = indices_per_primitive(d.topology);
   f.vertex_count = count;
-  const std::size_t stride = std::size_t(flat_vertex_layout.stride);
-  f.vertices.assign(std::size_t(count) * stride, 0.0f);
-  for (std::uint32_t first = 0; first + per <= count; first += per) {
-    const float* provoking = vertex_of(d, index_at(d, first));
-    for (std::uint32_t k = 0; k < per; ++k) {
-      const float* v = vertex_of(d, index_at(d, first + k));
-      float* out = &f.vertices[std::size_t(first + k) * stride];
-      if (d.layout.color >= 0)
-        std::copy_n(provoking + d.layout.color, 4, out + 6);
-      else
-        std::fill_n(out + 6, 4, 1.0f);
-      if (d.layout.texcoord >= 0) std::copy_n(v + d.layout.texcoord, 2, out + 10);
-    }
-  }
-  const float* normals = d.layout.normal >= 0 ? d.vertices.data() + d.layout.normal : nullptr;
-  place_flat(d, d.vertices.data(), normals, std::size_t(d.layout.stride), f.vertices.data());
+  f.vertices.assign(std::size_t(count) * std::size_t(flat_vertex_layout.stride), 0.0f);
+  for (std::uint32_t first = 0; first + per <= count; first += per) colour_primitive(d, first, per, f.vertices.data());
+  place_flat(d, d.vertices.data(), normals_of(d), std::size_t(d.layout.stride), f.vertices.data());
   return f;
+}
+
+void write_update(MeshData& data, const MeshUpdateDesc& u) {
+  const VertexLayout& l = data.layout;
+  for (std::uint32_t v = 0; v < u.vertex_count; ++v) {
+    float* out = &data.vertices[std::size_t(v) * std::size_t(l.stride)];
+    put(out + l.position, u.positions, v, 3);
+    put(out + l.color, u.colors, v, 4);
+    put(out + l.texcoord, u.texcoords, v, 2);
+  }
+}
+
+std::size_t upload_vertices(const MeshData& data, const GpuMesh& gpu, std::uint32_t vertices) {
+  const std::size_t vertex_bytes = std::size_t(data.layout.stride) * sizeof(float);
+  const auto send = [&](std::uint32_t to, std::uint32_t from, std::uint32_t n) {
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(to * vertex_bytes), GLsizeiptr(n * vertex_bytes),
+                    vertex_of(data, from));
+    return n * vertex_bytes;
+  };
+  if (gpu.source_vertices.empty()) return vertices ? send(0, 0, vertices) : 0;
+  const std::vector<std::uint32_t>& source = gpu.source_vertices;
+  std::size_t sent = 0;
+  for (std::uint32_t i = 0; i < source.size();) {
+    if (source[i] >= vertices) {
+      ++i;
+      continue;
+    }
+    std::uint32_t end = i + 1;
+    while (end < source.size() && source[end] == source[end - 1] + 1 && source[end] < vertices) ++end;
+    sent += send(i, source[i], end - i);
+    i = end;
+  }
+  return sent;
+}
+
+FlatRange refresh_flat(const MeshData& d, std::uint32_t vertices, float* flat_vertices) {
+  const std::uint32_t count = index_count_of(d);
+  const std::uint32_t per = indices_per_primitive(d.topology);
+  FlatRange range{count, 0};
+  for (std::uint32_t first = 0; first + per <= count; first += per) {
+    bool uses = false;
+    for (std::uint32_t k = 0; k < per; ++k) uses = uses || index_at(d, first + k) < vertices;
+    if (!uses) continue;
+    colour_primitive(d, first, per, flat_vertices);
+    place_primitive(d, first, per, d.vertices.data(), normals_of(d), std::size_t(d.layout.stride), flat_vertices);
+    range.first = std::min(range.first, first);
+    range.end = first + per;
+  }
+  return range.end > range.first ? range : FlatRange{};
 }
 
 void release(GpuMesh& mesh) {

@@ -16,11 +16,17 @@
 // otherwise they stay on the CPU, which morphs the positions and normals into
 // a second vertex buffer made at creation (MorphMode::cpu) before the shader
 // skins them.
+//
+// Dynamic meshes (MeshDesc::dynamic) always carry colours and texcoords, and
+// their buffers are GL_DYNAMIC_DRAW: update_mesh rewrites the copy
+// (write_update), sends the updated vertices (upload_vertices) and places the
+// flat faces that use them again (refresh_flat).
 #pragma once
 
 #include <GLES2/gl2.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -69,6 +75,7 @@ struct MeshData {
   std::string label;
   std::uint32_t joint_count = 0;  // skinned: joints are the mesh's own indices, weight-0 ones 0
   MorphData morph;
+  bool dynamic = false;  // MeshDesc::dynamic: colours and texcoords always in the layout
 };
 
 // A run of the mesh's index list drawn with one set of attribute pointers.
@@ -90,7 +97,8 @@ struct GpuMesh {
   std::uint32_t palette_size = 0;  // the shader's palette: the largest batch's, rounded up
   bool joint_split = false;        // batches made for their joints
   // The mesh vertex each vertex of the buffer copies, where batches copied
-  // them; empty: vertex i is mesh vertex i.
+  // them (kept for CPU morphing and dynamic meshes); empty: vertex i is mesh
+  // vertex i.
   std::vector<std::uint32_t> source_vertices;
   std::uint32_t vertex_count = 0;  // in the buffer
   std::size_t bytes = 0;
@@ -101,7 +109,7 @@ struct UploadOptions {
   // Most joints a batch may reference (palette_joints); a skinned mesh with
   // more is split. A primitive references up to 12.
   std::uint32_t palette_joints = max_mesh_joints;
-  bool dynamic = false;  // vertices rewritten by draws (GL_DYNAMIC_DRAW)
+  bool dynamic = false;  // vertices rewritten by draws or updates (GL_DYNAMIC_DRAW)
 };
 
 struct Gles2Mesh {
@@ -113,10 +121,12 @@ struct Gles2Mesh {
   GpuMesh flat;  // de-indexed, made by upload_flat on first use
   bool flat_ready = false;
   std::uint32_t morph_target_count = 0;  // as described, for check_draw_deformation
+  bool labelled = false;                 // MeshDesc::label was given (data.label is "(unnamed)" if not)
   // CPU work of deformed meshes, sized once (creation, first flat draw) so
   // that draws allocate nothing: morphed (MorphMode::cpu), the last weights
   // it holds; deformed (flat draws: every mesh vertex morphed and skinned,
-  // position then normal) and the flat variant's vertices rewritten from it.
+  // position then normal) and the flat variant's vertices rewritten from it;
+  // a dynamic mesh's flat variant's vertices, which its updates rewrite.
   std::vector<float> morphed;
   std::array<float, max_morph_targets> morphed_weights{};
   bool morphed_current = false;  // `morphed` holds morphed_weights' result, uploaded
@@ -140,6 +150,22 @@ MeshData flat_variant(const MeshData& data);
 // the mesh's vertices: the flat faces of a deformed mesh.
 void place_flat(const MeshData& data, const float* positions, const float* normals, std::size_t stride,
                 float* flat_vertices);
+// A dynamic mesh's update (validated) written into its copy: the first
+// update.vertex_count vertices' given attributes.
+void write_update(MeshData& data, const MeshUpdateDesc& update);
+// The copy's first `vertices` vertices sent to the buffer bound as
+// GL_ARRAY_BUFFER, gpu's vertex buffer: one glBufferSubData of the prefix, or
+// where batches copied them (GpuMesh::source_vertices), one per run of
+// consecutive mesh vertices. The bytes sent.
+std::size_t upload_vertices(const MeshData& data, const GpuMesh& gpu, std::uint32_t vertices);
+// Flat vertices [first, end) (of flat_vertex_layout); empty: first == end.
+struct FlatRange {
+  std::uint32_t first = 0, end = 0;
+};
+// Places again, from the copy, the flat variant's primitives that use any of
+// the mesh's first `vertices` vertices (a dynamic mesh's update): the smallest
+// range holding them.
+FlatRange refresh_flat(const MeshData& data, std::uint32_t vertices, float* flat_vertices);
 // Floats a vertex of GpuMesh::morphed: position, and normal where the mesh has normals.
 std::uint32_t morphed_floats(const MeshData& data);
 // Target t's displacement of mesh vertex v's position (normal), or null where

@@ -14,14 +14,34 @@ NullBackend::NullBackend(const NullBackendDesc& desc)
 Result<MeshHandle> NullBackend::create_mesh(const MeshDesc& desc) {
   if (Status s = validate_mesh_desc(desc); !s) return s.error();
   const bool indexed = desc.indices16 || desc.indices32;
-  auto id = meshes_.insert({desc.vertex_count, indexed ? desc.index_count : desc.vertex_count, desc.topology,
-                            desc.joints ? desc.joint_count : 0, desc.morph_target_count});
+  MeshInfo info;
+  info.vertex_count = desc.vertex_count;
+  info.index_count = indexed ? desc.index_count : desc.vertex_count;
+  info.topology = desc.topology;
+  info.joint_count = desc.joints ? desc.joint_count : 0;
+  info.morph_targets = desc.morph_target_count;
+  info.dynamic = desc.dynamic;
+  if (desc.label) info.label = desc.label;
+  auto id = meshes_.insert(std::move(info));
   if (!id) return id.error();
   return MeshHandle{*id};
 }
 
 void NullBackend::destroy_mesh(MeshHandle mesh) {
   FACET_CHECK(meshes_.erase(mesh.id), "destroy_mesh: not a live mesh handle");
+}
+
+// The same checks as the other backends, so that a front end tested here
+// meets the same refusals and contract checks.
+Status NullBackend::update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) {
+  FACET_CHECK(!in_frame_, "update_mesh: inside a frame (update between end_frame and begin_frame)");
+  MeshInfo* info = meshes_.get(mesh.id);
+  FACET_CHECK(info, "update_mesh: not a live mesh handle");
+  const char* label = info->label.empty() ? nullptr : info->label.c_str();
+  if (Status s = validate_mesh_update(update, label, info->dynamic, info->vertex_count); !s) return s;
+  ++info->updates;
+  info->last_update_vertex_count = update.vertex_count;
+  return {};
 }
 
 Result<TextureHandle> NullBackend::create_texture(const TextureDesc& desc) {

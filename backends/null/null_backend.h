@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "runtime/core/handle_pool.h"
@@ -26,6 +27,10 @@ class NullBackend final : public Backend {
     PrimitiveTopology topology = PrimitiveTopology::triangles;
     std::uint32_t joint_count = 0;  // skinned: its joints
     std::uint32_t morph_targets = 0;
+    bool dynamic = false;
+    std::string label;  // MeshDesc::label, kept for update_mesh's errors; empty: none
+    std::uint32_t updates = 0;                   // update_mesh calls that succeeded
+    std::uint32_t last_update_vertex_count = 0;  // the last such call's vertex_count
   };
 
   explicit NullBackend(const NullBackendDesc& desc = {});
@@ -33,6 +38,8 @@ class NullBackend final : public Backend {
 
   Result<MeshHandle> create_mesh(const MeshDesc& desc) override;
   void destroy_mesh(MeshHandle mesh) override;
+  // Checks and counts the update; there are no vertices to rewrite.
+  Status update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
   Result<TextureHandle> create_texture(const TextureDesc& desc) override;
   void destroy_texture(TextureHandle texture) override;
   Result<MaterialHandle> create_material(const MaterialDesc& desc) override;
@@ -52,6 +59,8 @@ class NullBackend final : public Backend {
   std::uint32_t live_meshes() const { return meshes_.size(); }
   std::uint32_t live_textures() const { return textures_.size(); }
   std::uint32_t live_materials() const { return materials_.size(); }
+  // What a live mesh was created with and its updates, or nullptr.
+  const MeshInfo* mesh_info(MeshHandle mesh) const { return meshes_.get(mesh.id); }
   // The descriptor a live material was created with, or nullptr (its label
   // pointer is the caller's and may be gone).
   const MaterialDesc* material_desc(MaterialHandle material) const { return materials_.get(material.id); }

@@ -169,6 +169,17 @@ void SoftBackend::destroy_mesh(MeshHandle mesh) {
   FACET_CHECK(state_->res.meshes.erase(mesh.id), "destroy_mesh: not a live mesh handle");
 }
 
+// Outside frames only, in every mode, so that a program tried in full mode
+// works in the band modes, whose frames read the meshes at end_frame.
+Status SoftBackend::update_mesh(MeshHandle handle, const MeshUpdateDesc& update) {
+  FACET_CHECK(!state_->in_frame, "update_mesh: inside a frame (update between end_frame and begin_frame)");
+  SoftMesh* mesh = state_->res.meshes.get(handle.id);
+  FACET_CHECK(mesh, "update_mesh: not a live mesh handle");
+  const char* label = mesh->label.empty() ? nullptr : mesh->label.c_str();
+  if (Status s = validate_mesh_update(update, label, mesh->dynamic, mesh->vertex_count()); !s) return s;
+  return update_soft_mesh(*mesh, update);
+}
+
 Result<TextureHandle> SoftBackend::create_texture(const TextureDesc& desc) {
   if (Status s = validate_texture_desc(desc); !s) return s.error();
   Result<std::uint32_t> id = state_->res.textures.insert(make_soft_texture(desc));

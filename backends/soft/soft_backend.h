@@ -124,6 +124,10 @@ class SoftBackend final : public Backend {
 
   Result<MeshHandle> create_mesh(const MeshDesc& desc) override;
   void destroy_mesh(MeshHandle mesh) override;
+  // Rewrites a dynamic mesh's vertices in place, in every visibility mode; it
+  // allocates nothing. Inside a frame it is a caller's bug (FACET_CHECK): the
+  // band modes draw the frame's meshes at end_frame.
+  Status update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
   Result<TextureHandle> create_texture(const TextureDesc& desc) override;
   void destroy_texture(TextureHandle texture) override;
   Result<MaterialHandle> create_material(const MaterialDesc& desc) override;

@@ -1,9 +1,12 @@
 #include "backends/soft/soft_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include <glm/geometric.hpp>
+
+#include "backends/soft/deform.h"
 
 namespace facet::soft {
 namespace {
@@ -12,16 +15,19 @@ namespace {
 // added by the transform. Floats have no such limit.
 constexpr float max_fixed_coordinate = 32767.0f;
 
-std::string mesh_name(const MeshDesc& desc) {
-  return std::string("mesh") + (desc.label ? std::string(" '") + desc.label + "'" : std::string());
+std::string mesh_name(const char* label) {
+  return std::string("mesh") + (label ? std::string(" '") + label + "'" : std::string());
 }
+std::string mesh_name(const MeshDesc& desc) { return mesh_name(desc.label); }
 
-Status check_coordinates(const MeshDesc& desc, const float* values, const std::string& what) {
-  for (std::uint32_t i = 0; i < desc.vertex_count * 3; ++i) {
+// `what` (a prefix naming a morph target, or "") is a pointer, so that an
+// update's check builds no string unless it refuses.
+Status check_coordinates(const char* label, std::uint32_t vertices, const float* values, const char* what) {
+  for (std::uint32_t i = 0; values && i < vertices * 3; ++i) {
     const float v = values[i];
     if (!(std::fabs(v) <= max_fixed_coordinate))
       return make_error(ErrorCode::out_of_range,
-                        mesh_name(desc) + ": " + what + "vertex " + std::to_string(i / 3) + " has coordinate " +
+                        mesh_name(label) + ": " + what + "vertex " + std::to_string(i / 3) + " has coordinate " +
                             std::to_string(v) +
                             ", outside the fixed-point build's range of +-32767 (scale the model down)");
   }
@@ -32,11 +38,12 @@ Status check_coordinates(const MeshDesc& desc, const float* values, const std::s
 // displacements within Q16.16, a vertex's skin weights summing below 2.
 Status check_range(const MeshDesc& desc) {
   if (!real_is_fixed) return {};
-  if (Status s = check_coordinates(desc, desc.positions, ""); !s) return s;
+  if (Status s = check_coordinates(desc.label, desc.vertex_count, desc.positions, ""); !s) return s;
   for (std::uint32_t t = 0; t < desc.morph_target_count; ++t) {
     const float* displaced = desc.morph_targets[t].positions;
     if (!displaced) continue;
-    if (Status s = check_coordinates(desc, displaced, "morph target " + std::to_string(t) + ": "); !s) return s;
+    const std::string target = "morph target " + std::to_string(t) + ": ";
+    if (Status s = check_coordinates(desc.label, desc.vertex_count, displaced, target.c_str()); !s) return s;
   }
   for (std::uint32_t v = 0; desc.weights && v < desc.vertex_count; ++v)
     if (!skin_weights_fit(desc.weights + 4 * v))
@@ -90,6 +97,32 @@ void convert_deformation(const MeshDesc& d, SoftMesh& m) {
   }
 }
 
+// What follows from a dynamic mesh's positions, from the stored ones (so that
+// creation and every update agree, in either build): the face normals of the
+// triangles using any of its first `changed` vertices, and the bounds of all
+// of them, which a recorded frame skips bands by. In the float build the
+// normals are exactly those of compute_face_normals (deform.h face_normal).
+void place_dynamic(SoftMesh& m, std::uint32_t changed) {
+  for (std::uint32_t t = 0; t < m.face_normals.size(); ++t) {
+    const std::uint32_t a = m.index(3 * t), b = m.index(3 * t + 1), c = m.index(3 * t + 2);
+    if (std::min({a, b, c}) < changed)
+      m.face_normals[t] = face_normal(m.positions[a], m.positions[b], m.positions[c]);
+  }
+  bounds_of(m.positions.data(), m.vertex_count(), m.box_min, m.box_max);
+}
+
+// A dynamic mesh keeps every attribute update_mesh may write, whether or not
+// its desc gave them (positions zero, colours white, texcoords zero), sized
+// now so that updates allocate nothing.
+void make_dynamic(SoftMesh& m, std::uint32_t n) {
+  m.dynamic = true;
+  m.positions.resize(n, rvec3(real(0), real(0), real(0)));
+  m.colors.resize(n, rvec4(real(1), real(1), real(1), real(1)));
+  m.texcoords.resize(n, rvec2(real(0), real(0)));
+  if (m.topology == PrimitiveTopology::triangles) m.face_normals.resize(m.index_count / 3);
+  place_dynamic(m, n);
+}
+
 }  // namespace
 
 glm::vec3 unit_face_normal(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
@@ -126,10 +159,11 @@ Result<SoftMesh> make_soft_mesh(const MeshDesc& d) {
   SoftMesh m;
   const std::uint32_t n = d.vertex_count;
   m.positions = converted(d.positions, n);
-  for (std::uint32_t v = 0; v < n; ++v) {
-    m.box_min = v ? glm::min(m.box_min, position_of(d, v)) : position_of(d, v);
-    m.box_max = v ? glm::max(m.box_max, position_of(d, v)) : position_of(d, v);
-  }
+  if (d.positions)
+    for (std::uint32_t v = 0; v < n; ++v) {
+      m.box_min = v ? glm::min(m.box_min, position_of(d, v)) : position_of(d, v);
+      m.box_max = v ? glm::max(m.box_max, position_of(d, v)) : position_of(d, v);
+    }
   m.normals = converted(d.normals, n);
   if (d.colors)
     for (std::uint32_t v = 0; v < n; ++v)
@@ -141,9 +175,28 @@ Result<SoftMesh> make_soft_mesh(const MeshDesc& d) {
   if (d.indices32) m.indices32.assign(d.indices32, d.indices32 + d.index_count);
   m.index_count = (d.indices16 || d.indices32) ? d.index_count : n;
   m.topology = d.topology;
-  if (d.topology == PrimitiveTopology::triangles) compute_face_normals(d, m.index_count, m);
+  if (d.label) m.label = d.label;
+  if (d.dynamic) {
+    make_dynamic(m, n);
+  } else if (d.topology == PrimitiveTopology::triangles) {
+    compute_face_normals(d, m.index_count, m);
+  }
   convert_deformation(d, m);
   return m;
+}
+
+Status update_soft_mesh(SoftMesh& m, const MeshUpdateDesc& u) {
+  if (real_is_fixed) {
+    const char* label = m.label.empty() ? nullptr : m.label.c_str();
+    if (Status s = check_coordinates(label, u.vertex_count, u.positions, ""); !s) return s;
+  }
+  for (std::uint32_t v = 0; u.positions && v < u.vertex_count; ++v) m.positions[v] = to_real(vec3_at(u.positions, v));
+  for (std::uint32_t v = 0; u.colors && v < u.vertex_count; ++v)
+    m.colors[v] = to_real(glm::vec4(u.colors[4 * v], u.colors[4 * v + 1], u.colors[4 * v + 2], u.colors[4 * v + 3]));
+  for (std::uint32_t v = 0; u.texcoords && v < u.vertex_count; ++v)
+    m.texcoords[v] = to_real(glm::vec2(u.texcoords[2 * v], u.texcoords[2 * v + 1]));
+  if (u.positions && u.vertex_count > 0) place_dynamic(m, u.vertex_count);
+  return {};
 }
 
 }  // namespace facet::soft

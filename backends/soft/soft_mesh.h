@@ -3,6 +3,9 @@
 // for triangle lists one face normal per triangle for flat shading, computed in
 // float at upload. A skinned or morphed mesh also keeps its joints and weights
 // and its morph targets' displacements, which a draw deforms it by (deform.h).
+// A dynamic mesh (MeshDesc::dynamic) always keeps colours and texcoords, so that
+// update_soft_mesh rewrites them in place; its face normals and bounds come
+// from its stored positions, at creation as after each update.
 //
 // The pipeline reads a mesh through a MeshView: the mesh's own arrays, or a
 // deformed draw's positions and normals beside the mesh's other attributes
@@ -11,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -72,6 +76,8 @@ struct SoftMesh {
   std::vector<SkinVertex> skin;            // one per vertex; empty: not skinned
   std::uint32_t joint_count = 0;           // the joint matrices a draw of a skinned mesh gives
   std::vector<SoftMorphTarget> morph_targets;
+  bool dynamic = false;  // its vertices are rewritten by update_soft_mesh; vertex_count() is its capacity
+  std::string label;     // MeshDesc::label, named by update_mesh's errors; empty: none
 
   std::uint32_t vertex_count() const { return std::uint32_t(positions.size()); }
   std::uint32_t index(std::uint32_t i) const {
@@ -90,6 +96,12 @@ struct SoftMesh {
 // whose skin weights sum to 2 or more, is refused (ErrorCode::out_of_range)
 // rather than saturated.
 Result<SoftMesh> make_soft_mesh(const MeshDesc& desc);
+
+// A dynamic mesh's first update.vertex_count vertices rewritten in place, their
+// face normals and the bounds made again; allocates nothing. The update was
+// validated (validate_mesh_update). In the fixed-point build a coordinate
+// outside Q16.16's range is refused (out_of_range) before anything changes.
+Status update_soft_mesh(SoftMesh& mesh, const MeshUpdateDesc& update);
 
 // A triangle's unit normal in float, zero when it is degenerate: the face
 // normals of make_soft_mesh, and of a deformed draw in the float build.

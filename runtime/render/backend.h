@@ -70,6 +70,22 @@ struct MeshDesc {
   std::uint32_t joint_count = 0;  // 1..max_mesh_joints with joints
   const MorphTargetDesc* morph_targets = nullptr;  // morph_target_count of them
   std::uint32_t morph_target_count = 0;            // 0..max_morph_targets
+  // Dynamic: its vertices are rewritten between frames by update_mesh (particle
+  // billboards). vertex_count is then the capacity, and the data given here
+  // (positions may be null: all zero) its first contents. A dynamic mesh has
+  // positions, colours and texcoords (given or not, each is stored), no normals,
+  // joints or morph targets, and its indices are fixed at creation.
+  bool dynamic = false;
+};
+
+// New contents for the first vertex_count vertices of a dynamic mesh
+// (update_mesh); vertices past them keep what they had. Each array is
+// vertex_count long, or null to leave that attribute as it was.
+struct MeshUpdateDesc {
+  const float* positions = nullptr;  // xyz per vertex
+  const float* colors = nullptr;     // linear rgba per vertex
+  const float* texcoords = nullptr;  // uv per vertex
+  std::uint32_t vertex_count = 0;    // <= the mesh's vertex_count
 };
 
 enum class TextureFormat : std::uint8_t {
@@ -252,6 +268,11 @@ class Backend {
 
   virtual Result<MeshHandle> create_mesh(const MeshDesc& desc) = 0;
   virtual void destroy_mesh(MeshHandle mesh) = 0;
+  // Rewrites a dynamic mesh's vertices (MeshUpdateDesc), outside a frame only
+  // (before begin_frame or after end_frame: a band-mode frame reads its meshes
+  // at end_frame). invalid_argument, naming the mesh's label, for a mesh that is
+  // not dynamic or a vertex_count over its capacity; nothing changes then.
+  virtual Status update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) = 0;
   virtual Result<TextureHandle> create_texture(const TextureDesc& desc) = 0;
   virtual void destroy_texture(TextureHandle texture) = 0;
   virtual Result<MaterialHandle> create_material(const MaterialDesc& desc) = 0;

@@ -227,7 +227,15 @@ Aabb RenderFrontEnd::world_bounds(const DrawItem& item) const {
   return transform_aabb(box, scene_->nodes[item.node].world);
 }
 
+Status RenderFrontEnd::upload_particles(const SceneParticles& particles) {
+  FACET_CHECK(scene_, "upload_particles: no scene uploaded");
+  if (Status s = particles_.upload(backend_, particles, textures_); !s) return s;
+  queue_.reserve(items_.size() + particles_.count());
+  return {};
+}
+
 void RenderFrontEnd::release() {
+  particles_.release(backend_);  // before the textures its materials may name
   for (const MeshHandle mesh : primitives_) backend_.destroy_mesh(mesh);
   for (const MaterialHandle m : materials_) backend_.destroy_material(m);  // before the textures they name
   if (default_material_) backend_.destroy_material(default_material_);
@@ -260,6 +268,9 @@ void RenderFrontEnd::queue_visible_draws(const CameraDesc& camera) {
     if (depth != depth) depth = 0.0f;  // NaN bounds would break the ordering's strict weak order
     queue_.push_back({item.blend, item.blend ? -depth : depth, i});
   }
+  const auto first_particle = static_cast<std::uint32_t>(items_.size());
+  for (const ParticleDraws::Visible& v : particles_.visible())
+    queue_.push_back({true, -v.depth, first_particle + v.system});
 }
 
 Status RenderFrontEnd::render(const RenderTarget& target, const FrameDesc& frame) {
@@ -267,11 +278,20 @@ Status RenderFrontEnd::render(const RenderTarget& target, const FrameDesc& frame
   FACET_CHECK(!scene_->world_transforms_dirty, "render: world transforms are stale (update_world_transforms)");
   stats_ = {};
   stats_.candidates = static_cast<std::uint32_t>(items_.size());
+  const Frustum frustum = frustum_from_matrix(frame.camera.projection * frame.camera.view);
+  // Dynamic meshes are written outside the frame (backend.h, update_mesh).
+  if (Status s = particles_.prepare(backend_, frame.camera.view, frustum); !s) return s;
   if (Status s = backend_.begin_frame(target, frame); !s) return s;
   update_palettes();
   queue_visible_draws(frame.camera);
   std::sort(queue_.begin(), queue_.end(), [](const QueuedDraw& a, const QueuedDraw& b) { return draws_before(a, b); });
+  stats_.particle_systems_drawn = static_cast<std::uint32_t>(particles_.visible().size());
+  stats_.particle_systems_culled = particles_.culled();
   for (const QueuedDraw& queued : queue_) {
+    if (queued.item >= items_.size()) {
+      backend_.draw(particles_.draw(queued.item - static_cast<std::uint32_t>(items_.size())));
+      continue;
+    }
     const DrawItem& item = items_[queued.item];
     DrawDesc draw;
     draw.mesh = item.mesh;

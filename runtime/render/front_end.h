@@ -18,6 +18,13 @@
 // displacement box scaled by its weight added to the primitive's bounds, then,
 // skinned, the union through every joint matrix.
 //
+// Particles (runtime/particles/, particle_draws.h): the systems given to
+// upload_particles are drawn after every opaque draw, among the blended ones
+// back to front by the view depth of their bounds' centre (a primitive before
+// a system at equal depth), each system's own particles sorted back to front
+// when alpha-blended. Their quads are written to the backend before
+// begin_frame.
+//
 // Memory is decided at upload: the draw list holds one entry per (node, primitive)
 // of the scene and the joint matrices one per joint of each skinned node, so
 // frames allocate nothing.
@@ -29,6 +36,7 @@
 
 #include "runtime/core/error.h"
 #include "runtime/render/backend.h"
+#include "runtime/render/particle_draws.h"
 #include "runtime/scene/bounds.h"
 #include "runtime/scene/scene.h"
 
@@ -38,6 +46,8 @@ struct FrontEndStats {
   std::uint32_t candidates = 0;  // (node, primitive) pairs walked
   std::uint32_t culled = 0;      // outside the view frustum
   std::uint32_t drawn = 0;       // handed to the backend
+  std::uint32_t particle_systems_drawn = 0;  // of drawn
+  std::uint32_t particle_systems_culled = 0;  // not counted in culled
 };
 
 class RenderFrontEnd {
@@ -55,6 +65,12 @@ class RenderFrontEnd {
   // scene, validate_scene's status, or the backend's (nothing stays uploaded then).
   Status upload(const Scene& scene, std::uint32_t scene_index);
 
+  // Makes the backend resources of `particles` (after upload(), which drops
+  // them): from now on every frame draws them as they are then. They must
+  // outlive the front end's use and keep their systems. The backend's error,
+  // or invalid_argument for a texture index that is not the scene's.
+  Status upload_particles(const SceneParticles& particles);
+
   // Destroys every backend resource the upload created; does nothing when none.
   void release();
 
@@ -67,6 +83,8 @@ class RenderFrontEnd {
   FrontEndStats stats() const { return stats_; }
   // Entries of the draw list, fixed at upload.
   std::uint32_t draw_capacity() const { return static_cast<std::uint32_t>(items_.size()); }
+  // The particle systems' geometry buffers (bytes), fixed at upload_particles.
+  std::size_t particle_bytes() const { return particles_.bytes(); }
   // Joint matrices the front end keeps for the skinned nodes, fixed at upload.
   std::uint32_t joint_matrix_capacity() const { return static_cast<std::uint32_t>(joint_matrices_.size()); }
   // The backend resources of the scene's objects, for tests and tools.
@@ -126,7 +144,8 @@ class RenderFrontEnd {
   std::vector<Palette> palettes_;
   std::vector<glm::mat4> joint_matrices_;
   std::vector<Aabb> target_bounds_;                  // per morph target of each item
-  std::vector<QueuedDraw> queue_;  // capacity items_.size(), reserved at upload
+  std::vector<QueuedDraw> queue_;  // capacity items_.size() + particle systems, reserved at upload
+  ParticleDraws particles_;        // queued as items items_.size() + k
   FrontEndStats stats_;
 };
 

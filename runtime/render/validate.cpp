@@ -42,11 +42,21 @@ bool known_mipmap_filter(MipmapFilter filter) {
   return filter == MipmapFilter::none || filter == MipmapFilter::nearest || filter == MipmapFilter::linear;
 }
 
+// What a dynamic mesh cannot have: update_mesh rewrites positions, colours and
+// texcoords only, so normals would go stale and deformation has nothing to
+// rewrite from.
+Status validate_dynamic(const MeshDesc& desc, const std::string& what) {
+  if (desc.normals) return invalid(what, "a dynamic mesh has no normals");
+  if (desc.joints || desc.weights) return invalid(what, "a dynamic mesh has no joints or weights");
+  if (desc.morph_targets || desc.morph_target_count) return invalid(what, "a dynamic mesh has no morph targets");
+  return {};
+}
+
 }  // namespace
 
 Status validate_mesh_desc(const MeshDesc& desc) {
   const std::string what = label_of(desc.label, "mesh");
-  if (!desc.positions) return invalid(what, "no positions");
+  if (!desc.positions && !desc.dynamic) return invalid(what, "no positions");
   if (desc.vertex_count == 0) return invalid(what, "vertex_count is 0");
   const std::uint32_t per_primitive = indices_per_primitive(desc.topology);
   if (per_primitive == 0) return unknown(what, "topology", unsigned(desc.topology));
@@ -66,7 +76,18 @@ Status validate_mesh_desc(const MeshDesc& desc) {
                                                      std::to_string(i) + " is not below vertex_count " +
                                                      std::to_string(desc.vertex_count));
   }
+  if (desc.dynamic)
+    if (Status s = validate_dynamic(desc, what); !s) return s;
   return validate_mesh_deformation(desc);
+}
+
+Status validate_mesh_update(const MeshUpdateDesc& update, const char* label, bool dynamic, std::uint32_t capacity) {
+  // The strings are made only on refusal: a particle system updates every frame.
+  if (!dynamic) return invalid(label_of(label, "mesh"), "update_mesh of a mesh that is not dynamic");
+  if (update.vertex_count > capacity)
+    return invalid(label_of(label, "mesh"), "update of " + std::to_string(update.vertex_count) +
+                                                " vertices, over its capacity of " + std::to_string(capacity));
+  return {};
 }
 
 Status validate_mesh_deformation(const MeshDesc& desc) {

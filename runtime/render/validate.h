@@ -7,9 +7,16 @@
 
 namespace facet {
 
-// Positions present, a known topology, counts consistent (whole triangles or
-// lines), every index below vertex_count, then validate_mesh_deformation.
+// Positions present (a dynamic mesh may have none: all zero), a known
+// topology, counts consistent (whole triangles or lines), every index below
+// vertex_count; a dynamic mesh without normals, joints, weights or morph
+// targets; then validate_mesh_deformation.
 Status validate_mesh_desc(const MeshDesc& desc);
+// An update_mesh of a mesh labelled `label` (null: none), `dynamic` or not, of
+// `capacity` vertices: the mesh dynamic and update.vertex_count at most its
+// capacity, else invalid_argument naming the mesh. Builds no string (allocates
+// nothing) unless it refuses.
+Status validate_mesh_update(const MeshUpdateDesc& update, const char* label, bool dynamic, std::uint32_t capacity);
 // Joints and weights together, joint_count in 1..max_mesh_joints, every weight
 // finite and >= 0 and not all 4 of a vertex 0, the joint of every non-zero
 // weight below joint_count; at

@@ -1,7 +1,7 @@
 // The scene model: plain data, no rendering and no I/O. It has the shape of a
 // glTF 2.0 document (nodes, meshes of primitives, materials, textures, samplers,
-// images, cameras, KHR_lights_punctual lights, skins, animations, several scenes
-// of root nodes) so
+// images, cameras, KHR_lights_punctual lights, skins, animations, particle
+// emitters, several scenes of root nodes) so
 // that the glTF loader fills it directly, and procedural scenes are built by hand.
 // Everything refers to everything else by index into the Scene's arrays; a mesh
 // may be referenced by many nodes. The render front end (runtime/render/
@@ -22,6 +22,7 @@
 
 #include "runtime/animation/clip.h"
 #include "runtime/assets/primitives.h"
+#include "runtime/particles/particle_desc.h"
 #include "runtime/scene/bounds.h"
 
 namespace facet {
@@ -162,6 +163,9 @@ struct SceneNode {
   std::uint32_t camera = scene_no_index;
   std::uint32_t light = scene_no_index;
   std::uint32_t skin = scene_no_index;  // with a mesh whose primitives carry joints and weights
+  // A particle emitter at this node (Scene::particle_emitters; glTF's
+  // FACET_particle_emitter): it moves with the node (runtime/particles/).
+  std::uint32_t particle_emitter = scene_no_index;
   // Morph target weights of the node's mesh (glTF node.weights, else the mesh's
   // defaults): what "weights" animation channels write. Empty: the mesh's own.
   std::vector<float> weights;
@@ -188,6 +192,9 @@ struct Scene {
   std::vector<SceneLight> lights;
   std::vector<SceneSkin> skins;
   std::vector<AnimationClip> animations;
+  // Particle systems, each placed by the nodes whose particle_emitter names it;
+  // a desc's render.texture is an index into `textures`.
+  std::vector<ParticleSystemDesc> particle_emitters;
   std::vector<SceneRoots> scenes;
   std::uint32_t default_scene = 0;
 

@@ -3,6 +3,8 @@
 #include <string>
 
 #include "runtime/animation/pose.h"
+#include "runtime/particles/emitter.h"
+#include "runtime/particles/particle_system.h"
 #include "runtime/render/validate.h"
 
 namespace facet {
@@ -28,6 +30,9 @@ Status validate_nodes(const Scene& scene) {
       return scene_error("node " + n(i) + ": light " + n(node.light) + " is not a light");
     if (!optional_names_one_of(node.skin, scene.skins.size()))
       return scene_error("node " + n(i) + ": skin " + n(node.skin) + " is not a skin");
+    if (!optional_names_one_of(node.particle_emitter, scene.particle_emitters.size()))
+      return scene_error("node " + n(i) + ": particle emitter " + n(node.particle_emitter) +
+                         " is not a particle emitter");
   }
   return {};
 }
@@ -174,6 +179,21 @@ Status validate_cameras(const Scene& scene) {
   return {};
 }
 
+// Each desc as ParticleSystem::create would take it (validate_particle_desc,
+// then the emitter's shape), and its texture a scene texture or none.
+Status validate_particle_emitters(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.particle_emitters.size(); ++i) {
+    const ParticleSystemDesc& desc = scene.particle_emitters[i];
+    const std::string what = "particle emitter " + n(i);
+    if (!optional_names_one_of(desc.render.texture, scene.textures.size()))
+      return scene_error(what + ": texture " + n(desc.render.texture) + " is not a texture");
+    if (Status s = validate_particle_desc(desc); !s) return scene_error(what + ": " + s.message());
+    if (Result<Emitter> emitter = Emitter::create(desc.emitter, desc.label); !emitter)
+      return scene_error(what + ": " + emitter.error().message);
+  }
+  return {};
+}
+
 Status validate_scene_roots(const Scene& scene) {
   if (!scene.scenes.empty() && scene.default_scene >= scene.scenes.size())
     return scene_error("default scene " + n(scene.default_scene) + " is not a scene");
@@ -192,7 +212,8 @@ Status validate_scene_roots(const Scene& scene) {
 
 Status validate_scene(const Scene& scene) {
   for (auto check : {validate_nodes, validate_meshes, validate_materials_and_textures, validate_cameras,
-                     validate_skins, validate_node_deformation, validate_scene_roots, validate_animations})
+                     validate_skins, validate_node_deformation, validate_scene_roots, validate_animations,
+                     validate_particle_emitters})
     if (Status s = check(scene); !s) return s;
   return {};
 }

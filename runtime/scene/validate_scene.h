@@ -9,6 +9,11 @@
 // 1..max_mesh_joints joints that are nodes and one inverse bind matrix each; a
 // node's skin (only with a mesh) has at least the joint_count of each primitive;
 // every animation passes validate_clip (runtime/animation/pose.h).
+//
+// Particles: a node's particle_emitter is one of Scene::particle_emitters; each
+// desc passes validate_particle_desc and Emitter::create (what
+// ParticleSystem::create checks, runtime/particles/) and its render.texture is
+// a scene texture or none.
 #pragma once
 
 #include "runtime/core/error.h"

@@ -7,8 +7,8 @@ if(NOT TARGET facet_demo)
 endif()
 facet_add_test(facet_demo_scenes_test SOURCES demo_scenes_test.cpp LIBS facet_demo facet::null LABELS apps)
 facet_add_test(facet_tool_options_test SOURCES tool_options_test.cpp LIBS facet_demo facet_tool_backend LABELS apps)
-facet_add_test(facet_gltf_view_test SOURCES gltf_view_test.cpp color_option_test.cpp LIBS facet_demo facet::null
-  LABELS apps)
+facet_add_test(facet_gltf_view_test SOURCES gltf_view_test.cpp color_option_test.cpp particle_view_test.cpp
+  LIBS facet_demo facet::null LABELS apps)
 
 # The glTF corpus (public sample files, ../shared/gltf beside the checkout): the
 # tests that draw its files are skipped where it is not there.
@@ -202,7 +202,7 @@ if(TARGET facet_gles2 AND TARGET facet-render)
     FILE ${out}/handheld_gles2.png SIZE 320x240)
   facet_tool_test(facet_render.gles2_stats TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
     ARGS --scene procedural --backend gles2 --size 64x48 --aa 2x2 --stats --out ${out}/procedural_gles2.png
-    STDOUT "^facet-render stats backend=gles2 aa=2x2 first_frame_ms=[0-9.]+ median_ms=[0-9.]+ memory_bytes=[1-9][0-9]* draws=1 triangles_submitted=12 context=\"EGL [a-z]+\" renderer=\"[^\"]+\" version=\"OpenGL ES [^\"]+\" extensions=\"[^\"]*\" strict=0 max_vertex_attributes=[0-9]+ .* programs_built=[1-9][0-9]* .* gpu_bytes=[1-9][0-9]* resource_copy_bytes=[1-9][0-9]* palette_joints=[1-9][0-9]* .* deformation_scratch_bytes=[0-9]+ peak_rss_kb=[0-9]+\n$"
+    STDOUT "^facet-render stats backend=gles2 aa=2x2 first_frame_ms=[0-9.]+ median_ms=[0-9.]+ memory_bytes=[1-9][0-9]* draws=1 triangles_submitted=12 context=\"EGL [a-z]+\" renderer=\"[^\"]+\" version=\"OpenGL ES [^\"]+\" extensions=\"[^\"]*\" strict=0 max_vertex_attributes=[0-9]+ .* programs_built=[1-9][0-9]* .* gpu_bytes=[1-9][0-9]* resource_copy_bytes=[1-9][0-9]* palette_joints=[1-9][0-9]* .* deformation_scratch_bytes=[0-9]+ particle_bytes=0 peak_rss_kb=[0-9]+\n$"
     FILE ${out}/procedural_gles2.png)
   facet_tool_test(facet_render.gles2_rotate_270 TOOL facet-render STATUS 0 MESA SKIP_STATUS 5
     ARGS --scene fixture_f --backend gles2 --size 61x37 --depth d16 --rotate 270 --out ${out}/fixture_f_gles2_270.png
@@ -286,4 +286,43 @@ if(TARGET facet-render AND TARGET facet_gltf)
     ARGS --scene cube --frames 2 --size 32x24 --visibility band:8 --out ${seq}/cube_%d.png
     FILE ${seq}/cube_1.png SIZE 32x24)
   file(MAKE_DIRECTORY ${seq})
+endif()
+
+# Particles: the built-in scenes, their memory on the stats line, and the glTF
+# samples (apps/samples/particles) at a time, as a sequence and a sheet; a
+# file without --time is warned that it shows time 0; bad particle data is
+# refused with its JSON pointer.
+if(TARGET facet-render)
+  set(pout ${CMAKE_CURRENT_BINARY_DIR}/particles)
+  file(MAKE_DIRECTORY ${pout})
+  facet_tool_test(facet_render.particles_scene TOOL facet-render STATUS 0
+    ARGS --scene particles --size 80x60 --out ${pout}/particles.png FILE ${pout}/particles.png SIZE 80x60)
+  facet_tool_test(facet_render.particles_stats TOOL facet-render STATUS 0
+    ARGS --scene particles_flame --size 64x48 --visibility band:16 --threads 2 --stats --out ${pout}/flame_stats.png
+    STDOUT "facet-render stats visibility=band:16 threads=2 .* particle_bytes=[1-9][0-9]* peak_rss_kb=[0-9]+\n$"
+    FILE ${pout}/flame_stats.png)
+  facet_tool_test(facet_render.no_particles_stats TOOL facet-render STATUS 0
+    ARGS --scene cube --size 32x24 --stats --out ${pout}/cube_stats.png STDOUT " particle_bytes=0 peak_rss_kb=")
+  facet_tool_test(facet_render.particles_sequence TOOL facet-render STATUS 0
+    ARGS --scene particles_sparks --frames 3 --size 40x30 --visibility scanline --out ${pout}/sparks_%d.png
+    FILE ${pout}/sparks_2.png SIZE 40x30)
+  if(TARGET facet_gltf)
+    set(samples ${PROJECT_SOURCE_DIR}/apps/samples/particles)
+    facet_tool_test(facet_render.particles_gltf_time TOOL facet-render STATUS 0
+      ARGS ${samples}/flame.gltf --time 2 --size 64x48 --stats --out ${pout}/flame_gltf.png
+      STDOUT " particle_bytes=[1-9][0-9]* " FILE ${pout}/flame_gltf.png SIZE 64x48)
+    facet_tool_test(facet_render.particles_gltf_sheet TOOL facet-render STATUS 0
+      ARGS ${samples}/sparks.gltf --time 0.5 --sheet 3x2 --fps 4 --size 40x30 --out ${pout}/sparks_sheet.png
+      FILE ${pout}/sparks_sheet.png SIZE 120x60)
+    facet_tool_test(facet_render.particles_gltf_frames TOOL facet-render STATUS 0
+      ARGS ${samples}/fountain.gltf --time 1 --frames 2 --fps 10 --size 40x30 --out ${pout}/fountain_%d.png
+      FILE ${pout}/fountain_1.png SIZE 40x30)
+    facet_tool_test(facet_render.particles_gltf_time_zero TOOL facet-render STATUS 0
+      ARGS ${samples}/smoke.gltf --size 32x24 --out ${pout}/smoke_zero.png
+      STDERR "warning: .*smoke.gltf: 1 particle system[(]s[)] drawn at time 0, before any particle is born"
+      FILE ${pout}/smoke_zero.png)
+    facet_tool_test(facet_render.particles_gltf_bad TOOL facet-render STATUS 3
+      ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_particles.gltf --time 1 --out ${pout}/bad.png
+      STDERR "bad_particles.gltf: /nodes/0/extensions/FACET_particle_emitter/capacity")
+  endif()
 endif()

@@ -5,9 +5,11 @@
 
 #include <glm/geometric.hpp>
 #include <string>
+#include <vector>
 
 #include "apps/common/demo_scene.h"
 #include "backends/null/null_backend.h"
+#include "backends/soft/soft_backend.h"
 #include "runtime/render/image.h"
 
 namespace facet::apps {
@@ -38,16 +40,34 @@ class DemoScenesTest : public ::testing::Test {
 };
 
 TEST(DemoRegistry, ListsEveryScene) {
-  const char* expected[] = {"cube",       "icosphere", "triangles", "sphere10k", "fixture_f",
-                            "procedural", "overdraw",  "handheld",  "tentacle"};
+  const char* expected[] = {"cube",
+                            "icosphere",
+                            "triangles",
+                            "sphere10k",
+                            "fixture_f",
+                            "procedural",
+                            "overdraw",
+                            "handheld",
+                            "tentacle",
+                            "particles",
+                            "particles_fireworks",
+                            "particles_flame",
+                            "particles_fountain",
+                            "particles_smoke",
+                            "particles_snow",
+                            "particles_sparks"};
   ASSERT_EQ(demo_scenes().size(), std::size(expected));
   for (std::size_t i = 0; i < std::size(expected); ++i) {
     EXPECT_STREQ(demo_scenes()[i].name, expected[i]);
     EXPECT_EQ(find_demo_scene(expected[i]), &demo_scenes()[i]);
     EXPECT_NE(std::string(demo_scenes()[i].summary), "");
   }
-  EXPECT_EQ(demo_scene_names(), "cube, icosphere, triangles, sphere10k, fixture_f, procedural, overdraw, handheld, tentacle");
-  EXPECT_EQ(demo_scene_names("|"), "cube|icosphere|triangles|sphere10k|fixture_f|procedural|overdraw|handheld|tentacle");
+  EXPECT_EQ(demo_scene_names(),
+            "cube, icosphere, triangles, sphere10k, fixture_f, procedural, overdraw, handheld, tentacle, particles, "
+            "particles_fireworks, particles_flame, particles_fountain, particles_smoke, particles_snow, particles_sparks");
+  EXPECT_EQ(demo_scene_names("|"),
+            "cube|icosphere|triangles|sphere10k|fixture_f|procedural|overdraw|handheld|tentacle|particles|"
+            "particles_fireworks|particles_flame|particles_fountain|particles_smoke|particles_snow|particles_sparks");
 }
 
 TEST(DemoRegistry, UnknownNamesAreNotFound) {
@@ -226,6 +246,64 @@ TEST_F(DemoScenesTest, Sphere10kKeepsTheSphereRoundAtOtherAspects) {
   ASSERT_TRUE(instance->render(target_, 0).ok());
   const glm::mat4& p = backend_.recorded_frame().camera.projection;
   EXPECT_FLOAT_EQ(p[0][0], p[1][1]);
+}
+
+// The particle scenes: the ground and pedestals first, then one draw per
+// system with particles, unlit, blended, depth tested without depth writes;
+// their memory reported.
+TEST_F(DemoScenesTest, ParticleScenesDrawTheirSystemsAfterTheOpaqueDraws) {
+  const std::pair<const char*, std::uint32_t> systems[] = {
+      {"particles", 6},      {"particles_fireworks", 1}, {"particles_flame", 1}, {"particles_fountain", 1},
+      {"particles_smoke", 1}, {"particles_snow", 1},      {"particles_sparks", 1}};
+  for (const auto& [name, count] : systems) {
+    std::unique_ptr<DemoInstance> instance = load(name);
+    ASSERT_NE(instance, nullptr);
+    EXPECT_GT(instance->particle_bytes(), 0u) << name;
+    ASSERT_TRUE(instance->render(target_, 0).ok()) << name;
+    const auto& draws = backend_.recorded_draws();
+    ASSERT_GT(draws.size(), count) << name;
+    for (std::size_t i = 0; i < draws.size(); ++i) {
+      const MaterialDesc* m = backend_.material_desc(draws[i].material);
+      ASSERT_NE(m, nullptr) << name;
+      const bool particle = i + count >= draws.size();
+      EXPECT_EQ(m->blend != BlendMode::opaque, particle) << name << " draw " << i;
+      EXPECT_EQ(m->depth_write, !particle) << name << " draw " << i;
+      EXPECT_TRUE(m->depth_test) << name << " draw " << i;
+      if (particle) {
+        EXPECT_GT(draws[i].index_count, 0u) << name << " draw " << i;
+      }
+    }
+  }
+  std::unique_ptr<DemoInstance> cube = load("cube");
+  ASSERT_NE(cube, nullptr);
+  EXPECT_EQ(cube->particle_bytes(), 0u);
+}
+
+// Frame f is the same picture reached from frame 0 on, directly, or back from
+// a later frame (the particles replay), on the software backend; the next
+// frame differs. The sparks' emitter moves, so each step's pose counts.
+TEST(ParticleDemoScenes, AFrameIsTheSameWhateverFramesCameBefore) {
+  Image image = *Image::create(64, 48, PixelFormat::xrgb8888);
+  RenderTarget target;
+  target.color = image.surface();
+  for (const char* name : {"particles_sparks", "particles"}) {
+    SCOPED_TRACE(name);
+    soft::SoftBackend backend;
+    auto render = [&](DemoInstance& scene, std::uint32_t frame) {
+      EXPECT_TRUE(scene.render(target, frame).ok());
+      return image.pixels;
+    };
+    std::unique_ptr<DemoInstance> direct = std::move(*find_demo_scene(name)->load(backend));
+    const std::vector<std::uint8_t> at6 = render(*direct, 6);
+    EXPECT_NE(render(*direct, 7), at6);
+    std::unique_ptr<DemoInstance> in_order = std::move(*find_demo_scene(name)->load(backend));
+    for (std::uint32_t f = 0; f < 6; ++f) render(*in_order, f);
+    EXPECT_EQ(render(*in_order, 6), at6);
+    std::unique_ptr<DemoInstance> back = std::move(*find_demo_scene(name)->load(backend));
+    render(*back, 40);
+    EXPECT_EQ(render(*back, 6), at6);
+    EXPECT_EQ(render(*back, 6), at6);  // the same frame again: nothing stepped
+  }
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 // length is a multiple of 4 or 8), in XRGB8888 and in RGB565 with and without
 // dither. The undithered RGB565 render is checked against the XRGB8888
 // reference: encoding a colour to 565 truncates it, so the two must agree once
-// the reference is re-encoded, as the harness does. XRGB8888 and both dithered
+// the reference is re-encoded, as the harness does (not for the particle
+// scenes, which blend: see blended_variants). XRGB8888 and both dithered
 // RGB565 variants also run in every other output mode of
 // tests/apps/output_modes.h (band mode, rotated outputs) against the same
 // reference: band mode must give full mode's bytes, and dither stays keyed to
@@ -52,6 +53,32 @@ constexpr Variant variants[] = {
     {"rgb565_be_dither", PixelFormat::rgb565_be, true, "_rgb565_dither"},
 };
 
+// Scenes that blend (the particle scenes): blending reads back the target's
+// stored colour (docs/MATERIALS.md), which a 565 target has already
+// truncated, so undithered 565 renders are not the 8888 reference re-encoded;
+// they have a reference of their own, which bgr565 and rgb565_be (the same
+// bits in another order) share. Cases without 565 references
+// (SceneCase::rgb565 false) take only the first three.
+constexpr Variant blended_8888_variants[] = {
+    {"xrgb8888", PixelFormat::xrgb8888, false, ""},
+    {"argb8888", PixelFormat::argb8888, false, ""},
+    {"abgr8888", PixelFormat::abgr8888, false, ""},
+};
+constexpr Variant blended_565_variants[] = {
+    {"rgb565", PixelFormat::rgb565, false, "_rgb565"},
+    {"bgr565", PixelFormat::bgr565, false, "_rgb565"},
+    {"rgb565_be", PixelFormat::rgb565_be, false, "_rgb565"},
+    {"rgb565_dither", PixelFormat::rgb565, true, "_rgb565_dither"},
+    {"rgb565_be_dither", PixelFormat::rgb565_be, true, "_rgb565_dither"},
+};
+
+std::vector<test::SceneCase> particle_cases_in_565() {
+  std::vector<test::SceneCase> cases;
+  std::copy_if(std::begin(test::particle_scene_cases), std::end(test::particle_scene_cases), std::back_inserter(cases),
+               [](const test::SceneCase& c) { return c.rgb565; });
+  return cases;
+}
+
 // One reference set per build of facet::real: the fixed-point build's images are
 // the ones that must be identical on every CPU; the float build has its own.
 std::string reference_name(const SceneCase& c, const Variant& v) {
@@ -88,6 +115,17 @@ std::string case_name(const ::testing::TestParamInfo<GoldenScenes::ParamType>& i
 
 INSTANTIATE_TEST_SUITE_P(Soft, GoldenScenes,
                          ::testing::Combine(::testing::ValuesIn(scene_cases), ::testing::ValuesIn(variants)),
+                         case_name);
+
+// The particle scenes (runtime/particles/ through the front end), the same
+// way, with the blended scenes' variants.
+INSTANTIATE_TEST_SUITE_P(Particles, GoldenScenes,
+                         ::testing::Combine(::testing::ValuesIn(test::particle_scene_cases),
+                                            ::testing::ValuesIn(blended_8888_variants)),
+                         case_name);
+INSTANTIATE_TEST_SUITE_P(Particles565, GoldenScenes,
+                         ::testing::Combine(::testing::ValuesIn(particle_cases_in_565()),
+                                            ::testing::ValuesIn(blended_565_variants)),
                          case_name);
 
 }  // namespace

@@ -54,7 +54,11 @@ if(TARGET facet_gltf)
     validator/base/data/mesh_data/joints_no_weights.gltf
     validator/base/data/buffer_view/valid.gltf)
   list(TRANSFORM gltf_seeds PREPEND "${FACET_GLTF_CORPUS}/")
+  # And facet's own (corpus/gltf), which the corpus lacks: FACET_particle_emitter.
+  file(GLOB gltf_own_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf/*.gltf")
   list(JOIN gltf_seeds "\n" seed_lines)
+  list(JOIN gltf_own_seeds "\n" own_seed_lines)
+  string(APPEND seed_lines "\n${own_seed_lines}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/gltf_seeds.txt "${seed_lines}\n")
   if(EXISTS "${FACET_GLTF_CORPUS}/sample-assets/Box/glTF-Binary/Box.glb")
     add_test(NAME fuzz.gltf_replay COMMAND gltf_fuzz_replay ${gltf_seeds})
@@ -64,4 +68,9 @@ if(TARGET facet_gltf)
     set_tests_properties(fuzz.gltf_replay PROPERTIES SKIP_REGULAR_EXPRESSION "glTF corpus not found")
   endif()
   set_tests_properties(fuzz.gltf_replay PROPERTIES LABELS fuzz)
+  # facet's own glTF seeds (corpus/gltf: FACET_particle_emitter, written by
+  # scripts/make-particle-samples.py), replayed whether or not the corpus is
+  # there.
+  add_test(NAME fuzz.gltf_own_seeds_replay COMMAND gltf_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf)
+  set_tests_properties(fuzz.gltf_own_seeds_replay PROPERTIES LABELS fuzz)
 endif()

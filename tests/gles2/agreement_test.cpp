@@ -1,6 +1,6 @@
 // Agreement with the software backend (issue 7): every golden picture of the
-// software backend (tests/apps/golden_scenes_test.cpp, tests/apps/gltf_golden_test.cpp)
-// is drawn again through Gles2Backend and compared with the float build's
+// software backend (tests/apps/golden_scenes_test.cpp, tests/apps/gltf_golden_test.cpp;
+// the particle scenes in XRGB8888) is drawn again through Gles2Backend and compared with the float build's
 // reference PNG. GL's fill rules, interpolation and texture filtering differ from
 // the rasterizer's at edges and in the last bits, so the bar is not identical
 // bytes but the picture's: at most 1 % of pixels with a channel off by more than
@@ -150,6 +150,18 @@ std::string scene_case_name(const ::testing::TestParamInfo<SceneAgreement::Param
 
 INSTANTIATE_TEST_SUITE_P(Gles2, SceneAgreement,
                          ::testing::Combine(::testing::ValuesIn(scene_cases), ::testing::ValuesIn(variants)),
+                         scene_case_name);
+
+// The particle scenes (facet::test::particle_scene_cases): their dynamic
+// meshes written by update_mesh, blended over the opaque draws, against the
+// float build's XRGB8888 references, held to the same bar. Only XRGB8888:
+// the software backend blends a 565 target in its stored 565 bits, which GL's
+// 8-bit framebuffer does not.
+constexpr Variant particle_variants[] = {{"xrgb8888", PixelFormat::xrgb8888, false, ""}};
+
+INSTANTIATE_TEST_SUITE_P(Gles2Particles, SceneAgreement,
+                         ::testing::Combine(::testing::ValuesIn(facet::test::particle_scene_cases),
+                                            ::testing::ValuesIn(particle_variants)),
                          scene_case_name);
 
 // ---- the corpus models, as tests/apps/gltf_golden_test.cpp draws them ----------

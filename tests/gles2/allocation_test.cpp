@@ -6,9 +6,12 @@
 // faces), into a dithered RGB565 target and with 2x2 anti-aliasing; with it,
 // the tube of 200 joints and 4 morph targets (tube_model.h) in another pose
 // and other weights each frame, Gouraud and flat: under strict mode split into
-// palettes and morphed on the CPU, its flat faces deformed on the CPU.
+// palettes and morphed on the CPU, its flat faces deformed on the CPU. And a
+// dynamic mesh rewritten by update_mesh before each frame: the update and the
+// frames allocate nothing either.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <glm/gtc/matrix_transform.hpp>
@@ -102,6 +105,85 @@ void frames_allocate_nothing(AntiAliasing aa) {
 TEST(Gles2Allocation, FramesDrawnAgainAllocateNothing) { frames_allocate_nothing(AntiAliasing::none); }
 TEST(Gles2Allocation, AntiAliasedFramesDrawnAgainAllocateNothing) {
   frames_allocate_nothing(AntiAliasing::grid2x2);
+}
+
+// A particle system's frames: a dynamic mesh of quads, its live part's
+// positions, colours and texcoords rewritten by update_mesh before each frame,
+// which draws that part unlit and lit (lit faces without normals come from the
+// flat variant, which the update places again).
+TEST(Gles2Allocation, DynamicMeshUpdatesAllocateNothing) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the counting operator new does not mix with ASan's in Mesa's LLVM";
+#endif
+  std::unique_ptr<Gles2Backend> backend = test::create_backend_or_skip();
+  if (!backend) return;
+  constexpr std::uint32_t quads = 64;
+  std::vector<float> positions(12 * quads), colors(16 * quads), texcoords(8 * quads);
+  std::vector<std::uint16_t> indices;
+  for (std::uint16_t q = 0; q < quads; ++q)
+    for (std::uint16_t i : {0, 1, 2, 0, 2, 3}) indices.push_back(std::uint16_t(4 * q + i));
+  MeshDesc desc;
+  desc.vertex_count = 4 * quads;
+  desc.indices16 = indices.data();
+  desc.index_count = std::uint32_t(indices.size());
+  desc.dynamic = true;
+  desc.label = "sparks";
+  const MeshHandle mesh = *backend->create_mesh(desc);
+  MaterialDesc lit, glow;
+  lit.cull = CullMode::none;
+  glow.unlit = true;
+  glow.blend = BlendMode::additive;
+  glow.depth_write = false;
+  const MaterialHandle materials[2] = {*backend->create_material(lit), *backend->create_material(glow)};
+  std::vector<std::uint16_t> pixels(width * height);
+  RenderTarget target;
+  target.color = {pixels.data(), width * 2, width, height, PixelFormat::rgb565};
+  FrameDesc frame;
+  frame.lights.count = 1;
+  long in_updates = 0;
+  const auto render = [&](int f) {
+    const std::uint32_t live = 1 + std::uint32_t(f * 13) % quads;
+    for (std::uint32_t q = 0; q < live; ++q) {  // written into the arrays an update reads
+      const float x = -0.9f + 0.027f * float(q) + 0.01f * float(f), y = -0.5f + 0.015f * float((q * 7 + f) % 64);
+      const float v[12] = {x, y, -0.1f, x + 0.2f, y, 0.1f, x + 0.2f, y + 0.2f, 0.1f, x, y + 0.2f, -0.1f};
+      std::copy(v, v + 12, positions.begin() + 12 * q);
+      for (std::uint32_t k = 0; k < 4; ++k) {
+        const float c[4] = {0.2f + 0.01f * float(q), 0.5f, 0.1f * float(f % 8), 1.0f};
+        std::copy(c, c + 4, colors.begin() + 16 * q + 4 * k);
+        texcoords[8 * q + 2 * k] = 0.1f * float(k), texcoords[8 * q + 2 * k + 1] = 0.05f * float(f);
+      }
+    }
+    MeshUpdateDesc update;
+    update.positions = positions.data();
+    update.colors = colors.data();
+    update.texcoords = texcoords.data();
+    update.vertex_count = 4 * live;
+    const long before_update = facet::test::allocation_count();
+    ASSERT_TRUE(backend->update_mesh(mesh, update).ok());
+    in_updates += facet::test::allocation_count() - before_update;
+    ASSERT_TRUE(backend->begin_frame(target, frame).ok());
+    for (const MaterialHandle material : materials) {
+      DrawDesc d;
+      d.mesh = mesh;
+      d.material = material;
+      d.index_count = 6 * live;
+      backend->draw(d);
+    }
+    const Status ended = backend->end_frame();
+    ASSERT_TRUE(ended.ok()) << ended.message();
+  };
+  // As above: the first pass warms Mesa's own pipeline variants.
+  for (int f = 0; f < frames; ++f) render(f);
+  ASSERT_TRUE(facet::test::allocations_are_counted());
+  const std::uint64_t sent = backend->info().dynamic_bytes_uploaded;
+  in_updates = 0;
+  const long before = facet::test::allocation_count();
+  for (int f = 0; f < frames; ++f) render(f);
+  EXPECT_EQ(in_updates, 0) << "allocations in update_mesh";
+  EXPECT_EQ(facet::test::allocation_count() - before, 0) << "allocations in the second pass of updates and frames";
+  EXPECT_GT(backend->info().dynamic_bytes_uploaded, sent) << "the updates were sent";
+  const std::vector<std::uint16_t> blank(pixels.size(), pixels[0]);
+  EXPECT_NE(pixels, blank) << "the frames drew something";
 }
 
 }  // namespace

@@ -3,9 +3,11 @@
 // what a frame leaves alone (clear off, scissor, viewport, band origin, depth
 // kept), the extension fallbacks (32-bit indices split into batches, NPOT
 // textures resized) against the unmasked picture, strict mode's limits, context
-// loss, redundant state, anti-aliasing, the six pixel formats and dither, and
-// bad input. Every test skips where there is no GL ES 2.0 (gles2_fixture.h); the
-// second ctest pass runs them all again strict (FACET_GLES2_STRICT=1).
+// loss, redundant state, anti-aliasing, the six pixel formats and dither, bad
+// input, and dynamic meshes (update_mesh: exact coverage and colours after an
+// update, refused updates, lit faces, batches, context loss). Every test skips
+// where there is no GL ES 2.0 (gles2_fixture.h); the second ctest pass runs
+// them all again strict (FACET_GLES2_STRICT=1).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -974,6 +976,299 @@ TEST(Gles2BadInput, ADrawPastItsMeshIsACheckedCallersBug) {
   const CheckHandler previous = set_check_handler(throwing_check_handler);
   EXPECT_THROW(backend->draw(draw), CheckFailure);
   set_check_handler(previous);
+}
+
+// ---- dynamic meshes ----------------------------------------------------------
+
+// Quads of 4 vertices each (bottom left, bottom right, top right, top left:
+// counter-clockwise in NDC), indices 0 1 2 0 2 3 a quad, and the arrays an
+// update reads. Corners at pixel edges of a w x h image cover exactly the
+// pixels inside (the shader snaps to the software backend's grid).
+struct DynamicQuads {
+  std::uint32_t count;
+  std::vector<float> positions, colors, texcoords;
+  std::vector<std::uint32_t> indices;
+
+  explicit DynamicQuads(std::uint32_t n)
+      : count(n), positions(12 * std::size_t(n), 0.0f), colors(16 * std::size_t(n), 1.0f),
+        texcoords(8 * std::size_t(n), 0.0f) {
+    for (std::uint32_t q = 0; q < n; ++q)
+      for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(4 * q + i);
+  }
+  std::uint32_t vertices() const { return 4 * count; }
+  // Quad q over pixels [x0, x1) x [y0, y1) of a w x h image, at depth z (NDC)
+  // on the left and z_right on the right (a tilt: another face normal).
+  void place(std::uint32_t q, int x0, int y0, int x1, int y1, int w, int h, float z = 0.0f, float z_right = 0.0f) {
+    const float l = 2.0f * float(x0) / float(w) - 1, r = 2.0f * float(x1) / float(w) - 1;
+    const float t = 1 - 2.0f * float(y0) / float(h), b = 1 - 2.0f * float(y1) / float(h);
+    const float v[12] = {l, b, z, r, b, z_right, r, t, z_right, l, t, z};
+    std::copy(v, v + 12, positions.begin() + 12 * std::ptrdiff_t(q));
+  }
+  void paint(std::uint32_t q, Rgba8 stored) {
+    const glm::vec4 c = linear_of(stored);
+    for (std::uint32_t v = 0; v < 4; ++v) std::copy(&c.x, &c.x + 4, colors.begin() + 16 * std::ptrdiff_t(q) + 4 * v);
+  }
+  MeshDesc desc(bool dynamic = true, const char* label = "sparks") const {
+    MeshDesc d;
+    d.positions = positions.data();
+    d.colors = colors.data();
+    d.texcoords = texcoords.data();
+    d.vertex_count = vertices();
+    d.indices32 = indices.data();
+    d.index_count = std::uint32_t(indices.size());
+    d.label = label;
+    d.dynamic = dynamic;
+    return d;
+  }
+  MeshUpdateDesc update(std::uint32_t vertices) const {
+    MeshUpdateDesc u;
+    u.positions = positions.data();
+    u.colors = colors.data();
+    u.texcoords = texcoords.data();
+    u.vertex_count = vertices;
+    return u;
+  }
+};
+
+// A pixel rectangle [x0, x1) x [y0, y1) and its colour.
+struct PaintedRect {
+  int x0, y0, x1, y1;
+  Rgba8 colour;
+};
+
+// The clear colour, and each rect's (later ones on top) within a level.
+::testing::AssertionResult shows(const Image& image, std::initializer_list<PaintedRect> rects) {
+  return pixels_match(image, [&](int x, int y) {
+    Expected e{clear_value};
+    for (const PaintedRect& r : rects)
+      if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) e = Expected{r.colour, 1};
+    return e;
+  });
+}
+
+constexpr int dyn_w = 24, dyn_h = 20;
+constexpr Rgba8 sky = {40, 90, 250, 0xFF};
+
+DrawDesc live_quads(MeshHandle mesh, MaterialHandle material, std::uint32_t quads) {
+  DrawDesc d = draw_of(mesh, material);
+  d.index_count = 6 * quads;
+  return d;
+}
+
+TEST(Gles2DynamicMesh, AnUpdateRewritesExactlyTheVerticesItGives) {
+  std::unique_ptr<Gles2Backend> backend = create_backend_or_skip();
+  if (!backend) return;
+  DynamicQuads quads(3);  // the third stays all zero: degenerate, no pixel
+  quads.place(0, 2, 3, 9, 7, dyn_w, dyn_h);
+  quads.paint(0, rose);
+  quads.place(1, 14, 2, 22, 11, dyn_w, dyn_h);
+  quads.paint(1, leaf);
+  const MeshHandle mesh = must(backend->create_mesh(quads.desc()));
+  const DrawDesc live = live_quads(mesh, must(backend->create_material(flat_colour({255, 255, 255, 255}))), 2);
+  Image image = new_image(dyn_w, dyn_h, PixelFormat::xrgb8888);
+  must(render(*backend, target_of(image), cleared_to(clear_value), {live}));
+  EXPECT_TRUE(shows(image, {{2, 3, 9, 7, rose}, {14, 2, 22, 11, leaf}}));
+
+  // The first quad moved and recoloured; the second keeps what it had.
+  quads.place(0, 4, 12, 13, 19, dyn_w, dyn_h);
+  quads.paint(0, sky);
+  quads.place(1, 2, 3, 9, 7, dyn_w, dyn_h);  // not part of the update
+  const std::uint64_t sent = backend->info().dynamic_bytes_uploaded;
+  must(backend->update_mesh(mesh, quads.update(4)));
+  // Its 4 vertices (position, colour, texcoord: 9 floats) and the 6 flat
+  // vertices of its quad (15 floats), the variant lit faces without normals use.
+  EXPECT_EQ(backend->info().dynamic_bytes_uploaded - sent, (4 * 9 + 6 * 15) * sizeof(float));
+  must(render(*backend, target_of(image), cleared_to(clear_value), {live}));
+  EXPECT_TRUE(shows(image, {{4, 12, 13, 19, sky}, {14, 2, 22, 11, leaf}}));
+
+  // Colours alone: the positions stay where the last update put them.
+  quads.paint(0, leaf);
+  quads.paint(1, rose);
+  MeshUpdateDesc colours = quads.update(8);
+  colours.positions = colours.texcoords = nullptr;
+  must(backend->update_mesh(mesh, colours));
+  must(render(*backend, target_of(image), cleared_to(clear_value), {live}));
+  EXPECT_TRUE(shows(image, {{4, 12, 13, 19, leaf}, {14, 2, 22, 11, rose}}));
+}
+
+TEST(Gles2DynamicMesh, RefusedUpdatesChangeNothing) {
+  std::unique_ptr<Gles2Backend> backend = create_backend_or_skip();
+  if (!backend) return;
+  DynamicQuads quads(2);
+  quads.place(0, 2, 3, 9, 7, dyn_w, dyn_h);
+  quads.paint(0, rose);
+  quads.place(1, 14, 2, 22, 11, dyn_w, dyn_h);
+  quads.paint(1, leaf);
+  const MeshHandle mesh = must(backend->create_mesh(quads.desc()));
+  const MeshHandle rock = must(backend->create_mesh(quads.desc(false, "rock")));
+  const MaterialHandle material = must(backend->create_material(flat_colour({255, 255, 255, 255})));
+  Image before = new_image(dyn_w, dyn_h, PixelFormat::xrgb8888), after = before;
+  must(render(*backend, target_of(before), cleared_to(clear_value), {draw_of(mesh, material)}));
+  ASSERT_TRUE(shows(before, {{2, 3, 9, 7, rose}, {14, 2, 22, 11, leaf}}));
+
+  DynamicQuads more(3);  // one vertex more than the mesh holds, every array that long
+  more.place(0, 4, 12, 13, 19, dyn_w, dyn_h);
+  more.paint(0, sky);
+  more.place(1, 4, 12, 13, 19, dyn_w, dyn_h);
+  const std::uint64_t sent = backend->info().dynamic_bytes_uploaded;
+  const Status over = backend->update_mesh(mesh, more.update(9));
+  EXPECT_EQ(over.code(), ErrorCode::invalid_argument);
+  EXPECT_EQ(over.message(), "mesh 'sparks': update of 9 vertices, over its capacity of 8");
+  must(render(*backend, target_of(after), cleared_to(clear_value), {draw_of(mesh, material)}));
+  EXPECT_TRUE(identical(after, before));
+
+  const Status fixed = backend->update_mesh(rock, more.update(4));
+  EXPECT_EQ(fixed.code(), ErrorCode::invalid_argument);
+  EXPECT_EQ(fixed.message(), "mesh 'rock': update_mesh of a mesh that is not dynamic");
+  must(render(*backend, target_of(after), cleared_to(clear_value), {draw_of(rock, material)}));
+  EXPECT_TRUE(identical(after, before));
+  EXPECT_EQ(backend->info().dynamic_bytes_uploaded, sent) << "nothing was sent";
+}
+
+// Lit without normals, a dynamic mesh's faces are drawn from its flat variant,
+// which an update places again: the picture of a static mesh made from the
+// updated contents.
+TEST(Gles2DynamicMesh, LitFacesFollowAnUpdate) {
+  std::unique_ptr<Gles2Backend> backend = create_backend_or_skip();
+  if (!backend) return;
+  MaterialDesc lit;
+  lit.cull = CullMode::none;
+  const MaterialHandle material = must(backend->create_material(lit));
+  FrameDesc frame = cleared_to(clear_value);
+  frame.lights.count = 1;
+  frame.lights.lights[0].direction = {0.5f, -0.3f, -1.0f};
+  DynamicQuads quads(3);
+  for (std::uint32_t q = 0; q < 3; ++q) {
+    quads.place(q, 1 + 8 * int(q), 2, 7 + 8 * int(q), 9, dyn_w, dyn_h);
+    quads.paint(q, {200, std::uint8_t(80 + 60 * q), 90, 0xFF});
+  }
+  const MeshHandle mesh = must(backend->create_mesh(quads.desc()));
+  Image before = new_image(dyn_w, dyn_h, PixelFormat::xrgb8888), updated = before, reference = before;
+  must(render(*backend, target_of(before), frame, {draw_of(mesh, material)}));
+  for (std::uint32_t q = 0; q < 3; ++q) {  // down and tilted, each its own way
+    quads.place(q, 1 + 8 * int(q), 9, 7 + 8 * int(q), 18, dyn_w, dyn_h, -0.3f * float(q + 1), 0.3f * float(q + 1));
+    quads.paint(q, {90, 200, std::uint8_t(60 + 70 * q), 0xFF});
+  }
+  must(backend->update_mesh(mesh, quads.update(12)));
+  must(render(*backend, target_of(updated), frame, {draw_of(mesh, material)}));
+  must(render(*backend, target_of(reference), frame,
+              {draw_of(must(backend->create_mesh(quads.desc(false))), material)}));
+  EXPECT_TRUE(identical(updated, reference));
+  EXPECT_FALSE(identical(updated, before));
+  EXPECT_NE(updated.pixel(4, 14), updated.pixel(12, 14)) << "the tilts light the faces differently";
+  EXPECT_EQ(updated.pixel(4, 4), clear_value) << "nothing left where the quads were";
+}
+
+// Without OES_element_index_uint a mesh of more than 65536 vertices is split
+// into batches with vertices of their own, copied where a batch shares them
+// with another: an update reaches every copy.
+TEST(Gles2DynamicMesh, SplitIntoBatchesAnUpdateReachesEveryCopy) {
+  Gles2BackendDesc desc;
+  desc.disabled_extensions = extension_element_index_uint;
+  std::unique_ptr<Gles2Backend> backend = create_backend_or_skip(desc);
+  if (!backend) return;
+  DynamicQuads quads(16385);  // 65540 vertices: the last quad is in a second batch,
+  quads.indices.insert(quads.indices.end(), {0, 1, 2, 0, 2, 3});  // and the first again, copied into it
+  const std::uint32_t last = quads.count - 1;
+  quads.place(0, 2, 3, 9, 7, dyn_w, dyn_h);
+  quads.paint(0, rose);
+  quads.place(last, 14, 2, 22, 11, dyn_w, dyn_h);
+  quads.paint(last, leaf);
+  const MeshHandle mesh = must(backend->create_mesh(quads.desc()));
+  EXPECT_GE(backend->info().index_batches_split, 2u);
+  const DrawDesc all = draw_of(mesh, must(backend->create_material(flat_colour({255, 255, 255, 255}))));
+  DrawDesc copy = all;  // the first quad drawn from the second batch's copies
+  copy.first_index = 6 * quads.count;
+  copy.index_count = 6;
+  Image image = new_image(dyn_w, dyn_h, PixelFormat::xrgb8888), copied = image;
+  must(render(*backend, target_of(image), cleared_to(clear_value), {all}));
+  EXPECT_TRUE(shows(image, {{2, 3, 9, 7, rose}, {14, 2, 22, 11, leaf}}));
+
+  quads.place(0, 14, 12, 22, 19, dyn_w, dyn_h);
+  quads.paint(0, sky);
+  quads.place(last, 1, 10, 8, 18, dyn_w, dyn_h);
+  quads.paint(last, rose);
+  must(backend->update_mesh(mesh, quads.update(quads.vertices())));
+  must(render(*backend, target_of(image), cleared_to(clear_value), {all}));
+  EXPECT_TRUE(shows(image, {{14, 12, 22, 19, sky}, {1, 10, 8, 18, rose}}));
+  must(render(*backend, target_of(copied), cleared_to(clear_value), {copy}));
+  EXPECT_TRUE(shows(copied, {{14, 12, 22, 19, sky}}));
+
+  // The first quad alone: its 4 vertices and their 4 copies, and the flat
+  // vertices from its quad to the copy's, the one range that holds both.
+  quads.place(0, 10, 1, 13, 5, dyn_w, dyn_h);
+  const std::uint64_t sent = backend->info().dynamic_bytes_uploaded;
+  must(backend->update_mesh(mesh, quads.update(4)));
+  EXPECT_EQ(backend->info().dynamic_bytes_uploaded - sent, (8 * 9 + 6 * (quads.count + 1) * 15) * sizeof(float));
+  must(render(*backend, target_of(image), cleared_to(clear_value), {all}));
+  EXPECT_TRUE(shows(image, {{10, 1, 13, 5, sky}, {1, 10, 8, 18, rose}}));
+  must(render(*backend, target_of(copied), cleared_to(clear_value), {copy}));
+  EXPECT_TRUE(shows(copied, {{10, 1, 13, 5, sky}}));
+}
+
+TEST(Gles2DynamicMesh, AnUpdateInsideAFrameIsACallersBug) {
+  std::unique_ptr<Gles2Backend> backend = create_backend_or_skip();
+  if (!backend) return;
+  DynamicQuads quads(1);
+  quads.place(0, 2, 3, 9, 7, dyn_w, dyn_h);
+  quads.paint(0, rose);
+  const DrawDesc d =
+      draw_of(must(backend->create_mesh(quads.desc())), must(backend->create_material(flat_colour({255, 255, 255, 255}))));
+  Image image = new_image(dyn_w, dyn_h, PixelFormat::xrgb8888);
+  must(backend->begin_frame(target_of(image), cleared_to(clear_value)));
+  backend->draw(d);
+  quads.place(0, 14, 2, 22, 11, dyn_w, dyn_h);
+  const CheckHandler previous = set_check_handler(throwing_check_handler);
+  EXPECT_THROW((void)backend->update_mesh(d.mesh, quads.update(4)), CheckFailure);
+  set_check_handler(previous);
+  must(backend->end_frame());
+  EXPECT_TRUE(shows(image, {{2, 3, 9, 7, rose}}));
+}
+
+// A context lost after an update gets the updated contents uploaded again,
+// with keep_copies or without (a dynamic mesh keeps its copy); and an update
+// made while the context is lost reaches the frame after it.
+TEST(Gles2ContextLoss, ADynamicMeshIsUploadedAgainWithItsUpdatedContents) {
+  for (const bool keep_copies : {true, false}) {
+    Gles2BackendDesc desc;
+    desc.keep_copies = keep_copies;
+    std::unique_ptr<Gles2Backend> backend = create_backend_or_skip(desc);
+    if (!backend) return;
+    MaterialDesc lit;  // lit too: the flat variant is made again from the copy
+    lit.cull = CullMode::none;
+    FrameDesc frame = cleared_to(clear_value);
+    frame.lights.count = 1;
+    DynamicQuads quads(2);
+    quads.place(0, 2, 3, 9, 7, dyn_w, dyn_h);
+    quads.paint(0, rose);
+    quads.place(1, 14, 2, 22, 11, dyn_w, dyn_h, 0.2f, -0.2f);
+    const MeshHandle mesh = must(backend->create_mesh(quads.desc()));
+    const DrawDesc unlit = live_quads(mesh, must(backend->create_material(flat_colour({255, 255, 255, 255}))), 1);
+    DrawDesc shaded = draw_of(mesh, must(backend->create_material(lit)));
+    shaded.first_index = 6;
+    Image before = new_image(dyn_w, dyn_h, PixelFormat::xrgb8888), updated = before, restored = before;
+    must(render(*backend, target_of(before), frame, {unlit, shaded}));
+
+    quads.place(0, 4, 12, 13, 19, dyn_w, dyn_h);
+    quads.paint(0, sky);
+    quads.place(1, 14, 4, 20, 9, dyn_w, dyn_h, -0.4f, 0.3f);
+    must(backend->update_mesh(mesh, quads.update(8)));
+    must(render(*backend, target_of(updated), frame, {unlit, shaded}));
+    EXPECT_FALSE(identical(updated, before)) << "keep_copies " << keep_copies;
+
+    ASSERT_TRUE(backend->context().recreate().ok());
+    must(render(*backend, target_of(restored), frame, {unlit, shaded}));
+    EXPECT_TRUE(identical(restored, updated)) << "keep_copies " << keep_copies;
+    EXPECT_EQ(backend->info().contexts_restored, 1u);
+
+    // Lost again, and updated before the next frame: that frame shows the update.
+    ASSERT_TRUE(backend->context().recreate().ok());
+    quads.paint(0, leaf);
+    must(backend->update_mesh(mesh, quads.update(4)));
+    must(render(*backend, target_of(restored), frame, {unlit}));
+    EXPECT_TRUE(shows(restored, {{4, 12, 13, 19, leaf}})) << "keep_copies " << keep_copies;
+    EXPECT_EQ(backend->info().contexts_restored, 2u);
+  }
 }
 
 // ---- no driver -----------------------------------------------------------

@@ -16,6 +16,9 @@ struct SceneCase {
   const char* scene;
   std::int32_t width, height;
   std::uint32_t frame;
+  // Also drawn into RGB565 targets (false: 8888 formats only; see
+  // particle_scene_cases).
+  bool rgb565 = true;
 };
 
 inline void PrintTo(const SceneCase& c, std::ostream* out) { *out << c.scene << " " << c.width << "x" << c.height; }
@@ -27,6 +30,27 @@ inline constexpr SceneCase scene_cases[] = {
     {"triangles", 177, 99, 13},
     {"procedural", 163, 119, 9},
     {"tentacle", 121, 161, 30},  // skinned and morphed (the breath at its fullest)
+};
+
+// The particle scenes (apps/common/scene_particles.cpp), drawn as scene_cases
+// are, each preset alone at a time that shows it (frame 0 is the scene's own
+// start) and all side by side: alpha-blended (fountain, smoke, snow) and
+// additive (fireworks, flame, sparks) systems, depth tested against the
+// ground and pedestals. Kept apart from scene_cases so that each test names
+// them where it takes them (the GLES2 agreement test takes them too).
+//
+// Not in 565 targets: the smoke, dozens of faint (alpha ~0.05) layers deep.
+// Blending reads back the stored 5- and 6-bit channels, so each layer's small
+// step is lost to truncation (darker, greener smoke) or, dithered, pushed
+// unevenly per channel (magenta smoke): a wrong picture, not a reference.
+inline constexpr SceneCase particle_scene_cases[] = {
+    {"particles", 241, 181, 0, false},
+    {"particles_fireworks", 201, 151, 0},
+    {"particles_flame", 121, 161, 0},
+    {"particles_fountain", 161, 121, 0},
+    {"particles_smoke", 161, 121, 0, false},
+    {"particles_snow", 201, 151, 0},
+    {"particles_sparks", 241, 181, 3},  // 0.6 s after a burst, thrown from the moving emitter
 };
 
 // A corpus model (FACET_GLTF_CORPUS, and the benchmark scene beside it), drawn
@@ -90,6 +114,26 @@ inline const AnimatedCase animated_cases[] = {
     {"animated_morph_cube", "sample-assets/AnimatedMorphCube/AnimatedMorphCube.gltf", 4, 2, 2.0},
     // Rotation keys as normalized shorts.
     {"sampler_type_short", "asset-generator/Animation_SamplerType/Animation_SamplerType_02.gltf", 4, 2, 2.0},
+};
+
+// A glTF file with particle emitters (FACET_particle_emitter), drawn as
+// facet-render --time start --sheet --fps draws it: its particles stepped on
+// tile after tile, the scene posed before every step, the framing camera
+// holding the particles of every tile. Paths under the source directory.
+struct ParticleSheetCase {
+  const char* name;  // of the reference, under animated/
+  const char* path;
+  double start = 0.25, fps = 4.0;
+  std::uint32_t columns = 4, rows = 2;
+  std::int32_t tile_width = 161, tile_height = 121;  // odd, as above
+};
+
+inline void PrintTo(const ParticleSheetCase& c, std::ostream* out) { *out << c.name; }
+
+inline const ParticleSheetCase particle_sheet_cases[] = {
+    // A flame carried across the ground by a translation animation (additive),
+    // a fountain beside it (alpha-blended), no camera: the framing camera's.
+    {"particles_carried_flame", "tests/apps/data/carried_flame.gltf"},
 };
 
 }  // namespace facet::test

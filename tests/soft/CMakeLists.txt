@@ -10,6 +10,7 @@ facet_add_test(soft_raster_tests
     deform_test.cpp
     depth_tiles_test.cpp
     draw_order_test.cpp
+    dynamic_mesh_test.cpp
     every_path_scene.cpp
     edge_stepper_test.cpp
     lighting_test.cpp

@@ -2,7 +2,7 @@
 // new watches frames 2..N of the scene that takes every path of the backend
 // (every_path_scene.h), in full mode and in band mode on several threads, and
 // of skinned and morphed draws (deform_scene.h) in full, band and anti-aliased
-// frames.
+// frames; and a dynamic mesh's update_mesh between frames, in every mode.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -184,6 +184,89 @@ TEST(Allocation, DeformedFramesAfterTheFirstAllocateNothing) {
   EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 3..16";
   EXPECT_GT(full.stats().pixels_written + drawn, 500u) << "the arms were drawn";
   EXPECT_GT(reserved.stats().pixels_written, 500u);
+}
+
+// A particle system's frames: a dynamic mesh of quads rewritten by update_mesh
+// (positions, colours, texcoords of a varying live part) before each frame,
+// which draws the live part lit per face and additively; update_mesh and the
+// frames allocate nothing in any mode.
+TEST(Allocation, DynamicMeshUpdatesAllocateNothing) {
+  constexpr std::uint32_t quads = 64;
+  std::vector<float> positions(12 * quads), colors(16 * quads), texcoords(8 * quads);
+  std::vector<std::uint16_t> indices;
+  for (std::uint16_t q = 0; q < quads; ++q)
+    for (std::uint16_t i : {0, 1, 2, 0, 2, 3}) indices.push_back(std::uint16_t(4 * q + i));
+  // Frame f's quads, written into the arrays an update reads (no allocation).
+  const auto place = [&](int f, std::uint32_t live) {
+    for (std::uint32_t q = 0; q < live; ++q) {
+      const float x = -0.9f + 0.027f * float(q) + 0.01f * float(f), y = -0.5f + 0.015f * float((q * 7 + f) % 64);
+      const float v[12] = {x, y, -0.1f, x + 0.2f, y, 0.1f, x + 0.2f, y + 0.2f, 0.1f, x, y + 0.2f, -0.1f};
+      std::copy(v, v + 12, positions.begin() + 12 * q);
+      for (std::uint32_t k = 0; k < 4; ++k) {
+        const float c[4] = {0.2f + 0.01f * float(q), 0.5f, 0.1f * float(f % 8), 1.0f};
+        std::copy(c, c + 4, colors.begin() + 16 * q + 4 * k);
+        texcoords[8 * q + 2 * k] = 0.1f * float(k), texcoords[8 * q + 2 * k + 1] = 0.05f * float(f);
+      }
+    }
+  };
+  MeshDesc desc;
+  desc.vertex_count = 4 * quads;
+  desc.indices16 = indices.data();
+  desc.index_count = std::uint32_t(indices.size());
+  desc.dynamic = true;
+  desc.label = "sparks";
+  for (soft::Visibility mode : {soft::Visibility::full, soft::Visibility::band, soft::Visibility::scanline}) {
+    std::vector<std::uint16_t> pixels(width * height);
+    soft::SoftBackendDesc backend_desc;
+    backend_desc.visibility = mode;
+    backend_desc.band_lines = 8;
+    backend_desc.threads = 2;
+    backend_desc.flush = [](const soft::Band&, void*) {};
+    soft::SoftBackend backend(backend_desc);
+    const MeshHandle mesh = *backend.create_mesh(desc);  // all zero until the first update
+    MaterialDesc lit;
+    lit.cull = CullMode::none;
+    MaterialDesc glow;
+    glow.unlit = true;
+    glow.blend = BlendMode::additive;
+    glow.depth_write = false;
+    const MaterialHandle materials[2] = {*backend.create_material(lit), *backend.create_material(glow)};
+    RenderTarget target = target_over(pixels);
+    if (mode != soft::Visibility::full) target.color.pixels = nullptr;
+    FrameDesc frame;
+    frame.lights.count = 1;
+    long in_updates = 0;
+    std::uint64_t drawn = 0;
+    const auto render = [&](int f) {
+      const std::uint32_t live = 1 + std::uint32_t(f * 13) % quads;
+      place(f, live);
+      MeshUpdateDesc update;
+      update.positions = positions.data();
+      update.colors = colors.data();
+      update.texcoords = texcoords.data();
+      update.vertex_count = 4 * live;
+      const long before_update = test::allocation_count();
+      ASSERT_TRUE(backend.update_mesh(mesh, update).ok());
+      in_updates += test::allocation_count() - before_update;
+      ASSERT_TRUE(backend.begin_frame(target, frame).ok());
+      for (const MaterialHandle material : materials) {
+        DrawDesc d;
+        d.mesh = mesh;
+        d.material = material;
+        d.index_count = 6 * live;
+        backend.draw(d);
+      }
+      ASSERT_TRUE(backend.end_frame().ok());
+      drawn += backend.stats().pixels_written;
+    };
+    render(0);
+    ASSERT_TRUE(test::allocations_are_counted());
+    const long before = test::allocation_count();
+    for (int f = 1; f < 12; ++f) render(f);
+    EXPECT_EQ(in_updates, 0) << "allocations in update_mesh, mode " << int(mode);
+    EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 2..12, mode " << int(mode);
+    EXPECT_GT(drawn, 2000u) << "the quads were drawn, mode " << int(mode);
+  }
 }
 
 }  // namespace

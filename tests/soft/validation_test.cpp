@@ -1,7 +1,9 @@
 // Descriptor validation of topologies, texture formats and wrap modes
 // (runtime/render/validate.h), and that both backends take the new fields: the
 // soft backend refuses what validation refuses, the null backend records lines,
-// points and RGB565 textures and counts them as the soft backend does.
+// points and RGB565 textures and counts them as the soft backend does; dynamic
+// meshes and their updates (validate_mesh_update), refused alike by validation
+// and the null backend, which counts the updates it takes.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -122,6 +124,100 @@ TEST(Validation, NullBackendTakesLinesPointsAndRgb565) {
   EXPECT_EQ(backend.stats().draws, 3u);
   EXPECT_EQ(backend.stats().triangles_submitted, 2u) << "lines and points are not triangles";
   EXPECT_EQ(backend.recorded_draws().size(), 3u);
+}
+
+MeshDesc dynamic_quads(std::uint32_t vertices) {
+  MeshDesc d = unindexed(PrimitiveTopology::triangles, vertices);
+  d.positions = nullptr;  // a dynamic mesh may start all zero
+  d.dynamic = true;
+  d.label = "sparks";
+  return d;
+}
+
+TEST(Validation, DynamicMeshesHaveNoNormalsJointsOrMorphTargets) {
+  EXPECT_TRUE(validate_mesh_desc(dynamic_quads(6)).ok()) << "no positions: all zero";
+  MeshDesc fixed = dynamic_quads(6);
+  fixed.dynamic = false;
+  EXPECT_TRUE(mentions(validate_mesh_desc(fixed), "mesh 'sparks': no positions"));
+
+  MeshDesc lit = dynamic_quads(6);
+  lit.normals = nine_floats;
+  const Status normals = validate_mesh_desc(lit);
+  EXPECT_EQ(normals.code(), ErrorCode::invalid_argument);
+  EXPECT_EQ(normals.message(), "mesh 'sparks': a dynamic mesh has no normals");
+  lit.dynamic = false;
+  lit.positions = nine_floats;
+  EXPECT_TRUE(validate_mesh_desc(lit).ok()) << "normals are refused only on dynamic meshes";
+
+  const std::uint16_t joints[24] = {};
+  float weights[24] = {};
+  for (int v = 0; v < 6; ++v) weights[4 * v] = 1.0f;
+  MeshDesc skinned = dynamic_quads(6);
+  skinned.joints = joints;
+  skinned.weights = weights;
+  skinned.joint_count = 1;
+  const Status skin = validate_mesh_desc(skinned);
+  EXPECT_EQ(skin.code(), ErrorCode::invalid_argument);
+  EXPECT_EQ(skin.message(), "mesh 'sparks': a dynamic mesh has no joints or weights");
+
+  const MorphTargetDesc target{nine_floats, nullptr};
+  MeshDesc morphed = dynamic_quads(6);
+  morphed.morph_targets = &target;
+  morphed.morph_target_count = 1;
+  const Status morph = validate_mesh_desc(morphed);
+  EXPECT_EQ(morph.code(), ErrorCode::invalid_argument);
+  EXPECT_EQ(morph.message(), "mesh 'sparks': a dynamic mesh has no morph targets");
+
+  MeshDesc odd = dynamic_quads(5);
+  EXPECT_TRUE(mentions(validate_mesh_desc(odd), "not a multiple of 3")) << "the usual checks still apply";
+}
+
+TEST(Validation, MeshUpdatesStayWithinADynamicMeshsCapacity) {
+  MeshUpdateDesc update;
+  update.vertex_count = 8;
+  EXPECT_TRUE(validate_mesh_update(update, "sparks", true, 8).ok()) << "the whole capacity";
+  update.vertex_count = 0;
+  EXPECT_TRUE(validate_mesh_update(update, "sparks", true, 8).ok()) << "nothing to rewrite";
+  update.vertex_count = 9;
+  const Status over = validate_mesh_update(update, "sparks", true, 8);
+  EXPECT_EQ(over.code(), ErrorCode::invalid_argument);
+  EXPECT_EQ(over.message(), "mesh 'sparks': update of 9 vertices, over its capacity of 8");
+  update.vertex_count = 1;
+  const Status fixed = validate_mesh_update(update, "rock", false, 8);
+  EXPECT_EQ(fixed.code(), ErrorCode::invalid_argument);
+  EXPECT_EQ(fixed.message(), "mesh 'rock': update_mesh of a mesh that is not dynamic");
+  EXPECT_EQ(validate_mesh_update(update, nullptr, false, 8).message(),
+            "mesh: update_mesh of a mesh that is not dynamic");
+}
+
+TEST(Validation, NullBackendCountsTheUpdatesItTakes) {
+  NullBackend backend;
+  const MeshHandle sparks = *backend.create_mesh(dynamic_quads(6));
+  const MeshHandle rock = *backend.create_mesh(unindexed(PrimitiveTopology::triangles, 6));
+  ASSERT_TRUE(backend.mesh_info(sparks) && backend.mesh_info(rock));
+  EXPECT_TRUE(backend.mesh_info(sparks)->dynamic);
+  EXPECT_FALSE(backend.mesh_info(rock)->dynamic);
+  const float positions[9] = {};
+  MeshUpdateDesc update;
+  update.positions = positions;
+  update.vertex_count = 3;
+  ASSERT_TRUE(backend.update_mesh(sparks, update).ok());
+  update.vertex_count = 6;
+  ASSERT_TRUE(backend.update_mesh(sparks, update).ok());
+  EXPECT_EQ(backend.mesh_info(sparks)->updates, 2u);
+  EXPECT_EQ(backend.mesh_info(sparks)->last_update_vertex_count, 6u);
+
+  update.vertex_count = 7;
+  const Status over = backend.update_mesh(sparks, update);
+  EXPECT_EQ(over.code(), ErrorCode::invalid_argument);
+  EXPECT_EQ(over.message(), "mesh 'sparks': update of 7 vertices, over its capacity of 6");
+  update.vertex_count = 3;
+  const Status fixed = backend.update_mesh(rock, update);
+  EXPECT_EQ(fixed.code(), ErrorCode::invalid_argument);
+  EXPECT_EQ(fixed.message(), "mesh 'wire': update_mesh of a mesh that is not dynamic");
+  EXPECT_EQ(backend.mesh_info(sparks)->updates, 2u) << "refused updates are not counted";
+  EXPECT_EQ(backend.mesh_info(sparks)->last_update_vertex_count, 6u);
+  EXPECT_EQ(backend.mesh_info(rock)->updates, 0u);
 }
 
 }  // namespace

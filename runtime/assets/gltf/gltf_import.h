@@ -49,6 +49,10 @@ struct ImportContext {
   // Per animation, the JSON index of each channel tinygltf kept (it drops those
   // without a target node: gltf_document.h), so that pointers name the file's.
   std::vector<std::vector<std::size_t>> channel_index;
+  // The document's JSON text (a GLB's JSON chunk), for the steps that read an
+  // extension themselves rather than through tinygltf's Value (gltf_particles.cpp).
+  const std::uint8_t* json_text = nullptr;
+  std::size_t json_size = 0;
 
   Error fail(const std::string& pointer, const std::string& why, ErrorCode code = ErrorCode::bad_format) const {
     return make_error(code, file + ": " + pointer + ": " + why);
@@ -85,5 +89,6 @@ Status import_cameras_lights(ImportContext& ctx);       // gltf_nodes.cpp
 Status import_nodes_scenes(ImportContext& ctx);         // gltf_nodes.cpp
 Status import_skins(ImportContext& ctx);                // gltf_skins.cpp: skins, joints against them
 Status import_animations(ImportContext& ctx);           // gltf_animations.cpp: clips
+Status import_particle_emitters(ImportContext& ctx);    // gltf_particles.cpp: FACET_particle_emitter on nodes
 
 }  // namespace facet::gltf

@@ -92,6 +92,7 @@ Status convert(ImportContext& ctx) {
       &import_nodes_scenes,
       &import_skins,
       &import_animations,
+      &import_particle_emitters,
   };
   for (Step step : steps)
     if (Status s = step(ctx); !s) return s;
@@ -172,7 +173,7 @@ Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::
   restore_fixups(*fixups, model);
 
   ImportContext ctx{model, file, options, budget, out, {}, std::vector<bool>(model.buffers.size(), false),
-                    std::move(fixups->kept_channels)};
+                    std::move(fixups->kept_channels), json, json_size};
   for (const auto& zeros : fixups->zero_buffers) ctx.zero_filled[zeros.buffer] = true;
   if (Status s = check_buffer_views(ctx); !s) return s.error();  // before the images' buffer views are trusted
   out.scene.images = finish_images(images, model.images.size());
@@ -187,7 +188,8 @@ Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::
 
 const std::vector<std::string>& supported_gltf_extensions() {
   static const std::vector<std::string> names = {"KHR_materials_unlit", "KHR_texture_transform",
-                                                 "KHR_mesh_quantization", "KHR_lights_punctual"};
+                                                 "KHR_mesh_quantization", "KHR_lights_punctual",
+                                                 "FACET_particle_emitter"};
   return names;
 }
 
