@@ -321,6 +321,8 @@ if(TARGET facet-render)
       ARGS ${samples}/smoke.gltf --size 32x24 --out ${pout}/smoke_zero.png
       STDERR "warning: .*smoke.gltf: 1 particle system[(]s[)] drawn at time 0, before any particle is born"
       FILE ${pout}/smoke_zero.png)
+    facet_tool_test(facet_info.particle_emitter TOOL facet-info STATUS 0 ARGS ${samples}/sparks.gltf
+      STDOUT "particle emitter 0: node=2 name=sparks shape=cone capacity=512 rate=60 bursts=1 affectors=gravity,plane_collision,drag,color_over_life mode=stretched blend=additive bytes=[1-9][0-9]*")
     facet_tool_test(facet_render.particles_gltf_bad TOOL facet-render STATUS 3
       ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_particles.gltf --time 1 --out ${pout}/bad.png
       STDERR "bad_particles.gltf: /nodes/0/extensions/FACET_particle_emitter/capacity")
