@@ -29,6 +29,7 @@ set(FACET_WITH_OSMESA AUTO CACHE STRING "Build facet::gles2_osmesa, the GLES2 ba
 
 include(GNUInstallDirs)
 include(cmake/FacetCompileOptions.cmake)
+include(cmake/FacetCompilerCache.cmake)
 
 find_package(glm REQUIRED)
 if(FACET_WITH_PNG)

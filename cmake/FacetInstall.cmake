@@ -109,11 +109,19 @@ foreach(library IN LISTS facet_gl_libraries)
   install(FILES ${PROJECT_BINARY_DIR}/${FACET_GL_PC_NAME}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()
 
+set(facet_installed_apps)
 foreach(app facet-render facet-bench facet-info)
   if(TARGET ${app})
     install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    list(APPEND facet_installed_apps ${app})
   endif()
 endforeach()
+
+# facet_installed: builds just what `cmake --install` installs, so a tree whose
+# tests were built only in part (.ci/run's bitexact presets) is staged without
+# building the rest (scripts/stage-install.sh).
+add_custom_target(facet_installed)
+add_dependencies(facet_installed ${facet_installed_libraries} ${facet_gl_libraries} ${facet_installed_apps})
 
 # `cpack` in a build directory makes facet_<version>_<arch>.deb of the above.
 set(CPACK_PACKAGE_NAME facet)

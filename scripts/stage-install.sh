@@ -57,7 +57,7 @@ mkdir -p "$build_dir"
   cat "$build_dir/stage-configure.log" >&2
   firmware_fail "configure failed"
 }
-cmake --build "$build_dir" -j "$(nproc)"
+cmake --build "$build_dir" -j "$(nproc)" --target facet_installed
 rm -rf "$stage_dir"
 DESTDIR=$stage_dir cmake --install "$build_dir" --prefix /usr >/dev/null
 echo "$build_dir" >"$(firmware_stage_record "$target" "$flavour")"

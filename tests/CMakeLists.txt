@@ -8,20 +8,37 @@ include(GoogleTest)
 # software rasterizer, exact math): what .ci/run's float ARM builds run.
 add_custom_target(facet_bitexact_tests)
 
+# The glTF test corpus (public sample files, ../shared/gltf beside the checkout):
+# the tests that read its files skip where it is not there.
+set(FACET_GLTF_CORPUS "${PROJECT_SOURCE_DIR}/../shared/gltf" CACHE PATH
+    "The glTF test corpus (sample-assets/, asset-generator/, validator/, tinygltf-models/)")
+if(IS_DIRECTORY "${FACET_GLTF_CORPUS}/sample-assets")
+  set(FACET_HAVE_GLTF_CORPUS TRUE)
+else()
+  set(FACET_HAVE_GLTF_CORPUS FALSE)
+  message(STATUS "glTF corpus not found at ${FACET_GLTF_CORPUS}: skipping the tests that render its files "
+                 "(set FACET_GLTF_CORPUS)")
+endif()
+# Where the tests find their files, given at run time (tests/support/test_paths.h):
+# no absolute path on a compile line, so ccache shares the objects between clones.
+set(FACET_TEST_PATHS_ENVIRONMENT "FACET_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "FACET_GLTF_CORPUS=${FACET_GLTF_CORPUS}")
+
 # facet_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
 function(facet_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   facet_target_options(${name})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${name} PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} facet_test_paths GTest::gtest GTest::gtest_main GTest::gmock)
+  target_precompile_headers(${name} REUSE_FROM facet_test_pch)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS)
-  # The labels go on once ctest knows the discovered tests: given to
+  # The labels and paths go on once ctest knows the discovered tests: given to
   # gtest_discover_tests(PROPERTIES), a list of them would keep only its first
   # (CMake 3.25 flattens the list), and `ctest -L golden` would find nothing.
   set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
   file(WRITE "${labels_file}"
-    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\n"
+    "  set_property(TEST \${${name}_TESTS} APPEND PROPERTY ENVIRONMENT \"${FACET_TEST_PATHS_ENVIRONMENT}\")\n"
+    "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
   if("bitexact" IN_LIST ARG_LABELS)
     add_dependencies(facet_bitexact_tests ${name})

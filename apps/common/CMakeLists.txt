@@ -34,3 +34,14 @@ if(TARGET facet_gles2)
 else()
   target_compile_definitions(facet_tool_backend PRIVATE FACET_HAVE_GLES2=0)
 endif()
+
+# facet_cli_pch: CLI11 is header-only and the slowest header the tools compile
+# (seconds a file): precompiled once per build, reused by each tool's main.cpp
+# (target_precompile_headers(REUSE_FROM)). It links facet::runtime for the tools'
+# definitions (FACET_FIXED_POINT): GCC uses a precompiled header only under the
+# same options.
+find_package(CLI11 REQUIRED)
+add_library(facet_cli_pch STATIC cli_precompiled.cpp)
+facet_target_options(facet_cli_pch)
+target_link_libraries(facet_cli_pch PRIVATE facet::runtime CLI11::CLI11)
+target_precompile_headers(facet_cli_pch PRIVATE <CLI/CLI.hpp>)

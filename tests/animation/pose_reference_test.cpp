@@ -37,13 +37,14 @@
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/render/backend.h"
 #include "runtime/scene/hierarchy.h"
+#include "tests/support/test_paths.h"
 
 namespace facet {
 namespace {
 
 using nlohmann::json;
 
-const std::string data_dir = std::string(FACET_SOURCE_DIR) + "/tests/data/animation/";
+const std::string data_dir = facet::test::source_dir() + "/tests/data/animation/";
 
 // ---- the independent reader --------------------------------------------------------
 

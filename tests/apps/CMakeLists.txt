@@ -10,24 +10,17 @@ facet_add_test(facet_tool_options_test SOURCES tool_options_test.cpp LIBS facet_
 facet_add_test(facet_gltf_view_test SOURCES gltf_view_test.cpp color_option_test.cpp particle_view_test.cpp
   LIBS facet_demo facet::null LABELS apps)
 
-# The glTF corpus (public sample files, ../shared/gltf beside the checkout): the
-# tests that draw its files are skipped where it is not there.
-set(FACET_GLTF_CORPUS "${PROJECT_SOURCE_DIR}/../shared/gltf" CACHE PATH "glTF test corpus (sample-assets/, validator/)")
-if(IS_DIRECTORY "${FACET_GLTF_CORPUS}/sample-assets")
-  set(corpus_found TRUE)
+# The glTF corpus (tests/CMakeLists.txt): the tests that draw its files are
+# left out where it is not there.
+set(corpus_found ${FACET_HAVE_GLTF_CORPUS})
+if(corpus_found)
   facet_add_test(facet_gltf_render_test SOURCES gltf_render_test.cpp LIBS facet_demo facet::gltf facet::png
     LABELS apps gltf)
-  target_compile_definitions(facet_gltf_render_test PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}")
   if(TARGET facet_golden_harness)
     facet_add_test(facet_gltf_golden_test SOURCES gltf_golden_test.cpp output_modes.cpp
       LIBS facet_demo facet::gltf facet_golden_harness
       LABELS apps gltf golden bitexact)
-    target_compile_definitions(facet_gltf_golden_test PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}")
   endif()
-else()
-  set(corpus_found FALSE)
-  message(STATUS "glTF corpus not found at ${FACET_GLTF_CORPUS}: skipping the tests that render its files "
-                 "(set FACET_GLTF_CORPUS)")
 endif()
 
 # facet_tool_test(<name> TOOL <target> STATUS <exit status> [ARGS <args...>]

@@ -15,6 +15,7 @@
 #include "tests/apps/output_modes.h"
 #include "tests/golden/golden.h"
 #include "tests/golden/golden_cases.h"
+#include "tests/support/test_paths.h"
 
 namespace facet::apps {
 namespace {
@@ -25,7 +26,7 @@ class AnimatedGolden : public ::testing::TestWithParam<AnimatedCase> {};
 
 TEST_P(AnimatedGolden, SheetMatchesReferenceInEveryOutputMode) {
   const AnimatedCase& c = GetParam();
-  Result<LoadedScene> loaded = load_gltf(std::string(FACET_SOURCE_DIR) + "/tests/data/animation/" + c.path);
+  Result<LoadedScene> loaded = load_gltf(facet::test::source_dir() + "/tests/data/animation/" + c.path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   ASSERT_FALSE(loaded->scene.animations.empty());
   const Rgba8 background{0x40, 0x40, 0x40, 0xFF};
@@ -60,7 +61,7 @@ class ParticleSheetGolden : public ::testing::TestWithParam<test::ParticleSheetC
 
 TEST_P(ParticleSheetGolden, SheetMatchesReferenceInEveryOutputMode) {
   const test::ParticleSheetCase& c = GetParam();
-  Result<LoadedScene> loaded = load_gltf(std::string(FACET_SOURCE_DIR) + "/" + c.path);
+  Result<LoadedScene> loaded = load_gltf(facet::test::source_dir() + "/" + c.path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   ASSERT_FALSE(loaded->scene.particle_emitters.empty());
   const Rgba8 background{0x20, 0x28, 0x30, 0xFF};

@@ -19,6 +19,7 @@
 #include "tests/apps/output_modes.h"
 #include "tests/golden/golden.h"
 #include "tests/golden/golden_cases.h"
+#include "tests/support/test_paths.h"
 
 namespace facet::apps {
 namespace {
@@ -32,7 +33,7 @@ class GltfGolden : public ::testing::TestWithParam<ModelCase> {};
 // the one reference.
 TEST_P(GltfGolden, MatchesReferenceInEveryOutputMode) {
   const ModelCase& c = GetParam();
-  Result<LoadedScene> loaded = load_gltf(std::string(FACET_GLTF_CORPUS) + "/" + c.path);
+  Result<LoadedScene> loaded = load_gltf(facet::test::gltf_corpus_dir() + "/" + c.path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   for (const test::OutputMode& mode : test::output_modes) {
     SCOPED_TRACE(std::string("output mode ") + mode.name);

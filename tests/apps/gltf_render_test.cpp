@@ -15,12 +15,13 @@
 #include "runtime/render/image.h"
 #include "runtime/scene/camera.h"
 #include "runtime/scene/scene_query.h"
+#include "tests/support/test_paths.h"
 
 namespace facet::apps {
 namespace {
 
 std::string corpus(const std::string& model, const std::string& file) {
-  return std::string(FACET_GLTF_CORPUS) + "/sample-assets/" + model + "/" + file;
+  return facet::test::gltf_corpus_dir() + "/sample-assets/" + model + "/" + file;
 }
 
 LoadedScene load(const std::string& path) {

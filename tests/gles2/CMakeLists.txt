@@ -8,7 +8,7 @@
 # FACET_REQUIRE_GLES2=1 (gles2_fixture.h).
 # ../mesa_test_environment.cmake: llvmpipe held to ES 2.0, surfaceless EGL, and
 # in sanitizer builds what LeakSanitizer needs to leave Mesa's caches alone.
-set(gles2_env ${FACET_MESA_ENVIRONMENT})
+set(gles2_env ${FACET_MESA_ENVIRONMENT} ${FACET_TEST_PATHS_ENVIRONMENT})
 # image_diff.cpp is compiled in, not linked: bench/ comes after tests/ and may be off.
 set(image_diff ${PROJECT_SOURCE_DIR}/bench/mesa_reference/image_diff.cpp)
 
@@ -44,13 +44,10 @@ function(facet_gles2_test name)
   facet_gles2_register(${name} "strict." ${gles2_env} FACET_GLES2_STRICT=1)
 endfunction()
 
-# The corpus models are compared where the corpus is (tests/apps/CMakeLists.txt).
-set(FACET_GLTF_CORPUS "${PROJECT_SOURCE_DIR}/../shared/gltf" CACHE PATH "glTF test corpus (sample-assets/, validator/)")
+# The corpus models are compared where the corpus is (tests/CMakeLists.txt).
 function(facet_agreement_definitions target)
-  target_compile_definitions(${target} PRIVATE
-    FACET_AGREEMENT_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/${target}_images")
-  if(IS_DIRECTORY "${FACET_GLTF_CORPUS}/sample-assets")
-    target_compile_definitions(${target} PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}")
+  if(FACET_HAVE_GLTF_CORPUS)
+    target_compile_definitions(${target} PRIVATE FACET_HAVE_GLTF_CORPUS=1)
   endif()
 endfunction()
 

@@ -8,7 +8,8 @@
 //   agreement <name>: off>24 X.XX % max M psnr P dB
 // (also as the test's "agreement" property). Where a case fails, or with
 // FACET_KEEP_AGREEMENT_IMAGES=1, the GL picture and a diff picture are written
-// under FACET_AGREEMENT_OUTPUT_DIR (the build directory) to look at.
+// under <test binary>_images in the directory ctest runs it in (the test's build
+// directory) to look at.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,6 +29,7 @@
 #include "runtime/render/image.h"
 #include "tests/gles2/gles2_fixture.h"
 #include "tests/golden/golden_cases.h"
+#include "tests/support/test_paths.h"
 
 namespace facet::gles2::test {
 namespace {
@@ -39,7 +41,7 @@ constexpr double min_psnr_db = 35.0;
 // GL renders in float whatever facet::real is, so the float build's pictures
 // are the ones to agree with.
 std::string reference_path(const std::string& name) {
-  return std::string(FACET_SOURCE_DIR) + "/tests/golden/reference/" + name + ".png";
+  return facet::test::source_dir() + "/tests/golden/reference/" + name + ".png";
 }
 
 // Black where equal, grey (4 x the largest channel difference) within the
@@ -59,7 +61,7 @@ Image diff_picture(const Image& a, const Image& b) {
 // <output dir>/<default|strict>/<name>.gles2.png and .diff.png, in the build directory.
 void keep_images(const std::string& name, const Image& actual, const Image& reference) {
   namespace fs = std::filesystem;
-  const fs::path base = fs::path(FACET_AGREEMENT_OUTPUT_DIR) / (strict_run() ? "strict" : "default") / name;
+  const fs::path base = fs::current_path() / "facet_gles2_agreement_test_images" / (strict_run() ? "strict" : "default") / name;
   std::error_code ignored;
   fs::create_directories(base.parent_path(), ignored);
   Image copy = actual;
@@ -165,7 +167,7 @@ INSTANTIATE_TEST_SUITE_P(Gles2Particles, SceneAgreement,
                          scene_case_name);
 
 // ---- the corpus models, as tests/apps/gltf_golden_test.cpp draws them ----------
-#ifdef FACET_GLTF_CORPUS
+#ifdef FACET_HAVE_GLTF_CORPUS
 
 using facet::test::ModelCase;
 using facet::test::model_cases;
@@ -174,7 +176,7 @@ class ModelAgreement : public ::testing::TestWithParam<ModelCase> {};
 
 TEST_P(ModelAgreement, AgreesWithTheSoftwareBackend) {
   const ModelCase& c = GetParam();
-  Result<LoadedScene> loaded = load_gltf(std::string(FACET_GLTF_CORPUS) + "/" + c.path);
+  Result<LoadedScene> loaded = load_gltf(facet::test::gltf_corpus_dir() + "/" + c.path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   std::unique_ptr<Gles2Backend> backend = create_backend_or_skip();
   if (!backend) return;
@@ -197,7 +199,7 @@ TEST_P(ModelAgreement, AgreesWithTheSoftwareBackend) {
 INSTANTIATE_TEST_SUITE_P(Corpus, ModelAgreement, ::testing::ValuesIn(model_cases),
                          [](const ::testing::TestParamInfo<ModelCase>& info) { return std::string(info.param.name); });
 
-#endif  // FACET_GLTF_CORPUS
+#endif  // FACET_HAVE_GLTF_CORPUS
 
 }  // namespace
 }  // namespace facet::gles2::test

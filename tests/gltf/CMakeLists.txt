@@ -4,8 +4,6 @@
 # the tests themselves (gltf_builder.h). The corpus is not part of this
 # repository: FACET_GLTF_CORPUS points at it, and its tests skip, saying so,
 # where it is missing (a consumer checkout).
-set(FACET_GLTF_CORPUS "${PROJECT_SOURCE_DIR}/../shared/gltf" CACHE PATH
-    "The glTF test corpus (sample-assets/, asset-generator/, validator/, tinygltf-models/)")
 find_path(FACET_NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp REQUIRED)
 
 facet_add_test(gltf_tests
@@ -14,7 +12,6 @@ facet_add_test(gltf_tests
   LIBS facet::gltf facet::png
   LABELS gltf)
 target_include_directories(gltf_tests SYSTEM PRIVATE ${FACET_NLOHMANN_JSON_INCLUDE_DIR})
-target_compile_definitions(gltf_tests PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}")
 
 # The particle samples (apps/samples/particles) and the fuzz seed are what
 # scripts/make-particle-samples.py writes, and every FACET_particle_emitter in

@@ -4,12 +4,11 @@
 #include <cctype>
 #include <filesystem>
 
+#include "tests/support/test_paths.h"
+
 namespace facet::test {
 
-const std::string& corpus_dir() {
-  static const std::string dir = FACET_GLTF_CORPUS;
-  return dir;
-}
+const std::string& corpus_dir() { return gltf_corpus_dir(); }
 
 bool corpus_available() { return std::filesystem::is_directory(corpus_dir() + "/sample-assets"); }
 

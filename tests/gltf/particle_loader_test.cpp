@@ -20,6 +20,7 @@
 #include "runtime/scene/validate_scene.h"
 #include "tests/gltf/gltf_builder.h"
 #include "tests/gltf/scene_checks.h"
+#include "tests/support/test_paths.h"
 
 namespace facet {
 namespace {
@@ -128,7 +129,7 @@ ParticleSystemDesc preset(const char* name) {
 // ---- files -------------------------------------------------------------------------
 
 std::string sample_path(std::string_view name) {
-  return std::string(FACET_SOURCE_DIR) + "/apps/samples/particles/" + std::string(name) + ".gltf";
+  return facet::test::source_dir() + "/apps/samples/particles/" + std::string(name) + ".gltf";
 }
 
 // Node 0 carries `emitter` as its FACET_particle_emitter (listed in extensionsUsed).
@@ -677,7 +678,7 @@ TEST(GltfParticleErrors, ThePointerNamesTheNode) {
 // makes its systems.
 TEST(GltfParticleRobustness, NoValueInAnyFieldCrashesTheLoad) {
   const std::vector<std::uint8_t> bytes =
-      test::read_file(std::string(FACET_SOURCE_DIR) + "/tests/fuzz/corpus/gltf/particle_emitters.gltf");
+      test::read_file(facet::test::source_dir() + "/tests/fuzz/corpus/gltf/particle_emitters.gltf");
   const json seed = json::parse(bytes.begin(), bytes.end());
   ASSERT_TRUE(load_text(seed.dump()).ok());
   // Pointers to every value inside the extension objects.

@@ -7,5 +7,4 @@ endif()
 
 add_library(facet_golden_harness STATIC golden.cpp)
 facet_target_options(facet_golden_harness)
-target_link_libraries(facet_golden_harness PUBLIC facet::png facet::runtime GTest::gtest)
-target_compile_definitions(facet_golden_harness PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(facet_golden_harness PUBLIC facet::png facet::runtime facet_test_paths GTest::gtest)

@@ -11,6 +11,7 @@
 #include "backends/display/png/png_io.h"
 #include "runtime/core/check.h"
 #include "runtime/render/image.h"
+#include "tests/support/test_paths.h"
 
 namespace facet {
 namespace {
@@ -133,7 +134,7 @@ std::string keep_actual(const GoldenFiles& files, const ColorSurface& actual) {
 
 }  // namespace
 
-std::string golden_reference_dir() { return std::string(FACET_SOURCE_DIR) + "/tests/golden/reference"; }
+std::string golden_reference_dir() { return facet::test::source_dir() + "/tests/golden/reference"; }
 
 int golden_comparisons_run() { return g_comparisons.load(); }
 

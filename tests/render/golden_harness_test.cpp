@@ -15,6 +15,7 @@
 #include "backends/display/png/png_io.h"
 #include "runtime/render/image.h"
 #include "tests/render/test_printers.h"
+#include "tests/support/test_paths.h"
 
 namespace facet {
 namespace {
@@ -194,7 +195,7 @@ TEST_F(GoldenHarness, CountsEveryComparison) {
 }
 
 TEST(GoldenReferenceDir, IsInTheSourceTree) {
-  EXPECT_EQ(golden_reference_dir(), std::string(FACET_SOURCE_DIR) + "/tests/golden/reference");
+  EXPECT_EQ(golden_reference_dir(), facet::test::source_dir() + "/tests/golden/reference");
 }
 
 }  // namespace

@@ -20,3 +20,8 @@ target_include_directories(facet_gltf SYSTEM PRIVATE
 # callbacks of gltf_files.cpp. TINYGLTF_NO_STB_IMAGE(_WRITE): images go to facet's
 # decoder (gltf_images.cpp), which sizes them against the budget before decoding.
 target_compile_definitions(facet_gltf PRIVATE TINYGLTF_NO_FS TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
+# tinygltf (with nlohmann-json) is most of what every file of the loader compiles:
+# precompiled once. Not for gltf_tinygltf.cpp, which compiles the implementation
+# half of the same header (TINYGLTF_IMPLEMENTATION before the include).
+target_precompile_headers(facet_gltf PRIVATE <tiny_gltf.h> <nlohmann/json.hpp>)
+set_source_files_properties(gltf_tinygltf.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
