@@ -36,9 +36,8 @@ function(facet_add_test name)
   # (CMake 3.25 flattens the list), and `ctest -L golden` would find nothing.
   set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
   file(WRITE "${labels_file}"
-    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\n"
-    "  set_property(TEST \${${name}_TESTS} APPEND PROPERTY ENVIRONMENT \"${FACET_TEST_PATHS_ENVIRONMENT}\")\n"
-    "endif()\n")
+    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\"\n"
+    "    ENVIRONMENT \"${FACET_TEST_PATHS_ENVIRONMENT}\")\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
   if("bitexact" IN_LIST ARG_LABELS)
     add_dependencies(facet_bitexact_tests ${name})

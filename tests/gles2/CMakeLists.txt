@@ -86,8 +86,8 @@ if(TARGET facet_gles2_osmesa AND TARGET facet_demo AND TARGET facet::png AND TAR
   add_executable(facet_gles2_osmesa_agreement_test agreement_test.cpp ${image_diff})
   facet_target_options(facet_gles2_osmesa_agreement_test)
   target_link_libraries(facet_gles2_osmesa_agreement_test PRIVATE facet::gles2_osmesa facet_demo facet::gltf
-    facet::png GTest::gtest GTest::gtest_main)
-  target_compile_definitions(facet_gles2_osmesa_agreement_test PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    facet::png facet_test_paths GTest::gtest GTest::gtest_main)
+  target_precompile_headers(facet_gles2_osmesa_agreement_test REUSE_FROM facet_test_pch)
   facet_agreement_definitions(facet_gles2_osmesa_agreement_test)
   # Not the DRI driver preloaded for EGL's sake: OSMesa carries its own gallium,
   # and the two in one process break each other.
@@ -104,7 +104,8 @@ if(TARGET facet_gles2_osmesa AND TARGET facet::png)
     ${image_diff})
   facet_target_options(facet_gles2_osmesa_deformation_test)
   target_link_libraries(facet_gles2_osmesa_deformation_test PRIVATE facet::gles2_osmesa facet::soft facet::png
-    GTest::gtest GTest::gtest_main)
+    facet_test_paths GTest::gtest GTest::gtest_main)
+  target_precompile_headers(facet_gles2_osmesa_deformation_test REUSE_FROM facet_test_pch)
   set(osmesa_env ${gles2_env})
   list(FILTER osmesa_env EXCLUDE REGEX "^LD_PRELOAD=")
   facet_gles2_register(facet_gles2_osmesa_deformation_test "osmesa." ${osmesa_env})
