@@ -13,6 +13,7 @@ are what to compare between two runs on the same machine.
 import argparse
 import os
 import re
+import subprocess
 import sys
 from collections import defaultdict
 
@@ -35,6 +36,17 @@ def read_ninja_log(path):
             start_ms, end_ms, output = int(fields[0]), int(fields[1]), fields[3]
             steps[output] = (end_ms - start_ms) / 1000.0
     return steps
+
+
+def live_outputs(build_dir):
+    """The outputs of the build as configured now (ninja -t targets all), or None.
+    The log keeps lines of outputs a later configure dropped: those do not count."""
+    try:
+        listing = subprocess.run(["ninja", "-C", build_dir, "-t", "targets", "all"],
+                                 capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return {line.split(":", 1)[0] for line in listing.splitlines()}
 
 
 def classify(steps):
@@ -61,7 +73,11 @@ def print_table(title, rows, header):
 
 
 def report_build(build_dir, slowest):
-    compiles, pchs, links = classify(read_ninja_log(os.path.join(build_dir, ".ninja_log")))
+    steps = read_ninja_log(os.path.join(build_dir, ".ninja_log"))
+    live = live_outputs(build_dir)
+    if live is not None:
+        steps = {output: seconds for output, seconds in steps.items() if output in live}
+    compiles, pchs, links = classify(steps)
     per_target = defaultdict(lambda: [0, 0.0])
     for target, _, seconds in compiles:
         per_target[target][0] += 1
