@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "runtime/core/checked_arithmetic.h"
+
 namespace facet::gltf {
 namespace {
 
@@ -94,12 +96,6 @@ std::uint32_t read_index(const std::uint8_t* p, int type) {
   return v;
 }
 
-// `count` elements, `stride` apart, the last `last` bytes long, from `offset` fit
-// in `length`.
-bool fits(std::uint64_t offset, std::uint64_t stride, std::uint64_t count, std::uint64_t last, std::uint64_t length) {
-  return count == 0 || offset + stride * (count - 1) + last <= length;
-}
-
 Status check_sparse(const ImportContext& ctx, const tinygltf::Accessor& a, const std::string& at) {
   const tinygltf::Model& m = ctx.model;
   const auto& s = a.sparse;
@@ -127,7 +123,7 @@ Status check_sparse(const ImportContext& ctx, const tinygltf::Accessor& a, const
     if (view.byteStride != 0)
       return ctx.fail(where + "/bufferView", "buffer view " + std::to_string(part.view) + " of sparse " + part.name +
                                                  " must not have a byteStride");
-    if (!fits(std::uint64_t(part.offset), part.bytes, std::uint64_t(s.count), part.last, view.byteLength))
+    if (!elements_fit(std::uint64_t(part.offset), part.bytes, std::uint64_t(s.count), part.last, view.byteLength))
       return ctx.fail(where, std::to_string(s.count) + " elements run past the end of buffer view " +
                                  std::to_string(part.view));
   }
@@ -189,7 +185,7 @@ Status check_accessor(const ImportContext& ctx, std::size_t i) {
     if (stride < bytes)
       return ctx.fail(at, "buffer view " + std::to_string(a.bufferView) + "'s byteStride " + std::to_string(stride) +
                               " is smaller than an element (" + std::to_string(bytes) + " bytes)");
-    if (!fits(a.byteOffset, stride, a.count, last_element_bytes(a), view.byteLength))
+    if (!elements_fit(a.byteOffset, stride, a.count, last_element_bytes(a), view.byteLength))
       return ctx.fail(at, "byteOffset " + std::to_string(a.byteOffset) + " + " + std::to_string(a.count) +
                               " elements run past the end of buffer view " + std::to_string(a.bufferView) + " (" +
                               std::to_string(view.byteLength) + " bytes)");
@@ -272,7 +268,7 @@ Status check_buffer_views(const ImportContext& ctx) {
       return ctx.fail(at + "/buffer", "buffer " + std::to_string(v.buffer) + " does not exist");
     if (v.byteLength < 1) return ctx.fail(at + "/byteLength", "must be at least 1");
     const std::uint64_t size = m.buffers[std::size_t(v.buffer)].data.size();
-    if (std::uint64_t(v.byteOffset) + std::uint64_t(v.byteLength) > size)
+    if (!range_fits(v.byteOffset, v.byteLength, size))
       return ctx.fail(at + "/byteLength", "byteOffset " + std::to_string(v.byteOffset) + " + byteLength " +
                                               std::to_string(v.byteLength) + " is past the end of buffer " +
                                               std::to_string(v.buffer) + " (" + std::to_string(size) + " bytes)");
@@ -303,7 +299,7 @@ Result<std::vector<float>> read_floats(const ImportContext& ctx, int accessor, c
   for (int type : allowed_component_types) allowed = allowed || type == a.componentType;
   if (!allowed)
     return ctx.fail(pointer, "accessor " + std::to_string(accessor) + " has a component type not allowed here");
-  if (Status s = ctx.budget.charge(a.count * std::uint64_t(components) * sizeof(float), pointer); !s) return s.error();
+  if (Status s = ctx.charge(a.count * std::uint64_t(components) * sizeof(float), pointer); !s) return s.error();
   std::vector<float> out(a.count * std::size_t(components), 0.0f);
   bool finite = true;
   for_each_component(ctx.model, a, [&](std::uint64_t e, int c, const std::uint8_t* p) {
@@ -333,7 +329,7 @@ Result<std::vector<std::uint32_t>> read_unsigned(const ImportContext& ctx, int a
       a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
     return ctx.fail(pointer, "accessor " + std::to_string(accessor) + " is not unsigned byte, short or int");
   if (a.normalized) return ctx.fail(pointer, "accessor " + std::to_string(accessor) + " is normalized");
-  if (Status s = ctx.budget.charge(a.count * std::uint64_t(components) * 4, pointer); !s) return s.error();
+  if (Status s = ctx.charge(a.count * std::uint64_t(components) * 4, pointer); !s) return s.error();
   std::vector<std::uint32_t> out(a.count * std::size_t(components), 0);
   for_each_component(ctx.model, a, [&](std::uint64_t e, int c, const std::uint8_t* p) {
     out[std::size_t(e) * std::size_t(components) + std::size_t(c)] = read_index(p, a.componentType);

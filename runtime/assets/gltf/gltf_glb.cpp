@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "runtime/core/checked_arithmetic.h"
+
 namespace facet::gltf {
 namespace {
 
@@ -30,7 +32,8 @@ Status check_glb_container(const std::uint8_t* data, std::size_t size, const std
     if (size - offset < 8) return bad(at + ": shorter than a chunk header");
     const std::uint32_t length = u32(data + offset), type = u32(data + offset + 4);
     if (length % 4 != 0) return bad(at + ": length " + std::to_string(length) + " is not a multiple of 4");
-    if (length > size - offset - 8) return bad(at + ": length " + std::to_string(length) + " runs past the end of the file");
+    if (!range_fits(offset + 8, length, size))
+      return bad(at + ": length " + std::to_string(length) + " runs past the end of the file");
     if (chunks == 0 && (type != chunk_json || length == 0)) return bad(at + ": the first chunk must be a non-empty JSON chunk");
     if (chunks > 0 && type == chunk_json) return bad(at + ": a second JSON chunk");
     if (type == chunk_bin) {

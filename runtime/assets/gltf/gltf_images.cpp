@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "runtime/assets/gltf/gltf_import.h"
+#include "runtime/core/checked_arithmetic.h"
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
@@ -78,7 +79,7 @@ bool embedded_bytes_in_bounds(const ImageDecoder& d, const tinygltf::Image& imag
   if (image.bufferView < 0) return true;
   const tinygltf::BufferView& view = d.model->bufferViews[std::size_t(image.bufferView)];
   const std::vector<unsigned char>& buffer = d.model->buffers[std::size_t(view.buffer)].data;
-  return std::uint64_t(view.byteOffset) + std::uint64_t(view.byteLength) <= buffer.size();
+  return range_fits(view.byteOffset, view.byteLength, buffer.size());
 }
 
 // The size a PNG's IHDR gives, read directly: stb_image refuses a header of more

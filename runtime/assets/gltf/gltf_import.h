@@ -16,6 +16,11 @@
 
 namespace facet::gltf {
 
+// The deepest node hierarchy a file may have, in levels (a root is level 1).
+// Every walk of the hierarchy is iterative; the limit bounds their work and
+// leaves room for any skeleton or scene graph a device draws.
+constexpr std::size_t max_node_depth = 1024;
+
 // Bytes charged against GltfLoadOptions::memory_budget_bytes as the load goes.
 class MemoryBudget {
  public:
@@ -56,6 +61,11 @@ struct ImportContext {
 
   Error fail(const std::string& pointer, const std::string& why, ErrorCode code = ErrorCode::bad_format) const {
     return make_error(code, file + ": " + pointer + ": " + why);
+  }
+  // budget_exceeded naming the file, the JSON pointer, what `bytes` are for and
+  // the budget, when they would pass it.
+  Status charge(std::uint64_t bytes, const std::string& pointer, const std::string& what = "its data") const {
+    return budget.charge(bytes, file + ": " + pointer + ": " + what);
   }
   void warn(const std::string& pointer, const std::string& why) {
     out.warnings.push_back(file + ": " + pointer + ": " + why);
