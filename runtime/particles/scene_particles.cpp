@@ -5,9 +5,18 @@
 namespace facet {
 namespace {
 
-void collect(const Scene& scene, std::uint32_t node, std::vector<std::uint32_t>& out) {
-  if (scene.nodes[node].particle_emitter != scene_no_index) out.push_back(node);
-  for (std::uint32_t child : scene.nodes[node].children) collect(scene, child, out);
+// The emitter nodes under `root`, depth first, children in order. A stack of
+// its own rather than recursion: a hierarchy built in code may be as deep as
+// its nodes are many (a glTF file's is bounded at load, gltf_import.h).
+void collect(const Scene& scene, std::uint32_t root, std::vector<std::uint32_t>& out) {
+  std::vector<std::uint32_t> pending{root};
+  while (!pending.empty()) {
+    const std::uint32_t node = pending.back();
+    pending.pop_back();
+    if (scene.nodes[node].particle_emitter != scene_no_index) out.push_back(node);
+    const std::vector<std::uint32_t>& children = scene.nodes[node].children;
+    pending.insert(pending.end(), children.rbegin(), children.rend());
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "runtime/assets/gltf/gltf_glb.h"
 #include "runtime/assets/gltf/gltf_images.h"
 #include "runtime/assets/gltf/gltf_import.h"
+#include "runtime/assets/gltf/gltf_json_depth.h"
 #include "runtime/scene/hierarchy.h"
 #include "runtime/scene/validate_scene.h"
 
@@ -149,6 +150,7 @@ Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::
   if (is_glb(data, size))
     if (Status s = check_glb_container(data, size, file); !s) return s.error();
   const auto [json, json_size] = json_text(data, size);
+  if (Status s = check_json_depth(json, json_size, file); !s) return s.error();
   if (Status s = budget.charge(json_size * json_document_factor, file + " (parsing)"); !s) return s.error();
   if (is_glb(data, size))
     if (Status s = budget.charge(size, file + " (BIN chunk)"); !s) return s.error();

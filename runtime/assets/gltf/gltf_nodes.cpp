@@ -179,6 +179,29 @@ Result<SceneNode> node(ImportContext& ctx, const tinygltf::Node& n, const std::s
   return out;
 }
 
+// Each node's level (a root is 1) from the acyclic parent links, without
+// recursion: a walk up to a node whose level is known, then down the walk. The
+// limit is what keeps every later walk of the hierarchy (transforms, draws,
+// particles) short.
+Status check_depth(const ImportContext& ctx, const std::vector<int>& parent) {
+  std::vector<std::uint32_t> level(parent.size(), 0);  // 0: not known yet
+  std::vector<std::size_t> walk;
+  for (std::size_t start = 0; start < parent.size(); ++start) {
+    walk.clear();
+    int n = int(start);
+    for (; n != -1 && level[std::size_t(n)] == 0; n = parent[std::size_t(n)]) walk.push_back(std::size_t(n));
+    std::uint32_t above = n == -1 ? 0 : level[std::size_t(n)];
+    for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
+      level[*it] = ++above;
+      if (above > max_node_depth)
+        return ctx.fail(ptr("nodes", *it), "node " + std::to_string(*it) + " lies " + std::to_string(above) +
+                                               " levels deep in the node hierarchy, deeper than facet's limit of " +
+                                               std::to_string(max_node_depth));
+    }
+  }
+  return {};
+}
+
 Status check_parents(const ImportContext& ctx) {
   std::vector<int> parent(ctx.model.nodes.size(), -1);
   for (std::size_t i = 0; i < ctx.model.nodes.size(); ++i) {
@@ -209,7 +232,7 @@ Status check_parents(const ImportContext& ctx) {
     for (n = int(start); n != -1 && state[std::size_t(n)] == on_walk; n = parent[std::size_t(n)])
       state[std::size_t(n)] = cleared;
   }
-  return {};
+  return check_depth(ctx, parent);
 }
 
 Status import_scenes(ImportContext& ctx) {
