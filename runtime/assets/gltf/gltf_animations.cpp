@@ -49,7 +49,7 @@ std::optional<AnimationPath> path_of(const std::string& name) {
 Result<std::vector<Ticks>> key_times(ImportContext& ctx, int accessor, const std::string& at) {
   Result<std::vector<float>> s = read_floats(ctx, accessor, at, 1, {FLOAT});
   if (!s) return s.error();
-  if (Status st = ctx.budget.charge(s->size() * sizeof(Ticks), at); !st) return st.error();
+  if (Status st = ctx.charge(s->size() * sizeof(Ticks), at); !st) return st.error();
   std::vector<Ticks> ticks(s->size());
   auto key = [&](std::size_t k) { return "key " + std::to_string(k) + " at " + seconds((*s)[k]); };
   for (std::size_t k = 0; k < s->size(); ++k) {

@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <charconv>
 #include <nlohmann/json.hpp>
 
 #include "runtime/assets/gltf/gltf_loader.h"
@@ -16,13 +17,23 @@ struct Version {
   int major = -1, minor = -1;
 };
 
-// "<major>.<minor>", both plain decimal numbers (the schema's pattern).
+// One part of a version: plain decimal digits (no sign, no space) that fit in an
+// int, else -1. std::from_chars, not std::stoi, which throws on "9999999999999".
+int version_part(const char* first, const char* last) {
+  int value = -1;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (first == last || *first < '0' || *first > '9' || error != std::errc() || end != last) return -1;
+  return value;
+}
+
+// "<major>.<minor>", both plain decimal numbers (the schema's pattern); -1 for
+// text that is not one.
 Version parse_version(const std::string& text) {
   const std::size_t dot = text.find('.');
-  if (dot == std::string::npos || dot == 0 || dot + 1 >= text.size() || text.size() > 16) return {};
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (i != dot && (text[i] < '0' || text[i] > '9')) return {};
-  return {std::stoi(text.substr(0, dot)), std::stoi(text.substr(dot + 1))};
+  if (dot == std::string::npos) return {};
+  const char* begin = text.data();
+  const Version v{version_part(begin, begin + dot), version_part(begin + dot + 1, begin + text.size())};
+  return v.major < 0 || v.minor < 0 ? Version{} : v;
 }
 
 bool supported(const std::string& extension) {
@@ -30,29 +41,42 @@ bool supported(const std::string& extension) {
   return std::find(known.begin(), known.end(), extension) != known.end();
 }
 
-std::string string_at(const json& object, const char* key) {
-  const auto it = object.find(key);
-  return it != object.end() && it->is_string() ? it->get<std::string>() : std::string();
+// A version from the file as a message quotes it: a long one cut short.
+std::string quoted(const std::string& text) {
+  constexpr std::size_t shown = 24;
+  return "'" + (text.size() <= shown ? text : text.substr(0, shown) + "...") + "'";
+}
+
+// asset.version or asset.minVersion, or the reason it is not one.
+Result<Version> version_at(const json& asset, const char* key, const std::string& file) {
+  const std::string at = file + ": /asset/" + key + ": ";
+  const auto it = asset.find(key);
+  if (it == asset.end()) return make_error(ErrorCode::bad_format, at + "missing");
+  if (!it->is_string()) return make_error(ErrorCode::bad_format, at + "not a string (a version like \"2.0\")");
+  const std::string text = it->get<std::string>();
+  const Version v = parse_version(text);
+  if (v.major < 0)
+    return make_error(ErrorCode::bad_format, at + quoted(text) + " is not a version like 2.0 (two decimal numbers "
+                                                                 "below 2^31)");
+  return v;
 }
 
 Status check_asset(const json& doc, const std::string& file) {
-  auto fail = [&](const std::string& at, const std::string& why, ErrorCode code) {
-    return make_error(code, file + ": " + at + ": " + why);
-  };
   const auto asset = doc.find("asset");
-  if (asset == doc.end() || !asset->is_object()) return fail("/asset", "missing", ErrorCode::bad_format);
-  const std::string version = string_at(*asset, "version");
-  const Version v = parse_version(version);
-  if (v.major < 0) return fail("/asset/version", "'" + version + "' is not a version like 2.0", ErrorCode::bad_format);
-  if (v.major != 2)
-    return fail("/asset/version", "glTF " + version + " is not glTF 2 (facet reads 2.x)", ErrorCode::unsupported);
-  if (asset->contains("minVersion")) {
-    const std::string min = string_at(*asset, "minVersion");
-    const Version m = parse_version(min);
-    if (m.major < 0) return fail("/asset/minVersion", "'" + min + "' is not a version like 2.0", ErrorCode::bad_format);
-    if (m.major != 2 || m.minor > 0)
-      return fail("/asset/minVersion", "the file needs glTF " + min + "; facet reads glTF 2.0", ErrorCode::unsupported);
-  }
+  if (asset == doc.end()) return make_error(ErrorCode::bad_format, file + ": /asset: missing");
+  if (!asset->is_object()) return make_error(ErrorCode::bad_format, file + ": /asset: not an object");
+  const Result<Version> v = version_at(*asset, "version", file);
+  if (!v) return v.error();
+  if (v->major != 2)
+    return make_error(ErrorCode::unsupported, file + ": /asset/version: glTF " + std::to_string(v->major) + "." +
+                                                  std::to_string(v->minor) + " is not glTF 2 (facet reads 2.x)");
+  if (!asset->contains("minVersion")) return {};
+  const Result<Version> m = version_at(*asset, "minVersion", file);
+  if (!m) return m.error();
+  if (m->major != 2 || m->minor > 0)
+    return make_error(ErrorCode::unsupported, file + ": /asset/minVersion: the file needs glTF " +
+                                                  std::to_string(m->major) + "." + std::to_string(m->minor) +
+                                                  "; facet reads glTF 2.0");
   return {};
 }
 

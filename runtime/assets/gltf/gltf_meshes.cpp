@@ -11,6 +11,7 @@
 #include "runtime/assets/gltf/gltf_accessors.h"
 #include "runtime/assets/gltf/gltf_deformation.h"
 #include "runtime/assets/gltf/gltf_import.h"
+#include "runtime/core/checked_arithmetic.h"
 #include "runtime/scene/index_narrowing.h"
 
 namespace facet::gltf {
@@ -38,6 +39,57 @@ Status check_attributes(const ImportContext& ctx, const tinygltf::Primitive& p, 
   for (std::size_t t = 0; t < p.targets.size(); ++t)
     if (Status s = check(p.targets[t], at + "/targets/" + std::to_string(t)); !s) return s;
   return {};
+}
+
+// How many indices as_list makes of `n` in `mode`, worked out before anything
+// is allocated (n is at most 2^28, so nothing here wraps).
+std::uint64_t list_size(int mode, std::uint64_t n) {
+  switch (mode) {
+    case TINYGLTF_MODE_POINTS: return n;
+    case TINYGLTF_MODE_LINE: return n - n % 2;
+    case TINYGLTF_MODE_LINE_STRIP: return n < 2 ? 0 : 2 * (n - 1);
+    case TINYGLTF_MODE_LINE_LOOP: return n < 2 ? 0 : 2 * (n - 1) + (n > 2 ? 2 : 0);
+    case TINYGLTF_MODE_TRIANGLE_STRIP:
+    case TINYGLTF_MODE_TRIANGLE_FAN: return n < 3 ? 0 : 3 * (n - 2);
+    default: return n - n % 3;
+  }
+}
+
+const char* expansion_name(int mode) {
+  switch (mode) {
+    case TINYGLTF_MODE_LINE_STRIP: return "a line strip";
+    case TINYGLTF_MODE_LINE_LOOP: return "a line loop";
+    case TINYGLTF_MODE_TRIANGLE_STRIP: return "a triangle strip";
+    case TINYGLTF_MODE_TRIANGLE_FAN: return "a triangle fan";
+    default: return "the list";
+  }
+}
+
+// Bytes one vertex of `mesh` takes once make_flat has given it its own copy of
+// every attribute and a face normal.
+std::uint64_t flat_vertex_bytes(const MeshData& mesh, std::uint64_t vertices) {
+  std::uint64_t floats = mesh.positions.size() + mesh.colors.size() + mesh.texcoords.size() + mesh.weights.size();
+  for (const MorphTargetData& t : mesh.morph_targets) floats += t.positions.size() + t.normals.size();
+  const std::uint64_t bytes = floats * sizeof(float) + mesh.joints.size() * sizeof(std::uint16_t);
+  return (bytes + vertices - 1) / vertices + 3 * sizeof(float);
+}
+
+// What the primitive's final arrays take beyond what is read already, charged
+// before they are built: a strip or fan of a few hundred bytes of indices can
+// expand to a list, and flat shading to vertices, many times its size.
+Status charge_expansion(const ImportContext& ctx, const MeshData& mesh, int mode, std::uint64_t given,
+                        std::uint64_t vertices, bool flat, const std::string& at) {
+  const std::uint64_t listed = list_size(mode, given);
+  ByteTally bytes;
+  bytes.add(listed, sizeof(std::uint32_t));  // as_list's output
+  std::string what = std::to_string(listed) + " indices after expanding " + expansion_name(mode);
+  if (flat) {
+    bytes.add(listed, flat_vertex_bytes(mesh, vertices));
+    what += ", as many flat-shaded vertices";
+  } else {
+    bytes.add(listed, sizeof(std::uint32_t) + sizeof(std::uint16_t));  // indices32, then narrowed to 16 bits
+  }
+  return ctx.charge(bytes.total(), at, what);
 }
 
 // The index list the mode describes, as a triangle, line or point list (spec
@@ -163,6 +215,8 @@ Status read_vertex_attributes(const ImportContext& ctx, const tinygltf::Primitiv
 Result<std::vector<std::uint32_t>> read_index_list(const ImportContext& ctx, const tinygltf::Primitive& p,
                                                    const std::string& at, std::uint32_t vertices) {
   if (p.indices == -1) {
+    if (Status s = ctx.charge(std::uint64_t(vertices) * sizeof(std::uint32_t), at, "the implied indices"); !s)
+      return s.error();
     std::vector<std::uint32_t> list(vertices);
     for (std::uint32_t i = 0; i < vertices; ++i) list[i] = i;
     return list;
@@ -223,14 +277,17 @@ Result<ScenePrimitive> primitive(ImportContext& ctx, const tinygltf::Primitive& 
   }
   Result<std::vector<std::uint32_t>> given = read_index_list(ctx, p, at, std::uint32_t(vertices));
   if (!given) return given.error();
+  const bool lit = out.material == scene_no_index || !ctx.out.scene.materials[out.material].unlit;
+  const bool triangles = mode >= TINYGLTF_MODE_TRIANGLES;
+  const bool flat = triangles && mesh.normals.empty() && lit;
+  if (Status s = charge_expansion(ctx, mesh, mode, given->size(), vertices, flat, at); !s) return s.error();
   const std::vector<std::uint32_t> list = as_list(mode, *given, mesh.topology);
   if (list.empty()) {
     ctx.warn(at, "too few indices to make one " + std::string(mesh.topology == PrimitiveTopology::lines ? "line" : "triangle") +
                      ": not drawn");
     return out;
   }
-  const bool lit = out.material == scene_no_index || !ctx.out.scene.materials[out.material].unlit;
-  if (mesh.topology == PrimitiveTopology::triangles && mesh.normals.empty() && lit) {
+  if (flat) {
     make_flat(mesh, list);
   } else if (!is_sequence(list, std::uint32_t(vertices))) {
     mesh.indices32 = list;

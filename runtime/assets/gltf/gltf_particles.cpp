@@ -29,6 +29,7 @@
 
 #include "runtime/animation/clip.h"
 #include "runtime/assets/gltf/gltf_import.h"
+#include "runtime/core/checked_arithmetic.h"
 #include "runtime/particles/emitter.h"
 #include "runtime/particles/particle_system.h"
 #include "runtime/particles/presets.h"
@@ -43,6 +44,11 @@ constexpr double pi = 3.14159265358979323846;
 constexpr double float_max = FLT_MAX;
 constexpr std::uint64_t uint32_max = 0xFFFFFFFFu;
 constexpr std::uint64_t max_atlas_frames = 65536;  // a particle's frame is 16 bits
+// What one particle of capacity costs once its system runs, rounded up: the
+// pool's arrays (ParticlePool, about 100 bytes), its billboard's four vertices
+// and six indices with the draw-order keys (ParticleGeometry, about 200) and the
+// backend's copy of the dynamic mesh.
+constexpr std::uint64_t particle_bytes = 512;
 
 std::string format(double value) {
   char text[32];
@@ -294,7 +300,7 @@ bool mesh_shape(Reader& r, std::size_t m, const std::string& at, MeshSurfaceShap
     return r.fail(
         at, "mesh " + std::to_string(m) + " has no triangles (an emitter's mesh shape needs a triangle primitive)");
   if (vertices > uint32_max) return r.fail(at, "mesh " + std::to_string(m) + " has too many vertices for a mesh shape");
-  if (Status s = r.ctx().budget.charge(vertices * sizeof(glm::vec3) + indices * sizeof(std::uint32_t), at); !s)
+  if (Status s = r.ctx().charge(vertices * sizeof(glm::vec3) + indices * sizeof(std::uint32_t), at); !s)
     return r.fail_with(s);
   shape.positions.reserve(std::size_t(vertices));
   shape.indices.reserve(std::size_t(indices));
@@ -424,7 +430,7 @@ bool emitter(Reader& r, const json& v, const std::string& at, EmitterDesc& e) {
   if (const json* f = member(v, "rate")) r.number(*f, at + "/rate", Range{0.0, 1e6}, e.rate);
   if (const json* f = member(v, "bursts"); f && r.ok()) {
     if (!f->is_array()) return r.wrong_type(*f, at + "/bursts", "an array of bursts");
-    if (Status s = r.ctx().budget.charge(std::uint64_t(f->size()) * sizeof(Burst), at + "/bursts"); !s)
+    if (Status s = r.ctx().charge(std::uint64_t(f->size()) * sizeof(Burst), at + "/bursts"); !s)
       return r.fail_with(s);
     std::vector<Burst> bursts(f->size());
     for (std::size_t i = 0; i < f->size() && r.ok(); ++i)
@@ -696,7 +702,7 @@ Result<ParticleSystemDesc> read_desc(Reader& r, const json& v, const std::string
       r.wrong_type(*f, at + "/affectors", "an array of affectors");
       return r.status().error();
     }
-    if (Status s = r.ctx().budget.charge(std::uint64_t(f->size()) * sizeof(AffectorDesc), at + "/affectors"); !s)
+    if (Status s = r.ctx().charge(std::uint64_t(f->size()) * sizeof(AffectorDesc), at + "/affectors"); !s)
       return s.error();
     std::vector<AffectorDesc> affectors(f->size());
     for (std::size_t i = 0; i < f->size() && r.ok(); ++i)
@@ -753,7 +759,13 @@ Status import_particle_emitters(ImportContext& ctx) {
     Reader reader(ctx);
     Result<ParticleSystemDesc> desc = read_desc(reader, *ext, at);
     if (!desc) return desc.error();
-    if (Status s = ctx.budget.charge(sizeof(ParticleSystemDesc), at); !s) return s;
+    // The system the desc becomes allocates its whole capacity at creation
+    // (SceneParticles, the render front end): charged now, so that a file of
+    // many large emitters is refused at load rather than by bad_alloc later.
+    ByteTally bytes;
+    bytes.add(1, sizeof(ParticleSystemDesc)).add(desc->capacity, particle_bytes);
+    if (Status s = ctx.charge(bytes.total(), at, "capacity " + std::to_string(desc->capacity) + " particles"); !s)
+      return s;
     scene.nodes[i].particle_emitter = std::uint32_t(scene.particle_emitters.size());
     scene.particle_emitters.push_back(std::move(*desc));
   }

@@ -117,7 +117,7 @@ void normalize(Influence in[4], float file_sum, std::uint32_t first_joint, Merge
 Status merge(ImportContext& ctx, const std::vector<std::vector<std::uint32_t>>& joints,
              const std::vector<std::vector<float>>& weights, const std::string& at, std::uint32_t vertices,
              MeshData& mesh) {
-  if (Status s = ctx.budget.charge(std::uint64_t(vertices) * 4 * (sizeof(std::uint16_t) + sizeof(float)), at); !s)
+  if (Status s = ctx.charge(std::uint64_t(vertices) * 4 * (sizeof(std::uint16_t) + sizeof(float)), at); !s)
     return s;
   mesh.joints.resize(std::size_t(vertices) * 4);
   mesh.weights.resize(std::size_t(vertices) * 4);

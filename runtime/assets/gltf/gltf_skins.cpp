@@ -31,7 +31,7 @@ Status check_references(const ImportContext& ctx, const tinygltf::Skin& skin, co
 Result<std::vector<glm::mat4>> inverse_bind_matrices(ImportContext& ctx, const tinygltf::Skin& skin,
                                                      const std::string& at) {
   const std::string where = at + "/inverseBindMatrices";
-  if (Status s = ctx.budget.charge(skin.joints.size() * sizeof(glm::mat4), where); !s) return s.error();
+  if (Status s = ctx.charge(skin.joints.size() * sizeof(glm::mat4), where); !s) return s.error();
   std::vector<glm::mat4> out(skin.joints.size(), glm::mat4(1.0f));
   if (skin.inverseBindMatrices == -1) return out;
   if (!names_one_of(skin.inverseBindMatrices, ctx.model.accessors.size()))
