@@ -9,7 +9,7 @@ set(FACET_GLTF_CORPUS "${PROJECT_SOURCE_DIR}/../shared/gltf" CACHE PATH
 find_path(FACET_NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp REQUIRED)
 
 facet_add_test(gltf_tests
-  SOURCES corpus_test.cpp validator_test.cpp loader_test.cpp animation_loader_test.cpp particle_loader_test.cpp
+  SOURCES corpus_test.cpp validator_test.cpp loader_test.cpp hostile_test.cpp animation_loader_test.cpp particle_loader_test.cpp
     corpus_files.cpp scene_checks.cpp gltf_builder.cpp
   LIBS facet::gltf facet::png
   LABELS gltf)

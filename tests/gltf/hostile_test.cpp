@@ -1,0 +1,360 @@
+// The glTF loader on hostile files (issue 20), built in code: offsets and
+// lengths that wrap 64-bit sums in every structure that reads a buffer
+// (accessors, buffer views, sparse indices and values, images, GLB chunks),
+// JSON and node hierarchies nested deep enough to overflow a recursive walk,
+// cycles, versions that do not fit an int, strips and fans that expand past the
+// memory budget, many large particle emitters. Each is refused with its error
+// code and a message naming the file and what is wrong, or loads; the
+// neighbours of each limit (one byte less, one level less) load.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "runtime/assets/gltf/gltf_loader.h"
+#include "runtime/particles/scene_particles.h"
+#include "tests/gltf/gltf_builder.h"
+#include "tests/gltf/scene_checks.h"
+
+namespace facet {
+namespace {
+
+using nlohmann::json;
+using test::contains;
+using test::GltfBuilder;
+using test::load_text;
+
+constexpr std::uint64_t near_2_64 = 0xFFFFFFFFFFFFFFF0u;  // a multiple of 4 that wraps any small sum
+
+// Expects `loaded` refused with `code` and a message holding each of `parts`.
+void expect_refused(const Result<LoadedScene>& loaded, ErrorCode code, const std::vector<std::string>& parts) {
+  ASSERT_FALSE(loaded.ok()) << "loaded, expected " << error_code_name(code) << " naming " << parts.front();
+  EXPECT_EQ(loaded.code(), code) << loaded.error().message;
+  for (const std::string& part : parts) EXPECT_TRUE(contains(loaded.error().message, part)) << loaded.error().message;
+}
+
+// One triangle: POSITION in view 0 (36 bytes), on node 0.
+GltfBuilder triangle() {
+  GltfBuilder b;
+  b.add_node({{"mesh", b.add_mesh({{"attributes", {{"POSITION", b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0})}}}})}});
+  return b;
+}
+
+// The document and its buffer as a GLB: JSON chunk (space padded), BIN chunk.
+std::vector<std::uint8_t> glb_of(GltfBuilder b) {
+  json doc = b.doc();
+  doc["buffers"] = json::array({{{"byteLength", b.buffer().size()}}});
+  std::string text = doc.dump();
+  while (text.size() % 4 != 0) text += ' ';
+  std::vector<std::uint8_t> bin = b.buffer();
+  while (bin.size() % 4 != 0) bin.push_back(0);
+  std::vector<std::uint8_t> out;
+  auto u32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(std::uint8_t(v >> (8 * i)));
+  };
+  u32(0x46546C67);  // "glTF"
+  u32(2);
+  u32(std::uint32_t(12 + 8 + text.size() + 8 + bin.size()));
+  u32(std::uint32_t(text.size()));
+  u32(0x4E4F534A);
+  for (char c : text) out.push_back(std::uint8_t(c));
+  u32(std::uint32_t(bin.size()));
+  u32(0x004E4942);
+  for (std::uint8_t byte : bin) out.push_back(byte);
+  return out;
+}
+
+Result<LoadedScene> load_glb(const std::vector<std::uint8_t>& bytes, const GltfLoadOptions& options = {}) {
+  return load_gltf_from_memory(bytes.data(), bytes.size(), "test.glb", "", options);
+}
+
+// ---- offsets that wrap ----------------------------------------------------------
+
+TEST(HostileOffsets, AccessorByteOffsetNear2To64IsRefusedInGltfAndGlb) {
+  GltfBuilder b = triangle();
+  b.doc()["accessors"][0]["byteOffset"] = near_2_64;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /accessors/0", "run past the end"});
+  expect_refused(load_glb(glb_of(b)), ErrorCode::bad_format, {"test.glb: /accessors/0", "run past the end"});
+}
+
+TEST(HostileOffsets, AccessorRangeOneByteShortIsRefusedAndExactFitLoads) {
+  GltfBuilder b = triangle();
+  b.doc()["bufferViews"][0]["byteLength"] = 35;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /accessors/0", "buffer view 0 (35 bytes)"});
+  b.doc()["bufferViews"][0]["byteLength"] = 36;
+  EXPECT_TRUE(load_text(b.text()).ok());
+}
+
+TEST(HostileOffsets, BufferViewByteOffsetNear2To64IsRefusedInGltfAndGlb) {
+  GltfBuilder b = triangle();
+  b.doc()["bufferViews"][0]["byteOffset"] = near_2_64;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /bufferViews/0/byteLength", "past the end"});
+  expect_refused(load_glb(glb_of(b)), ErrorCode::bad_format, {"test.glb: /bufferViews/0/byteLength", "past the end"});
+}
+
+TEST(HostileOffsets, BufferViewOneBytePastItsBufferIsRefused) {
+  GltfBuilder b = triangle();
+  b.doc()["bufferViews"][0]["byteOffset"] = 1;  // 36 bytes from 1 in a 36-byte buffer
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"/bufferViews/0/byteLength", "buffer 0 (36 bytes)"});
+}
+
+TEST(HostileOffsets, BufferViewByteLengthNear2To64IsRefused) {
+  GltfBuilder b = triangle();
+  b.doc()["bufferViews"][0]["byteLength"] = near_2_64;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /bufferViews/0/byteLength"});
+}
+
+// A sparse POSITION: one substitution, its index and its value in views of
+// their own, at `index_offset` and `value_offset`.
+GltfBuilder sparse_triangle(std::int64_t index_offset, std::int64_t value_offset) {
+  GltfBuilder b = triangle();
+  const int indices = b.add_view(std::vector<std::uint32_t>{1});
+  const int values = b.add_view(std::vector<float>{2, 0, 0});
+  b.doc()["accessors"][0]["sparse"] = {
+      {"count", 1},
+      {"indices", {{"bufferView", indices}, {"byteOffset", index_offset}, {"componentType", test::gl_unsigned_int}}},
+      {"values", {{"bufferView", values}, {"byteOffset", value_offset}}}};
+  return b;
+}
+
+TEST(HostileOffsets, SparseIndicesAndValuesOffsetsPastTheirViewsAreRefused) {
+  EXPECT_TRUE(load_text(sparse_triangle(0, 0).text()).ok());
+  expect_refused(load_text(sparse_triangle(4, 0).text()), ErrorCode::bad_format,
+                 {"test.gltf: /accessors/0/sparse/indices", "run past the end of buffer view 1"});
+  expect_refused(load_text(sparse_triangle(0, 4).text()), ErrorCode::bad_format,
+                 {"test.gltf: /accessors/0/sparse/values", "run past the end of buffer view 2"});
+  expect_refused(load_text(sparse_triangle(2147483644, 0).text()), ErrorCode::bad_format,
+                 {"/accessors/0/sparse/indices"});
+  expect_refused(load_text(sparse_triangle(0, 2147483644).text()), ErrorCode::bad_format,
+                 {"/accessors/0/sparse/values"});
+}
+
+TEST(HostileOffsets, SparseCountZeroAndAboveTheAccessorsAreRefused) {
+  GltfBuilder b = sparse_triangle(0, 0);
+  b.doc()["accessors"][0]["sparse"]["count"] = 0;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"/accessors/0/sparse/count", "not in 1..3"});
+  b.doc()["accessors"][0]["sparse"]["count"] = 4;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"/accessors/0/sparse/count", "not in 1..3"});
+}
+
+TEST(HostileOffsets, ImageBufferViewNear2To64IsRefused) {
+  GltfBuilder b = triangle();
+  const int view = b.add_view(std::vector<std::uint8_t>{0x89, 'P', 'N', 'G'});
+  b.doc()["bufferViews"][view]["byteOffset"] = near_2_64;
+  b.doc()["images"] = json::array({{{"bufferView", view}, {"mimeType", "image/png"}}});
+  expect_refused(load_text(b.text()), ErrorCode::bad_format,
+                 {"test.gltf: /bufferViews/" + std::to_string(view) + "/byteLength", "past the end"});
+  expect_refused(load_glb(glb_of(b)), ErrorCode::bad_format,
+                 {"test.glb: /bufferViews/" + std::to_string(view) + "/byteLength", "past the end"});
+}
+
+TEST(HostileOffsets, GlbChunkLengthsThatRunPastTheFileAreRefused) {
+  const std::vector<std::uint8_t> good = glb_of(triangle());
+  ASSERT_TRUE(load_glb(good).ok());
+  auto with_u32 = [&](std::size_t at, std::uint32_t v) {
+    std::vector<std::uint8_t> bytes = good;
+    for (int i = 0; i < 4; ++i) bytes[at + std::size_t(i)] = std::uint8_t(v >> (8 * i));
+    return bytes;
+  };
+  const std::uint32_t json_length = std::uint32_t(good[12]) | std::uint32_t(good[13]) << 8 | std::uint32_t(good[14]) << 16;
+  const std::size_t bin_header = 20 + json_length;
+  for (std::uint32_t length : {0xFFFFFFFCu, 0xFFFFFFF8u, 0x80000000u})
+    expect_refused(load_glb(with_u32(12, length)), ErrorCode::bad_format, {"test.glb: GLB chunk 0", "runs past the end"});
+  for (std::uint32_t length : {0xFFFFFFFCu, 40u})  // the BIN chunk holds 36 bytes
+    expect_refused(load_glb(with_u32(bin_header, length)), ErrorCode::bad_format,
+                   {"test.glb: GLB chunk 1", "runs past the end"});
+  expect_refused(load_glb(with_u32(8, 0xFFFFFFFFu)), ErrorCode::bad_format, {"test.glb: GLB header: length"});
+}
+
+// ---- counts and strides ---------------------------------------------------------
+
+TEST(HostileCounts, AccessorCountsOfZeroAnd2To32Minus1AreRefused) {
+  for (std::uint64_t count : {std::uint64_t(0), std::uint64_t(0xFFFFFFFFu), std::uint64_t(0xFFFFFFFFFFFFFFFFu)}) {
+    GltfBuilder b = triangle();
+    b.doc()["accessors"][0]["count"] = count;
+    const Result<LoadedScene> loaded = load_text(b.text());
+    ASSERT_FALSE(loaded.ok()) << count;
+    EXPECT_EQ(loaded.code(), ErrorCode::bad_format) << loaded.error().message;
+    EXPECT_TRUE(contains(loaded.error().message, "test.gltf")) << loaded.error().message;
+  }
+  GltfBuilder b = triangle();
+  b.doc()["accessors"][0]["count"] = 0xFFFFFFFFu;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"/accessors/0/count", "4294967295 is not in 1.."});
+}
+
+TEST(HostileCounts, StridesZeroLoadsSmallerThanAnElementIsRefused) {
+  GltfBuilder b = triangle();
+  b.doc()["bufferViews"][0]["byteStride"] = 0;  // tightly packed, as without one
+  EXPECT_TRUE(load_text(b.text()).ok());
+  b.doc()["bufferViews"][0]["byteStride"] = 4;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"/accessors/0", "smaller than an element"});
+  b.doc()["bufferViews"][0]["byteStride"] = 2;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf", "byteStride"});
+}
+
+// ---- deep JSON, deep and cyclic hierarchies ---------------------------------------
+
+// A triangle whose document carries `depth` arrays nested in its extras.
+std::string nested_extras(std::size_t depth) {
+  std::string text = triangle().text();
+  const std::size_t close = text.rfind('}');
+  return text.substr(0, close) + ",\"extras\":" + std::string(depth, '[') + std::string(depth, ']') + "}";
+}
+
+TEST(HostileDepth, JsonNested100000DeepIsRefusedNamingTheLimit) {
+  expect_refused(load_text(nested_extras(100000)), ErrorCode::bad_format,
+                 {"test.gltf: the JSON nests", "deeper than 128 levels"});
+}
+
+TEST(HostileDepth, JsonAtTheDepthLimitLoadsOneDeeperIsRefused) {
+  // The document is level 1, so 127 arrays in its extras reach level 128.
+  EXPECT_TRUE(load_text(nested_extras(127)).ok());
+  expect_refused(load_text(nested_extras(128)), ErrorCode::bad_format, {"deeper than 128 levels"});
+}
+
+// `depth` nodes, each the only child of the one before.
+GltfBuilder chain(std::size_t depth) {
+  GltfBuilder b;
+  b.doc()["scenes"] = json::array({{{"nodes", {0}}}});
+  b.doc()["scene"] = 0;
+  json& nodes = b.doc()["nodes"];
+  for (std::size_t i = 0; i < depth; ++i)
+    nodes.push_back(i + 1 < depth ? json{{"children", {i + 1}}} : json::object());
+  return b;
+}
+
+TEST(HostileDepth, NodeChain100000DeepIsRefused) {
+  expect_refused(load_text(chain(100000).text()), ErrorCode::bad_format,
+                 {"test.gltf: /nodes/1024", "deeper than facet's limit of 1024"});
+}
+
+TEST(HostileDepth, NodeChainAtTheLimitLoadsAndItsWalksAreIterative) {
+  Result<LoadedScene> loaded = load_text(chain(1024).text());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->scene.nodes.size(), 1024u);
+  expect_refused(load_text(chain(1025).text()), ErrorCode::bad_format, {"/nodes/1024", "1025 levels deep"});
+}
+
+// Scenes built in code have no depth limit: SceneParticles walks a 100,000-deep
+// chain without recursion.
+TEST(HostileDepth, SceneParticlesWalksA100000DeepChain) {
+  Scene scene;
+  scene.nodes.resize(100000);
+  for (std::uint32_t i = 0; i + 1 < scene.nodes.size(); ++i) scene.nodes[i].children = {i + 1};
+  scene.scenes.push_back({});
+  scene.scenes[0].nodes = {0};
+  Result<SceneParticles> particles = SceneParticles::create(scene, 0);
+  ASSERT_TRUE(particles.ok()) << particles.error().message;
+  EXPECT_TRUE(particles->systems().empty());
+}
+
+TEST(HostileDepth, CyclesAreRefused) {
+  GltfBuilder b;
+  b.doc()["nodes"] = json::array({{{"children", {1}}}, {{"children", {2}}}, {{"children", {0}}}});
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /nodes/", "cycle in the node hierarchy"});
+  b.doc()["nodes"] = json::array({{{"children", {0}}}});
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /nodes/0/children/0", "its own child"});
+}
+
+// ---- versions ---------------------------------------------------------------------
+
+Result<LoadedScene> with_version(const json& version) {
+  GltfBuilder b = triangle();
+  b.doc()["asset"]["version"] = version;
+  return load_text(b.text());
+}
+
+TEST(HostileVersion, VersionsThatDoNotFitAnIntAreRefusedNotThrown) {
+  expect_refused(with_version("9999999999999.0"), ErrorCode::bad_format,
+                 {"test.gltf: /asset/version", "'9999999999999.0' is not a version like 2.0"});
+  expect_refused(with_version("2.99999999999999999999"), ErrorCode::bad_format, {"/asset/version"});
+  expect_refused(with_version("2147483647.0"), ErrorCode::unsupported, {"/asset/version", "glTF 2147483647.0"});
+  expect_refused(with_version("2147483648.0"), ErrorCode::bad_format, {"/asset/version"});
+  for (const char* bad : {"", ".", "2.", ".0", "2.0.0", "-2.0", "+2.0", " 2.0", "2.0 ", "2"})
+    expect_refused(with_version(bad), ErrorCode::bad_format, {"/asset/version", "is not a version like 2.0"});
+  expect_refused(with_version(2.0), ErrorCode::bad_format, {"/asset/version", "not a string"});
+  EXPECT_TRUE(with_version("2.0").ok());
+  EXPECT_TRUE(with_version("2.1").ok());
+}
+
+TEST(HostileVersion, ALongVersionIsQuotedShort) {
+  const Result<LoadedScene> loaded = with_version(std::string(100000, '9') + ".0");
+  expect_refused(loaded, ErrorCode::bad_format, {"/asset/version", "..."});
+  EXPECT_LT(loaded.error().message.size(), 200u);
+}
+
+TEST(HostileVersion, MinVersionThatDoesNotFitIsRefused) {
+  GltfBuilder b = triangle();
+  b.doc()["asset"]["minVersion"] = "99999999999.0";
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /asset/minVersion"});
+}
+
+// ---- sizes a file decides, against the budget ---------------------------------------
+
+// `count` unsigned-byte indices (all 0, from a buffer the file gives no bytes:
+// gltf_document.h) drawing `mode` over a 3-vertex triangle.
+std::string strip_of(std::uint64_t count, int mode, bool normals) {
+  json parsed = json::parse(triangle().text());
+  parsed["buffers"].push_back({{"byteLength", count}});
+  parsed["bufferViews"].push_back({{"buffer", 1}, {"byteLength", count}, {"target", test::gl_element_array_buffer}});
+  parsed["accessors"].push_back(
+      {{"bufferView", parsed["bufferViews"].size() - 1}, {"componentType", test::gl_unsigned_byte}, {"count", count},
+       {"type", "SCALAR"}});
+  json& primitive = parsed["meshes"][0]["primitives"][0];
+  primitive["indices"] = parsed["accessors"].size() - 1;
+  primitive["mode"] = mode;
+  if (normals) {
+    parsed["accessors"].push_back(parsed["accessors"][0]);
+    primitive["attributes"]["NORMAL"] = parsed["accessors"].size() - 1;
+  }
+  return parsed.dump();
+}
+
+constexpr int strip = 5, fan = 6;
+
+TEST(HostileBudget, A20MillionTriangleStripIsRefusedBeforeItIsExpanded) {
+  expect_refused(load_text(strip_of(20000002, strip, false)), ErrorCode::budget_exceeded,
+                 {"test.gltf: /meshes/0/primitives/0", "60000000 indices after expanding a triangle strip",
+                  "flat-shaded", "over the memory budget of 268435456 bytes"});
+  expect_refused(load_text(strip_of(20000002, strip, true)), ErrorCode::budget_exceeded,
+                 {"test.gltf: /meshes/0/primitives/0", "60000000 indices", "memory budget"});
+}
+
+TEST(HostileBudget, A20MillionTriangleFanIsRefusedBeforeItIsExpanded) {
+  expect_refused(load_text(strip_of(20000002, fan, false)), ErrorCode::budget_exceeded,
+                 {"test.gltf: /meshes/0/primitives/0", "after expanding a triangle fan", "memory budget"});
+}
+
+TEST(HostileBudget, ASmallStripAndFanStillLoad) {
+  for (int mode : {strip, fan}) {
+    Result<LoadedScene> loaded = load_text(strip_of(1000, mode, false));
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    test::expect_scene_invariants(*loaded);
+  }
+}
+
+// `emitters` nodes, each with a FACET_particle_emitter of `capacity`.
+std::string emitters(std::size_t count, std::uint32_t capacity) {
+  GltfBuilder b;
+  b.use_extension("FACET_particle_emitter", false);
+  for (std::size_t i = 0; i < count; ++i) b.add_node({{"extensions", {{"FACET_particle_emitter", {{"capacity", capacity}}}}}});
+  b.doc()["scenes"][0]["nodes"] = json::array();
+  for (std::size_t i = 0; i < count; ++i) b.doc()["scenes"][0]["nodes"].push_back(i);
+  return b.text();
+}
+
+TEST(HostileBudget, SixtyFourEmittersAtTheLargestCapacityAreRefused) {
+  expect_refused(load_text(emitters(64, 65536)), ErrorCode::budget_exceeded,
+                 {"test.gltf: /nodes/", "/extensions/FACET_particle_emitter", "capacity 65536 particles",
+                  "over the memory budget of 268435456 bytes"});
+}
+
+TEST(HostileBudget, OneEmitterAtTheLargestCapacityLoads) {
+  Result<LoadedScene> loaded = load_text(emitters(1, 65536));
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_GE(loaded->peak_load_bytes, 65536u * 512u);
+}
+
+}  // namespace
+}  // namespace facet
