@@ -55,7 +55,10 @@ if(TARGET facet_gltf)
     validator/base/data/buffer_view/valid.gltf)
   list(TRANSFORM gltf_seeds PREPEND "${FACET_GLTF_CORPUS}/")
   # And facet's own (corpus/gltf), which the corpus lacks: FACET_particle_emitter.
-  file(GLOB gltf_own_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf/*.gltf")
+  # And the hostile files of tests/gltf/hostile (issue 20), which the loader
+  # refuses: mutations of them reach the checks that refuse them.
+  file(GLOB gltf_own_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf/*.gltf"
+    "${PROJECT_SOURCE_DIR}/tests/gltf/hostile/*.gltf")
   list(JOIN gltf_seeds "\n" seed_lines)
   list(JOIN gltf_own_seeds "\n" own_seed_lines)
   string(APPEND seed_lines "\n${own_seed_lines}")
@@ -73,4 +76,6 @@ if(TARGET facet_gltf)
   # there.
   add_test(NAME fuzz.gltf_own_seeds_replay COMMAND gltf_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf)
   set_tests_properties(fuzz.gltf_own_seeds_replay PROPERTIES LABELS fuzz)
+  add_test(NAME fuzz.gltf_hostile_seeds_replay COMMAND gltf_fuzz_replay ${PROJECT_SOURCE_DIR}/tests/gltf/hostile)
+  set_tests_properties(fuzz.gltf_hostile_seeds_replay PROPERTIES LABELS fuzz)
 endif()
