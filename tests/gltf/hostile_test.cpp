@@ -356,5 +356,22 @@ TEST(HostileBudget, OneEmitterAtTheLargestCapacityLoads) {
   EXPECT_GE(loaded->peak_load_bytes, 65536u * 512u);
 }
 
+// ---- values of the wrong JSON type ---------------------------------------------------
+
+TEST(HostileTypes, NodePropertiesOfTheWrongTypeAreRefusedWithTheirPointer) {
+  auto with_node = [](const json& node) {
+    GltfBuilder b = triangle();
+    b.doc()["nodes"][0] = node;
+    return load_text(b.text());
+  };
+  expect_refused(with_node({{"mesh", true}}), ErrorCode::bad_format, {"test.gltf: /nodes/0/mesh", "not an index"});
+  expect_refused(with_node({{"mesh", 0}, {"translation", {"NaN", 0, 0}}}), ErrorCode::bad_format,
+                 {"test.gltf: /nodes/0/translation/0", "not a number"});
+  expect_refused(with_node({{"mesh", 0}, {"children", {"1"}}}), ErrorCode::bad_format,
+                 {"test.gltf: /nodes/0/children/0", "not a node index"});
+  expect_refused(with_node({{"mesh", -1}}), ErrorCode::bad_format, {"/nodes/0/mesh"});
+  EXPECT_TRUE(with_node({{"mesh", 0}, {"translation", {1, 2, 3}}}).ok());
+}
+
 }  // namespace
 }  // namespace facet

@@ -197,6 +197,39 @@ Status check_channels(const json& doc, const std::string& file, DocumentFixups& 
   return {};
 }
 
+// tinygltf drops a node property of the wrong JSON type without a word ("mesh":
+// true, "translation": ["NaN", 0, 0]) and the node loads as if it were absent:
+// refused here with its pointer instead.
+Status check_node_types(const json& doc, const std::string& file) {
+  const auto nodes = doc.find("nodes");
+  if (nodes == doc.end() || !nodes->is_array()) return {};
+  static const char* const indices[] = {"mesh", "camera", "skin"};
+  static const char* const numbers[] = {"translation", "rotation", "scale", "matrix", "weights"};
+  for (std::size_t i = 0; i < nodes->size(); ++i) {
+    const json& node = (*nodes)[i];
+    const std::string at = file + ": /nodes/" + std::to_string(i) + "/";
+    if (!node.is_object()) return make_error(ErrorCode::bad_format, file + ": /nodes/" + std::to_string(i) + ": not an object");
+    for (const char* key : indices)
+      if (node.contains(key) && !node[key].is_number_unsigned())
+        return make_error(ErrorCode::bad_format, at + key + ": not an index (a whole number >= 0)");
+    for (const char* key : numbers) {
+      if (!node.contains(key)) continue;
+      if (!node[key].is_array()) return make_error(ErrorCode::bad_format, at + key + ": not an array of numbers");
+      for (std::size_t k = 0; k < node[key].size(); ++k)
+        if (!node[key][k].is_number())
+          return make_error(ErrorCode::bad_format, at + key + "/" + std::to_string(k) + ": not a number");
+    }
+    if (node.contains("children")) {
+      const json& children = node["children"];
+      if (!children.is_array()) return make_error(ErrorCode::bad_format, at + "children: not an array of node indices");
+      for (std::size_t k = 0; k < children.size(); ++k)
+        if (!children[k].is_number_unsigned())
+          return make_error(ErrorCode::bad_format, at + "children/" + std::to_string(k) + ": not a node index");
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size, bool glb, const std::string& file,
@@ -210,6 +243,7 @@ Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size
   if (!doc.is_object()) return make_error(ErrorCode::bad_format, file + ": the JSON is not an object");
   if (Status s = check_asset(doc, file); !s) return s.error();
   if (Status s = check_extensions(doc, file, warnings); !s) return s.error();
+  if (Status s = check_node_types(doc, file); !s) return s.error();
   DocumentFixups fixups;
   bool changed = false;
   fix_uriless_buffers(doc, glb, file, fixups, warnings, changed);
