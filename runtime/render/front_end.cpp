@@ -92,6 +92,14 @@ Status RenderFrontEnd::upload_textures(const Scene& scene) {
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
     const SceneTexture& texture = scene.textures[i];
     const SceneImage& image = scene.images[texture.image];
+    if (image.unsampled) {  // nothing samples it (validate_scene): no backend texture
+      textures_.push_back(TextureHandle{});
+      continue;
+    }
+    if (image.released)
+      return make_error(ErrorCode::invalid_argument, "front end: texture " + std::to_string(i) + ": image " +
+                                                         std::to_string(texture.image) +
+                                                         "'s pixels were released after an earlier upload");
     TextureDesc desc;
     desc.pixels = image.pixels.data();
     desc.width = image.width;
@@ -239,7 +247,8 @@ void RenderFrontEnd::release() {
   for (const MeshHandle mesh : primitives_) backend_.destroy_mesh(mesh);
   for (const MaterialHandle m : materials_) backend_.destroy_material(m);  // before the textures they name
   if (default_material_) backend_.destroy_material(default_material_);
-  for (const TextureHandle texture : textures_) backend_.destroy_texture(texture);
+  for (const TextureHandle texture : textures_)
+    if (texture) backend_.destroy_texture(texture);
   primitives_.clear();
   first_primitive_.clear();
   materials_.clear();

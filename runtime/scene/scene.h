@@ -43,6 +43,14 @@ struct SceneImage {
   std::vector<std::uint8_t> pixels;  // width * height * texel_bytes(format)
   std::uint32_t source_width = 0, source_height = 0;  // as encoded in the file, before downscaling
   bool placeholder = false;  // the file's image could not be used; this stands in for it
+  // No material or particle emitter samples it, so the loader read its size but
+  // did not decode it (GltfLoadOptions::decode_unsampled_images): width and
+  // height 0, no pixels. Its textures get no backend texture.
+  bool unsampled = false;
+  // Its pixels were freed once the backend held its own copy
+  // (release_image_pixels, image_release.h): the size stays, the pixels are gone,
+  // and the scene cannot be uploaded again.
+  bool released = false;
 };
 
 inline std::uint32_t texel_bytes(TextureFormat format) { return format == TextureFormat::rgb565 ? 2 : 4; }

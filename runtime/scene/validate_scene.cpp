@@ -135,6 +135,32 @@ Status validate_meshes(const Scene& scene) {
   return {};
 }
 
+// A texture something samples must have an image that was decoded; the
+// textures and images are checked first, so `texture` names both.
+Status validate_sampled(const Scene& scene, std::uint32_t texture, const std::string& what) {
+  if (texture == scene_no_index) return {};
+  const std::uint32_t image = scene.textures[texture].image;
+  if (!scene.images[image].unsampled) return {};
+  return scene_error(what + ": texture " + n(texture) + " has image " + n(image) +
+                     ", which was left undecoded as unsampled");
+}
+
+Status validate_image(const SceneImage& image, std::size_t i) {
+  // An unsampled image has no size of its own (only its source's); a released one
+  // keeps the size it was uploaded at. Neither holds pixels.
+  if (image.unsampled || image.released) {
+    if (!image.pixels.empty()) return scene_error("image " + n(i) + ": unsampled or released, yet holds pixels");
+    if (image.unsampled) return {};
+  }
+  if (image.width == 0 || image.height == 0) return scene_error("image " + n(i) + ": empty");
+  if (image.format != TextureFormat::rgba8 && image.format != TextureFormat::rgb565)
+    return scene_error("image " + n(i) + ": unknown texel format");
+  if (image.released) return {};
+  if (image.pixels.size() != std::size_t(image.width) * image.height * texel_bytes(image.format))
+    return scene_error("image " + n(i) + ": pixel data is not width * height texels of its format");
+  return {};
+}
+
 Status validate_materials_and_textures(const Scene& scene) {
   for (std::size_t i = 0; i < scene.materials.size(); ++i) {
     const std::uint32_t texture = scene.materials[i].base_color_texture;
@@ -148,14 +174,10 @@ Status validate_materials_and_textures(const Scene& scene) {
     if (!optional_names_one_of(texture.sampler, scene.samplers.size()))
       return scene_error("texture " + n(i) + ": sampler " + n(texture.sampler) + " is not a sampler");
   }
-  for (std::size_t i = 0; i < scene.images.size(); ++i) {
-    const SceneImage& image = scene.images[i];
-    if (image.width == 0 || image.height == 0) return scene_error("image " + n(i) + ": empty");
-    if (image.format != TextureFormat::rgba8 && image.format != TextureFormat::rgb565)
-      return scene_error("image " + n(i) + ": unknown texel format");
-    if (image.pixels.size() != std::size_t(image.width) * image.height * texel_bytes(image.format))
-      return scene_error("image " + n(i) + ": pixel data is not width * height texels of its format");
-  }
+  for (std::size_t i = 0; i < scene.images.size(); ++i)
+    if (Status s = validate_image(scene.images[i], i); !s) return s;
+  for (std::size_t i = 0; i < scene.materials.size(); ++i)
+    if (Status s = validate_sampled(scene, scene.materials[i].base_color_texture, "material " + n(i)); !s) return s;
   return {};
 }
 
@@ -187,6 +209,7 @@ Status validate_particle_emitters(const Scene& scene) {
     const std::string what = "particle emitter " + n(i);
     if (!optional_names_one_of(desc.render.texture, scene.textures.size()))
       return scene_error(what + ": texture " + n(desc.render.texture) + " is not a texture");
+    if (Status s = validate_sampled(scene, desc.render.texture, what); !s) return s;
     if (Status s = validate_particle_desc(desc); !s) return scene_error(what + ": " + s.message());
     if (Result<Emitter> emitter = Emitter::create(desc.emitter, desc.label); !emitter)
       return scene_error(what + ": " + emitter.error().message);

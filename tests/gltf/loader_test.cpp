@@ -1003,6 +1003,82 @@ TEST(GltfImages, HalvingRoundsTheMean) {
   EXPECT_EQ(image.pixels[4], 0);
 }
 
+// The textured triangle with a second, 64x64 image as the material's normal
+// map and a third no texture names: facet samples neither.
+GltfBuilder triangle_with_unsampled_maps() {
+  GltfBuilder b = textured_triangle(json::object());
+  auto grey = [](int, int) { return Rgba8{128, 128, 255, 255}; };
+  b.doc()["images"][0] = embedded_image(b, png_bytes(4, 2, grey));
+  b.doc()["images"].push_back(embedded_image(b, png_bytes(64, 64, grey)));
+  b.doc()["images"].push_back(embedded_image(b, png_bytes(32, 16, grey)));
+  b.doc()["textures"].push_back({{"source", 1}});
+  b.doc()["materials"][0]["normalTexture"] = {{"index", 1}};
+  return b;
+}
+
+TEST(GltfImages, ImagesNoMaterialSamplesAreSizedButNotDecoded) {
+  GltfBuilder b = triangle_with_unsampled_maps();
+  const std::string text = b.text();
+  b.dump("unsampled_maps.gltf", text, Validity::valid);
+  Result<LoadedScene> loaded = load_text(text);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  test::expect_scene_invariants(*loaded);
+  const std::vector<SceneImage>& images = loaded->scene.images;
+  ASSERT_EQ(images.size(), 3u);
+  EXPECT_FALSE(images[0].unsampled);
+  EXPECT_EQ(images[0].pixels.size(), 4u * 2u * 4u);
+  for (std::size_t i : {1u, 2u}) {
+    EXPECT_TRUE(images[i].unsampled) << i;
+    EXPECT_TRUE(images[i].pixels.empty()) << i;
+    EXPECT_EQ(images[i].width, 0u) << i;
+    EXPECT_FALSE(images[i].placeholder) << i;
+  }
+  EXPECT_EQ(images[1].source_width, 64u) << "sized from its header";
+  EXPECT_EQ(images[2].source_height, 16u);
+  EXPECT_EQ(loaded->memory.texture_bytes, 4u * 2u * 4u);
+  EXPECT_TRUE(any_contains(loaded->warnings, "normalTexture is not sampled")) << joined(loaded->warnings);
+}
+
+// decode_unsampled_images: every image decoded, as for a program that reads the
+// other maps itself; the estimated peak counts their decoding.
+TEST(GltfImages, DecodeUnsampledImagesDecodesEveryImage) {
+  const std::string text = triangle_with_unsampled_maps().text();
+  GltfLoadOptions options;
+  options.decode_unsampled_images = true;
+  Result<LoadedScene> all = load_text(text, options);
+  ASSERT_TRUE(all.ok()) << all.error().message;
+  test::expect_scene_invariants(*all);
+  for (const SceneImage& image : all->scene.images) EXPECT_FALSE(image.unsampled);
+  EXPECT_EQ(all->memory.texture_bytes, (4u * 2u + 64u * 64u + 32u * 16u) * 4u);
+  Result<LoadedScene> sampled = load_text(text);
+  ASSERT_TRUE(sampled.ok()) << sampled.error().message;
+  EXPECT_LT(sampled->peak_load_bytes + 64u * 64u * 4u, all->peak_load_bytes);
+}
+
+// The peak is of what is held at once: the decoder's scratch of one image is
+// given back before the next, so two equal images peak below twice one's
+// scratch, and a budget of the reported peak is enough.
+TEST(GltfImages, TheDecodersScratchIsGivenBackImageByImage) {
+  auto colour = [](int x, int y) { return Rgba8{std::uint8_t(x), std::uint8_t(y), 0, 255}; };
+  GltfBuilder one = textured_triangle(json::object());
+  one.doc()["images"][0] = embedded_image(one, png_bytes(256, 256, colour));
+  GltfBuilder two = textured_triangle(json::object());
+  two.doc()["images"][0] = embedded_image(two, png_bytes(256, 256, colour));
+  two.doc()["images"].push_back(embedded_image(two, png_bytes(256, 256, colour)));
+  two.doc()["textures"].push_back({{"source", 1}});
+  two.doc()["materials"].push_back({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 1}}}}}});
+  Result<LoadedScene> a = load_text(one.text());
+  Result<LoadedScene> b = load_text(two.text());
+  ASSERT_TRUE(a.ok() && b.ok());
+  const std::uint64_t image = 256u * 256u * 4u;
+  // The second image adds its file bytes, its kept texels and nothing of its scratch.
+  EXPECT_LT(b->peak_load_bytes, a->peak_load_bytes + 2 * image);
+  EXPECT_GT(b->peak_load_bytes, a->peak_load_bytes + image);
+  GltfLoadOptions options;
+  options.memory_budget_bytes = b->peak_load_bytes;
+  EXPECT_TRUE(load_text(two.text(), options).ok());
+}
+
 // RGB565: 2 bytes a texel, each channel rounded to the nearest level,
 // (v * 31 + 127) / 255 and (v * 63 + 127) / 255 (gltf_images.cpp).
 TEST(GltfImages, Rgb565StorageRoundsToTheNearestLevel) {

@@ -426,6 +426,24 @@ TEST(GltfParticleEmitter, TheTextureIsTheScenesTexture) {
   EXPECT_EQ(got.render.atlas_columns, 2u);
 }
 
+// An emitter's texture is sampled, so its image is decoded; an image only a
+// texture no one uses names is not.
+TEST(GltfParticleEmitter, TheTexturesImageIsDecodedAndAnUnusedOneIsNot) {
+  GltfBuilder b = emitter_file({{"render", {{"texture", 1}}}});
+  b.doc()["images"] = {{{"uri", white_png}}, {{"uri", white_png}}};
+  b.doc()["textures"] = {{{"source", 0}}, {{"source", 1}}};
+  Result<LoadedScene> loaded = load(b, Validity::valid, "particle_texture.gltf");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  test::expect_scene_invariants(*loaded);
+  const std::vector<SceneImage>& images = loaded->scene.images;
+  ASSERT_EQ(images.size(), 2u);
+  EXPECT_TRUE(images[0].unsampled);
+  EXPECT_TRUE(images[0].pixels.empty());
+  EXPECT_FALSE(images[1].unsampled);
+  EXPECT_EQ(images[1].pixels.size(), 4u);
+  EXPECT_EQ(loaded->memory.texture_bytes, 4u);
+}
+
 // The triangle primitives of the mesh, in order, one index list; the lines
 // primitive is left out.
 TEST(GltfParticleEmitter, AMeshShapeTakesTheMeshsTriangles) {

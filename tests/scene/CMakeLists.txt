@@ -2,6 +2,7 @@
 # the null backend.
 facet_add_test(scene_tests
   SOURCES hierarchy_test.cpp camera_test.cpp bounds_test.cpp front_end_test.cpp scene_query_test.cpp
+    image_release_test.cpp
   LIBS facet::runtime facet::null
   LABELS scene)
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/assets/gltf/gltf_loader.h"
+#include "runtime/assets/gltf/gltf_sampled_images.h"
 
 namespace facet::gltf {
 namespace {
@@ -192,6 +193,7 @@ Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size
   if (Status s = fix_viewless_indices(doc, file, fixups, changed); !s) return s.error();
   fix_unknown_types(doc, fixups, changed);
   if (Status s = check_channels(doc, file, fixups, warnings); !s) return s.error();
+  fixups.sampled_images = sampled_images(doc);
   if (changed) {
     if (glb)
       return make_error(ErrorCode::unsupported, file + ": this GLB needs a work-around facet applies to .gltf files only "

@@ -45,6 +45,9 @@ struct DocumentFixups {
   // Per animation, the JSON index of each channel tinygltf keeps: channels
   // without a target node (allowed for extensions' targets) are skipped, warned.
   std::vector<std::vector<std::size_t>> kept_channels;
+  // Not a fix-up but what the same first look learns: per image, whether a
+  // material or particle emitter samples it (gltf_sampled_images.h).
+  std::vector<bool> sampled_images;
 };
 
 // `json` is the .gltf text or a GLB's JSON chunk. bad_format for JSON that does not

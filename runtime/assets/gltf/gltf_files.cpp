@@ -131,6 +131,7 @@ Status MemoryBudget::charge(std::uint64_t bytes, const std::string& what) {
                                                       std::to_string(limit_) + " bytes (" + std::to_string(used_) +
                                                       " already used)");
   used_ += bytes;
+  if (used_ > peak_) peak_ = used_;
   return {};
 }
 

@@ -2,8 +2,9 @@
 // callback) with stb_image (PNG and JPEG), sized against the memory budget from
 // their headers before any decoding, then fitted to the device's TexturePolicy:
 // halved with a 2x2 box filter until both sides fit max_size, and stored as
-// RGBA8888 or RGB565. An image that cannot be used (unreadable, not PNG or JPEG,
-// corrupt, too large) becomes a placeholder with a warning: the load goes on.
+// RGBA8888 or RGB565; images nothing samples are sized but not decoded. An image
+// that cannot be used (unreadable, not PNG or JPEG, corrupt, too large) becomes a
+// placeholder with a warning: the load goes on.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +29,9 @@ struct ImageDecoder {
   TexturePolicy policy;
   MemoryBudget* budget = nullptr;
   const tinygltf::Model* model = nullptr;  // the document being parsed: its buffer views bound embedded images
+  // Per glTF image, whether anything samples it (gltf_sampled_images.h); the
+  // others are sized from their headers but not decoded. Empty: decode every one.
+  std::vector<bool> sampled;
   std::vector<SceneImage> images;           // by glTF image index; absent ones are made placeholders
   std::vector<bool> decoded;
   std::vector<bool> reached;  // the callback saw it (and warned if it gave up)

@@ -22,12 +22,17 @@ class MemoryBudget {
   explicit MemoryBudget(std::uint64_t limit) : limit_(limit) {}
   // budget_exceeded naming `what` when `bytes` more would pass the limit.
   Status charge(std::uint64_t bytes, const std::string& what);
+  // Gives back bytes charged for what the load has freed again (an image
+  // decoder's scratch), so that the limit and the peak are of what is held at once.
+  void release(std::uint64_t bytes) { used_ -= bytes < used_ ? bytes : used_; }
   std::uint64_t used() const { return used_; }
+  std::uint64_t peak() const { return peak_; }  // the most used() has been
   std::uint64_t limit() const { return limit_; }
 
  private:
   std::uint64_t limit_;
   std::uint64_t used_ = 0;
+  std::uint64_t peak_ = 0;
 };
 
 // How a material's base colour texture maps: TEXCOORD_<set>, then the

@@ -166,6 +166,7 @@ Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::
   images.file = file;
   images.policy = options.textures;
   images.budget = &budget;
+  if (!options.decode_unsampled_images) images.sampled = std::move(fixups->sampled_images);
   if (Status s = parse(model, data, size, file, access, images, out.warnings); !s) return s.error();
   for (const auto& zeros : fixups->zero_buffers)
     if (Status s = budget.charge(zeros.byte_length, file + ": /buffers/" + std::to_string(zeros.buffer)); !s)
@@ -180,7 +181,7 @@ Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::
   out.warnings.insert(out.warnings.end(), images.warnings.begin(), images.warnings.end());
   if (Status s = convert(ctx); !s) return s.error();
   if (Status s = finish_scene(file, out); !s) return s.error();
-  out.peak_load_bytes = budget.used();
+  out.peak_load_bytes = budget.peak();
   return out;
 }
 

@@ -51,6 +51,11 @@ struct GltfLoadOptions {
   // buffers, the decoded images at their source size, and the scene's arrays.
   std::uint64_t memory_budget_bytes = 256u << 20;
   TexturePolicy textures;
+  // facet samples base colour and particle textures only (docs/MATERIALS.md):
+  // other images (normal, occlusion, emissive, metallic-roughness maps, images no
+  // texture names) are left undecoded, SceneImage::unsampled, unless this asks
+  // for every image (a program that reads those maps itself).
+  bool decode_unsampled_images = false;
 };
 
 // Bytes the loaded scene holds, by kind.
@@ -66,7 +71,10 @@ struct LoadedScene {
   Scene scene;
   std::vector<std::string> warnings;  // each names the file and the JSON pointer
   SceneMemory memory;
-  std::uint64_t peak_load_bytes = 0;  // the most the load held at once (file, buffers, images), estimated
+  // The most the load held at once, estimated: the file, its JSON document and
+  // buffers, the scene's arrays, the images kept and the one being decoded
+  // (stb_image's buffers, then facet's first copy).
+  std::uint64_t peak_load_bytes = 0;
 };
 
 // Loads `path` (.gltf or .glb, told apart by the GLB magic, not the name).
