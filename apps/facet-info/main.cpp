@@ -6,6 +6,7 @@
 //              [--budget-mb N]
 //
 //   file: Duck.glb
+//   texture budget: max_texture=1024 texture_storage=rgba8888 budget_bytes=268435456
 //   nodes: 3
 //   meshes: 1
 //   primitives: 1 triangles=1 lines=0 points=0
@@ -39,8 +40,12 @@
 // The lines come in this order, always; a "texture N", "camera N", "light N" and
 // "scene N" line follows its count once per object. Counts are of the file's
 // objects (a mesh drawn by two nodes counts once). triangles, lines and points are
-// what the primitives hold after strips, loops and fans are expanded. A texture
-// whose image could not be used ends in " placeholder"; sampler=none is glTF's
+// what the primitives hold after strips, loops and fans are expanded. The texture
+// budget is the one the load used: the tools' default (apps/common/texture_budget.h,
+// the same as facet-render's) unless the options change it. A texture
+// whose image could not be used ends in " placeholder", one whose image nothing
+// samples (a normal or occlusion map, say) in " unsampled": its size is 0x0, it was
+// not decoded and costs nothing; sampler=none is glTF's
 // default sampler; "default scene: none" when the file has no scene. Perspective
 // aspect=none uses the target's; zfar=infinite is glTF's infinite projection. A
 // light line: type=directional|point|spot color=R,G,B intensity=I, plus range=
@@ -66,6 +71,7 @@
 #include <vector>
 
 #include "apps/common/exit_status.h"
+#include "apps/common/texture_budget.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/particles/particle_system.h"
 
@@ -74,8 +80,8 @@ namespace {
 
 struct Options {
   std::string path;
-  std::uint32_t max_texture = TexturePolicy{}.max_size;
-  std::string texture_storage = "rgba8888";
+  std::uint32_t max_texture = tool_max_texture;
+  std::string texture_storage = tool_texture_storage;
   std::uint32_t budget_mb = static_cast<std::uint32_t>(GltfLoadOptions{}.memory_budget_bytes >> 20);
 };
 
@@ -141,7 +147,8 @@ void print_textures(const Scene& scene) {
     const SceneImage& image = scene.images[texture.image];
     std::printf("texture %zu: size=%ux%u source=%ux%u storage=%s image=%u sampler=%s%s\n", i, image.width,
                 image.height, image.source_width, image.source_height, storage_name(image.format), texture.image,
-                index_or_none(texture.sampler).c_str(), image.placeholder ? " placeholder" : "");
+                index_or_none(texture.sampler).c_str(),
+                image.placeholder ? " placeholder" : image.unsampled ? " unsampled" : "");
   }
   std::printf("samplers: %zu\n", scene.samplers.size());
 }
@@ -244,9 +251,10 @@ void print_particles(const Scene& scene) {
   }
 }
 
-void print_summary(const std::string& path, const LoadedScene& loaded) {
+void print_summary(const std::string& path, const GltfLoadOptions& options, const LoadedScene& loaded) {
   const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
   std::printf("file: %s\n", one_line(path).c_str());
+  std::printf("texture budget: %s\n", texture_budget_fields(options).c_str());
   print_geometry(loaded.scene);
   print_textures(loaded.scene);
   print_cameras(loaded.scene);
@@ -269,7 +277,7 @@ int info(const Options& o) {
   options.memory_budget_bytes = std::uint64_t(o.budget_mb) << 20;
   const Result<LoadedScene> loaded = load_gltf(o.path, options);
   if (!loaded) return fail(exit_status_for(loaded.code()), loaded.error().message);
-  print_summary(o.path, *loaded);
+  print_summary(o.path, options, *loaded);
   return exit_code(ExitStatus::success);
 }
 

@@ -4,7 +4,7 @@
 //   facet-render SCENE.gltf|SCENE.glb --out FILE.png [--size WxH] [--camera N] [--scene N]
 //                [--background RRGGBB[AA]] [--shading material|gouraud|phong] [--format NAME]
 //                [--time SECONDS] [--animation N] [--backend soft|gles2] [--dither]
-//                [SEQUENCE OPTIONS] [OUTPUT OPTIONS]
+//                [--max-texture N] [--texture-storage rgba8888|rgb565] [SEQUENCE OPTIONS] [OUTPUT OPTIONS]
 //   facet-render --scene NAME --out FILE.png [--size WxH] [--format NAME] [--frame N]
 //                [--backend soft|gles2] [--dither] [SEQUENCE OPTIONS] [OUTPUT OPTIONS]
 //   SEQUENCE OPTIONS: [--frames N] [--fps F] [--sheet COLSxROWS]
@@ -64,13 +64,22 @@
 //
 //   facet-render stats visibility=band:16 threads=2 aa=none first_frame_ms=.. median_ms=..
 //     memory_bytes=.. color=.. depth=.. samples=.. ids=.. vertices=.. triangles=.. tiles=..
-//     draws=.. pipeline=.. particle_bytes=.. peak_rss_kb=..
+//     draws=.. pipeline=.. [max_texture=.. texture_storage=.. budget_bytes=.. image_bytes=..
+//     released_image_bytes=..] particle_bytes=.. peak_rss_kb=..
 //
 // memory_bytes is what the backend holds for rendering beyond the scene's own
 // resources (SoftMemory), the others its terms; particle_bytes what the
 // particle systems hold (their pools and tables, SceneParticles::bytes) plus
 // the front end's particle geometry buffers (0 without particles), fixed at
-// load; peak_rss_kb the process's.
+// load; peak_rss_kb the process's. With a file, max_texture, texture_storage and
+// budget_bytes are the texture budget it was loaded with, and image_bytes and
+// released_image_bytes the decoded images' bytes the scene still holds and those
+// freed once the backend held its copy (release_image_pixels).
+//
+// Textures (apps/common/texture_budget.h): a file is loaded with images halved
+// until they fit --max-texture N texels a side (default 1024) and stored as
+// --texture-storage (rgba8888, the default, or rgb565); images nothing samples
+// are not decoded, and the scene's decoded images are freed after the upload.
 //
 // --backend gles2 draws through the OpenGL ES 2.0 backend (backends/gles2) on a
 // headless EGL context: Mesa's llvmpipe with LIBGL_ALWAYS_SOFTWARE=1, else the
@@ -83,7 +92,7 @@
 //   facet-render stats backend=gles2 aa=none first_frame_ms=.. median_ms=.. memory_bytes=..
 //     draws=.. triangles_submitted=.. context="EGL surfaceless" renderer="llvmpipe (..)"
 //     version=".." extensions=".." strict=0 max_vertex_attributes=.. ... programs_built=..
-//     ... gpu_bytes=.. resource_copy_bytes=.. particle_bytes=.. peak_rss_kb=..
+//     ... gpu_bytes=.. resource_copy_bytes=.. [texture fields] particle_bytes=.. peak_rss_kb=..
 //
 // with Gles2Info's fields (apps/common/tool_backend.h); memory_bytes there is
 // gpu_bytes + resource_copy_bytes, which count the scene's resources too.
@@ -110,12 +119,14 @@
 #include "apps/common/frame_sequence.h"
 #include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
+#include "apps/common/texture_budget.h"
 #include "apps/common/tool_backend.h"
 #include "apps/common/tool_options.h"
 #include "backends/display/png/png_io.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/render/image.h"
 #include "runtime/render/rotation.h"
+#include "runtime/scene/image_release.h"
 
 namespace facet::apps {
 namespace {
@@ -143,6 +154,8 @@ struct Options {
   std::uint32_t frames = 1;
   double fps = 30.0;
   std::string sheet;
+  std::uint32_t max_texture = tool_max_texture;
+  std::string texture_storage = tool_texture_storage;
   // Which of the options that depend on the kind of scene were given.
   CLI::Option* time_option = nullptr;
   CLI::Option* animation_option = nullptr;
@@ -157,6 +170,7 @@ struct Options {
 struct Request {
   const DemoScene* demo = nullptr;  // nullptr: the glTF file
   GltfViewOptions view;
+  GltfLoadOptions load;  // the tools' texture budget (texture_budget.h) or the command line's
   Size size;
   PixelFormat format = PixelFormat::xrgb8888;
   VisibilityOption visibility;
@@ -228,6 +242,13 @@ void add_options(CLI::App& app, Options& o) {
   o.frames_option = app.add_option("--frames", o.frames, "frames to render, 1..10000, into --out's %04d pattern");
   app.add_option("--fps", o.fps, "frames a second of a sequence")->capture_default_str();
   app.add_option("--sheet", o.sheet, "write the frames as one COLSxROWS contact sheet at --out");
+  app.add_option("--max-texture", o.max_texture,
+                 "glTF: largest texture edge kept; larger images are halved until they fit")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
+  app.add_option("--texture-storage", o.texture_storage, "glTF: how textures are stored, rgba8888 or rgb565")
+      ->check(CLI::IsMember({"rgba8888", "rgb565"}))
+      ->capture_default_str();
   app.footer(help_footer());
 }
 
@@ -322,6 +343,8 @@ std::optional<Request> check(const Options& o, int& status) {
     if (!view) return std::nullopt;
     request.view = *view;
   }
+  request.load.textures.max_size = o.max_texture;
+  request.load.textures.storage = *parse_texture_storage(o.texture_storage);  // CLI11 checked the name
   const std::optional<Size> size = parse_size(o.size);
   if (!size) return refuse("--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
   request.size = *size;
@@ -359,6 +382,7 @@ struct Measured : FrameTimes {
   BackendStats stats;
   std::string gles2_fields;  // gles2_info_fields
   std::size_t particle_bytes = 0;  // the particle systems' and their geometry's
+  std::string texture_fields;  // a file's: the texture budget, the image bytes held and released after upload
 };
 
 // What happens to each finished frame: written to its file, or placed on the sheet.
@@ -408,7 +432,7 @@ Status render_demo(const Options& o, const Request& request, Backend& backend, c
 // The file loaded, its warnings printed, and its frames into `target`.
 Status render_gltf(const Options& o, const Request& request, Backend& backend, const RenderTarget& target,
                    Measured& measured, const FrameDone& done) {
-  Result<LoadedScene> loaded = load_gltf(o.gltf_path);
+  Result<LoadedScene> loaded = load_gltf(o.gltf_path, request.load);
   if (!loaded) return loaded.status();
   for (const std::string& warning : loaded->warnings) warn(warning);
   Scene& scene = loaded->scene;
@@ -433,6 +457,12 @@ Status render_gltf(const Options& o, const Request& request, Backend& backend, c
   const float aspect = static_cast<float>(request.size.width) / static_cast<float>(request.size.height);
   if (Status s = view.prepare(scene, view_options, aspect); !s)
     return make_error(s.code(), o.gltf_path + ": " + s.message());
+  // The backend holds its own copy of every texture now (soft: the mip chain;
+  // gles2: the upload, and its copy where keep_copies asks): the scene's decoded
+  // images would only double them.
+  const std::uint64_t released = release_image_pixels(scene);
+  measured.texture_fields = texture_budget_fields(request.load) + " image_bytes=" + std::to_string(image_bytes(scene)) +
+                            " released_image_bytes=" + std::to_string(released);
   if (view.lighting().ignored > 0)
     warn(o.gltf_path + ": " + std::to_string(view.lighting().ignored) +
          " light(s) not drawn: degenerate, or past the " + std::to_string(max_lights) + " a frame takes");
@@ -459,15 +489,20 @@ long peak_rss_kb() {
   return long(usage.ru_maxrss);
 }
 
+// The texture fields and a space, or nothing for a built-in scene.
+std::string texture_fields(const Measured& measured) {
+  return measured.texture_fields.empty() ? std::string() : measured.texture_fields + " ";
+}
+
 // "facet-render stats backend=gles2 ..." (see the top of this file).
 void print_gles2_stats(const Request& request, const Measured& measured) {
   std::printf(
       "facet-render stats backend=gles2 aa=%s first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu draws=%llu "
-      "triangles_submitted=%llu %s particle_bytes=%zu peak_rss_kb=%ld\n",
+      "triangles_submitted=%llu %s %sparticle_bytes=%zu peak_rss_kb=%ld\n",
       anti_aliasing_name(request.anti_aliasing), measured.first_frame_ms, median(measured.frame_ms),
       measured.memory_bytes, static_cast<unsigned long long>(measured.stats.draws),
       static_cast<unsigned long long>(measured.stats.triangles_submitted), measured.gles2_fields.c_str(),
-      measured.particle_bytes, peak_rss_kb());
+      texture_fields(measured).c_str(), measured.particle_bytes, peak_rss_kb());
 }
 
 // "facet-render stats ..." (see the top of this file).
@@ -478,10 +513,11 @@ void print_stats(const Request& request, const Backend& backend, const Measured&
   std::printf(
       "facet-render stats visibility=%s threads=%u aa=%s first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu "
       "color=%zu depth=%zu samples=%zu ids=%zu vertices=%zu triangles=%zu tiles=%zu draws=%zu pipeline=%zu "
-      "particle_bytes=%zu peak_rss_kb=%ld\n",
+      "%sparticle_bytes=%zu peak_rss_kb=%ld\n",
       visibility_name(request.visibility).c_str(), soft ? soft->threads() : 1u, anti_aliasing_name(request.anti_aliasing),
       measured.first_frame_ms, median(measured.frame_ms), m.total(), m.color, m.depth, m.samples, m.ids, m.vertices,
-      m.triangles, m.tiles, m.draws, m.pipeline, measured.particle_bytes, peak_rss_kb());
+      m.triangles, m.tiles, m.draws, m.pipeline, texture_fields(measured).c_str(), measured.particle_bytes,
+      peak_rss_kb());
 }
 
 // The output image, the size the rotation turns the logical one to.

@@ -62,7 +62,9 @@ class RenderFrontEnd {
   // have passed link_node_hierarchy and stays referenced: each frame reads its
   // nodes' world matrices, so it must outlive the upload and keep its structure,
   // while transforms may change. invalid_argument for a scene index that is not a
-  // scene, validate_scene's status, or the backend's (nothing stays uploaded then).
+  // scene or a texture whose image was released (image_release.h), validate_scene's
+  // status, or the backend's (nothing stays uploaded then). A texture whose image
+  // is unsampled gets no backend texture: nothing may sample it.
   Status upload(const Scene& scene, std::uint32_t scene_index);
 
   // Makes the backend resources of `particles` (after upload(), which drops

@@ -176,6 +176,27 @@ if(corpus_found)
     ARGS ${FACET_GLTF_CORPUS}/sample-assets/Box/glTF/Box.gltf --size 64x48 --frames 3 --warmup 1
     STDOUT "^facet-bench scene=[^ ]*/Box.gltf backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 visibility=full threads=1 aa=none load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[1-9][0-9]* pixels=[1-9][0-9]* memory_bytes=[0-9]+\n$")
 endif()
+# The footprint of a large model with the tools' defaults (issue 20). Native
+# builds only: it spawns the tools and reads their peak RSS.
+if(TARGET facet-render AND TARGET facet-info AND NOT CMAKE_CROSSCOMPILING)
+  facet_add_test(facet_memory_bound_test SOURCES memory_bound_test.cpp LABELS apps gltf)
+  target_compile_definitions(facet_memory_bound_test PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}"
+    FACET_RENDER="$<TARGET_FILE:facet-render>" FACET_INFO="$<TARGET_FILE:facet-info>")
+  add_dependencies(facet_memory_bound_test facet-render facet-info)
+endif()
+if(corpus_found AND TARGET facet-render)
+  set(helmet ${FACET_GLTF_CORPUS}/sample-assets/DamagedHelmet/glTF-Binary/DamagedHelmet.glb)
+  # Four of its five maps are not sampled: one 1024^2 image decoded, and freed
+  # once the backend holds its copy.
+  facet_tool_test(facet_render.helmet_texture_budget TOOL facet-render STATUS 0
+    ARGS ${helmet} --size 64x48 --stats --out ${out}/helmet.png
+    STDOUT " max_texture=1024 texture_storage=rgba8888 budget_bytes=268435456 image_bytes=0 released_image_bytes=4194304 particle_bytes=0 ")
+  facet_tool_test(facet_info.helmet_unsampled_maps TOOL facet-info STATUS 0 ARGS ${helmet}
+    STDOUT "\ntexture budget: max_texture=1024 texture_storage=rgba8888 budget_bytes=268435456\n.*\ntexture 0: size=1024x1024 source=2048x2048 storage=rgba8 image=0 sampler=0\ntexture 1: size=0x0 source=2048x2048 storage=rgba8 image=1 sampler=0 unsampled\n.*\nmemory: vertex=[0-9]+ index=[0-9]+ texture=4194304 ")
+  facet_tool_test(facet_render.max_texture_option TOOL facet-render STATUS 0
+    ARGS ${helmet} --size 64x48 --max-texture 256 --texture-storage rgb565 --stats --out ${out}/helmet565.png
+    STDOUT " max_texture=256 texture_storage=rgb565 budget_bytes=268435456 image_bytes=0 released_image_bytes=131072 ")
+endif()
 facet_tool_test(facet_info.missing_file TOOL facet-info STATUS 3 ARGS ${out}/no-such-model.glb STDERR "no-such-model.glb")
 facet_tool_test(facet_info.bad_storage TOOL facet-info STATUS 2 ARGS x.glb --texture-storage rgb888 STDERR "rgb888")
 facet_tool_test(facet_bench.missing_gltf TOOL facet-bench STATUS 3 ARGS ${out}/no-such-model.glb
