@@ -17,3 +17,6 @@ add_subdirectory(assets)
 add_subdirectory(scene)
 add_subdirectory(animation)
 add_subdirectory(particles)
+
+# pixel_format.cpp is per-pixel code: tests/cross checks its object alone.
+facet_unity_build(facet_runtime SKIP ${CMAKE_CURRENT_SOURCE_DIR}/render/pixel_format.cpp)

@@ -28,7 +28,10 @@ function(facet_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   facet_target_options(${name})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} facet_test_paths GTest::gtest GTest::gtest_main GTest::gmock)
+  # facet::runtime for its definitions (FACET_FIXED_POINT), which the shared
+  # precompiled header was built with: GCC refuses it under other ones.
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} facet::runtime facet_test_paths GTest::gtest GTest::gtest_main
+    GTest::gmock)
   target_precompile_headers(${name} REUSE_FROM facet_test_pch)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS)
   # The labels and paths go on once ctest knows the discovered tests: given to

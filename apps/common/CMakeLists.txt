@@ -20,6 +20,7 @@ add_library(facet_demo STATIC
   tool_options.cpp)
 facet_target_options(facet_demo)
 target_link_libraries(facet_demo PUBLIC facet::runtime facet::soft)
+facet_unity_build(facet_demo)
 
 # facet_tool_backend: the backends --backend names (tool_backend.h), for
 # facet-render and facet-bench only. GLES2 where the build has it; kept out of

@@ -10,7 +10,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::uint32_t frames_per_turn = 120;
+constexpr std::uint32_t cube_frames_per_turn = 120;
 
 // Linear rgba per face, in the cube's face order +X, -X, +Y, -Y, +Z, -Z.
 constexpr std::array<glm::vec4, 6> face_colors = {{
@@ -46,7 +46,7 @@ class CubeScene final : public SingleMeshScene {
     desc.camera.projection = math::perspective(pi / 3, target_aspect(target), 0.1f, 10.0f);
     add_light(desc.lights, LightType::directional, {0.8f, 0.8f, 0.8f}, glm::normalize(glm::vec3(-0.5f, -0.6f, -1)));
     add_light(desc.lights, LightType::ambient, {0.2f, 0.2f, 0.2f});
-    const float spin = turn_angle(frame, frames_per_turn);
+    const float spin = turn_angle(frame, cube_frames_per_turn);
     return draw_single(target, desc, math::rotate(0.45f, {1, 0, 0}) * math::rotate(spin - 0.6f, {0, 1, 0}));
   }
 };

@@ -12,7 +12,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::uint32_t frames_per_turn = 180;
+constexpr std::uint32_t icosphere_frames_per_turn = 180;
 
 class IcosphereScene final : public DemoInstance {
  public:
@@ -55,7 +55,7 @@ class IcosphereScene final : public DemoInstance {
     add_light(desc.lights, LightType::ambient, {0.15f, 0.15f, 0.15f});
     if (Status s = resources_.backend().begin_frame(target, desc); !s) return s;
 
-    const glm::mat4 spin = math::rotate(turn_angle(frame, frames_per_turn), {0, 1, 0});
+    const glm::mat4 spin = math::rotate(turn_angle(frame, icosphere_frames_per_turn), {0, 1, 0});
     DrawDesc draw;
     draw.mesh = mesh_;
     draw.material = flat_;

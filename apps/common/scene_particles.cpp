@@ -27,7 +27,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::uint32_t frames_per_second = 30;
+constexpr std::uint32_t particles_frames_per_second = 30;
 
 struct Emitter {
   const char* preset;
@@ -175,7 +175,7 @@ class ParticleScene final : public DemoInstance {
   }
 
   Status render(const RenderTarget& target, std::uint32_t frame) override {
-    const Ticks t = ticks_from_seconds(demo_.start_seconds) + Ticks(frame) * ticks_per_second / frames_per_second;
+    const Ticks t = ticks_from_seconds(demo_.start_seconds) + Ticks(frame) * ticks_per_second / particles_frames_per_second;
     advance_particles(scene_, particles_, t, !scene_.animations.empty());
     FrameDesc desc;
     desc.anti_aliasing = anti_aliasing;

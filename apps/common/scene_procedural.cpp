@@ -10,7 +10,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::uint32_t frames_per_turn = 150;
+constexpr std::uint32_t procedural_frames_per_turn = 150;
 
 ProceduralTextureDesc marble_desc() {
   ProceduralTextureDesc desc;
@@ -85,7 +85,7 @@ class ProceduralScene final : public DemoInstance {
     DrawDesc draw;
     draw.mesh = mesh_;
     draw.material = material_;
-    draw.model = math::rotate(0.5f, {1, 0, 0}) * math::rotate(turn_angle(frame, frames_per_turn) - 0.7f, {0, 1, 0});
+    draw.model = math::rotate(0.5f, {1, 0, 0}) * math::rotate(turn_angle(frame, procedural_frames_per_turn) - 0.7f, {0, 1, 0});
     backend.draw(draw);
     return backend.end_frame();
   }

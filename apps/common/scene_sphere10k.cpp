@@ -14,7 +14,7 @@
 namespace facet::apps {
 namespace {
 
-constexpr std::uint32_t frames_per_turn = 100;
+constexpr std::uint32_t sphere10k_frames_per_turn = 100;
 
 class Sphere10kScene final : public SingleMeshScene {
  public:
@@ -45,7 +45,7 @@ class Sphere10kScene final : public SingleMeshScene {
     add_light(desc.lights, LightType::directional, {0.85f, 0.85f, 0.85f}, -glm::normalize(glm::vec3(0.5f, 0.7f, 1.0f)));
     add_light(desc.lights, LightType::ambient, {0.15f, 0.15f, 0.15f});
     const glm::mat4 translate = glm::translate(glm::mat4(1.0f), {0, 0, -2.2f});
-    return draw_single(target, desc, translate * math::rotate(turn_angle(frame, frames_per_turn), {0, 1, 0}));
+    return draw_single(target, desc, translate * math::rotate(turn_angle(frame, sphere10k_frames_per_turn), {0, 1, 0}));
   }
 };
 

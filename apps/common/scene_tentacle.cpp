@@ -23,7 +23,7 @@ constexpr std::uint32_t rings = 49, sides = 16;  // rings along the tube, vertic
 constexpr float segment = 0.25f;                 // between joints
 constexpr float radius = 0.22f;
 constexpr double period_seconds = 4.0;
-constexpr std::uint32_t frames_per_second = 30;
+constexpr std::uint32_t tentacle_frames_per_second = 30;
 
 // The tube along +y from 0 to joints * segment, narrowing to the tip; each
 // vertex follows the two joints around its height, blended linearly between
@@ -125,7 +125,7 @@ class TentacleScene final : public DemoInstance {
 
   Status render(const RenderTarget& target, std::uint32_t frame) override {
     const Ticks period = ticks_from_seconds(period_seconds);
-    const Ticks t = (Ticks(frame) * ticks_per_second / frames_per_second) % period;
+    const Ticks t = (Ticks(frame) * ticks_per_second / tentacle_frames_per_second) % period;
     apply_clip(scene_.animations[0], t, scene_);
     update_world_transforms(scene_);
     FrameDesc desc;

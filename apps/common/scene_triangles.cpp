@@ -10,7 +10,7 @@ namespace {
 
 constexpr std::uint32_t triangle_count = 200;
 constexpr std::uint64_t seed = 20240601;
-constexpr std::uint32_t frames_per_turn = 360;
+constexpr std::uint32_t triangles_frames_per_turn = 360;
 
 class TrianglesScene final : public SingleMeshScene {
  public:
@@ -35,7 +35,7 @@ class TrianglesScene final : public SingleMeshScene {
     desc.anti_aliasing = anti_aliasing;
     desc.clear.color_value = {0, 0, 0, 0xFF};
     desc.camera.projection = math::orthographic(-aspect, aspect, -1, 1, -2, 2);
-    return draw_single(target, desc, math::rotate(turn_angle(frame, frames_per_turn), {0, 0, 1}));
+    return draw_single(target, desc, math::rotate(turn_angle(frame, triangles_frames_per_turn), {0, 0, 1}));
   }
 };
 

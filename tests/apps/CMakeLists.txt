@@ -169,12 +169,10 @@ if(corpus_found)
     ARGS ${FACET_GLTF_CORPUS}/sample-assets/Box/glTF/Box.gltf --size 64x48 --frames 3 --warmup 1
     STDOUT "^facet-bench scene=[^ ]*/Box.gltf backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 visibility=full threads=1 aa=none load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[1-9][0-9]* pixels=[1-9][0-9]* memory_bytes=[0-9]+\n$")
 endif()
-# The footprint of a large model with the tools' defaults (issue 20). Native
+# The footprint of a large model with the tools' defaults. Native
 # builds only: it spawns the tools and reads their peak RSS.
 if(TARGET facet-render AND TARGET facet-info AND NOT CMAKE_CROSSCOMPILING)
   facet_add_test(facet_memory_bound_test SOURCES memory_bound_test.cpp LABELS apps gltf)
-  target_compile_definitions(facet_memory_bound_test PRIVATE FACET_GLTF_CORPUS="${FACET_GLTF_CORPUS}"
-    FACET_RENDER="$<TARGET_FILE:facet-render>" FACET_INFO="$<TARGET_FILE:facet-info>")
   add_dependencies(facet_memory_bound_test facet-render facet-info)
 endif()
 if(corpus_found AND TARGET facet-render)

@@ -1,4 +1,4 @@
-// A device-sized footprint (issue 20): DamagedHelmet, five 2048^2 maps of which
+// A device-sized footprint: DamagedHelmet, five 2048^2 maps of which
 // only the base colour is sampled, rendered by facet-render with the tools'
 // defaults (apps/common/texture_budget.h) peaks at 48 MiB of resident memory or
 // less, and facet-info's peak load estimate for the same defaults is within 20 %
@@ -17,12 +17,16 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/test_paths.h"
+
 extern char** environ;
 
 namespace {
 
 const std::string helmet =
-    std::string(FACET_GLTF_CORPUS) + "/sample-assets/DamagedHelmet/glTF-Binary/DamagedHelmet.glb";
+    facet::test::gltf_corpus_dir() + "/sample-assets/DamagedHelmet/glTF-Binary/DamagedHelmet.glb";
+const std::string facet_render = facet::test::build_dir() + "/apps/facet-render/facet-render";
+const std::string facet_info = facet::test::build_dir() + "/apps/facet-info/facet-info";
 constexpr long bound_kib = 48 * 1024;
 
 // Runs `args` (the program first) to its end; its exit status, or -1.
@@ -45,7 +49,7 @@ long children_peak_rss_kib() {
 
 // facet-info's "peak load estimate: N bytes", or 0.
 unsigned long long peak_load_estimate(const std::string& path) {
-  const std::string command = std::string(FACET_INFO) + " '" + path + "' 2>/dev/null";
+  const std::string command = facet_info + " '" + path + "' 2>/dev/null";
   FILE* out = popen(command.c_str(), "r");
   if (!out) return 0;
   unsigned long long bytes = 0;
@@ -65,7 +69,7 @@ TEST(MemoryBound, DamagedHelmetRendersIn48MiBAndFacetInfoEstimatesThePeak) {
   if (!std::filesystem::exists(helmet)) GTEST_SKIP() << helmet << " not found (the glTF corpus)";
   const std::string out = (std::filesystem::temp_directory_path() / "facet_memory_bound_helmet.png").string();
   // Before any other child: RUSAGE_CHILDREN is the largest of all waited for.
-  ASSERT_EQ(run({FACET_RENDER, helmet, "--out", out}), 0);
+  ASSERT_EQ(run({facet_render, helmet, "--out", out}), 0);
   const long peak_kib = children_peak_rss_kib();
   std::filesystem::remove(out);
   EXPECT_LE(peak_kib, bound_kib) << "facet-render's peak RSS, KiB";

@@ -26,7 +26,7 @@ if(FACET_FIXED_POINT)
 endif()
 string(REPLACE ";" "|" per_pixel_regex "${per_pixel_sources}")
 add_test(NAME cross.integer_pixels
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-integer-pixels.sh ${CMAKE_NM}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-integer-pixels.sh ${CMAKE_NM} "${per_pixel_sources}"
           "$<FILTER:$<TARGET_OBJECTS:facet_soft>,INCLUDE,/(${per_pixel_regex})\\.o$>"
           "$<FILTER:$<TARGET_OBJECTS:facet_runtime>,INCLUDE,/(${per_pixel_regex})\\.o$>"
   COMMAND_EXPAND_LISTS)

@@ -18,12 +18,12 @@ std::string from_environment(const char* name) {
   return value != nullptr ? std::string(value) : std::string();
 }
 
-// The nearest directory above the running binary that holds the source marker.
-std::string source_dir_above_binary() {
+// The nearest directory above the running binary that holds `marker`.
+std::string dir_above_binary(const char* marker) {
   std::error_code error;
   fs::path dir = fs::read_symlink("/proc/self/exe", error).parent_path();
   for (; !error && !dir.empty(); dir = dir.parent_path()) {
-    if (fs::exists(dir / kSourceMarker, error)) return dir.string();
+    if (fs::exists(dir / marker, error)) return dir.string();
     if (dir == dir.root_path()) break;
   }
   return {};
@@ -31,7 +31,7 @@ std::string source_dir_above_binary() {
 
 std::string find_source_dir() {
   std::string dir = from_environment("FACET_SOURCE_DIR");
-  if (dir.empty()) dir = source_dir_above_binary();
+  if (dir.empty()) dir = dir_above_binary(kSourceMarker);
   if (dir.empty()) {
     // Every test that reads a file would fail with a less clear message.
     std::fprintf(stderr, "test_paths: no source tree: set FACET_SOURCE_DIR (ctest sets it)\n");
@@ -51,6 +51,18 @@ const std::string& gltf_corpus_dir() {
   static const std::string dir = [] {
     std::string from_env = from_environment("FACET_GLTF_CORPUS");
     return from_env.empty() ? source_dir() + "/../shared/gltf" : from_env;
+  }();
+  return dir;
+}
+
+const std::string& build_dir() {
+  static const std::string dir = [] {
+    std::string found = dir_above_binary("CMakeCache.txt");
+    if (found.empty()) {
+      std::fprintf(stderr, "test_paths: the test binary is not inside a build tree (no CMakeCache.txt above it)\n");
+      std::exit(2);
+    }
+    return found;
   }();
   return dir;
 }

@@ -20,4 +20,8 @@ const std::string& source_dir();
 // The glTF corpus root (sample-assets/, validator/, ...); it may not exist.
 const std::string& gltf_corpus_dir();
 
+// The build tree the running test binary belongs to (the nearest directory above
+// it that holds CMakeCache.txt), for tests that run the tools built beside them.
+const std::string& build_dir();
+
 }  // namespace facet::test

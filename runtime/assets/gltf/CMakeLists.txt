@@ -25,3 +25,4 @@ target_compile_definitions(facet_gltf PRIVATE TINYGLTF_NO_FS TINYGLTF_NO_STB_IMA
 # half of the same header (TINYGLTF_IMPLEMENTATION before the include).
 target_precompile_headers(facet_gltf PRIVATE <tiny_gltf.h> <nlohmann/json.hpp>)
 set_source_files_properties(gltf_tinygltf.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+facet_unity_build(facet_gltf SKIP ${CMAKE_CURRENT_SOURCE_DIR}/gltf_tinygltf.cpp)

@@ -18,10 +18,6 @@
 namespace facet::gltf {
 namespace {
 
-constexpr int FLOAT = TINYGLTF_COMPONENT_TYPE_FLOAT, BYTE = TINYGLTF_COMPONENT_TYPE_BYTE,
-              UBYTE = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, SHORT = TINYGLTF_COMPONENT_TYPE_SHORT,
-              USHORT = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-
 std::string seconds(float s) {
   char text[32];
   std::snprintf(text, sizeof text, "%.9g s", double(s));

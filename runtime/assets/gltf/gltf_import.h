@@ -16,6 +16,12 @@
 
 namespace facet::gltf {
 
+// The accessor component types (glTF 2.0, accessor.componentType) by tinygltf's
+// values, in the short names the readers use.
+inline constexpr int FLOAT = TINYGLTF_COMPONENT_TYPE_FLOAT, BYTE = TINYGLTF_COMPONENT_TYPE_BYTE,
+                     UBYTE = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, SHORT = TINYGLTF_COMPONENT_TYPE_SHORT,
+                     USHORT = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+
 // The deepest node hierarchy a file may have, in levels (a root is level 1).
 // Every walk of the hierarchy is iterative; the limit bounds their work and
 // leaves room for any skeleton or scene graph a device draws.

@@ -17,10 +17,6 @@
 namespace facet::gltf {
 namespace {
 
-constexpr int FLOAT = TINYGLTF_COMPONENT_TYPE_FLOAT, BYTE = TINYGLTF_COMPONENT_TYPE_BYTE,
-              UBYTE = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, SHORT = TINYGLTF_COMPONENT_TYPE_SHORT,
-              USHORT = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-
 // Every attribute and morph target names an accessor with the vertex count.
 Status check_attributes(const ImportContext& ctx, const tinygltf::Primitive& p, const std::string& at,
                         std::uint64_t vertices) {

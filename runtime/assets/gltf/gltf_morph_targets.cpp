@@ -10,9 +10,6 @@
 namespace facet::gltf {
 namespace {
 
-constexpr int FLOAT = TINYGLTF_COMPONENT_TYPE_FLOAT, BYTE = TINYGLTF_COMPONENT_TYPE_BYTE,
-              SHORT = TINYGLTF_COMPONENT_TYPE_SHORT;
-
 Result<MorphTargetData> morph_target(ImportContext& ctx, const std::map<std::string, int>& target,
                                      const std::string& at, const MeshData& mesh) {
   MorphTargetData out;

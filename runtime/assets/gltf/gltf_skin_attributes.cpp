@@ -12,9 +12,6 @@
 namespace facet::gltf {
 namespace {
 
-constexpr int FLOAT = TINYGLTF_COMPONENT_TYPE_FLOAT, UBYTE = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-              USHORT = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-
 // A weight sum this far from 1 is a file error worth a warning; closer, it is
 // quantization or float rounding, renormalized quietly.
 constexpr float weight_sum_tolerance = 0.01f;
