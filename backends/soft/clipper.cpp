@@ -1,6 +1,7 @@
 #include "backends/soft/clipper.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace facet::soft {
@@ -54,6 +55,10 @@ int clip_against(std::uint8_t plane, real guard, const ClipVertex* in, int count
 // Once per vertex: plane_distance's six expressions, straight, with guard * w
 // formed once (the same value each time) instead of a switch per plane.
 std::uint8_t clip_outcode(const rvec4& p, real guard) {
+#if !FACET_FIXED_POINT
+  const auto bounded = [](float v) { return std::fabs(v) <= max_clip_coordinate; };  // false for NaN
+  if (!(bounded(p.x) && bounded(p.y) && bounded(p.z) && bounded(p.w))) return 0x7F;  // clip_invalid and every plane bit
+#endif
   const real gw = guard * p.w;
   const auto outside = [](real distance, ClipPlaneBit plane) { return distance < real(0) ? int(plane) : 0; };
   return std::uint8_t(outside(p.z + p.w, clip_near) | outside(p.w - p.z, clip_far) | outside(p.x + gw, clip_left) |
@@ -62,6 +67,7 @@ std::uint8_t clip_outcode(const rvec4& p, real guard) {
 
 int clip_triangle(const ClipVertex* const in[3], const std::uint8_t outcodes[3], real guard,
                   ClipVertex out[max_clip_vertices]) {
+  if ((outcodes[0] | outcodes[1] | outcodes[2]) & clip_invalid) return 0;
   ClipVertex scratch[max_clip_vertices];
   ClipVertex* src = out;
   ClipVertex* dst = scratch;
@@ -82,8 +88,9 @@ int clip_triangle(const ClipVertex* const in[3], const std::uint8_t outcodes[3],
 bool clip_segment(const ClipVertex& a, const ClipVertex& b, const std::uint8_t outcodes[2], real guard,
                   ClipVertex out[2]) {
   // The part of a + t (b - a) inside every plane is t in [t_in, t_out].
-  real t_in = real(0), t_out = real(1);
   const std::uint8_t crossed = outcodes[0] | outcodes[1];
+  if (crossed & clip_invalid) return false;
+  real t_in = real(0), t_out = real(1);
   for (std::uint8_t plane = clip_near; plane <= clip_top; plane = std::uint8_t(plane << 1)) {
     if (!(crossed & plane)) continue;
     const real da = plane_distance(a.position, plane, guard);

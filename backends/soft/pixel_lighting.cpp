@@ -157,7 +157,11 @@ std::int64_t finish(std::int64_t c, std::int64_t diffuse, std::int64_t specular_
 std::int32_t to_q16(real v) { return v.raw(); }
 real from_q16(std::int32_t v) { return real::from_raw(v); }
 #else
-std::int32_t to_q16(real v) { return std::int32_t(std::floor(std::clamp(v, -32767.0f, 32767.0f) * 65536.0f + 0.5f)); }
+// NaN (which std::clamp passes through) is 0, so that the conversion is defined.
+std::int32_t to_q16(real v) {
+  if (!(v == v)) return 0;
+  return std::int32_t(std::floor(std::clamp(v, -32767.0f, 32767.0f) * 65536.0f + 0.5f));
+}
 real from_q16(std::int32_t v) { return real(v) * (1.0f / 65536.0f); }
 #endif
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "runtime/math/saturate.h"
+
 namespace facet::soft {
 namespace {
 
@@ -12,6 +14,17 @@ std::uint32_t clamp_depth(std::int64_t z) { return std::uint32_t(std::clamp<std:
 std::uint32_t clamp_weight(std::int64_t q) {
   return std::uint32_t(std::clamp<std::int64_t>(q, 1, std::int64_t(1) << perspective_bits));
 }
+
+// A snapped x or y held to raster_types.h's +-2^18 sub-pixels. Clipping against
+// the guard band already keeps every vertex there; the clamp is for the
+// degenerate ones it cannot (a clipped vertex at w = 0), so that no edge
+// function downstream leaves its range whatever the input.
+std::int32_t clamp_screen(std::int64_t v) {
+  constexpr std::int64_t limit = std::int64_t(max_screen_pixels) << subpixel_bits;
+  return std::int32_t(std::clamp(v, -limit, limit));
+}
+
+std::int32_t clamp_int32(std::int64_t v) { return std::int32_t(std::clamp<std::int64_t>(v, INT32_MIN, INT32_MAX)); }
 
 #if FACET_FIXED_POINT
 // Division rounding to nearest, ties towards +infinity, for a positive divisor.
@@ -36,28 +49,25 @@ std::int32_t snap_linear(real v) {
   return std::int32_t(std::clamp<std::int64_t>((std::int64_t(v.raw()) * linear_one + (1 << 15)) >> 16, 0, linear_one));
 }
 
-std::int32_t snap_color_varying(real v) { return v.raw() * 255; }
+std::int32_t snap_color_varying(real v) { return clamp_int32(std::int64_t(v.raw()) * 255); }
 std::int32_t snap_other_varying(real v) { return v.raw(); }
 #else
-// floor(v + 0.5), as truncation corrected by one below zero: the same integer as
-// std::floor for every v whose result fits, without a call into libm (GCC inlines
-// std::floor only with SSE4.1), at several calls per vertex and per triangle.
-std::int64_t round_to_int(double v) {
-  const double x = v + 0.5;
-  const auto t = std::int64_t(x);
-  return double(t) > x ? t - 1 : t;
-}
+// floor(v + 0.5) without a call into libm (GCC inlines std::floor only with
+// SSE4.1), at several calls per vertex and per triangle; saturating, NaN -> 0
+// (runtime/math/saturate.h), so a degenerate vertex (w = 0: 0 / 0) is defined.
+constexpr std::int64_t round_to_int(double v) { return round_saturated(v); }
+
+// A coordinate's offset from the viewport's corner, rounded and held within
+// +-2^32 so that adding the corner cannot overflow; clamp_screen does the rest.
+constexpr std::int64_t round_offset(double v) { return round_clamped(v, -(std::int64_t(1) << 32), std::int64_t(1) << 32); }
 
 // w_min x 2^16, the numerator of every weight of a polygon, formed once for it.
 using Numerator = double;
 Numerator weight_numerator(real w_min) { return double(w_min) * double(1 << perspective_bits); }
 
 // round(w_min / w x 2^16), as (w_min x 2^16) / w: scaling by a power of two is
-// exact, so the quotient is the same double. Truncating is flooring for every
-// quotient the clamp to at least 1 keeps (a negative one clamps to 1 either way).
-std::uint32_t perspective_weight(Numerator numerator, real w) {
-  return clamp_weight(std::int64_t(numerator / double(w) + 0.5));
-}
+// exact, so the quotient is the same double.
+std::uint32_t perspective_weight(Numerator numerator, real w) { return clamp_weight(round_to_int(numerator / double(w))); }
 
 std::uint8_t snap_channel(real v) {
   return std::uint8_t(std::clamp<std::int64_t>(round_to_int(double(v) * 255.0), 0, 255));
@@ -69,11 +79,9 @@ std::int32_t snap_linear(real v) {
 
 // v x 255 x 2^16 in one multiply: a float times 255 x 2^16 needs at most 32
 // significant bits, so the product is exact, the same double as in two steps.
-std::int32_t snap_color_varying(real v) { return std::int32_t(round_to_int(double(v) * (255.0 * 65536.0))); }
+std::int32_t snap_color_varying(real v) { return clamp_int32(round_to_int(double(v) * (255.0 * 65536.0))); }
 
-std::int32_t snap_other_varying(real v) {
-  return std::int32_t(std::clamp(round_to_int(double(v) * 65536.0), std::int64_t(INT32_MIN), std::int64_t(INT32_MAX)));
-}
+std::int32_t snap_other_varying(real v) { return clamp_int32(round_to_int(double(v) * 65536.0)); }
 #endif
 
 // The nearest vertex's weight is exactly 1 (2^16) either way; no division for it.
@@ -126,16 +134,20 @@ void snap_colors(const rvec4& c, ScreenVertex& s) {
 
 #if FACET_FIXED_POINT
 // All raw Q16.16 integers: x/w is formed as one 64-bit division per coordinate.
+// w is at least one raw unit: a clipped vertex can land on w = 0 (an edge
+// through the clip-space origin), which would divide by zero.
+std::int64_t divisor_w(const ClipVertex& v) { return std::max<std::int64_t>(v.position.w.raw(), 1); }
+
 [[gnu::always_inline]] inline std::int32_t snapped_row(const ClipVertex& v, const SnapViewport& vp) {
   const std::int64_t half_h = std::int64_t(vp.height) * (subpixel_one / 2);
-  return std::int32_t(vp.y * subpixel_one + half_h - div_round(v.position.y.raw() * half_h, v.position.w.raw()));
+  return clamp_screen(vp.y * subpixel_one + half_h - div_round(v.position.y.raw() * half_h, divisor_w(v)));
 }
 
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {
-  const std::int64_t w = v.position.w.raw();
+  const std::int64_t w = divisor_w(v);
   ScreenVertex s;
   const std::int64_t half_w = std::int64_t(vp.width) * (subpixel_one / 2);
-  s.x = std::int32_t(vp.x * subpixel_one + half_w + div_round(v.position.x.raw() * half_w, w));
+  s.x = clamp_screen(vp.x * subpixel_one + half_w + div_round(v.position.x.raw() * half_w, w));
   s.y = snapped_row(v, vp);
   s.z = clamp_depth((std::int64_t(1) << 31) + div_round(std::int64_t(v.position.z.raw()) * (std::int64_t(1) << 31), w));
   snap_varyings_unmarked(v, 0, varyings, s);
@@ -147,14 +159,14 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
 // keeps more than float's 24 bits; rounding is explicit and deterministic.
 [[gnu::always_inline]] inline std::int32_t snapped_row(const ClipVertex& v, const SnapViewport& vp) {
   const double half_h = double(vp.height) * (subpixel_one / 2);
-  return std::int32_t(vp.y * subpixel_one + round_to_int(half_h - double(v.position.y) / double(v.position.w) * half_h));
+  return clamp_screen(vp.y * subpixel_one + round_offset(half_h - double(v.position.y) / double(v.position.w) * half_h));
 }
 
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {
   const double w = v.position.w;
   const double half_w = double(vp.width) * (subpixel_one / 2);
   ScreenVertex s;
-  s.x = std::int32_t(vp.x * subpixel_one + round_to_int(half_w + double(v.position.x) / w * half_w));
+  s.x = clamp_screen(vp.x * subpixel_one + round_offset(half_w + double(v.position.x) / w * half_w));
   s.y = snapped_row(v, vp);
   s.z = clamp_depth(round_to_int((double(v.position.z) / w + 1.0) * 2147483648.0));
   snap_varyings_unmarked(v, 0, varyings, s);

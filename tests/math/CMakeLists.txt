@@ -4,7 +4,7 @@
 # double and GLM within stated tolerances, and real.h in whichever build this is
 # (float, or FACET_FIXED_POINT).
 facet_add_test(math_exact_tests
-  SOURCES fixed_test.cpp fixed_vec_test.cpp determinism_test.cpp
+  SOURCES fixed_test.cpp fixed_vec_test.cpp determinism_test.cpp saturate_test.cpp
   LIBS facet::runtime
   LABELS math bitexact)
 facet_add_test(math_tests

@@ -13,6 +13,7 @@ facet_add_test(soft_raster_tests
     dynamic_mesh_test.cpp
     every_path_scene.cpp
     edge_stepper_test.cpp
+    hostile_values_test.cpp
     lighting_test.cpp
     line_point_test.cpp
     perspective_test.cpp
