@@ -35,6 +35,13 @@ glm::mat4 orthographic(float left, float right, float bottom, float top, float n
   return m;
 }
 
+bool look_at_defined(const glm::vec3& eye, const glm::vec3& center, const glm::vec3& up) {
+  const glm::vec3 view = center - eye;
+  if (!(glm::dot(view, view) > 0.0f)) return false;  // false for NaN too
+  const glm::vec3 side_unnormalized = glm::cross(glm::normalize(view), up);
+  return glm::dot(side_unnormalized, side_unnormalized) > 0.0f;
+}
+
 glm::mat4 look_at(const glm::vec3& eye, const glm::vec3& center, const glm::vec3& up) {
   const glm::vec3 view = center - eye;
   FACET_CHECK(glm::dot(view, view) > 0.0f, "look_at: eye and center are the same point");

@@ -19,8 +19,14 @@ glm::mat4 perspective(float fovy_radians, float aspect, float near, float far);
 glm::mat4 orthographic(float left, float right, float bottom, float top, float near, float far);
 
 // World to view: eye at the origin, center on -Z, up in the Y-Z half plane.
-// eye != center, and up not parallel to center - eye.
+// eye != center, and up not parallel to center - eye (FACET_CHECK: a caller
+// whose eye comes from data asks look_at_defined first).
 glm::mat4 look_at(const glm::vec3& eye, const glm::vec3& center, const glm::vec3& up);
+
+// Whether look_at(eye, center, up) meets its conditions, by the same float
+// expressions it checks: false where the two points round to one, where up is
+// parallel to the view in float, or where either is not finite.
+bool look_at_defined(const glm::vec3& eye, const glm::vec3& center, const glm::vec3& up);
 
 // Counter-clockwise rotation by angle_radians about axis (any non-zero length),
 // looking from the axis tip towards the origin: Rodrigues' formula, book 2.12.5.

@@ -26,6 +26,17 @@ constexpr float depth_margin = 1.01f;
 // bits on every CPU.
 const glm::vec3 framing_direction = {0.46984631f, 0.34202014f, 0.81379768f};
 
+// Whether an eye `distance` from `center` is still that far in float: the
+// coordinates of a point near |c| are 2^-23 |c| apart, so a model small for its
+// distance from the origin (a unit triangle at 1e8) puts the eye on its own
+// centre, or leaves its direction mostly rounding. At least 2^-20 |c| keeps each
+// coordinate of the eye's offset within 2^-4 of the distance (its rounding is at
+// most 2^-24 |c|).
+bool far_enough_for_float(const glm::vec3& center, float distance) {
+  const float coordinate = std::max({std::fabs(center.x), std::fabs(center.y), std::fabs(center.z)});
+  return distance >= coordinate * 0x1p-20f;
+}
+
 std::uint32_t first_node_with_camera(const Scene& scene, std::uint32_t scene_index, std::uint32_t camera) {
   for (const std::uint32_t n : scene_node_order(scene, scene_index)) {
     const std::uint32_t c = scene.nodes[n].camera;
@@ -116,8 +127,12 @@ Result<CameraDesc> framing_camera(const Aabb& bounds, float aspect) {
     return make_error(ErrorCode::out_of_range, "framing camera: the scene is too large to frame in float");
 
   const glm::vec3 eye = center + distance * framing_direction;
+  const glm::vec3 up(0.0f, 1.0f, 0.0f);
+  if (!far_enough_for_float(center, distance) || !math::look_at_defined(eye, center, up))
+    return make_error(ErrorCode::out_of_range,
+                      "framing camera: the scene is too small for its distance from the origin to frame in float");
   CameraDesc camera;
-  camera.view = math::look_at(eye, center, glm::vec3(0.0f, 1.0f, 0.0f));
+  camera.view = math::look_at(eye, center, up);
   camera.projection = math::perspective(framing_yfov, aspect, znear, zfar);
   return camera;
 }

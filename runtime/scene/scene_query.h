@@ -48,7 +48,9 @@ inline constexpr float framing_yfov = 0.78539816339744831f;
 // frustum planes. znear and zfar are the sphere's nearest and furthest depths with
 // 1% of the radius to spare, so depth precision goes to the model alone. A box of
 // no size is framed as a sphere of radius 1. aspect must be positive (FACET_CHECK);
-// out_of_range for bounds that are not finite or too large to square in float.
+// out_of_range for bounds that are not finite or too large to square in float,
+// and for a model too small for its distance from the origin to place the eye in
+// float (a unit triangle translated by 1e8: eye and centre would round to one).
 Result<CameraDesc> framing_camera(const Aabb& bounds, float aspect);
 
 }  // namespace facet

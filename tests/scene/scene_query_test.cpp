@@ -179,5 +179,24 @@ TEST(SceneQuery, BoundsThatAreNotFiniteCannotBeFramed) {
   EXPECT_EQ(framing_camera({{-3e38f, 0, 0}, {3e38f, 0, 0}}, 1.0f).code(), ErrorCode::out_of_range);
 }
 
+// A file steers the bounds: a valid triangle translated by 1e8 once tripped
+// look_at's check (eye and centre rounded to one point). Every size and
+// distance gives a camera or out_of_range, never an abort.
+TEST(SceneQuery, AModelTooSmallForItsDistanceFromTheOriginIsRefused) {
+  const Result<CameraDesc> far = framing_camera({{1e8f, 0, 0}, {1e8f + 8, 8, 0}}, 1.0f);
+  EXPECT_EQ(far.code(), ErrorCode::out_of_range);
+  EXPECT_NE(far.error().message.find("too small for its distance from the origin"), std::string::npos);
+  EXPECT_TRUE(framing_camera({{1e4f, 0, 0}, {1e4f + 1, 1, 1}}, 1.0f).ok());
+  for (float c = 1.0f; c < 1e38f; c *= 10.0f)
+    for (float size : {0.0f, 1e-3f, 1.0f, 1e3f})
+      for (const glm::vec3 axis : {glm::vec3(1, 0, 0), glm::vec3(0, -1, 0), glm::vec3(0, 0, 1), glm::vec3(1, 1, 1)}) {
+        const glm::vec3 lo = axis * c;
+        const Result<CameraDesc> camera = framing_camera({lo, lo + glm::vec3(size)}, 1.5f);
+        if (!camera.ok()) {
+          EXPECT_EQ(camera.code(), ErrorCode::out_of_range) << c << " " << size;
+        }
+      }
+}
+
 }  // namespace
 }  // namespace facet
