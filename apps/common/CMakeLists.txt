@@ -6,6 +6,7 @@ add_library(facet_demo STATIC
   demo_registry.cpp
   frame_sequence.cpp
   gltf_view.cpp
+  output_path.cpp
   scene_cube.cpp
   scene_fixture_f.cpp
   scene_handheld.cpp
@@ -34,3 +35,9 @@ if(TARGET facet_gles2)
 else()
   target_compile_definitions(facet_tool_backend PRIVATE FACET_HAVE_GLES2=0)
 endif()
+
+# facet_tool_main: run_guarded (tool_main.h), the outermost frame of every
+# facet-* tool's main(), which turns an exception into exit status 3.
+add_library(facet_tool_main STATIC tool_main.cpp)
+facet_target_options(facet_tool_main)
+target_link_libraries(facet_tool_main PUBLIC facet::runtime)

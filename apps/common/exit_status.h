@@ -9,7 +9,8 @@
 //   4  output not writable: the output file cannot be created or written
 //   5  backend unavailable: a backend this build or this machine does not have
 //
-// 1 is left unused: it is what an uncaught exception or a crash wrapper reports.
+// 1 is left unused: it is what a crash wrapper reports. An exception that
+// reaches a tool's main() is reported and exits 3 (tool_main.h).
 #pragma once
 
 #include "runtime/core/error.h"

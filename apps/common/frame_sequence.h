@@ -31,6 +31,13 @@ std::string frame_path(const FramePattern& pattern, std::uint32_t frame);
 // and the same on every CPU.
 Ticks frame_time(double start_seconds, double fps, std::uint32_t frame);
 
+// The latest (and, negated, earliest) time in seconds the tools render: an
+// hour. Time is stepped from 0 (the particles, every step; animation clips
+// are cheap but their times still become ticks), so a time without a bound
+// would be work without one; the tools refuse a --time or a sequence's last
+// frame past it as a bad command line (exit 2).
+inline constexpr double max_sequence_seconds = 3600.0;
+
 // The scene posed at time t: animation N only, or every animation (later ones
 // win where two animate one property, pose.h), world transforms updated.
 void pose_scene_at(Scene& scene, Ticks t, std::optional<std::uint32_t> animation = std::nullopt);

@@ -49,6 +49,7 @@
 #include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
 #include "apps/common/tool_backend.h"
+#include "apps/common/tool_main.h"
 #include "apps/common/tool_options.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/render/image.h"
@@ -257,4 +258,4 @@ int run(int argc, char** argv) {
 }  // namespace
 }  // namespace facet::apps
 
-int main(int argc, char** argv) { return facet::apps::run(argc, argv); }
+int main(int argc, char** argv) { return facet::apps::run_guarded("facet-bench", facet::apps::run, argc, argv); }

@@ -66,6 +66,7 @@
 #include <vector>
 
 #include "apps/common/exit_status.h"
+#include "apps/common/tool_main.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/particles/particle_system.h"
 
@@ -301,4 +302,4 @@ int run(int argc, char** argv) {
 }  // namespace
 }  // namespace facet::apps
 
-int main(int argc, char** argv) { return facet::apps::run(argc, argv); }
+int main(int argc, char** argv) { return facet::apps::run_guarded("facet-info", facet::apps::run, argc, argv); }

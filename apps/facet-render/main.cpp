@@ -21,7 +21,9 @@
 // terminal shows a progress bar. --sheet COLSxROWS writes the frames as tiles
 // of one contact-sheet PNG at --out instead, left to right, top to bottom
 // (--frames defaults to COLS x ROWS; unused tiles are the background). The
-// camera is chosen for the pose of the first frame and stays put.
+// camera is chosen for the pose of the first frame and stays put. --time and
+// a sequence's last frame lie within +-max_sequence_seconds (frame_sequence.h,
+// an hour), else exit 2: time is stepped from 0, so an unbounded one never ends.
 //
 // Particles (runtime/particles/, FACET_particle_emitter): a file's emitter
 // nodes run their particle systems from time 0, and each frame shows them at
@@ -111,9 +113,12 @@
 #include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
 #include "apps/common/tool_backend.h"
+#include "apps/common/output_path.h"
+#include "apps/common/tool_main.h"
 #include "apps/common/tool_options.h"
 #include "backends/display/png/png_io.h"
 #include "runtime/assets/gltf/gltf_loader.h"
+#include "runtime/particles/simulation_cost.h"
 #include "runtime/render/image.h"
 #include "runtime/render/rotation.h"
 
@@ -223,7 +228,9 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--depth", o.depth, "depth buffer: d32 or d16 bits a pixel")->capture_default_str();
   app.add_option("--rotate", o.rotate, "turn the output clockwise: 0, 90, 180 or 270")->capture_default_str();
   app.add_flag("--stats", o.stats, "render 10 more frames and print memory and time per frame");
-  o.time_option = app.add_option("--time", o.time, "glTF: seconds at which every animation is sampled");
+  o.time_option = app.add_option("--time", o.time,
+                                 "glTF: seconds at which every animation is sampled; it and a sequence's last frame "
+                                 "within +-" + std::to_string(int(max_sequence_seconds)));
   o.animation_option = app.add_option("--animation", o.animation, "glTF: sample only animation N");
   o.frames_option = app.add_option("--frames", o.frames, "frames to render, 1..10000, into --out's %04d pattern");
   app.add_option("--fps", o.fps, "frames a second of a sequence")->capture_default_str();
@@ -283,7 +290,9 @@ bool check_sequence(const Options& o, Request& request, int& status) {
     status = fail(ExitStatus::bad_command_line, message);
     return false;
   };
-  if (!std::isfinite(o.time)) return refuse("--time must be a number of seconds");
+  const std::string limit = std::to_string(int(max_sequence_seconds));
+  if (!(std::fabs(o.time) <= max_sequence_seconds))  // false for NaN too
+    return refuse("--time must be a number of seconds within +-" + limit);
   if (!(o.fps > 0.0 && o.fps <= 1000.0)) return refuse("--fps must be above 0 and at most 1000");
   if (o.animation_option->count()) request.animation = o.animation;
   request.frames = o.frames;
@@ -296,6 +305,9 @@ bool check_sequence(const Options& o, Request& request, int& status) {
       return refuse("--frames " + std::to_string(request.frames) + " do not fit a " + o.sheet + " sheet");
   }
   if (request.frames < 1 || request.frames > 10000) return refuse("--frames must be 1..10000");
+  if (const double last = o.time + double(request.frames - 1) / o.fps; !(last <= max_sequence_seconds))
+    return refuse("--frames " + std::to_string(request.frames) + " at --fps " + std::to_string(o.fps) +
+                  " end at " + std::to_string(last) + " s, past " + limit + " s");
   if (request.frames > 1 && !request.sheet) {
     request.pattern = parse_frame_pattern(o.out);
     if (!request.pattern)
@@ -348,6 +360,10 @@ std::optional<Request> check(const Options& o, int& status) {
   if (!depth) return refuse("--depth '" + o.depth + "' is not d32 or d16");
   request.depth = *depth;
   if (!check_sequence(o, request, status)) return std::nullopt;
+  if (Status s = request.pattern ? Status{} : check_output_path(o.out); !s) {
+    status = fail(ExitStatus::output_unwritable, "--out " + s.message());
+    return std::nullopt;
+  }
   return request;
 }
 
@@ -424,6 +440,11 @@ Status render_gltf(const Options& o, const Request& request, Backend& backend, c
     if (index) {
       Result<SceneParticles> particles = SceneParticles::create(scene, *index);
       if (!particles) return make_error(particles.code(), o.gltf_path + ": " + particles.error().message);
+      // Refused before a step (exit 3) when reaching the last frame costs past
+      // the budget: the systems simulate from 0 (simulation_cost.h).
+      const Ticks last = frame_time(o.time, o.fps, request.frames - 1);
+      if (Status s = check_simulation_budget(*particles, last); !s)
+        return make_error(s.code(), o.gltf_path + ": " + s.message());
       SceneParticles* framed = particles->systems().empty() ? nullptr : &*particles;
       view_options.framed_bounds =
           bounds_over_frames(scene, *index, o.time, o.fps, request.frames, request.animation, framed);
@@ -503,9 +524,15 @@ struct Delivery {
       sheet->place(frame, output.surface());
       return {};
     }
-    return write_png(request.pattern ? frame_path(*request.pattern, frame) : o.out, output.surface());
+    return write_file(request.pattern ? frame_path(*request.pattern, frame) : o.out, output.surface());
   }
-  Status finish() { return sheet ? write_png(o.out, sheet->image().surface()) : Status{}; }
+  Status finish() { return sheet ? write_file(o.out, sheet->image().surface()) : Status{}; }
+  // A frame's own path is checked as it comes: --out was, but a sequence's
+  // names are new for each frame.
+  static Status write_file(const std::string& path, const ColorSurface& surface) {
+    if (Status s = check_output_path(path); !s) return s;
+    return write_png(path, surface);
+  }
 };
 
 int render(const Options& o, const Request& request) {
@@ -580,4 +607,4 @@ int run(int argc, char** argv) {
 }  // namespace
 }  // namespace facet::apps
 
-int main(int argc, char** argv) { return facet::apps::run(argc, argv); }
+int main(int argc, char** argv) { return facet::apps::run_guarded("facet-render", facet::apps::run, argc, argv); }

@@ -3,19 +3,39 @@
 #include <cmath>
 
 #include "runtime/animation/clip.h"
+#include "runtime/math/saturate.h"
 #include "runtime/particles/affectors.h"
 
 namespace facet {
 namespace {
 
 // A real as Q16.16 noise coordinates: the fixed build's raw value, the float
-// build's rounded to the same grid.
+// build's rounded to the same grid and held within +-2^42 (a particle 6.7e7
+// cells out, or NaN, 0), so that the offsets and octave shifts below stay
+// within the noise's |p| < 2^46.
 std::int64_t to_noise_units(real v) {
 #if FACET_FIXED_POINT
   return static_cast<std::int64_t>(v.raw());
 #else
-  return static_cast<std::int64_t>(std::lround(static_cast<double>(v) * noise_one));
+  return llround_clamped(static_cast<double>(v) * noise_one, std::int64_t{1} << 42);
 #endif
+}
+
+// The lattice repeats every 256 cells (noise.h, period 0), 2^24 noise units, and
+// so does every octave (a shift left keeps a multiple of 2^24 one).
+constexpr std::uint64_t noise_repeat = std::uint64_t{1} << 24;
+
+// time x speed / ticks_per_second (speed in noise units a second, truncated as
+// a signed division would), reduced modulo the lattice's repeat: the same noise
+// as the full product, which after a day of simulated time no longer fits 64
+// bits. Unsigned arithmetic wraps modulo 2^64, a multiple of the repeat.
+std::int64_t scroll_units(Ticks time, float speed) {
+  const std::int64_t s = llround_clamped(double(speed) * noise_one, std::int64_t{1} << 31);
+  const std::uint64_t magnitude = std::uint64_t(s < 0 ? -s : s);
+  const std::uint64_t t = std::uint64_t(time < 0 ? 0 : time);  // simulation time starts at 0
+  const std::uint64_t q = t / ticks_per_second, r = t % ticks_per_second;
+  const std::uint64_t units = (q * magnitude + r * magnitude / ticks_per_second) % noise_repeat;
+  return std::int64_t(s < 0 ? (noise_repeat - units) % noise_repeat : units);
 }
 
 real from_noise_units(std::int32_t n) {
@@ -69,8 +89,7 @@ void apply(const TurbulenceAffector& a, AffectorStep& step) {
   if (step.noise == nullptr) return;
   const real frequency = to_real(a.frequency);
   const real strength = to_real(a.strength);
-  const std::int64_t scroll =
-      step.time_ticks * std::llround(double(a.scroll) * noise_one) / ticks_per_second;
+  const std::int64_t scroll = scroll_units(step.time_ticks, a.scroll);
   const std::uint32_t octaves = a.octaves < 1 ? 1 : (a.octaves > 4 ? 4 : a.octaves);
   constexpr std::int64_t apart[3] = {37 * noise_one, 71 * noise_one, 113 * noise_one};
   ParticlePool& p = step.pool;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "runtime/animation/clip.h"
+#include "runtime/math/saturate.h"
 #include "runtime/particles/affectors.h"
 
 namespace facet {
@@ -80,14 +81,16 @@ void apply(const FlipbookAffector& a, AffectorStep& step) {
   if (frames <= 1) return;
   ParticlePool& p = step.pool;
   if (a.fps > 0.0f) {
-    const std::int64_t fps_milli = std::llround(double(a.fps) * 1000.0);
+    // Held to 2^31 (2 million frames a second, far past any tick): an age of
+    // at most 2^31 ticks times it fits 64 bits, where fps 3e38 would not.
+    const std::int64_t fps_milli = llround_clamped(double(a.fps) * 1000.0, std::int64_t{1} << 31);
     for (std::uint32_t i = 0; i < p.count; ++i) {
       const std::int64_t frame = std::int64_t{p.age[i]} * fps_milli / (ticks_per_second * 1000);
       p.frame[i] = static_cast<std::uint16_t>(frame % frames);
     }
     return;
   }
-  const std::int64_t per_life_milli = std::llround(double(frames) * double(a.cycles) * 1000.0);
+  const std::int64_t per_life_milli = llround_clamped(double(frames) * double(a.cycles) * 1000.0, std::int64_t{1} << 31);
   for (std::uint32_t i = 0; i < p.count; ++i) {
     const std::int64_t frame = std::int64_t{p.age[i]} * per_life_milli / (std::int64_t{p.life[i]} * 1000);
     p.frame[i] = static_cast<std::uint16_t>(std::min<std::int64_t>(frame, frames * 65535LL) % frames);

@@ -6,7 +6,8 @@ if(NOT TARGET facet_demo)
   return()
 endif()
 facet_add_test(facet_demo_scenes_test SOURCES demo_scenes_test.cpp LIBS facet_demo facet::null LABELS apps)
-facet_add_test(facet_tool_options_test SOURCES tool_options_test.cpp LIBS facet_demo facet_tool_backend LABELS apps)
+facet_add_test(facet_tool_options_test SOURCES tool_options_test.cpp tool_main_test.cpp
+  LIBS facet_demo facet_tool_backend facet_tool_main LABELS apps)
 facet_add_test(facet_gltf_view_test SOURCES gltf_view_test.cpp color_option_test.cpp particle_view_test.cpp
   LIBS facet_demo facet::null LABELS apps)
 
@@ -32,13 +33,14 @@ endif()
 
 # facet_tool_test(<name> TOOL <target> STATUS <exit status> [ARGS <args...>]
 #                 [STDOUT <regex>] [STDERR <regex>] [FILE <png it must write> [SIZE <its WxH>]]
-#                 [MESA [SKIP_STATUS <status>]] [ENV <NAME=VALUE...>])
+#                 [MESA [SKIP_STATUS <status>]] [ENV <NAME=VALUE...>] [MKFIFO <path>])
 # Runs the tool through run_tool.cmake, which checks its exit status and output.
 # MESA: the tool runs the GLES2 backend: Mesa's environment
 # (../mesa_test_environment.cmake), label gles2 too, and SKIP_STATUS (an exit
 # status that skips the test: the machine has no EGL). ENV: more variables.
+# MKFIFO: a FIFO made at that path before the run.
 function(facet_tool_test name)
-  cmake_parse_arguments(ARG "MESA" "TOOL;STATUS;STDOUT;STDERR;FILE;SIZE;SKIP_STATUS" "ARGS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "MESA" "TOOL;STATUS;STDOUT;STDERR;FILE;SIZE;SKIP_STATUS;MKFIFO" "ARGS;ENV" ${ARGN})
   list(JOIN ARG_ARGS "|" joined_args)
   set(checks -DEXPECT_STATUS=${ARG_STATUS})
   foreach(check STDOUT STDERR FILE SIZE)
@@ -46,6 +48,9 @@ function(facet_tool_test name)
       list(APPEND checks "-DEXPECT_${check}=${ARG_${check}}")
     endif()
   endforeach()
+  if(DEFINED ARG_MKFIFO)
+    list(APPEND checks "-DMKFIFO=${ARG_MKFIFO}")
+  endif()
   if(DEFINED ARG_SKIP_STATUS)
     list(APPEND checks -DSKIP_STATUS=${ARG_SKIP_STATUS})
   endif()
@@ -323,6 +328,18 @@ if(TARGET facet-render)
       FILE ${pout}/smoke_zero.png)
     facet_tool_test(facet_info.particle_emitter TOOL facet-info STATUS 0 ARGS ${samples}/sparks.gltf
       STDOUT "particle emitter 0: node=2 name=sparks shape=cone capacity=512 rate=60 bursts=1 affectors=gravity,plane_collision,drag,color_over_life mode=stretched blend=additive bytes=[1-9][0-9]*")
+    # Bounded work (issue 20): times past the hour are a bad command line, a
+    # simulation past the budget an input that cannot be rendered, before a step.
+    facet_tool_test(facet_render.time_past_the_hour TOOL facet-render STATUS 2
+      ARGS ${samples}/fountain.gltf --time 1e30 --out ${pout}/late.png STDERR "--time must be a number of seconds within [+]-3600")
+    facet_tool_test(facet_render.sequence_past_the_hour TOOL facet-render STATUS 2
+      ARGS ${samples}/fountain.gltf --frames 100 --fps 0.01 --out ${pout}/late_%d.png STDERR "end at 9900.* s, past 3600 s")
+    facet_tool_test(facet_render.particle_budget TOOL facet-render STATUS 3
+      ARGS ${samples}/snow.gltf --time 3600 --size 32x24 --out ${pout}/snow_hour.png
+      STDERR "snow.gltf: simulating the particles to 3600.* s would take .* particle updates, past the budget")
+    facet_tool_test(facet_render.fifo_out TOOL facet-render STATUS 4
+      ARGS ${samples}/fountain.gltf --time 1 --size 32x24 --out ${pout}/fifo.png MKFIFO ${pout}/fifo.png
+      STDERR "--out '.*fifo.png' is a FIFO; the output must be a regular file or a new path")
     facet_tool_test(facet_render.particles_gltf_bad TOOL facet-render STATUS 3
       ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_particles.gltf --time 1 --out ${pout}/bad.png
       STDERR "bad_particles.gltf: /nodes/0/extensions/FACET_particle_emitter/capacity")

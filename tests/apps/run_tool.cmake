@@ -11,7 +11,16 @@
 #                   EGL/GL ES 2.0 on this machine). It prints "run_tool: skipped"
 #                   and returns, for the test's SKIP_REGULAR_EXPRESSION, unless the
 #                   environment has FACET_REQUIRE_GLES2=1, where it fails.
+#   MKFIFO          optional: a path made a FIFO (mkfifo) before the run, for a
+#                   tool that must refuse to write into one rather than block
 string(REPLACE "|" ";" args "${ARGS}")
+if(MKFIFO)
+  file(REMOVE "${MKFIFO}")
+  execute_process(COMMAND mkfifo "${MKFIFO}" RESULT_VARIABLE made)
+  if(NOT made EQUAL 0)
+    message(FATAL_ERROR "mkfifo ${MKFIFO} failed")
+  endif()
+endif()
 if(EXPECT_FILE)
   file(REMOVE "${EXPECT_FILE}")
 endif()

@@ -2,6 +2,7 @@
 # fixed-step determinism, pools, billboards through the front end.
 facet_add_test(particle_tests
   SOURCES emitter_test.cpp physics_test.cpp system_test.cpp geometry_test.cpp front_end_particles_test.cpp
+    simulation_cost_test.cpp
   LIBS facet::runtime facet::null
   LABELS particles bitexact)
 facet_add_test(particle_allocation_tests
