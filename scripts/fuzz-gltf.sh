@@ -2,7 +2,10 @@
 # Fuzzes the glTF loader with libFuzzer: scripts/fuzz-gltf.sh [seconds] (default 600).
 # Builds build/fuzz-gltf (override with FACET_FUZZ_BUILD_DIR) with clang, ASan,
 # UBSan and -fsanitize=fuzzer-no-link on every file, so that coverage reaches
-# the loader, tinygltf and stb_image and not only the target; copies the seeds
+# the loader, tinygltf and stb_image and not only the target, and with clang's
+# -fsanitize=float-cast-overflow, which -fsanitize=undefined leaves out and GCC
+# does not have: a float-to-integer conversion out of range is then a finding
+# (runtime/math/saturate.h is what facet's conversions go through); copies the seeds
 # (tests/fuzz/CMakeLists.txt, from the glTF corpus) to a scratch directory, since
 # libFuzzer writes into its corpus and the shared corpus is read-only to us; then
 # runs one process and prints libFuzzer's summary. Crash, timeout and OOM inputs
@@ -14,7 +17,7 @@ build=${FACET_FUZZ_BUILD_DIR:-build/fuzz-gltf}
 jobs=${FACET_FUZZ_BUILD_JOBS:-2}
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DFACET_FUZZ=ON -DFACET_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
+  -DFACET_FUZZ=ON -DFACET_SANITIZE=ON "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link -fsanitize=float-cast-overflow" \
   -DFACET_BUILD_APPS=OFF -DFACET_BUILD_BENCH=OFF > "$build.configure.log"
 cmake --build "$build" -j "$jobs" --target gltf_fuzz
 

@@ -80,6 +80,11 @@ if(TARGET facet-render)
   facet_tool_test(facet_render.missing_scene TOOL facet-render STATUS 2 ARGS --out ${out}/x.png STDERR "--scene")
   facet_tool_test(facet_render.unknown_scene TOOL facet-render STATUS 2
     ARGS --scene teapot --out ${out}/x.png STDERR "unknown scene 'teapot'")
+  # A valid triangle translated by 1e8 once tripped look_at's check while the
+  # framing camera was built (an abort); it is input that cannot be framed.
+  facet_tool_test(facet_render.far_from_the_origin TOOL facet-render STATUS 3
+    ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/far_triangle.gltf --out ${out}/far.png
+    STDERR "far_triangle.gltf: framing camera: the scene is too small for its distance from the origin")
   facet_tool_test(facet_render.bad_size TOOL facet-render STATUS 2
     ARGS --scene cube --size 0x240 --out ${out}/x.png STDERR "--size '0x240'")
   facet_tool_test(facet_render.unknown_format TOOL facet-render STATUS 2
