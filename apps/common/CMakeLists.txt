@@ -6,6 +6,7 @@ add_library(facet_demo STATIC
   demo_registry.cpp
   frame_sequence.cpp
   gltf_view.cpp
+  output_path.cpp
   scene_cube.cpp
   scene_fixture_f.cpp
   scene_handheld.cpp
@@ -46,3 +47,9 @@ add_library(facet_cli_pch STATIC cli_precompiled.cpp)
 facet_target_options(facet_cli_pch)
 target_link_libraries(facet_cli_pch PRIVATE facet::runtime CLI11::CLI11)
 target_precompile_headers(facet_cli_pch PRIVATE <CLI/CLI.hpp>)
+
+# facet_tool_main: run_guarded (tool_main.h), the outermost frame of every
+# facet-* tool's main(), which turns an exception into exit status 3.
+add_library(facet_tool_main STATIC tool_main.cpp)
+facet_target_options(facet_tool_main)
+target_link_libraries(facet_tool_main PUBLIC facet::runtime)
