@@ -9,8 +9,10 @@ if(FACET_WITH_PNG)
     SOURCES png_io_test.cpp
     LIBS facet::png PNG::PNG
     LABELS render png)
+  # bitexact too: its comparisons count in the golden total that .ci/run
+  # checks is the same on every CPU, and armhf runs only the bitexact label.
   facet_add_test(golden_harness_tests
     SOURCES golden_harness_test.cpp
     LIBS facet_golden_harness
-    LABELS render png golden)
+    LABELS render png golden bitexact)
 endif()
