@@ -6,6 +6,9 @@ set -euo pipefail
 
 packages=(
   build-essential g++ cmake ninja-build pkg-config
+  # The compiler cache every build goes through where it is installed
+  # (cmake/FacetCompilerCache.cmake).
+  ccache
   libglm-dev libpng-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   valgrind
