@@ -23,11 +23,15 @@ endif()
 # no absolute path on a compile line, so ccache shares the objects between clones.
 set(FACET_TEST_PATHS_ENVIRONMENT "FACET_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "FACET_GLTF_CORPUS=${FACET_GLTF_CORPUS}")
 
-# facet_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
+# facet_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>]
+#                [UNITY_SKIP <files...>])
+# The sources compile in unity batches (facet_unity_build) but those in
+# UNITY_SKIP, whose anonymous-namespace names repeat another file's.
 function(facet_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;UNITY_SKIP" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   facet_target_options(${name})
+  facet_unity_build(${name} SKIP ${ARG_UNITY_SKIP})
   # facet::runtime for its definitions (FACET_FIXED_POINT), which the shared
   # precompiled header was built with: GCC refuses it under other ones.
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} facet::runtime facet_test_paths GTest::gtest GTest::gtest_main

@@ -4,6 +4,7 @@
 //
 //   facet-bench [SCENE] [--backend soft|gles2] [--size WxH] [--frames N] [--format F] [--warmup K]
 //               [--visibility full|band:N|scanline[:N]] [--threads N] [--aa none|2x2|4x4] [--depth d32|d16]
+//               [--max-texture N] [--texture-storage rgba8888|rgb565]
 //
 // SCENE is a glTF file when it ends in .gltf or .glb or names an existing file, and
 // a built-in scene otherwise. A file is drawn as facet-render draws it with no
@@ -13,6 +14,7 @@
 //   facet-bench scene=sphere10k backend=soft size=800x480 format=XRGB8888 frames=100
 //     warmup=10 visibility=full threads=1 aa=none load_ms=.. first_frame_ms=.. median_ms=..
 //     min_ms=.. fps=.. triangles=.. pixels=.. memory_bytes=..
+//     [max_texture=.. texture_storage=.. budget_bytes=..]
 //
 // load_ms: creating the backend and the scene's resources (for a file, loading it
 // too; its warnings go to stderr). first_frame_ms: the first frame rendered (the
@@ -24,7 +26,10 @@
 // soft: SoftMemory, its buffers and scratch; gles2: Gles2Info::gpu_bytes +
 // resource_copy_bytes, which count the scene's buffers and textures too).
 // --visibility, --threads and --aa are facet-render's: the band modes render
-// into band buffers copied to the image as each band is done.
+// into band buffers copied to the image as each band is done. So are a file's
+// texture budget (--max-texture, default 1024; --texture-storage, default
+// rgba8888: apps/common/texture_budget.h), printed after memory_bytes, and
+// freeing the decoded images once the backend holds its copy.
 //
 // --backend gles2 prints the same line. A frame there is begin_frame, the draws
 // and end_frame, which reads the framebuffer back into the image (so each
@@ -48,11 +53,13 @@
 #include "apps/common/exit_status.h"
 #include "apps/common/frame_timing.h"
 #include "apps/common/gltf_view.h"
+#include "apps/common/texture_budget.h"
 #include "apps/common/tool_backend.h"
 #include "apps/common/tool_main.h"
 #include "apps/common/tool_options.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/render/image.h"
+#include "runtime/scene/image_release.h"
 
 namespace facet::apps {
 namespace {
@@ -70,6 +77,8 @@ struct Options {
   std::uint32_t threads = 1;
   std::string aa = "none";
   std::string depth = "d32";
+  std::uint32_t max_texture = tool_max_texture;
+  std::string texture_storage = tool_texture_storage;
 };
 
 int fail(ExitStatus status, const std::string& message) {
@@ -82,6 +91,7 @@ int fail(ExitStatus status, const std::string& message) {
 struct Timings : FrameTimes {
   BackendStats last_stats;
   std::size_t memory_bytes = 0;
+  std::string texture_fields;  // a file's texture budget (texture_budget_fields), else empty
 };
 
 // Renders the warm-up and the timed frames, each by render_frame(frame number);
@@ -106,11 +116,12 @@ Status run_frames(RenderFrame&& render_frame, Backend& backend, const Options& o
 void print_line(const Options& o, PixelFormat format, Size size, const Timings& t) {
   std::printf(
       "facet-bench scene=%s backend=%s size=%dx%d format=%s frames=%u warmup=%u visibility=%s threads=%u aa=%s %s "
-      "triangles=%llu pixels=%llu memory_bytes=%zu\n",
+      "triangles=%llu pixels=%llu memory_bytes=%zu%s%s\n",
       o.scene.c_str(), o.backend.c_str(), size.width, size.height, pixel_format_name(format), o.frames, o.warmup,
       o.visibility.c_str(), o.threads, o.aa.c_str(), timing_fields(t).c_str(),
       static_cast<unsigned long long>(t.last_stats.triangles_rasterized),
-      static_cast<unsigned long long>(t.last_stats.pixels_written), t.memory_bytes);
+      static_cast<unsigned long long>(t.last_stats.pixels_written), t.memory_bytes, t.texture_fields.empty() ? "" : " ",
+      t.texture_fields.c_str());
 }
 
 bool is_gltf_path(const std::string& scene) {
@@ -175,7 +186,10 @@ Status time_scene(const Options& o, const Request& request, Backend& backend, co
     scene.anti_aliasing = request.anti_aliasing;
     return run_frames([&](std::uint32_t frame) { return scene.render(target, frame); }, backend, o, timings);
   }
-  Result<LoadedScene> loaded = load_gltf(o.scene);
+  GltfLoadOptions load;
+  load.textures.max_size = o.max_texture;
+  load.textures.storage = *parse_texture_storage(o.texture_storage);  // CLI11 checked the name
+  Result<LoadedScene> loaded = load_gltf(o.scene, load);
   if (!loaded) return loaded.status();
   for (const std::string& warning : loaded->warnings)
     std::fprintf(stderr, "facet-bench: warning: %s\n", warning.c_str());
@@ -185,6 +199,9 @@ Status time_scene(const Options& o, const Request& request, Backend& backend, co
   options.anti_aliasing = request.anti_aliasing;
   if (Status s = view.prepare(loaded->scene, options, aspect); !s)
     return make_error(s.code(), o.scene + ": " + s.message());
+  // The backend holds its own copy of every texture now, as in facet-render.
+  release_image_pixels(loaded->scene);
+  timings.texture_fields = texture_budget_fields(load);
   timings.load_ms = ms_between(load_start, Clock::now());
   // The file has no animation yet: every frame is the same.
   return run_frames([&](std::uint32_t) { return view.render(target); }, backend, o, timings);
@@ -239,6 +256,12 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--aa", o.aa, "anti-aliasing: none, 2x2 or 4x4")->capture_default_str();
   app.add_option("--depth", o.depth, "depth buffer: d32 or d16 bits a pixel")->capture_default_str();
+  app.add_option("--max-texture", o.max_texture, "glTF: largest texture edge kept; larger images are halved until they fit")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
+  app.add_option("--texture-storage", o.texture_storage, "glTF: how textures are stored, rgba8888 or rgb565")
+      ->check(CLI::IsMember({"rgba8888", "rgb565"}))
+      ->capture_default_str();
   app.footer(
       "A SCENE ending in .gltf or .glb, or naming a file, is a glTF file, drawn with\n"
       "facet-render's default camera and lights.\n"

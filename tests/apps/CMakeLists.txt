@@ -177,7 +177,7 @@ if(corpus_found)
     ARGS ${FACET_GLTF_CORPUS}/sample-assets/Duck/glTF-Binary/Duck.glb --budget-mb 1 STDERR "Duck.glb")
   facet_tool_test(facet_bench.gltf_one_line TOOL facet-bench STATUS 0
     ARGS ${FACET_GLTF_CORPUS}/sample-assets/Box/glTF/Box.gltf --size 64x48 --frames 3 --warmup 1
-    STDOUT "^facet-bench scene=[^ ]*/Box.gltf backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 visibility=full threads=1 aa=none load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[1-9][0-9]* pixels=[1-9][0-9]* memory_bytes=[0-9]+\n$")
+    STDOUT "^facet-bench scene=[^ ]*/Box.gltf backend=soft size=64x48 format=XRGB8888 frames=3 warmup=1 visibility=full threads=1 aa=none load_ms=[0-9.]+ first_frame_ms=[0-9.]+ median_ms=[0-9.]+ min_ms=[0-9.]+ fps=[0-9.]+ triangles=[1-9][0-9]* pixels=[1-9][0-9]* memory_bytes=[0-9]+ max_texture=1024 texture_storage=rgba8888 budget_bytes=[0-9]+\n$")
 endif()
 # The footprint of a large model with the tools' defaults. Native
 # builds only: it spawns the tools and reads their peak RSS.

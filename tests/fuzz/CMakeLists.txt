@@ -7,15 +7,20 @@
 # The glTF target needs the loader itself instrumented for coverage, so its build
 # adds -fsanitize=fuzzer-no-link to every file: scripts/fuzz-gltf.sh.
 
-# facet_add_fuzz_target(<name> SOURCE <file> LIBS <targets...>): <name>_replay
-# always, <name> (libFuzzer) with FACET_FUZZ.
+# facet_add_fuzz_target(<name> SOURCES <files...> LIBS <targets...>
+#                       [REPLAY_MAIN <file>] [FUZZER_SOURCES <files...>]):
+# <name>_replay always (the sources with REPLAY_MAIN, default replay_main.cpp),
+# <name> (libFuzzer, the sources with FUZZER_SOURCES) with FACET_FUZZ.
 function(facet_add_fuzz_target name)
-  cmake_parse_arguments(ARG "" "SOURCE" "LIBS" ${ARGN})
-  add_executable(${name}_replay ${ARG_SOURCE} replay_main.cpp)
+  cmake_parse_arguments(ARG "" "REPLAY_MAIN" "SOURCES;LIBS;FUZZER_SOURCES" ${ARGN})
+  if(NOT ARG_REPLAY_MAIN)
+    set(ARG_REPLAY_MAIN replay_main.cpp)
+  endif()
+  add_executable(${name}_replay ${ARG_SOURCES} ${ARG_REPLAY_MAIN})
   facet_target_options(${name}_replay)
   target_link_libraries(${name}_replay PRIVATE ${ARG_LIBS})
   if(FACET_FUZZ)
-    add_executable(${name} ${ARG_SOURCE})
+    add_executable(${name} ${ARG_SOURCES} ${ARG_FUZZER_SOURCES})
     facet_target_options(${name})
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -24,13 +29,22 @@ function(facet_add_fuzz_target name)
 endfunction()
 
 if(TARGET facet_png)
-  facet_add_fuzz_target(png_fuzz SOURCE png_decode_fuzz.cpp LIBS facet::png)
+  facet_add_fuzz_target(png_fuzz SOURCES png_decode_fuzz.cpp LIBS facet::png)
   add_test(NAME fuzz.png_replay COMMAND png_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/png)
   set_tests_properties(fuzz.png_replay PROPERTIES LABELS fuzz)
 endif()
 
 if(TARGET facet_gltf)
-  facet_add_fuzz_target(gltf_fuzz SOURCE gltf_fuzz.cpp LIBS facet::gltf)
+  facet_add_fuzz_target(gltf_fuzz SOURCES gltf_fuzz.cpp LIBS facet::gltf)
+  # The structure-aware twin: the same target, its inputs mutated through their
+  # JSON (gltf_json_mutator.h), replayed in every build from the same seeds.
+  facet_add_fuzz_target(gltf_json_fuzz SOURCES gltf_fuzz.cpp gltf_json_mutator.cpp LIBS facet::gltf
+    REPLAY_MAIN json_replay_main.cpp FUZZER_SOURCES gltf_json_fuzz_mutator.cpp)
+  foreach(target gltf_json_fuzz_replay gltf_json_fuzz)
+    if(TARGET ${target})
+      target_include_directories(${target} SYSTEM PRIVATE ${FACET_NLOHMANN_JSON_INCLUDE_DIR})
+    endif()
+  endforeach()
   # Seeds from the glTF corpus (FACET_GLTF_CORPUS, tests/gltf/CMakeLists.txt):
   # small files that reach every part of the loader (GLB, data URIs, sparse,
   # every primitive mode, skins, cameras, animations, morph targets) and validator
@@ -78,4 +92,15 @@ if(TARGET facet_gltf)
   set_tests_properties(fuzz.gltf_own_seeds_replay PROPERTIES LABELS fuzz)
   add_test(NAME fuzz.gltf_hostile_seeds_replay COMMAND gltf_fuzz_replay ${PROJECT_SOURCE_DIR}/tests/gltf/hostile)
   set_tests_properties(fuzz.gltf_hostile_seeds_replay PROPERTIES LABELS fuzz)
+  # Structure mutations of facet's own seeds and of a few corpus files (a GLB
+  # among them), where the corpus is.
+  set(json_seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf ${PROJECT_SOURCE_DIR}/tests/gltf/hostile)
+  if(EXISTS "${FACET_GLTF_CORPUS}/sample-assets/Box/glTF-Binary/Box.glb")
+    list(APPEND json_seeds ${FACET_GLTF_CORPUS}/sample-assets/Box/glTF-Binary/Box.glb
+      ${FACET_GLTF_CORPUS}/sample-assets/SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf
+      ${FACET_GLTF_CORPUS}/sample-assets/SimpleSkin/glTF-Embedded/SimpleSkin.gltf
+      ${FACET_GLTF_CORPUS}/sample-assets/MeshPrimitiveModes/glTF-Embedded/MeshPrimitiveModes.gltf)
+  endif()
+  add_test(NAME fuzz.gltf_json_replay COMMAND gltf_json_fuzz_replay ${json_seeds})
+  set_tests_properties(fuzz.gltf_json_replay PROPERTIES LABELS fuzz)
 endif()

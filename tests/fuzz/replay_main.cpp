@@ -4,20 +4,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 #include "runtime/core/random.h"
+#include "tests/fuzz/seed_files.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
 namespace {
-
-std::vector<std::uint8_t> read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // The seed, every prefix at a stride, and 200 copies with 1 to 8 random bytes changed.
 int replay(const std::vector<std::uint8_t>& seed, facet::Random& rng) {
@@ -41,20 +35,11 @@ int replay(const std::vector<std::uint8_t>& seed, facet::Random& rng) {
 int main(int argc, char** argv) {
   facet::Random rng(1234);
   int seeds = 0, runs = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::filesystem::path arg(argv[i]);
-    std::vector<std::filesystem::path> files;
-    if (std::filesystem::is_directory(arg)) {
-      for (const auto& entry : std::filesystem::directory_iterator(arg))
-        if (entry.is_regular_file()) files.push_back(entry.path());
-    } else {
-      files.push_back(arg);
-    }
-    for (const auto& file : files) {
-      runs += replay(read_file(file), rng);
+  for (int i = 1; i < argc; ++i)
+    for (const std::filesystem::path& file : facet::fuzz::files_of(argv[i])) {
+      runs += replay(facet::fuzz::read_file(file), rng);
       ++seeds;
     }
-  }
   std::printf("replayed %d seeds in %d runs\n", seeds, runs);
   return seeds > 0 ? 0 : 1;
 }

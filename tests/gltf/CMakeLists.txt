@@ -10,7 +10,8 @@ facet_add_test(gltf_tests
   SOURCES corpus_test.cpp validator_test.cpp loader_test.cpp hostile_test.cpp animation_loader_test.cpp particle_loader_test.cpp
     corpus_files.cpp scene_checks.cpp gltf_builder.cpp
   LIBS facet::gltf facet::png
-  LABELS gltf)
+  LABELS gltf
+  UNITY_SKIP animation_loader_test.cpp particle_loader_test.cpp hostile_test.cpp)
 target_include_directories(gltf_tests SYSTEM PRIVATE ${FACET_NLOHMANN_JSON_INCLUDE_DIR})
 
 # The particle samples (apps/samples/particles) and the fuzz seed are what
@@ -36,8 +37,8 @@ endif()
 if(TARGET facet-render)
   set(hostile_dir ${CMAKE_CURRENT_SOURCE_DIR}/hostile)
   set(hostile_cases
-    "accessor_offset_wraps=/accessors/0: byteOffset 18446744073709551600"
-    "buffer_view_offset_wraps=/bufferViews/0/byteLength: byteOffset 18446744073709551600"
+    "accessor_offset_wraps=/accessors/0/byteOffset: 18446744073709551600 is not a whole number"
+    "buffer_view_offset_wraps=/bufferViews/0/byteOffset: 18446744073709551600 is not a whole number"
     "version_overflow=/asset/version: '9999999999999.0' is not a version"
     "deep_extras=nests arrays and objects deeper than 128 levels"
     "deep_node_chain=/nodes/1024: .*deeper than facet's limit of 1024"

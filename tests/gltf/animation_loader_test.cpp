@@ -178,7 +178,7 @@ TEST(GltfAnimationErrors, AMissingTargetNodeIsNamed) {
 TEST(GltfAnimationErrors, AChannelWithoutASamplerIsNamed) {
   GltfBuilder b = translated({0, 1}, std::vector<float>(6, 0));
   b.doc()["animations"][0]["channels"][0].erase("sampler");
-  expect_refused(b, "/animations/0/channels/0/sampler", "needs a sampler index");
+  expect_refused(b, "/animations/0/channels/0/sampler", "missing (required)");
 }
 
 // tinygltf drops a channel without a target node; the pointer of every later
@@ -399,6 +399,22 @@ GltfBuilder skinned(const std::vector<std::uint16_t>& joints, const std::vector<
 
 const std::vector<std::uint16_t> three_joints = {0, 1, 0, 0, 1, 2, 0, 0, 2, 0, 0, 0};
 const std::vector<std::uint8_t> full_weights = {255, 0, 0, 0, 0, 255, 0, 0, 255, 0, 0, 0};
+
+// Four float weights of 1e38 sum past a float's range: still normalized to a sum
+// of 1 (a quarter each), not divided by infinity to all 0.
+TEST(GltfSkins, WeightsWhoseSumOverflowsAFloatAreNormalized) {
+  GltfBuilder b = skinned({0, 1, 2, 0, 0, 1, 2, 0, 0, 1, 2, 0}, full_weights);
+  b.doc()["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] =
+      b.add_attribute(std::vector<float>(12, 1e38f), test::gl_float, "VEC4");
+  Result<LoadedScene> loaded = load(b, Validity::invalid, "huge_weights.gltf");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const std::vector<float>& w = loaded->scene.meshes[0].primitives[0].data.weights;
+  ASSERT_EQ(w.size(), 12u);
+  for (std::size_t v = 0; v < 3; ++v) {
+    EXPECT_FLOAT_EQ(w[4 * v] + w[4 * v + 1] + w[4 * v + 2] + w[4 * v + 3], 1.0f) << "vertex " << v;
+    EXPECT_GT(w[4 * v], 0.0f) << "vertex " << v;
+  }
+}
 
 TEST(GltfSkinErrors, JointsOfFloatsAreRefused) {
   GltfBuilder b = skinned(three_joints, full_weights);

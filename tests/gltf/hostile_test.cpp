@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -22,10 +24,15 @@ namespace {
 
 using nlohmann::json;
 using test::contains;
+using test::joined;
 using test::GltfBuilder;
 using test::load_text;
 
 constexpr std::uint64_t near_2_64 = 0xFFFFFFFFFFFFFFF0u;  // a multiple of 4 that wraps any small sum
+// The same below 2^32, the largest size a file may give (gltf_json_types.h):
+// it wraps a small sum on a CPU whose size_t has 32 bits.
+constexpr std::uint64_t near_2_32 = 0xFFFFFFF0u;
+constexpr const char* not_a_size = "is not a whole number from 0 to 4294967295";
 
 // Expects `loaded` refused with `code` and a message holding each of `parts`.
 void expect_refused(const Result<LoadedScene>& loaded, ErrorCode code, const std::vector<std::string>& parts) {
@@ -74,6 +81,9 @@ Result<LoadedScene> load_glb(const std::vector<std::uint8_t>& bytes, const GltfL
 TEST(HostileOffsets, AccessorByteOffsetNear2To64IsRefusedInGltfAndGlb) {
   GltfBuilder b = triangle();
   b.doc()["accessors"][0]["byteOffset"] = near_2_64;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /accessors/0/byteOffset", not_a_size});
+  expect_refused(load_glb(glb_of(b)), ErrorCode::bad_format, {"test.glb: /accessors/0/byteOffset", not_a_size});
+  b.doc()["accessors"][0]["byteOffset"] = near_2_32;
   expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /accessors/0", "run past the end"});
   expect_refused(load_glb(glb_of(b)), ErrorCode::bad_format, {"test.glb: /accessors/0", "run past the end"});
 }
@@ -89,6 +99,9 @@ TEST(HostileOffsets, AccessorRangeOneByteShortIsRefusedAndExactFitLoads) {
 TEST(HostileOffsets, BufferViewByteOffsetNear2To64IsRefusedInGltfAndGlb) {
   GltfBuilder b = triangle();
   b.doc()["bufferViews"][0]["byteOffset"] = near_2_64;
+  expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /bufferViews/0/byteOffset", not_a_size});
+  expect_refused(load_glb(glb_of(b)), ErrorCode::bad_format, {"test.glb: /bufferViews/0/byteOffset", not_a_size});
+  b.doc()["bufferViews"][0]["byteOffset"] = near_2_32;
   expect_refused(load_text(b.text()), ErrorCode::bad_format, {"test.gltf: /bufferViews/0/byteLength", "past the end"});
   expect_refused(load_glb(glb_of(b)), ErrorCode::bad_format, {"test.glb: /bufferViews/0/byteLength", "past the end"});
 }
@@ -143,6 +156,9 @@ TEST(HostileOffsets, ImageBufferViewNear2To64IsRefused) {
   const int view = b.add_view(std::vector<std::uint8_t>{0x89, 'P', 'N', 'G'});
   b.doc()["bufferViews"][view]["byteOffset"] = near_2_64;
   b.doc()["images"] = json::array({{{"bufferView", view}, {"mimeType", "image/png"}}});
+  expect_refused(load_text(b.text()), ErrorCode::bad_format,
+                 {"test.gltf: /bufferViews/" + std::to_string(view) + "/byteOffset", not_a_size});
+  b.doc()["bufferViews"][view]["byteOffset"] = near_2_32;
   expect_refused(load_text(b.text()), ErrorCode::bad_format,
                  {"test.gltf: /bufferViews/" + std::to_string(view) + "/byteLength", "past the end"});
   expect_refused(load_glb(glb_of(b)), ErrorCode::bad_format,
@@ -368,9 +384,108 @@ TEST(HostileTypes, NodePropertiesOfTheWrongTypeAreRefusedWithTheirPointer) {
   expect_refused(with_node({{"mesh", 0}, {"translation", {"NaN", 0, 0}}}), ErrorCode::bad_format,
                  {"test.gltf: /nodes/0/translation/0", "not a number"});
   expect_refused(with_node({{"mesh", 0}, {"children", {"1"}}}), ErrorCode::bad_format,
-                 {"test.gltf: /nodes/0/children/0", "not a node index"});
+                 {"test.gltf: /nodes/0/children/0", "not an index"});
   expect_refused(with_node({{"mesh", -1}}), ErrorCode::bad_format, {"/nodes/0/mesh"});
   EXPECT_TRUE(with_node({{"mesh", 0}, {"translation", {1, 2, 3}}}).ok());
+}
+
+// The same for every property the loader reads, not only the nodes': each value
+// changed to another JSON type is refused, naming its pointer.
+TEST(HostileTypes, EveryReadPropertyOfTheWrongTypeIsRefusedWithItsPointer) {
+  struct Case {
+    const char* pointer;
+    json value;
+    const char* what;
+  };
+  const Case cases[] = {
+      {"/scene", "0", "not an index"},
+      {"/accessors/0/count", "3", "not a whole number"},
+      {"/accessors/0/componentType", 5126.5, "not a whole number"},
+      {"/accessors/0/max", {1, "x", 1}, "not a number"},
+      {"/bufferViews/0/byteOffset", -4, "not a whole number"},
+      {"/buffers/0/byteLength", nullptr, "not a whole number"},
+      {"/meshes/0/primitives/0/indices", true, "not an index"},
+      {"/meshes/0/primitives/0/mode", "4", "not a whole number"},
+      {"/meshes/0/primitives/0/attributes", json::array(), "not an object"},
+      {"/materials", json::array({{{"pbrMetallicRoughness", {{"baseColorFactor", {"1", 1, 1, 1}}}}}}), "not a number"},
+      {"/materials", json::array({{{"doubleSided", "yes"}}}), "not true or false"},
+      {"/cameras", json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 1}, {"znear", "0.1"}}}}}),
+       "not a number"},
+      {"/extensions", {{"KHR_lights_punctual", {{"lights", {{{"type", "point"}, {"color", {"a", "b", "c"}}}}}}}},
+       "not a number"},
+      {"/meshes/0/primitives", json::array({7}), "not an object"},
+      {"/nodes", json::object(), "not an array"},
+  };
+  for (const Case& c : cases) {
+    json doc = json::parse(triangle().text());
+    doc[json::json_pointer(c.pointer)] = c.value;
+    const Result<LoadedScene> loaded = load_text(doc.dump());
+    SCOPED_TRACE(c.pointer);
+    expect_refused(loaded, ErrorCode::bad_format, {"test.gltf: " + std::string(c.pointer), c.what});
+  }
+  EXPECT_TRUE(load_text(triangle().text()).ok());
+}
+
+// A property the schema requires, left out: refused naming its pointer, where
+// tinygltf's own message names no object.
+TEST(HostileTypes, ARequiredPropertyLeftOutIsRefusedWithItsPointer) {
+  for (const char* pointer : {"/accessors/0/count", "/accessors/0/componentType", "/accessors/0/type",
+                              "/bufferViews/0/buffer", "/bufferViews/0/byteLength", "/buffers/0/byteLength",
+                              "/meshes/0/primitives/0/attributes"}) {
+    json doc = json::parse(triangle().text());
+    const json::json_pointer p(pointer);
+    doc.at(p.parent_pointer()).erase(p.back());
+    const Result<LoadedScene> loaded = load_text(doc.dump());
+    SCOPED_TRACE(pointer);
+    expect_refused(loaded, ErrorCode::bad_format, {"test.gltf: " + std::string(pointer), "missing (required)"});
+  }
+}
+
+// A far plane of 1e300 is a finite double but infinity as the float facet keeps:
+// the message says that, where the camera would otherwise give "no view".
+TEST(HostileMessages, AFarPlaneBeyondAFloatIsCalledThat) {
+  json doc = json::parse(triangle().text());
+  doc["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 1}, {"znear", 0.1}, {"zfar", 1e300}}}}});
+  const Result<LoadedScene> loaded = load_text(doc.dump());
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_TRUE(contains(loaded.error().message, "test.gltf: /cameras/0/perspective/zfar")) << loaded.error().message;
+  EXPECT_TRUE(contains(loaded.error().message, "finite number (a float")) << loaded.error().message;
+}
+
+// tinygltf's own words name an image "image[0]": facet's message names its JSON
+// pointer instead, whether the load fails or warns.
+TEST(HostileMessages, TinygltfMessagesNameTheImageByItsPointer) {
+  json doc = json::parse(triangle().text());
+  doc["images"] = json::array({{{"uri", "data:image/png;base64,@@@@"}}});
+  doc["textures"] = json::array({{{"source", 0}}});
+  const Result<LoadedScene> loaded = load_text(doc.dump());
+  std::string said = loaded.ok() ? joined(loaded->warnings) : loaded.error().message;
+  EXPECT_TRUE(contains(said, "/images/0")) << said;
+  EXPECT_FALSE(contains(said, "image[0]")) << said;
+}
+
+// An image whose URI is empty: one warning that says so, not "File not found"
+// nor "an absolute path", and a placeholder in its place.
+TEST(HostileMessages, AnEmptyImageUriIsCalledThatOnce) {
+  json doc = json::parse(triangle().text());
+  doc["images"] = json::array({{{"uri", ""}}});
+  doc["textures"] = json::array({{{"source", 0}}});
+  doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  // From a file: a glTF read from memory has no directory, and every external
+  // file is refused for that first.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "facet_hostile_empty_uri";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "empty_uri.gltf") << doc.dump();
+  const Result<LoadedScene> loaded = load_gltf((dir / "empty_uri.gltf").string());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  int empty_uri = 0;
+  for (const std::string& w : loaded->warnings) {
+    EXPECT_FALSE(contains(w, "File not found")) << w;
+    EXPECT_FALSE(contains(w, "absolute path")) << w;
+    empty_uri += contains(w, "refused: an empty URI") ? 1 : 0;
+  }
+  EXPECT_EQ(empty_uri, 1);
 }
 
 }  // namespace

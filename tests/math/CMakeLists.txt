@@ -6,7 +6,8 @@
 facet_add_test(math_exact_tests
   SOURCES fixed_test.cpp fixed_vec_test.cpp determinism_test.cpp saturate_test.cpp
   LIBS facet::runtime
-  LABELS math bitexact)
+  LABELS math bitexact
+  UNITY_SKIP fixed_vec_test.cpp)
 facet_add_test(math_tests
   SOURCES trig_test.cpp transform_test.cpp real_test.cpp
   LIBS facet::runtime

@@ -4,7 +4,8 @@ facet_add_test(scene_tests
   SOURCES hierarchy_test.cpp camera_test.cpp bounds_test.cpp front_end_test.cpp scene_query_test.cpp
     image_release_test.cpp
   LIBS facet::runtime facet::null
-  LABELS scene)
+  LABELS scene
+  UNITY_SKIP image_release_test.cpp)
 
 # Its own binary: it replaces the global operator new.
 facet_add_test(scene_allocation_tests SOURCES allocation_test.cpp LIBS facet::runtime facet::null facet_counting_allocator LABELS scene)

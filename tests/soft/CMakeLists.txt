@@ -27,7 +27,8 @@ facet_add_test(soft_raster_tests
     validation_test.cpp
     visibility_test.cpp
   LIBS facet::soft facet::null
-  LABELS soft bitexact)
+  LABELS soft bitexact
+  UNITY_SKIP deform_test.cpp draw_order_test.cpp line_point_test.cpp texture_test.cpp)
 
 # Its own binary: the counting allocator replaces the global operator new.
 facet_add_test(soft_allocation_tests SOURCES allocation_test.cpp deform_scene.cpp every_path_scene.cpp LIBS facet::soft facet_counting_allocator LABELS soft)

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <nlohmann/json.hpp>
 
+#include "runtime/assets/gltf/gltf_json_types.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/assets/gltf/gltf_sampled_images.h"
 
@@ -163,72 +164,29 @@ void fix_unknown_types(json& doc, DocumentFixups& fixups, bool& changed) {
   }
 }
 
-// tinygltf keeps a channel with an integer sampler and a target holding an
-// integer node and a string path; the spec requires all but the node.
-Status check_channels(const json& doc, const std::string& file, DocumentFixups& fixups,
-                      std::vector<std::string>& warnings) {
+// tinygltf drops a channel whose target has no node (the spec allows one, for
+// an extension's target): the file's channel numbers are kept, so that the
+// messages about later channels still name the file's pointers.
+void keep_channel_numbers(const json& doc, const std::string& file, DocumentFixups& fixups,
+                          std::vector<std::string>& warnings) {
   const auto animations = doc.find("animations");
-  if (animations == doc.end() || !animations->is_array()) return {};
+  if (animations == doc.end() || !animations->is_array()) return;
   for (std::size_t a = 0; a < animations->size(); ++a) {
     std::vector<std::size_t>& kept = fixups.kept_channels.emplace_back();
     const json& animation = (*animations)[a];
     if (!animation.is_object() || !animation.contains("channels") || !animation["channels"].is_array()) continue;
     const json& channels = animation["channels"];
+    // check_json_types has made sure of each channel's sampler, target and path.
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const std::string at = "/animations/" + std::to_string(a) + "/channels/" + std::to_string(c);
-      auto fail = [&](const std::string& where, const char* why) {
-        return make_error(ErrorCode::bad_format, file + ": " + at + where + ": " + why);
-      };
-      const json& channel = channels[c];
-      if (!channel.is_object()) return fail("", "not an object");
-      if (!channel.contains("sampler") || !channel["sampler"].is_number_integer())
-        return fail("/sampler", "needs a sampler index");
-      if (!channel.contains("target") || !channel["target"].is_object()) return fail("/target", "needs a target");
-      const json& target = channel["target"];
-      if (!target.contains("path") || !target["path"].is_string()) return fail("/target/path", "needs a path");
-      if (!target.contains("node")) {
+      if (!channels[c]["target"].contains("node")) {
         warnings.push_back(file + ": " + at + "/target: no node (the target of an extension, such as "
                                           "KHR_animation_pointer): skipped");
         continue;
       }
-      if (!target["node"].is_number_integer()) return fail("/target/node", "not a node index");
       kept.push_back(c);
     }
   }
-  return {};
-}
-
-// tinygltf drops a node property of the wrong JSON type without a word ("mesh":
-// true, "translation": ["NaN", 0, 0]) and the node loads as if it were absent:
-// refused here with its pointer instead.
-Status check_node_types(const json& doc, const std::string& file) {
-  const auto nodes = doc.find("nodes");
-  if (nodes == doc.end() || !nodes->is_array()) return {};
-  static const char* const indices[] = {"mesh", "camera", "skin"};
-  static const char* const numbers[] = {"translation", "rotation", "scale", "matrix", "weights"};
-  for (std::size_t i = 0; i < nodes->size(); ++i) {
-    const json& node = (*nodes)[i];
-    const std::string at = file + ": /nodes/" + std::to_string(i) + "/";
-    if (!node.is_object()) return make_error(ErrorCode::bad_format, file + ": /nodes/" + std::to_string(i) + ": not an object");
-    for (const char* key : indices)
-      if (node.contains(key) && !node[key].is_number_unsigned())
-        return make_error(ErrorCode::bad_format, at + key + ": not an index (a whole number >= 0)");
-    for (const char* key : numbers) {
-      if (!node.contains(key)) continue;
-      if (!node[key].is_array()) return make_error(ErrorCode::bad_format, at + key + ": not an array of numbers");
-      for (std::size_t k = 0; k < node[key].size(); ++k)
-        if (!node[key][k].is_number())
-          return make_error(ErrorCode::bad_format, at + key + "/" + std::to_string(k) + ": not a number");
-    }
-    if (node.contains("children")) {
-      const json& children = node["children"];
-      if (!children.is_array()) return make_error(ErrorCode::bad_format, at + "children: not an array of node indices");
-      for (std::size_t k = 0; k < children.size(); ++k)
-        if (!children[k].is_number_unsigned())
-          return make_error(ErrorCode::bad_format, at + "children/" + std::to_string(k) + ": not a node index");
-    }
-  }
-  return {};
 }
 
 }  // namespace
@@ -244,13 +202,13 @@ Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size
   if (!doc.is_object()) return make_error(ErrorCode::bad_format, file + ": the JSON is not an object");
   if (Status s = check_asset(doc, file); !s) return s.error();
   if (Status s = check_extensions(doc, file, warnings); !s) return s.error();
-  if (Status s = check_node_types(doc, file); !s) return s.error();
+  if (Status s = check_json_types(doc, file); !s) return s.error();
   DocumentFixups fixups;
   bool changed = false;
   fix_uriless_buffers(doc, glb, file, fixups, warnings, changed);
   if (Status s = fix_viewless_indices(doc, file, fixups, changed); !s) return s.error();
   fix_unknown_types(doc, fixups, changed);
-  if (Status s = check_channels(doc, file, fixups, warnings); !s) return s.error();
+  keep_channel_numbers(doc, file, fixups, warnings);
   fixups.sampled_images = sampled_images(doc);
   if (changed) {
     if (glb)

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
@@ -44,7 +45,8 @@ Status check_external(const FileAccess& access, const std::string& path) {
   const std::string prefix = as_directory_prefix(access.base_dir);
   if (path.compare(0, prefix.size(), prefix) != 0) return refuse(ErrorCode::file_unreadable, "not under the glTF's directory");
   const std::string rel = path.substr(prefix.size());
-  if (rel.empty() || rel[0] == '/') return refuse(ErrorCode::file_unreadable, "an absolute path");
+  if (rel.empty()) return refuse(ErrorCode::file_unreadable, "an empty URI");
+  if (rel[0] == '/') return refuse(ErrorCode::file_unreadable, "an absolute path");
   if (rel.find("://") != std::string::npos)
     return refuse(ErrorCode::file_unreadable, "only relative paths and data URIs are read");
   if (has_dot_dot_segment(rel)) return refuse(ErrorCode::file_unreadable, "'..' leads out of the glTF's directory");
@@ -58,10 +60,12 @@ Status check_external(const FileAccess& access, const std::string& path) {
   return {};
 }
 
+// tinygltf asks about a file more than once: each refusal is told once.
 void remember(FileAccess& access, const Error& error) {
   if (!access.refused) access.refusal = error;
   access.refused = true;
-  access.refusals.push_back(error.message);
+  if (std::find(access.refusals.begin(), access.refusals.end(), error.message) == access.refusals.end())
+    access.refusals.push_back(error.message);
 }
 
 bool file_exists(const std::string& path, void* user) {

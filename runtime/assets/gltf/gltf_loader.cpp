@@ -5,6 +5,8 @@
 #include "runtime/assets/gltf/gltf_loader.h"
 
 #include <new>
+#include <string>
+#include <string_view>
 #include <sstream>
 
 #include "runtime/assets/gltf/gltf_document.h"
@@ -34,10 +36,30 @@ std::string directory_of(const std::string& path) {
   return end == 0 ? "/" : path.substr(0, end);
 }
 
+// tinygltf calls image 3 "image[3]": "/images/3", the JSON pointer facet's own
+// messages use.
+std::string with_pointers(const std::string& text) {
+  static constexpr std::string_view named = "image[";
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t found; (found = text.find(named, at)) != std::string::npos;) {
+    std::size_t end = found + named.size();
+    while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
+    const bool index = end > found + named.size() && end < text.size() && text[end] == ']';
+    out += text.substr(at, found - at);
+    out += index ? "/images/" + text.substr(found + named.size(), end - found - named.size()) : text.substr(found, end - found);
+    at = index ? end + 1 : end;
+  }
+  return out + text.substr(at);
+}
+
+// tinygltf's lines, each naming the file. Its "File not found" is left out: every
+// external file goes through check_external first, whose refusal (also among the
+// warnings) says why the file was not read, which may be another reason.
 void add_lines(std::vector<std::string>& to, const std::string& file, const std::string& text) {
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);)
-    if (!line.empty()) to.push_back(file + ": " + line);
+    if (!line.empty() && line.rfind("File not found", 0) != 0) to.push_back(file + ": " + with_pointers(line));
 }
 
 // The JSON text: the whole file, or a GLB's first chunk (check_glb_container has
@@ -73,7 +95,7 @@ Status parse(tinygltf::Model& model, const std::uint8_t* data, std::size_t size,
     if (access.refused) return access.refusal;
     std::string why = err.empty() ? warn : err;
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-    return make_error(ErrorCode::bad_format, file + ": " + (why.empty() ? "not a glTF 2.0 file" : why));
+    return make_error(ErrorCode::bad_format, file + ": " + (why.empty() ? "not a glTF 2.0 file" : with_pointers(why)));
   }
   add_lines(warnings, file, warn);
   add_lines(warnings, file, err);  // tinygltf may report errors it recovered from

@@ -3,6 +3,7 @@
 // the hierarchy's shape (two parents, cycles) is checked by link_node_hierarchy
 // afterwards, before anything walks it.
 #include <cmath>
+#include <limits>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -11,7 +12,12 @@
 namespace facet::gltf {
 namespace {
 
-bool finite(double v) { return std::isfinite(v); }
+// Finite as facet keeps it, in a float: 1e300 is a finite double but would be
+// infinity once stored, and the camera or light it belongs to then nothing.
+bool finite(double v) { return std::isfinite(v) && std::fabs(v) <= double(std::numeric_limits<float>::max()); }
+
+// What "finite" means in the messages below.
+constexpr const char* float_range = " (a float: at most 3.4e38 either way)";
 
 constexpr double max_yfov = 3.0;  // radians, about 172 degrees
 
@@ -29,7 +35,8 @@ Result<SceneCamera> camera(ImportContext& ctx, const tinygltf::Camera& c, const 
       out.yfov = float(max_yfov);
     }
     if (!finite(p.znear) || !(p.znear > 0)) return ctx.fail(where + "/znear", "must be a finite number > 0");
-    if (!finite(p.zfar) || !(p.zfar == 0 || p.zfar > p.znear))
+    if (!finite(p.zfar)) return ctx.fail(where + "/zfar", std::string("must be a finite number") + float_range);
+    if (!(p.zfar == 0 || p.zfar > p.znear))
       return ctx.fail(where, "zfar must be beyond znear (or absent, for an infinite projection)");
     if (!finite(p.aspectRatio) || p.aspectRatio < 0) return ctx.fail(where + "/aspectRatio", "must be > 0");
     out.type = CameraType::perspective;
@@ -42,7 +49,8 @@ Result<SceneCamera> camera(ImportContext& ctx, const tinygltf::Camera& c, const 
     if (!finite(o.xmag) || o.xmag == 0) return ctx.fail(where + "/xmag", "must be a finite number other than 0");
     if (!finite(o.ymag) || o.ymag == 0) return ctx.fail(where + "/ymag", "must be a finite number other than 0");
     if (!finite(o.znear) || o.znear < 0) return ctx.fail(where + "/znear", "must be a finite number >= 0");
-    if (!finite(o.zfar) || !(o.zfar > o.znear)) return ctx.fail(where, "zfar must be beyond znear");
+    if (!finite(o.zfar)) return ctx.fail(where + "/zfar", std::string("must be a finite number") + float_range);
+    if (!(o.zfar > o.znear)) return ctx.fail(where, "zfar must be beyond znear");
     out.type = CameraType::orthographic;
     out.xmag = float(o.xmag), out.ymag = float(o.ymag), out.znear = float(o.znear), out.zfar = float(o.zfar);
     return out;
@@ -97,11 +105,12 @@ Result<int> node_light(const ImportContext& ctx, const tinygltf::Node& n, const 
 Status read_transform(ImportContext& ctx, const tinygltf::Node& n, const std::string& at, SceneNode& out) {
   auto all_finite = [](const std::vector<double>& v) {
     for (double x : v)
-      if (!std::isfinite(x)) return false;
+      if (!finite(x)) return false;
     return true;
   };
   if (!n.matrix.empty()) {
-    if (n.matrix.size() != 16 || !all_finite(n.matrix)) return ctx.fail(at + "/matrix", "needs 16 finite numbers");
+    if (n.matrix.size() != 16 || !all_finite(n.matrix))
+      return ctx.fail(at + "/matrix", std::string("needs 16 finite numbers") + float_range);
     float m[16];
     for (int i = 0; i < 16; ++i) m[i] = float(n.matrix[std::size_t(i)]);
     out.use_matrix = true;
@@ -109,15 +118,18 @@ Status read_transform(ImportContext& ctx, const tinygltf::Node& n, const std::st
     return {};
   }
   if (!n.translation.empty()) {
-    if (n.translation.size() != 3 || !all_finite(n.translation)) return ctx.fail(at + "/translation", "needs 3 finite numbers");
+    if (n.translation.size() != 3 || !all_finite(n.translation))
+      return ctx.fail(at + "/translation", std::string("needs 3 finite numbers") + float_range);
     out.translation = glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2]));
   }
   if (!n.scale.empty()) {
-    if (n.scale.size() != 3 || !all_finite(n.scale)) return ctx.fail(at + "/scale", "needs 3 finite numbers");
+    if (n.scale.size() != 3 || !all_finite(n.scale))
+      return ctx.fail(at + "/scale", std::string("needs 3 finite numbers") + float_range);
     out.scale = glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2]));
   }
   if (!n.rotation.empty()) {
-    if (n.rotation.size() != 4 || !all_finite(n.rotation)) return ctx.fail(at + "/rotation", "needs 4 finite numbers");
+    if (n.rotation.size() != 4 || !all_finite(n.rotation))
+      return ctx.fail(at + "/rotation", std::string("needs 4 finite numbers") + float_range);
     // glTF stores (x, y, z, w); glm's constructor takes (w, x, y, z).
     glm::quat q(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2]));
     const float length = glm::length(q);

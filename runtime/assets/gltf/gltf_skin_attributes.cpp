@@ -99,7 +99,14 @@ void pick_influences(const std::vector<std::vector<std::uint32_t>>& joints,
 // Weights to sum 1: divided by their sum, or all on the first joint when they are
 // all 0 (so that the vertex follows a joint instead of collapsing to the origin).
 void normalize(Influence in[4], float file_sum, std::uint32_t first_joint, MergeNotes& notes) {
-  const float sum = in[0].weight + in[1].weight + in[2].weight + in[3].weight;
+  float sum = in[0].weight + in[1].weight + in[2].weight + in[3].weight;
+  if (!std::isfinite(sum)) {
+    // Finite weights whose sum overflows (four of 1e38): scaled by the largest
+    // first, or dividing by an infinite sum would make them all 0.
+    const float largest = std::max(std::max(in[0].weight, in[1].weight), std::max(in[2].weight, in[3].weight));
+    for (int k = 0; k < 4; ++k) in[k].weight /= largest;
+    sum = in[0].weight + in[1].weight + in[2].weight + in[3].weight;
+  }
   if (!(sum > 0.0f)) {
     ++notes.all_zero;
     in[0] = {first_joint, 1.0f};
