@@ -25,7 +25,8 @@ quick() {
   [[ ${1:-} != -- ]] || shift
   local build=build/$preset
   [[ -f $build/CMakeCache.txt ]] || cmake --preset "$preset"
-  if ninja -C "$build" -t targets all 2>/dev/null | grep -q "^$name: CXX_EXECUTABLE_LINKER"; then
+  # A program's output is its path in the build tree: tests/core/core_tests.
+  if ninja -C "$build" -t targets all 2>/dev/null | grep -qE "^([^:]*/)?$name: CXX_EXECUTABLE_LINKER"; then
     cmake --build --preset "$preset" -j "$jobs" --target "$name"
     local binary
     binary=$(find "$build" -type f -name "$name" -perm -u+x | head -n 1)
@@ -43,6 +44,7 @@ if [[ ${1:-} == --quick ]]; then
   shift
   (($# >= 1)) || { echo "usage: scripts/test.sh --quick NAME [--preset P] [-- ARGS...]" >&2; exit 2; }
   quick "$@"
+  exit
 fi
 
 preset=${1:-release}
