@@ -34,7 +34,8 @@ const std::map<std::string, ExpectedRefusal>& expected_refusals() {
       // tinygltf's own bounds-checking inputs: each names something that does not exist.
       {"tinygltf-models/BoundsChecking/integer-out-of-bounds.gltf", {ErrorCode::bad_format, "byteLength"}},
       {"tinygltf-models/BoundsChecking/invalid-buffer-index.gltf", {ErrorCode::bad_format, "buffer \"1\""}},
-      {"tinygltf-models/BoundsChecking/invalid-buffer-view-index.gltf", {ErrorCode::bad_format, "invalid bufferView"}},
+      {"tinygltf-models/BoundsChecking/invalid-buffer-view-index.gltf",
+       {ErrorCode::bad_format, "/accessors/0/bufferView: 1 is not a buffer view"}},
       {"tinygltf-models/BoundsChecking/invalid-primitive-indices.gltf",
        {ErrorCode::bad_format, "/meshes/0/primitives/0/indices"}},
   };

@@ -49,9 +49,10 @@ GltfBuilder triangle() {
 }
 
 // The document and its buffer as a GLB: JSON chunk (space padded), BIN chunk.
-std::vector<std::uint8_t> glb_of(GltfBuilder b) {
+// The buffer's byteLength is the BIN data's unless `byte_length` says another.
+std::vector<std::uint8_t> glb_of(GltfBuilder b, std::size_t byte_length = 0) {
   json doc = b.doc();
-  doc["buffers"] = json::array({{{"byteLength", b.buffer().size()}}});
+  doc["buffers"] = json::array({{{"byteLength", byte_length != 0 ? byte_length : b.buffer().size()}}});
   std::string text = doc.dump();
   while (text.size() % 4 != 0) text += ' ';
   std::vector<std::uint8_t> bin = b.buffer();
@@ -439,6 +440,78 @@ TEST(HostileTypes, ARequiredPropertyLeftOutIsRefusedWithItsPointer) {
     SCOPED_TRACE(pointer);
     expect_refused(loaded, ErrorCode::bad_format, {"test.gltf: " + std::string(pointer), "missing (required)"});
   }
+}
+
+// What tinygltf refuses by value, in its own words and naming no object
+// ("Invalid `byteStride' value", "Invalid camera type"): refused first with
+// the JSON pointer of the value and what it should be.
+TEST(HostileMessages, ValuesTinygltfRefusesAreNamedByTheirPointer) {
+  struct Case {
+    const char* pointer;
+    json value;
+    const char* named;  // the pointer the message must hold
+    const char* what;
+  };
+  const json perspective_only = {{"type", "orthographic"}, {"perspective", {{"yfov", 1}, {"znear", 0.1}}}};
+  const json spot_light = {{"KHR_lights_punctual", {{"lights", {{{"type", "spot"}}}}}}};
+  const Case cases[] = {
+      {"/bufferViews/0/byteStride", 2, "/bufferViews/0/byteStride", "a multiple of 4 from 4 to 252"},
+      {"/bufferViews/0/byteStride", 256, "/bufferViews/0/byteStride", "a multiple of 4 from 4 to 252"},
+      {"/accessors/0/componentType", 5124, "/accessors/0/componentType", "is not a component type"},
+      {"/materials", json::array({{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1}}}}}}),
+       "/materials/0/pbrMetallicRoughness/baseColorFactor", "4 numbers"},
+      {"/materials", json::array({{{"emissiveFactor", {1, 1}}}}), "/materials/0/emissiveFactor", "3 numbers"},
+      {"/cameras", json::array({{{"type", "fisheye"}}}), "/cameras/0/type", "perspective or orthographic"},
+      {"/cameras", json::array({{{"type", "perspective"}}}), "/cameras/0/perspective", "missing (required)"},
+      {"/cameras", json::array({perspective_only}), "/cameras/0/orthographic", "missing (required)"},
+      {"/extensions", spot_light, "/extensions/KHR_lights_punctual/lights/0/spot", "missing (required)"},
+      {"/accessors/0/sparse", {{"count", 1}, {"values", {{"bufferView", 0}}}}, "/accessors/0/sparse/indices",
+       "missing (required)"},
+      {"/accessors/0/sparse", {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5123}}}},
+       "/accessors/0/sparse/values", "missing (required)"},
+      {"/meshes/0/primitives/0/attributes/COLOR_0", "x", "/meshes/0/primitives/0/attributes/COLOR_0", "not an index"},
+      {"/meshes/0/primitives/0/targets", json::array({{{"POSITION", -1}}}), "/meshes/0/primitives/0/targets/0/POSITION",
+       "not an index"},
+      {"/animations", json::array({-1}), "/animations/0", "not an object"},
+      {"/accessors/0/bufferView", 7, "/accessors/0/bufferView", "7 is not a buffer view (the file has 1)"},
+  };
+  for (const Case& c : cases) {
+    json doc = json::parse(triangle().text());
+    doc[json::json_pointer(c.pointer)] = c.value;
+    SCOPED_TRACE(c.named);
+    expect_refused(load_text(doc.dump()), ErrorCode::bad_format, {"test.gltf: " + std::string(c.named), c.what});
+  }
+  // The neighbours that load: the smallest and largest strides.
+  for (int stride : {12, 252}) {
+    const std::vector<float> xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const std::size_t floats = std::size_t(stride) / 4;
+    std::vector<float> strided(floats * 2 + 3, 0.0f);
+    for (std::size_t v = 0; v < 3; ++v)
+      for (std::size_t c = 0; c < 3; ++c) strided[v * floats + c] = xyz[v * 3 + c];
+    GltfBuilder b;
+    const int view = b.add_view(strided, test::gl_array_buffer, stride);
+    const int position = b.add_accessor(GltfBuilder::over(view, xyz, test::gl_float, "VEC3", false));
+    b.add_node({{"mesh", b.add_mesh({{"attributes", {{"POSITION", position}}}})}});
+    const Result<LoadedScene> loaded = load_text(b.text());
+    EXPECT_TRUE(loaded.ok()) << stride << ": " << loaded.error().message;
+  }
+}
+
+// A buffer's bytes that tinygltf would refuse as "Failed to decode 'uri'"
+// (quoting the whole data URI) or "Invalid `byteLength'": refused naming the
+// buffer, how many bytes it holds and how many its byteLength says.
+TEST(HostileMessages, BufferBytesThatDoNotMatchTheirLengthAreNamedByPointer) {
+  json doc = json::parse(triangle().text());
+  doc["buffers"][0]["uri"] = "data:application/octet-stream;base64,AAAA";  // 3 bytes, not 36
+  expect_refused(load_text(doc.dump()), ErrorCode::bad_format, {"test.gltf: /buffers/0/uri", "3 bytes", "36"});
+  doc["buffers"][0]["uri"] = "data:application/octet-stream;base64,";
+  expect_refused(load_text(doc.dump()), ErrorCode::bad_format, {"test.gltf: /buffers/0/uri", "0 bytes"});
+  doc["buffers"][0]["uri"] = "data:application/octet-stream;base64,AA*A";
+  expect_refused(load_text(doc.dump()), ErrorCode::bad_format, {"test.gltf: /buffers/0/uri", "not base64"});
+
+  // The BIN chunk holds 36 bytes; the buffer says 40.
+  expect_refused(load_glb(glb_of(triangle(), 40)), ErrorCode::bad_format, {"test.glb: /buffers/0/byteLength", "40", "36"});
+  EXPECT_TRUE(load_glb(glb_of(triangle(), 36)).ok());
 }
 
 // A far plane of 1e300 is a finite double but infinity as the float facet keeps:

@@ -191,8 +191,9 @@ void keep_channel_numbers(const json& doc, const std::string& file, DocumentFixu
 
 }  // namespace
 
-Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size, bool glb, const std::string& file,
-                                      std::vector<std::string>& warnings) {
+Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size, const BinChunk& bin,
+                                      const std::string& file, std::vector<std::string>& warnings) {
+  const bool glb = bin.glb;
   json doc;
   try {
     doc = json::parse(text, text + size);
@@ -203,6 +204,7 @@ Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size
   if (Status s = check_asset(doc, file); !s) return s.error();
   if (Status s = check_extensions(doc, file, warnings); !s) return s.error();
   if (Status s = check_json_types(doc, file); !s) return s.error();
+  if (Status s = check_buffer_sources(doc, bin, file); !s) return s.error();
   DocumentFixups fixups;
   bool changed = false;
   fix_uriless_buffers(doc, glb, file, fixups, warnings, changed);

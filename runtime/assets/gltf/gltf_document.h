@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/assets/gltf/gltf_buffer_sources.h"
 #include "runtime/core/error.h"
 
 namespace tinygltf {
@@ -53,8 +54,8 @@ struct DocumentFixups {
 // `json` is the .gltf text or a GLB's JSON chunk. bad_format for JSON that does not
 // parse, unsupported for a version or required extension facet lacks. Warnings
 // are appended, each naming the file and a JSON pointer.
-Result<DocumentFixups> check_document(const std::uint8_t* json, std::size_t size, bool glb, const std::string& file,
-                                      std::vector<std::string>& warnings);
+Result<DocumentFixups> check_document(const std::uint8_t* json, std::size_t size, const BinChunk& bin,
+                                      const std::string& file, std::vector<std::string>& warnings);
 
 // Undoes the fix-ups on tinygltf's model: buffers of zeros, indices restored,
 // unknown types marked.

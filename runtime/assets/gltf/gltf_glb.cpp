@@ -48,4 +48,10 @@ Status check_glb_container(const std::uint8_t* data, std::size_t size, const std
   return {};
 }
 
+std::uint64_t glb_bin_chunk_size(const std::uint8_t* data, std::size_t size) {
+  const std::size_t second = 12 + 8 + std::size_t(u32(data + 12));  // after the JSON chunk
+  if (second > size || size - second < 8 || u32(data + second + 4) != chunk_bin) return 0;
+  return u32(data + second);
+}
+
 }  // namespace facet::gltf

@@ -17,4 +17,8 @@ bool is_glb(const std::uint8_t* data, std::size_t size);
 // bad_format naming the file and what is wrong with the container.
 Status check_glb_container(const std::uint8_t* data, std::size_t size, const std::string& file);
 
+// The length of the BIN chunk of a GLB that check_glb_container passed; 0 when
+// it has none.
+std::uint64_t glb_bin_chunk_size(const std::uint8_t* data, std::size_t size);
+
 }  // namespace facet::gltf

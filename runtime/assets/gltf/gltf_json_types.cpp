@@ -10,7 +10,13 @@ namespace {
 
 using json = nlohmann::json;
 
-enum class Kind { index, indices, whole, number, numbers, boolean, string, object };
+// What a property must be. Beyond the JSON type, some kinds hold the values
+// tinygltf 2.7.0 refuses in words that name no object: a stride (a multiple of
+// 4 from 4 to 252), a component type, a colour of 3 or 4 numbers, a camera type.
+// An index map is an object whose members are indices (a primitive's attributes,
+// a morph target); index maps, an array of them.
+enum class Kind { index, indices, index_map, index_maps, whole, stride, component_type, number, numbers, numbers3,
+                  numbers4, boolean, string, camera_type, object };
 
 // One property: where its objects are (a path of member names from the root,
 // "*" for every element of an array, ending at an array of objects), its path
@@ -42,11 +48,11 @@ constexpr Rule kRules[] = {
     {"bufferViews", "buffer", Kind::index, true},
     {"bufferViews", "byteOffset", Kind::whole},
     {"bufferViews", "byteLength", Kind::whole, true},
-    {"bufferViews", "byteStride", Kind::whole},
+    {"bufferViews", "byteStride", Kind::stride},
     {"bufferViews", "target", Kind::whole},
     {"accessors", "bufferView", Kind::index},
     {"accessors", "byteOffset", Kind::whole},
-    {"accessors", "componentType", Kind::whole, true},
+    {"accessors", "componentType", Kind::component_type, true},
     {"accessors", "normalized", Kind::boolean},
     {"accessors", "count", Kind::whole, true},
     {"accessors", "type", Kind::string, true},
@@ -54,6 +60,8 @@ constexpr Rule kRules[] = {
     {"accessors", "max", Kind::numbers},
     {"accessors", "sparse", Kind::object},
     {"accessors", "sparse/count", Kind::whole, true},
+    {"accessors", "sparse/indices", Kind::object, true},
+    {"accessors", "sparse/values", Kind::object, true},
     {"accessors", "sparse/indices/bufferView", Kind::index, true},
     {"accessors", "sparse/indices/byteOffset", Kind::whole},
     {"accessors", "sparse/indices/componentType", Kind::whole, true},
@@ -69,7 +77,7 @@ constexpr Rule kRules[] = {
     {"textures", "sampler", Kind::index},
     {"textures", "source", Kind::index},
     {"materials", "pbrMetallicRoughness", Kind::object},
-    {"materials", "pbrMetallicRoughness/baseColorFactor", Kind::numbers},
+    {"materials", "pbrMetallicRoughness/baseColorFactor", Kind::numbers4},
     {"materials", "pbrMetallicRoughness/baseColorTexture/index", Kind::index},
     {"materials", "pbrMetallicRoughness/baseColorTexture/texCoord", Kind::whole},
     {"materials", "pbrMetallicRoughness/metallicFactor", Kind::number},
@@ -78,16 +86,17 @@ constexpr Rule kRules[] = {
     {"materials", "normalTexture/index", Kind::index},
     {"materials", "occlusionTexture/index", Kind::index},
     {"materials", "emissiveTexture/index", Kind::index},
-    {"materials", "emissiveFactor", Kind::numbers},
+    {"materials", "emissiveFactor", Kind::numbers3},
     {"materials", "alphaMode", Kind::string},
     {"materials", "alphaCutoff", Kind::number},
     {"materials", "doubleSided", Kind::boolean},
     {"meshes", "weights", Kind::numbers},
-    {"meshes/*/primitives", "attributes", Kind::object, true},
+    {"meshes/*/primitives", "attributes", Kind::index_map, true},
+    {"meshes/*/primitives", "targets", Kind::index_maps},
     {"meshes/*/primitives", "indices", Kind::index},
     {"meshes/*/primitives", "material", Kind::index},
     {"meshes/*/primitives", "mode", Kind::whole},
-    {"cameras", "type", Kind::string, true},
+    {"cameras", "type", Kind::camera_type, true},
     {"cameras", "perspective/aspectRatio", Kind::number},
     {"cameras", "perspective/yfov", Kind::number, true},
     {"cameras", "perspective/znear", Kind::number, true},
@@ -112,6 +121,42 @@ constexpr Rule kRules[] = {
     {"extensions/KHR_lights_punctual/lights", "range", Kind::number},
     {"extensions/KHR_lights_punctual/lights", "spot/innerConeAngle", Kind::number},
     {"extensions/KHR_lights_punctual/lights", "spot/outerConeAngle", Kind::number},
+};
+
+// The document's arrays of objects: an element that is not an object is refused
+// here, where tinygltf would say "`animations' does not contain an JSON object".
+constexpr const char* kObjectArrays[] = {"accessors", "animations", "buffers",  "bufferViews", "cameras",
+                                         "images",    "materials",  "meshes",   "nodes",       "samplers",
+                                         "scenes",    "skins",      "textures", "extensions/KHR_lights_punctual/lights"};
+
+// An index into another array that tinygltf itself follows while it parses
+// ("accessor[1] invalid bufferView"): checked against the array's size first,
+// a primitive's indices before the accessors they name.
+struct Reference {
+  const char* objects;
+  const char* property;
+  const char* target;
+  const char* what;
+};
+
+constexpr Reference kReferences[] = {
+    {"meshes/*/primitives", "indices", "accessors", "an accessor"},
+    {"accessors", "bufferView", "bufferViews", "a buffer view"},
+};
+
+// An object that another property's value makes required: a camera's
+// "perspective" or "orthographic" by its type, a spot light's "spot".
+struct RequiredBy {
+  const char* objects;
+  const char* discriminator;
+  const char* value;
+  const char* member;
+};
+
+constexpr RequiredBy kRequiredBy[] = {
+    {"cameras", "type", "perspective", "perspective"},
+    {"cameras", "type", "orthographic", "orthographic"},
+    {"extensions/KHR_lights_punctual/lights", "type", "spot", "spot"},
 };
 
 using Located = std::pair<std::string, const json*>;  // JSON pointer, value
@@ -195,27 +240,70 @@ Status wrong_value(const std::string& file, const std::string& pointer, const js
   return make_error(ErrorCode::bad_format, file + ": " + pointer + ": " + value + " is not " + what);
 }
 
+bool is_stride(const json& v) {
+  if (!is_below(v, 253)) return false;
+  const std::uint64_t stride = v.get<std::uint64_t>();
+  return stride == 0 || (stride >= 4 && stride % 4 == 0);  // 0: tightly packed, as tinygltf reads it
+}
+
+bool is_component_type(const json& v) {
+  const std::uint64_t type = v.get<std::uint64_t>();
+  return (type >= 5120 && type <= 5123) || type == 5125 || type == 5126;
+}
+
+bool is_camera_type(const json& v) { return v == "perspective" || v == "orthographic"; }
+
+Status check_numbers(const json& v, std::size_t count, const std::string& file, const std::string& pointer) {
+  const auto is_number = [](const json& e) { return e.is_number(); };
+  long bad = -1;
+  if (all_of(v, is_number, bad)) {
+    if (count == 0 || v.size() == count) return {};
+    return wrong(file, pointer, count == 3 ? "not an array of 3 numbers" : "not an array of 4 numbers");
+  }
+  return bad < 0 ? wrong(file, pointer, "not an array of numbers")
+                 : wrong(file, pointer + "/" + std::to_string(bad), "not a number");
+}
+
+Status check_index_map(const json& v, const std::string& file, const std::string& pointer) {
+  if (!v.is_object()) return wrong(file, pointer, "not an object");
+  for (const auto& [name, index] : v.items())
+    if (!is_below(index, kIndexLimit))
+      return wrong_value(file, pointer + "/" + name, index, "an index (a whole number from 0 to 2147483647)");
+  return {};
+}
+
 Status check_kind(const json& v, Kind kind, const std::string& file, const std::string& pointer) {
   static constexpr const char* an_index = "an index (a whole number from 0 to 2147483647)";
   static constexpr const char* a_whole = "a whole number from 0 to 4294967295";
   const auto is_index = [](const json& e) { return is_below(e, kIndexLimit); };
-  const auto is_number = [](const json& e) { return e.is_number(); };
   long bad = -1;
   switch (kind) {
     case Kind::index: return is_index(v) ? Status{} : wrong_value(file, pointer, v, an_index);
     case Kind::whole: return is_below(v, kWholeLimit) ? Status{} : wrong_value(file, pointer, v, a_whole);
+    case Kind::stride: return is_stride(v) ? Status{} : wrong_value(file, pointer, v, "a multiple of 4 from 4 to 252");
+    case Kind::component_type:
+      if (!is_below(v, kWholeLimit)) return wrong_value(file, pointer, v, a_whole);
+      return is_component_type(v) ? Status{}
+                                  : wrong_value(file, pointer, v, "a component type (5120-5123, 5125 or 5126)");
+    case Kind::camera_type:
+      return is_camera_type(v) ? Status{} : wrong_value(file, pointer, v, "a camera type (perspective or orthographic)");
     case Kind::number: return v.is_number() ? Status{} : wrong(file, pointer, "not a number");
     case Kind::boolean: return v.is_boolean() ? Status{} : wrong(file, pointer, "not true or false");
     case Kind::string: return v.is_string() ? Status{} : wrong(file, pointer, "not a string");
     case Kind::object: return v.is_object() ? Status{} : wrong(file, pointer, "not an object");
+    case Kind::index_map: return check_index_map(v, file, pointer);
+    case Kind::index_maps:
+      if (!v.is_array()) return wrong(file, pointer, "not an array of objects");
+      for (std::size_t k = 0; k < v.size(); ++k)
+        if (Status s = check_index_map(v[k], file, pointer + "/" + std::to_string(k)); !s) return s;
+      return {};
     case Kind::indices:
       if (all_of(v, is_index, bad)) return {};
       return bad < 0 ? wrong(file, pointer, "not an array of indices")
                      : wrong_value(file, pointer + "/" + std::to_string(bad), v[std::size_t(bad)], an_index);
-    case Kind::numbers:
-      if (all_of(v, is_number, bad)) return {};
-      return bad < 0 ? wrong(file, pointer, "not an array of numbers")
-                     : wrong(file, pointer + "/" + std::to_string(bad), "not a number");
+    case Kind::numbers: return check_numbers(v, 0, file, pointer);
+    case Kind::numbers3: return check_numbers(v, 3, file, pointer);
+    case Kind::numbers4: return check_numbers(v, 4, file, pointer);
   }
   return {};
 }
@@ -241,6 +329,38 @@ Status check_property(const Located& object, const Rule& rule, const std::string
   return check_kind(*v, rule.kind, file, pointer);
 }
 
+// The objects of `rule` whose discriminator has the rule's value must hold its member.
+Status check_required_by(const json& doc, const RequiredBy& rule, const std::string& file) {
+  Result<std::vector<Located>> objects = objects_of(doc, rule.objects, file);
+  if (!objects) return objects.error();
+  for (const auto& [pointer, object] : *objects) {
+    const auto discriminator = object->find(rule.discriminator);
+    if (discriminator == object->end() || *discriminator != rule.value || object->contains(rule.member)) continue;
+    return wrong(file, pointer + "/" + rule.member, "missing (required)");
+  }
+  return {};
+}
+
+Status check_object_array(const json& doc, std::string_view path, const std::string& file) {
+  Result<std::vector<Located>> objects = objects_of(doc, path, file);
+  return objects ? Status{} : Status{objects.error()};
+}
+
+// Each reference of `rule` below the size of its target array (absent: 0).
+Status check_reference(const json& doc, const Reference& rule, const std::string& file) {
+  Result<std::vector<Located>> objects = objects_of(doc, rule.objects, file);
+  if (!objects) return objects.error();
+  const std::vector<Located> targets = values_at(doc, rule.target);
+  const std::size_t count = targets.empty() || !targets[0].second->is_array() ? 0 : targets[0].second->size();
+  for (const auto& [pointer, object] : *objects) {
+    const auto index = object->find(rule.property);
+    if (index == object->end() || !index->is_number_unsigned() || index->get<std::uint64_t>() < count) continue;
+    return wrong_value(file, pointer + "/" + rule.property, *index,
+                       (std::string(rule.what) + " (the file has " + std::to_string(count) + ")").c_str());
+  }
+  return {};
+}
+
 }  // namespace
 
 Status check_json_types(const nlohmann::json& doc, const std::string& file) {
@@ -257,6 +377,12 @@ Status check_json_types(const nlohmann::json& doc, const std::string& file) {
     for (const Located& object : objects)
       if (Status s = check_property(object, rule, file); !s) return s;
   }
+  for (const char* path : kObjectArrays)
+    if (Status s = check_object_array(doc, path, file); !s) return s;
+  for (const RequiredBy& rule : kRequiredBy)
+    if (Status s = check_required_by(doc, rule, file); !s) return s;
+  for (const Reference& rule : kReferences)
+    if (Status s = check_reference(doc, rule, file); !s) return s;
   return {};
 }
 

@@ -6,7 +6,12 @@
 // (and KHR_lights_punctual's): an index is a whole number >= 0, a factor a
 // number, a vector an array of numbers. An index must be below 2^31 and a size
 // or count below 2^32 on every CPU, since tinygltf would cut larger ones short
-// on a 32-bit one. extras and unknown properties are not checked.
+// on a 32-bit one. The values tinygltf refuses in words that name no object are
+// refused here first, with their pointer: a byteStride that is not a multiple of
+// 4 from 4 to 252, an unknown componentType or camera type, a colour factor of
+// the wrong length, a camera without the object its type names, a spot light
+// without "spot", a sparse accessor without indices or values. extras and
+// unknown properties are not checked.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -178,7 +178,8 @@ Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::
     if (Status s = budget.charge(size, file + " (BIN chunk)"); !s) return s.error();
 
   LoadedScene out;
-  Result<DocumentFixups> fixups = check_document(json, json_size, is_glb(data, size), file, out.warnings);
+  const BinChunk bin{is_glb(data, size), is_glb(data, size) ? glb_bin_chunk_size(data, size) : 0};
+  Result<DocumentFixups> fixups = check_document(json, json_size, bin, file, out.warnings);
   if (!fixups) return fixups.error();
   if (!fixups->rewritten_json.empty()) {
     data = fixups->rewritten_json.data();
