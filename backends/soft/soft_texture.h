@@ -10,7 +10,8 @@
 // one where level k is 1 wide or high; an odd size's last column or row takes
 // no part, as in a plain 2x2 reduction). The mean is taken channel by channel on
 // the stored values (565's 5- and 6-bit fields, sRGB-encoded bytes undecoded),
-// as issue 5's colour pipeline asks, so the GLES2 backend can match it.
+// as the colour pipeline asks (docs/COLOR-PIPELINE.md), so the GLES2 backend
+// can match it.
 #pragma once
 
 #include <cstddef>

@@ -16,7 +16,8 @@
 // Texels widen to RGBA8 before filtering: RGB565 by bit replication, as the PNG
 // writer and every 565 decoder in facet do (pixel_codec.h), with alpha 255; L8
 // to (l, l, l, 255); LA88 to (l, l, l, a). Filtering works on the stored,
-// sRGB-encoded values (issue 5's colour pipeline: decoding comes after).
+// sRGB-encoded values; decoding comes after (the colour pipeline,
+// docs/COLOR-PIPELINE.md).
 //
 // Levels of detail: lambda (log2 of the texel footprint of a pixel, 8.8 fixed
 // point, from texture_lod.h) picks the magnification filter on level 0 when

@@ -1,6 +1,6 @@
 // What stepping particle systems to a time costs, worked out before any step
-// is taken (issue 20, "Hostile files"). A system always simulates from time 0
-// (particle_system.h: the state at t depends on every step before it), so the
+// is taken (docs/PARTICLES.md, "Time and steps"). A system always simulates
+// from time 0 (particle_system.h: the state at t depends on every step before it), so the
 // work of reaching t grows with t and with what the file chose: the smallest
 // step (1/48000 s), the largest capacity (65536) and any number of affectors.
 // A caller that takes t from a user (facet-render --time) checks the estimate
