@@ -72,9 +72,11 @@ enum Gles2Extension : std::uint32_t {
   // shaders. Without: mediump.
   extension_fragment_highp = 1u << 4,
   // OES_standard_derivatives: the level of detail of the software backend
-  // (log2 of texel area over pixel area, MATERIALS.md), per pixel, as a bias on
-  // GL's own (log2 of the longer footprint axis). Without: GL's own, which
-  // picks blurrier levels on surfaces seen at a grazing angle.
+  // (log2 of texel area over pixel area, COLOR-PIPELINE.md), per pixel, as a bias
+  // on GL's own (log2 of the longer footprint axis). Without: a bias estimated
+  // from the surface's slant for triangles with normals or flat faces
+  // (shader_source.cpp's SLANT_LOD), else GL's own, which picks blurrier levels
+  // on surfaces seen at a grazing angle.
   extension_standard_derivatives = 1u << 5,
   extensions_all = (1u << 6) - 1,
 };
