@@ -2,7 +2,7 @@
 // refuses what facet cannot read with the reason that matters (asset.version,
 // asset.minVersion, extensionsRequired: tinygltf 2.7.0 checks none of them and
 // may fail later on something less telling, as on a Draco mesh), warns of the
-// optional extensions it ignores, and works around two places where tinygltf
+// optional extensions it ignores, and works around three places where tinygltf
 // 2.7.0 refuses valid glTF:
 // - a buffer without a uri outside a GLB (its bytes come from elsewhere, e.g. an
 //   extension): tinygltf demands a file; facet reads the buffer as zeros;
