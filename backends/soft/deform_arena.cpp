@@ -10,7 +10,7 @@ DeformArena::DeformArena(std::uint32_t max_vertices, bool recorded_only)
 }
 
 // Exactly the room asked for (reserve, then resize): the scratch is the
-// largest mesh's, as docs/ARCHITECTURE.md's formula says.
+// largest mesh's, as docs/MEMORY.md's formula says.
 void DeformArena::reserve_mesh(const SoftMesh& mesh) {
   if (!mesh.deformable()) return;
   if (joints_.size() < mesh.joint_count) {

@@ -1,5 +1,5 @@
 // Where deformed vertices live until their draw is drawn (deform.h; memory in
-// docs/ARCHITECTURE.md, "Memory"):
+// docs/MEMORY.md):
 // - the scratch: the vertices of the one draw being drawn, in frames that draw
 //   as they go (full mode without anti-aliasing), sized when a deformable mesh
 //   is created by the largest one, and reused by every deformed draw;

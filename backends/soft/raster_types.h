@@ -1,7 +1,7 @@
 // The records that travel through the software pipeline (book 4.1's stages):
 //   ClipVertex   per vertex, facet::real: clip-space position and varyings
 //   ScreenVertex per vertex after snapping: all integer from here on
-// and the integer formats they use. ARCHITECTURE.md lists the same table.
+// and the integer formats they use. docs/RASTERIZER.md lists the same table.
 #pragma once
 
 #include <cstdint>

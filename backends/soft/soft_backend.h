@@ -34,7 +34,7 @@
 // and depth (ClearDesc's color and depth false are taken as true).
 // Skinned and morphed meshes are deformed on the CPU at draw() (deform.h), so
 // a draw's joint matrices and morph weights need only live for the call.
-// memory() reports the bytes each mode holds (docs/ARCHITECTURE.md, "Memory").
+// memory() reports the bytes each mode holds (docs/MEMORY.md).
 //
 // Stats: `draws` counts every draw; `triangles_submitted` and
 // `triangles_rasterized` count triangles only (a line or point draw adds
@@ -96,7 +96,7 @@ struct SoftBackendDesc {
 };
 
 // The bytes the backend holds for rendering, beyond the resources themselves:
-// the terms of the formula in docs/ARCHITECTURE.md ("Memory"), read from the buffers.
+// the terms of the formula in docs/MEMORY.md, read from the buffers.
 struct SoftMemory {
   std::size_t color = 0;      // band, scanline: the band colour buffers (full: the caller's target)
   std::size_t depth = 0;      // the depth buffers the backend keeps

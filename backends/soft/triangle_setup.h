@@ -3,7 +3,7 @@
 // top-left fill rule, and the reciprocal of the area that turns edge functions
 // into barycentric weights.
 //
-// Conventions (ARCHITECTURE.md): image coordinates, x right, y down. A triangle
+// Conventions (docs/CONTRIBUTING.md): image coordinates, x right, y down. A triangle
 // that is counter-clockwise in NDC (y up; front-facing, as in glTF and GL) is
 // clockwise in image coordinates: its signed area (x1-x0)(y2-y0)-(x2-x0)(y1-y0)
 // is negative. Setup reorders every triangle it keeps to a positive area, so edge

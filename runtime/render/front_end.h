@@ -4,7 +4,7 @@
 // frustum, orders the survivors and hands them to the backend as flat DrawDesc
 // records. Backends never see the scene graph.
 //
-// Draw order, the one every backend receives (ARCHITECTURE.md, "Scene and front
+// Draw order, the one every backend receives (docs/SCENE.md, "The front
 // end"): first OPAQUE and MASK primitives front to back by the view depth of their
 // bounds' centre, then BLEND primitives back to front; equal depths keep scene order
 // (depth-first node order from the scene's roots, then primitive order in the mesh).

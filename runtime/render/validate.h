@@ -46,7 +46,7 @@ std::uint32_t texture_bytes_per_texel(TextureFormat format);
 std::uint32_t resolved_index_count(const DrawDesc& draw, std::uint32_t mesh_index_count);
 
 // Largest viewport edge any backend accepts, in pixels: keeps snapped 28.4
-// coordinates and edge functions inside their integer ranges (ARCHITECTURE.md).
+// coordinates and edge functions inside their integer ranges (docs/RASTERIZER.md).
 constexpr std::int32_t max_viewport_size = 8192;
 
 }  // namespace facet

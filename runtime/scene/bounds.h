@@ -1,7 +1,7 @@
 // Axis-aligned bounding boxes and view frusta, for culling whole primitives before
 // any vertex is transformed: book 4.2.7 (L2347) names frustum culling of bounds,
 // before clipping, the biggest saving it leaves out of scope. Float and GLM, with
-// + - * / only, as all per-object setup (ARCHITECTURE.md).
+// + - * / only, as all per-object setup (docs/CONTRIBUTING.md).
 #pragma once
 
 #include <cstdint>

@@ -123,7 +123,7 @@ TEST(ParticleGeometry, AtlasFramesPickTheirTexcoords) {
 namespace facet {
 namespace {
 
-// The figures docs/ARCHITECTURE.md ("Memory") gives, per particle of capacity.
+// The figures docs/MEMORY.md gives, per particle of capacity.
 TEST(ParticleGeometry, BytesPerParticleAreTheDocumented) {
   ParticleGeometry quads, points;
   quads.allocate(1000, ParticleRenderMode::billboard);

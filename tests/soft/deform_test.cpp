@@ -517,7 +517,7 @@ TEST(Deformation, CreateMeshRefusesBadSkinsAndTargets) {
 
 // ---- memory ------------------------------------------------------------------
 
-// docs/ARCHITECTURE.md's deform term: (V_d + D) x 2 x sizeof(rvec3) + J x
+// docs/MEMORY.md's deform term: (V_d + D) x 2 x sizeof(rvec3) + J x
 // sizeof(JointMatrix), and 4 bytes a recorded draw in the draw list.
 TEST(Deformation, MemoryIsItsFormula) {
   const std::size_t per_vertex = 2 * sizeof(rvec3), per_joint = sizeof(soft::JointMatrix);

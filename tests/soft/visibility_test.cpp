@@ -194,7 +194,7 @@ std::size_t tile_bytes(std::int32_t w, std::int32_t h) {
   return tiles(w) * tiles(h) * sizeof(std::uint32_t);
 }
 
-// The terms of the formula in docs/ARCHITECTURE.md ("Memory"), for a frame of
+// The terms of the formula in docs/MEMORY.md, for a frame of
 // one mesh of V vertices and T triangles at W x H, bands of N rows on P threads.
 TEST(BandMode, MemoryIsItsFormula) {
   constexpr std::int32_t w = 320, h = 240;

@@ -6,8 +6,8 @@
 // vertex counts, node cycles and nodes with two parents, sizes against the memory
 // budget before they are allocated (strip and fan expansion, particle capacity
 // included), every offset and length sum without wrapping, JSON nesting at most
-// 128 deep and node hierarchies at most 1024 (docs/ARCHITECTURE.md, "glTF
-// import"). Files are untrusted: external URIs resolve only to regular files under
+// 128 deep and node hierarchies at most 1024 (docs/GLTF.md,
+// "Limits against hostile files"). Files are untrusted: external URIs resolve only to regular files under
 // the glTF file's own directory, and nothing is read or decoded before its size
 // has been checked. Errors name the file and, for every check facet makes, the
 // JSON pointer of the object at fault ("Box.gltf: /accessors/3: ..."); the few
