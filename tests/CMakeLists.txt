@@ -54,6 +54,17 @@ endfunction()
 # What a test that runs Mesa needs (FACET_MESA_ENVIRONMENT): tests/apps and tests/gles2.
 include(${CMAKE_CURRENT_SOURCE_DIR}/mesa_test_environment.cmake)
 
+# The documentation and the headers cite no issue by number ("issue 5" means
+# nothing to a reader of the repository): scripts/check-no-issue-numbers.py,
+# host Python and the standard library only, so it runs in every build.
+find_program(FACET_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(FACET_PYTHON3 python3)
+if(FACET_PYTHON3)
+  add_test(NAME docs.no_issue_numbers
+    COMMAND ${FACET_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-no-issue-numbers.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.no_issue_numbers PROPERTIES LABELS docs)
+endif()
+
 add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(math)
