@@ -7,7 +7,8 @@
 // point, so the same seed gives the same bits on every CPU and in both the float
 // and the fixed-point build.
 //
-// What the book leaves open or gets wrong (BOOK-MAP.md section 5):
+// What the book leaves open or gets wrong (../shared/reference/BOOK-MAP.md,
+// section 5):
 // - linear interpolation is a + w (b - a), not the listing's w a + (1 - w) b,
 //   which weights the cell's ends the wrong way round (L3275-3290);
 // - the raw noise is signed: it is 0 at every lattice point and lies within
