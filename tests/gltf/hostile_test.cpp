@@ -473,6 +473,8 @@ TEST(HostileMessages, ValuesTinygltfRefusesAreNamedByTheirPointer) {
       {"/meshes/0/primitives/0/targets", json::array({{{"POSITION", -1}}}), "/meshes/0/primitives/0/targets/0/POSITION",
        "not an index"},
       {"/animations", json::array({-1}), "/animations/0", "not an object"},
+      {"/materials", json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", json::object()}}}}}),
+       "/materials/0/pbrMetallicRoughness/baseColorTexture/index", "missing (required)"},
       {"/accessors/0/bufferView", 7, "/accessors/0/bufferView", "7 is not a buffer view (the file has 1)"},
   };
   for (const Case& c : cases) {
@@ -559,6 +561,29 @@ TEST(HostileMessages, AnEmptyImageUriIsCalledThatOnce) {
     empty_uri += contains(w, "refused: an empty URI") ? 1 : 0;
   }
   EXPECT_EQ(empty_uri, 1);
+}
+
+// An image file that is not there: the file's refusal and the placeholder,
+// each said once, not tinygltf's "Failed to load external 'uri'" beside them.
+TEST(HostileMessages, AMissingImageFileIsCalledThatOnce) {
+  json doc = json::parse(triangle().text());
+  doc["images"] = json::array({{{"uri", "missing.png"}}});
+  doc["textures"] = json::array({{{"source", 0}}});
+  doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "facet_hostile_missing_image";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "missing_image.gltf") << doc.dump();
+  const Result<LoadedScene> loaded = load_gltf((dir / "missing_image.gltf").string());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  int refused = 0, placeholder = 0;
+  for (const std::string& w : loaded->warnings) {
+    EXPECT_FALSE(contains(w, "Failed to load external")) << w;
+    refused += contains(w, "missing.png' refused: No such file") ? 1 : 0;
+    placeholder += contains(w, "/images/0: could not be read; a placeholder") ? 1 : 0;
+  }
+  EXPECT_EQ(refused, 1) << joined(loaded->warnings);
+  EXPECT_EQ(placeholder, 1) << joined(loaded->warnings);
 }
 
 }  // namespace

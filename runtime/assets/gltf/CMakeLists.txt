@@ -9,7 +9,7 @@ find_path(FACET_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 add_library(facet_gltf
   gltf_accessors.cpp gltf_animations.cpp gltf_buffer_sources.cpp gltf_document.cpp gltf_files.cpp gltf_glb.cpp gltf_images.cpp gltf_json_depth.cpp gltf_json_types.cpp
   gltf_loader.cpp gltf_materials.cpp gltf_meshes.cpp gltf_morph_targets.cpp gltf_nodes.cpp gltf_particles.cpp
-  gltf_sampled_images.cpp gltf_skin_attributes.cpp gltf_skins.cpp gltf_tinygltf.cpp)
+  gltf_sampled_images.cpp gltf_skin_attributes.cpp gltf_skins.cpp gltf_tinygltf.cpp json_reader.cpp)
 add_library(facet::gltf ALIAS facet_gltf)
 set_target_properties(facet_gltf PROPERTIES EXPORT_NAME gltf OUTPUT_NAME facet_gltf)
 facet_target_options(facet_gltf)

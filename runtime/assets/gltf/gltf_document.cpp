@@ -9,6 +9,7 @@
 #include "runtime/assets/gltf/gltf_json_types.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/assets/gltf/gltf_sampled_images.h"
+#include "runtime/assets/gltf/json_reader.h"
 
 namespace facet::gltf {
 namespace {
@@ -50,39 +51,36 @@ std::string quoted(const std::string& text) {
 }
 
 // asset.version or asset.minVersion, or the reason it is not one.
-Result<Version> version_at(const json& asset, const char* key, const std::string& file) {
-  const std::string at = file + ": /asset/" + key + ": ";
-  const auto it = asset.find(key);
-  if (it == asset.end()) return make_error(ErrorCode::bad_format, at + "missing");
-  if (!it->is_string()) return make_error(ErrorCode::bad_format, at + "not a string (a version like \"2.0\")");
-  const std::string text = it->get<std::string>();
+Result<Version> version_at(const json& asset, const char* key, const JsonReader& r) {
+  const std::string at = std::string("/asset/") + key;
+  const json* value = member(asset, key);
+  if (!value) return r.fail(at, "missing");
+  if (!value->is_string()) return r.fail(at, "not a string (a version like \"2.0\")");
+  const std::string& text = value->get_ref<const std::string&>();
   const Version v = parse_version(text);
-  if (v.major < 0)
-    return make_error(ErrorCode::bad_format, at + quoted(text) + " is not a version like 2.0 (two decimal numbers "
-                                                                 "below 2^31)");
+  if (v.major < 0) return r.fail(at, quoted(text) + " is not a version like 2.0 (two decimal numbers below 2^31)");
   return v;
 }
 
-Status check_asset(const json& doc, const std::string& file) {
-  const auto asset = doc.find("asset");
-  if (asset == doc.end()) return make_error(ErrorCode::bad_format, file + ": /asset: missing");
-  if (!asset->is_object()) return make_error(ErrorCode::bad_format, file + ": /asset: not an object");
-  const Result<Version> v = version_at(*asset, "version", file);
+Status check_asset(const json& doc, const JsonReader& r) {
+  const json* asset = member(doc, "asset");
+  if (!asset) return r.fail("/asset", "missing");
+  if (!asset->is_object()) return r.fail("/asset", "not an object");
+  const Result<Version> v = version_at(*asset, "version", r);
   if (!v) return v.error();
-  if (v->major != 2)
-    return make_error(ErrorCode::unsupported, file + ": /asset/version: glTF " + std::to_string(v->major) + "." +
-                                                  std::to_string(v->minor) + " is not glTF 2 (facet reads 2.x)");
+  const auto glTF = [](const Version& version) {
+    return "glTF " + std::to_string(version.major) + "." + std::to_string(version.minor);
+  };
+  if (v->major != 2) return r.fail("/asset/version", glTF(*v) + " is not glTF 2 (facet reads 2.x)", ErrorCode::unsupported);
   if (!asset->contains("minVersion")) return {};
-  const Result<Version> m = version_at(*asset, "minVersion", file);
+  const Result<Version> m = version_at(*asset, "minVersion", r);
   if (!m) return m.error();
   if (m->major != 2 || m->minor > 0)
-    return make_error(ErrorCode::unsupported, file + ": /asset/minVersion: the file needs glTF " +
-                                                  std::to_string(m->major) + "." + std::to_string(m->minor) +
-                                                  "; facet reads glTF 2.0");
+    return r.fail("/asset/minVersion", "the file needs " + glTF(*m) + "; facet reads glTF 2.0", ErrorCode::unsupported);
   return {};
 }
 
-Status check_extensions(const json& doc, const std::string& file, std::vector<std::string>& warnings) {
+Status check_extensions(const json& doc, const JsonReader& r, std::vector<std::string>& warnings) {
   auto names = [&](const char* key) {
     std::vector<std::string> out;
     const auto it = doc.find(key);
@@ -93,13 +91,13 @@ Status check_extensions(const json& doc, const std::string& file, std::vector<st
   const std::vector<std::string> required = names("extensionsRequired");
   for (std::size_t i = 0; i < required.size(); ++i)
     if (!supported(required[i]))
-      return make_error(ErrorCode::unsupported, file + ": /extensionsRequired/" + std::to_string(i) + ": extension " +
-                                                    required[i] + " is required and facet does not support it");
+      return r.fail("/extensionsRequired/" + std::to_string(i),
+                    "extension " + required[i] + " is required and facet does not support it", ErrorCode::unsupported);
   const std::vector<std::string> used = names("extensionsUsed");
   for (std::size_t i = 0; i < used.size(); ++i)
     if (!supported(used[i]))
-      warnings.push_back(file + ": /extensionsUsed/" + std::to_string(i) + ": extension " + used[i] +
-                         " is not supported; ignored");
+      warnings.push_back(r.fail("/extensionsUsed/" + std::to_string(i), "extension " + used[i] + " is not supported; ignored")
+                             .message);
   return {};
 }
 
@@ -123,10 +121,10 @@ void fix_uriless_buffers(json& doc, bool glb, const std::string& file, DocumentF
 }
 
 // Indices accessors without a bufferView: taken off the primitive for tinygltf.
-Status fix_viewless_indices(json& doc, const std::string& file, DocumentFixups& fixups, bool& changed) {
+void fix_viewless_indices(json& doc, DocumentFixups& fixups, bool& changed) {
   const auto accessors = doc.find("accessors");
   auto meshes = doc.find("meshes");
-  if (meshes == doc.end() || !meshes->is_array()) return {};
+  if (meshes == doc.end() || !meshes->is_array()) return;
   const std::size_t accessor_count = accessors != doc.end() && accessors->is_array() ? accessors->size() : 0;
   for (std::size_t m = 0; m < meshes->size(); ++m) {
     json& mesh = (*meshes)[m];
@@ -136,17 +134,14 @@ Status fix_viewless_indices(json& doc, const std::string& file, DocumentFixups& 
       json& prim = primitives[p];
       if (!prim.is_object() || !prim.contains("indices") || !prim["indices"].is_number_unsigned()) continue;
       const std::uint64_t a = prim["indices"].get<std::uint64_t>();
-      if (a >= accessor_count)
-        return make_error(ErrorCode::bad_format, file + ": /meshes/" + std::to_string(m) + "/primitives/" +
-                                                     std::to_string(p) + "/indices: accessor " + std::to_string(a) +
-                                                     " does not exist");
+      if (a >= accessor_count) continue;  // refused before (gltf_json_types.cpp)
       if (!(*accessors)[a].is_object() || (*accessors)[a].contains("bufferView")) continue;
       fixups.hidden_indices.push_back({m, p, int(a)});
       prim.erase("indices");
       changed = true;
     }
   }
-  return {};
+  return;
 }
 
 void fix_unknown_types(json& doc, DocumentFixups& fixups, bool& changed) {
@@ -201,14 +196,15 @@ Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size
     return make_error(ErrorCode::bad_format, file + ": not valid JSON (" + e.what() + ")");
   }
   if (!doc.is_object()) return make_error(ErrorCode::bad_format, file + ": the JSON is not an object");
-  if (Status s = check_asset(doc, file); !s) return s.error();
-  if (Status s = check_extensions(doc, file, warnings); !s) return s.error();
+  const JsonReader reader(file);
+  if (Status s = check_asset(doc, reader); !s) return s.error();
+  if (Status s = check_extensions(doc, reader, warnings); !s) return s.error();
   if (Status s = check_json_types(doc, file); !s) return s.error();
   if (Status s = check_buffer_sources(doc, bin, file); !s) return s.error();
   DocumentFixups fixups;
   bool changed = false;
   fix_uriless_buffers(doc, glb, file, fixups, warnings, changed);
-  if (Status s = fix_viewless_indices(doc, file, fixups, changed); !s) return s.error();
+  fix_viewless_indices(doc, fixups, changed);
   fix_unknown_types(doc, fixups, changed);
   keep_channel_numbers(doc, file, fixups, warnings);
   fixups.sampled_images = sampled_images(doc);

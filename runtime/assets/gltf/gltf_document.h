@@ -10,8 +10,9 @@
 //   demands a buffer view; facet hides it from tinygltf and restores it after;
 // - an accessor of a type glTF does not define, unused: tinygltf refuses the
 //   file; facet marks the accessor unreadable (type -1) and refuses a use of it.
-// It also names the JSON pointer where tinygltf would not: an indices reference
-// to no accessor, an animation channel without a sampler or a target path
+// It also names the JSON pointer where tinygltf would not: the JSON types and
+// values (gltf_json_types.h), each buffer's bytes against its byteLength
+// (gltf_buffer_sources.h), an animation channel without a sampler or a target path
 // (tinygltf drops such channels, and those without a target node, silently,
 // which would shift the index of every later channel).
 #pragma once

@@ -35,6 +35,11 @@ bool has_dot_dot_segment(const std::string& rel) {
   return false;
 }
 
+bool under_base_dir(const FileAccess& access, const std::string& path) {
+  const std::string prefix = as_directory_prefix(access.base_dir);
+  return path.compare(0, prefix.size(), prefix) == 0;
+}
+
 // Why `path` (tinygltf's join of the base directory and a URI) may not be read;
 // ok when it is a regular file under the base directory.
 Status check_external(const FileAccess& access, const std::string& path) {
@@ -43,7 +48,7 @@ Status check_external(const FileAccess& access, const std::string& path) {
   };
   if (access.base_dir.empty()) return refuse(ErrorCode::file_unreadable, "this glTF was given without a directory");
   const std::string prefix = as_directory_prefix(access.base_dir);
-  if (path.compare(0, prefix.size(), prefix) != 0) return refuse(ErrorCode::file_unreadable, "not under the glTF's directory");
+  if (!under_base_dir(access, path)) return refuse(ErrorCode::file_unreadable, "not under the glTF's directory");
   const std::string rel = path.substr(prefix.size());
   if (rel.empty()) return refuse(ErrorCode::file_unreadable, "an empty URI");
   if (rel[0] == '/') return refuse(ErrorCode::file_unreadable, "an absolute path");
@@ -68,8 +73,12 @@ void remember(FileAccess& access, const Error& error) {
     access.refusals.push_back(error.message);
 }
 
+// tinygltf looks for a file under the glTF's directory, then under "." (the
+// process's): facet reads only the first, so the second is not there, and no
+// refusal to report beside the first's.
 bool file_exists(const std::string& path, void* user) {
   FileAccess& access = *static_cast<FileAccess*>(user);
+  if (!access.base_dir.empty() && !under_base_dir(access, path)) return false;
   Status s = check_external(access, path);
   if (!s) remember(access, s.error());
   return static_cast<bool>(s);

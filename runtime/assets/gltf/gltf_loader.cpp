@@ -53,13 +53,19 @@ std::string with_pointers(const std::string& text) {
   return out + text.substr(at);
 }
 
-// tinygltf's lines, each naming the file. Its "File not found" is left out: every
-// external file goes through check_external first, whose refusal (also among the
-// warnings) says why the file was not read, which may be another reason.
+// tinygltf's lines, each naming the file. Its "File not found" and "Failed to
+// load external 'uri'" are left out: every external file goes through
+// check_external first, whose refusal (also among the warnings) says why the
+// file was not read, which may be another reason, and the image step says which
+// image has a placeholder.
+bool is_redundant(const std::string& line) {
+  return line.rfind("File not found", 0) == 0 || line.rfind("Failed to load external 'uri'", 0) == 0;
+}
+
 void add_lines(std::vector<std::string>& to, const std::string& file, const std::string& text) {
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);)
-    if (!line.empty() && line.rfind("File not found", 0) != 0) to.push_back(file + ": " + with_pointers(line));
+    if (!line.empty() && !is_redundant(line)) to.push_back(file + ": " + with_pointers(line));
 }
 
 // The JSON text: the whole file, or a GLB's first chunk (check_glb_container has
