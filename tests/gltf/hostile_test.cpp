@@ -539,20 +539,25 @@ TEST(HostileMessages, TinygltfMessagesNameTheImageByItsPointer) {
   EXPECT_FALSE(contains(said, "image[0]")) << said;
 }
 
-// An image whose URI is empty: one warning that says so, not "File not found"
-// nor "an absolute path", and a placeholder in its place.
-TEST(HostileMessages, AnEmptyImageUriIsCalledThatOnce) {
+// The triangle with a base colour texture from image `uri`, loaded from a file
+// named `name` in a directory of its own: a glTF read from memory has no
+// directory, and every external file is refused for that first.
+Result<LoadedScene> load_with_image(const std::string& uri, const std::string& name) {
   json doc = json::parse(triangle().text());
-  doc["images"] = json::array({{{"uri", ""}}});
+  doc["images"] = json::array({{{"uri", uri}}});
   doc["textures"] = json::array({{{"source", 0}}});
   doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
   doc["meshes"][0]["primitives"][0]["material"] = 0;
-  // From a file: a glTF read from memory has no directory, and every external
-  // file is refused for that first.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "facet_hostile_empty_uri";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("facet_hostile_" + name);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "empty_uri.gltf") << doc.dump();
-  const Result<LoadedScene> loaded = load_gltf((dir / "empty_uri.gltf").string());
+  std::ofstream(dir / (name + ".gltf")) << doc.dump();
+  return load_gltf((dir / (name + ".gltf")).string());
+}
+
+// An image whose URI is empty: one warning that says so, not "File not found"
+// nor "an absolute path", and a placeholder in its place.
+TEST(HostileMessages, AnEmptyImageUriIsCalledThatOnce) {
+  const Result<LoadedScene> loaded = load_with_image("", "empty_uri");
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   int empty_uri = 0;
   for (const std::string& w : loaded->warnings) {
@@ -566,15 +571,7 @@ TEST(HostileMessages, AnEmptyImageUriIsCalledThatOnce) {
 // An image file that is not there: the file's refusal and the placeholder,
 // each said once, not tinygltf's "Failed to load external 'uri'" beside them.
 TEST(HostileMessages, AMissingImageFileIsCalledThatOnce) {
-  json doc = json::parse(triangle().text());
-  doc["images"] = json::array({{{"uri", "missing.png"}}});
-  doc["textures"] = json::array({{{"source", 0}}});
-  doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
-  doc["meshes"][0]["primitives"][0]["material"] = 0;
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "facet_hostile_missing_image";
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "missing_image.gltf") << doc.dump();
-  const Result<LoadedScene> loaded = load_gltf((dir / "missing_image.gltf").string());
+  const Result<LoadedScene> loaded = load_with_image("missing.png", "missing_image");
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   int refused = 0, placeholder = 0;
   for (const std::string& w : loaded->warnings) {

@@ -458,6 +458,21 @@ Status read_affectors(const ExtensionReader& r, const json& v, const std::string
 
 // ---- render ----------------------------------------------------------------------
 
+// A field that names one of `names`, read into the enum `member` (the names in
+// the enum's order).
+template <class T, auto member, const auto& names>
+Status read_choice(const ExtensionReader& r, const json& v, const std::string& at, T& out) {
+  return r.choice(v, at, std::span<const std::string_view>(names), out.*member);
+}
+
+constexpr std::string_view render_modes[] = {"billboard", "stretched", "points"};
+constexpr std::string_view render_blends[] = {"alpha", "additive"};
+constexpr std::string_view render_sprites[] = {"soft_dot", "solid"};
+constexpr std::string_view integrators[] = {"euler", "verlet"};
+constexpr std::string_view spaces[] = {"world", "local"};
+constexpr std::string_view overflows[] = {"replace_oldest", "cap"};
+
+
 Status read_render_texture(const ExtensionReader& r, const json& v, const std::string& at, ParticleRenderDesc& out) {
   // glTF texture i is scene texture i (gltf_materials.cpp).
   std::uint64_t index = 0;
@@ -483,18 +498,9 @@ Status read_atlas(const ExtensionReader& r, const json& v, const std::string& at
 }
 
 constexpr Field<ParticleRenderDesc> render_fields[] = {
-    {.key = "mode",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleRenderDesc& out) {
-       return r.choice(v, at, {"billboard", "stretched", "points"}, out.mode);
-     }},
-    {.key = "blend",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleRenderDesc& out) {
-       return r.choice(v, at, {"alpha", "additive"}, out.blend);
-     }},
-    {.key = "sprite",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleRenderDesc& out) {
-       return r.choice(v, at, {"soft_dot", "solid"}, out.sprite);
-     }},
+    {.key = "mode", .custom = &read_choice<ParticleRenderDesc, &ParticleRenderDesc::mode, render_modes>},
+    {.key = "blend", .custom = &read_choice<ParticleRenderDesc, &ParticleRenderDesc::blend, render_blends>},
+    {.key = "sprite", .custom = &read_choice<ParticleRenderDesc, &ParticleRenderDesc::sprite, render_sprites>},
     {.key = "texture", .custom = &read_render_texture},
     {.key = "atlas", .custom = &read_atlas},
     {.key = "stretch", .number = &ParticleRenderDesc::stretch, .range = at_least_0},
@@ -539,18 +545,9 @@ constexpr Field<ParticleSystemDesc> desc_fields[] = {
        return r.integer(v, at, 0, ~std::uint64_t(0), d.seed);
      }},
     {.key = "step", .custom = &read_step},
-    {.key = "integrator",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleSystemDesc& d) {
-       return r.choice(v, at, {"euler", "verlet"}, d.integrator);
-     }},
-    {.key = "space",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleSystemDesc& d) {
-       return r.choice(v, at, {"world", "local"}, d.space);
-     }},
-    {.key = "overflow",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleSystemDesc& d) {
-       return r.choice(v, at, {"replace_oldest", "cap"}, d.overflow);
-     }},
+    {.key = "integrator", .custom = &read_choice<ParticleSystemDesc, &ParticleSystemDesc::integrator, integrators>},
+    {.key = "space", .custom = &read_choice<ParticleSystemDesc, &ParticleSystemDesc::space, spaces>},
+    {.key = "overflow", .custom = &read_choice<ParticleSystemDesc, &ParticleSystemDesc::overflow, overflows>},
     {.key = "emitter",
      .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleSystemDesc& d) {
        return read_fields(r, v, at, "emitter", emitter_fields, false, d.emitter);
