@@ -1,0 +1,35 @@
+# The device conformance suite (docs/BOARD.md): GoogleTest programs for the
+# emulated ARM board's kernel drivers (DRM on vkms, uinput/evdev, gpio-sim,
+# vivid), cross-built for aarch64 and armhf with -DFACET_BOARD_TESTS=ON. They
+# are not registered with gtest_discover_tests: run under qemu-user they would
+# only skip. The aarch64 build registers, in board_tests.cmake, one boot of the
+# board that runs them (its aarch64 build and the armhf build's) and one host
+# entry per test that reads the guest's result, all labelled `board`.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FACET_BOARD_DEVICES REQUIRED IMPORTED_TARGET libdrm libevdev libgpiod)
+
+add_executable(facet_board_tests
+  board_device.cpp
+  drm_card.cpp drm_crc_capture.cpp vkms_crc.cpp drm_vkms_test.cpp
+  uinput_device.cpp uinput_test.cpp
+  gpio_sim_chip.cpp gpio_sim_test.cpp
+  vivid_bars.cpp vivid_capture.cpp vivid_test.cpp)
+facet_target_options(facet_board_tests)
+target_include_directories(facet_board_tests PRIVATE ${PROJECT_SOURCE_DIR})
+# 64-bit file offsets on 32-bit ARM too: a dumb buffer's mmap offset needs them.
+target_compile_definitions(facet_board_tests PRIVATE _FILE_OFFSET_BITS=64)
+target_link_libraries(facet_board_tests PRIVATE PkgConfig::FACET_BOARD_DEVICES GTest::gtest GTest::gtest_main)
+set_target_properties(facet_board_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+if(CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
+  # The armhf build of the same tests runs in the same boot (the arm64 kernel
+  # runs 32-bit programs): the armhf preset's tree by default, "" for none.
+  set(FACET_BOARD_ARMHF_TESTS "${PROJECT_SOURCE_DIR}/build/armhf/tests/board/facet_board_tests" CACHE FILEPATH
+      "The armhf build of facet_board_tests, run in the same boot of the board (empty: none)")
+  set(FACET_BOARD_EMULATOR_AARCH64 "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  set(FACET_BOARD_RUN "${PROJECT_SOURCE_DIR}/toolchains/board/run.sh")
+  set(FACET_BOARD_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/check_result.py")
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  configure_file(board_tests.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/board_tests.cmake @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/board_tests.cmake)
+endif()

@@ -1,0 +1,61 @@
+// A DRM card opened by its connected connector, and dumb buffers on it: what the
+// DRM tests modeset and flip with. No udev on the board, so cards are found by
+// trying /dev/dri/card0..15 in turn.
+#pragma once
+
+#include "tests/board/board_device.h"
+
+#include <xf86drmMode.h>
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace facet::board {
+
+struct DrmCard {
+  UniqueFd fd;
+  std::string path;    // /dev/dri/cardN
+  int minor = -1;      // N: the card's folder under /sys/kernel/debug/dri
+  std::string driver;  // drmGetVersion()'s name, "vkms" on the board
+  std::uint32_t connector_id = 0;
+  std::uint32_t crtc_id = 0;
+  int crtc_index = -1;  // the CRTC's place in the resources: crtc-<index> in debugfs
+  std::vector<drmModeModeInfo> modes;
+  drmModeModeInfo preferred{};  // the preferred mode, else the first
+};
+
+// The first card with a connected connector that has modes, driven by `driver`
+// ("" for any). On failure, `error` says which cards were tried and why not.
+std::unique_ptr<DrmCard> open_connected_card(const std::string& driver, std::string& error);
+
+// A dumb buffer of XRGB8888 pixels with a framebuffer on it, mapped for writing.
+class DumbBuffer {
+ public:
+  // nullptr and `error` set when a step fails (create, add framebuffer, map).
+  static std::unique_ptr<DumbBuffer> create(int fd, std::uint32_t width, std::uint32_t height,
+                                            std::string& error);
+  DumbBuffer(const DumbBuffer&) = delete;
+  DumbBuffer& operator=(const DumbBuffer&) = delete;
+  ~DumbBuffer();
+
+  std::uint32_t framebuffer() const { return fb_id_; }
+  std::uint32_t width() const { return width_; }
+  std::uint32_t height() const { return height_; }
+  std::uint32_t pitch_pixels() const { return pitch_ / 4; }
+  std::span<std::uint32_t> pixels() { return {static_cast<std::uint32_t*>(map_), size_ / 4}; }
+
+ private:
+  DumbBuffer(int fd) : fd_(fd) {}
+  int fd_;
+  std::uint32_t handle_ = 0, fb_id_ = 0, width_ = 0, height_ = 0, pitch_ = 0;
+  std::size_t size_ = 0;
+  void* map_ = nullptr;
+};
+
+// A mode of the card with that size, else its preferred mode.
+drmModeModeInfo mode_or_preferred(const DrmCard& card, std::uint16_t width, std::uint16_t height);
+
+}  // namespace facet::board

@@ -1,0 +1,44 @@
+// A virtual input device made through /dev/uinput by libevdev, and the same
+// device opened again through its evdev node to read back what was written.
+// No udev on the board: libevdev finds the node from the device's sysfs entry,
+// and devtmpfs has made it.
+#pragma once
+
+#include "tests/board/board_device.h"
+
+#include <libevdev/libevdev-uinput.h>
+#include <libevdev/libevdev.h>
+
+#include <memory>
+#include <string>
+
+namespace facet::board {
+
+struct EvdevDeleter {
+  void operator()(libevdev* device) const { libevdev_free(device); }
+};
+struct UinputDeleter {
+  void operator()(libevdev_uinput* device) const { libevdev_uinput_destroy(device); }
+};
+using Evdev = std::unique_ptr<libevdev, EvdevDeleter>;
+using Uinput = std::unique_ptr<libevdev_uinput, UinputDeleter>;
+
+// The evdev side of a uinput device: its node opened and read by libevdev.
+struct EvdevReader {
+  UniqueFd fd;
+  Evdev device;
+};
+
+// Creates the device `description` describes; nullptr and `error` when
+// /dev/uinput is missing or refuses it.
+Uinput create_uinput(const libevdev& description, std::string& error);
+
+// Opens the uinput device's event node for reading, waiting up to a second
+// for devtmpfs to make it.
+EvdevReader open_reader(libevdev_uinput& device, std::string& error);
+
+// The next event from the reader, in libevdev's normal mode (slots tracked);
+// false when none came within `timeout_ms`.
+bool next_event(EvdevReader& reader, input_event& event, int timeout_ms);
+
+}  // namespace facet::board
