@@ -11,6 +11,11 @@
 #        and runs the tests with that label.
 # It configures the preset only where build/<P> does not exist yet, and skips
 # the package check.
+#
+# The emulated ARM board (docs/BOARD.md): scripts/test.sh board [cmake options...]
+# builds the device tests in build/aarch64 and build/armhf (configuring a preset
+# only where it is not yet, or again with the options given) and boots the
+# board once for both, through ctest's board preset (the board label).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -39,6 +44,23 @@ quick() {
   cmake --build --preset "$preset" -j "$jobs"
   ctest --preset "$preset" -j "$jobs" -L "$name"
 }
+
+board() {
+  toolchains/setup-cross.sh aarch64 armhf
+  local preset
+  for preset in aarch64 armhf; do
+    if (($#)) || [[ ! -f build/$preset/CMakeCache.txt ]]; then cmake --preset "$preset" "$@"; fi
+    cmake --build --preset "$preset" -j "$jobs" --target facet_board_tests
+  done
+  ctest --preset board
+}
+
+if [[ ${1:-} == board ]]; then
+  shift
+  scripts/install-deps.sh
+  board "$@"
+  exit
+fi
 
 if [[ ${1:-} == --quick ]]; then
   shift

@@ -18,9 +18,12 @@ targets=("$@")
 
 declare -A debian_arch=([aarch64]=arm64 [armhf]=armhf [armel]=armel)
 # Target libraries facet links or tests with; glm and CLI11 are header-only (arch all).
+# aarch64 and armhf also get the libraries of the emulated board's device tests
+# (tests/board: libdrm, libevdev, libgpiod; linux-libc-dev, with libc6-dev, has
+# videodev2.h and uinput.h).
 declare -A target_libs=(
-  [aarch64]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6"
-  [armhf]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6"
+  [aarch64]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6 libdrm-dev libevdev-dev libgpiod-dev"
+  [armhf]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6 libdrm-dev libevdev-dev libgpiod-dev"
   # armel has no security mirror, so its libpng16-16/zlib1g lag the amd64 versions and
   # Multi-Arch: same refuses to install them beside amd64's: see armel_private_libs.
   # Its tests run on the cross toolchain's own libc and libstdc++ (qemu -L).

@@ -5,8 +5,9 @@
 #             each program's GoogleTest XML (NAME.xml), log and exit status,
 #             the guest's kernel log (dmesg.txt) and the serial console
 #             (console.log)
-#   S         the most seconds one program may take in the guest (default 120);
-#             the whole boot is bounded by the sum plus 120 s
+#   S         the most seconds one program may take in the guest (default 120),
+#             after which the guest kills it; the whole boot is bounded by the
+#             sum plus 120 s (FACET_BOARD_BOOT_TIMEOUT=seconds overrides that)
 #   PROGRAM   an aarch64 or armhf program built for Debian multiarch; the guest
 #             runs it chrooted into the host's root, shared read only over 9p
 # Exits 0 when the guest ran every program and powered off, whatever the tests
@@ -55,7 +56,7 @@ boot() {
   local board=$1 dir=$2 program_timeout=$3 count
   count=$(wc -l <"$dir/plan")
   # TCG (no KVM here); -nic none: no NIC, so no iPXE ROM is needed.
-  timeout --kill-after=10 "$((count * program_timeout + 120))" \
+  timeout --kill-after=10 "${FACET_BOARD_BOOT_TIMEOUT:-$((count * program_timeout + 120))}" \
     qemu-system-aarch64 -M virt -cpu cortex-a53 -smp 1 -m 1024 -nographic -no-reboot -nic none \
     -kernel "$board/vmlinuz" -initrd "$board/initrd.cpio.gz" \
     -append "console=ttyAMA0 rdinit=/init panic=-1 loglevel=4 facet.results=$dir facet.timeout=$program_timeout" \
