@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -31,6 +32,13 @@ void draw_pattern(DumbBuffer& buffer, std::uint32_t seed) {
       pixels[y * buffer.pitch_pixels() + x] = 0xff000000u | (r << 16) | (g << 8) | b;
     }
   }
+}
+
+// A CRC as debugfs prints it, so that a mismatch reads like crc/data.
+std::string hex(std::uint32_t crc) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%08x", crc);
+  return text;
 }
 
 std::uint32_t expected_crc(DumbBuffer& buffer) {
@@ -162,7 +170,7 @@ TEST_F(DrmVkms, ScanoutCrcMatchesTheBytesDrawn) {
   for (int i = 0; i < 3; ++i) {
     const auto entry = capture.next(kEventTimeoutMs);
     ASSERT_TRUE(entry) << capture.error();
-    EXPECT_EQ(entry->crc, first_crc) << "frame " << entry->frame << " of " << mode.name << " on " << card_->path;
+    EXPECT_EQ(hex(entry->crc), hex(first_crc)) << "frame " << entry->frame << " of " << mode.name << " on " << card_->path;
   }
   // After a flip the CRC turns to the second picture's within a few frames and stays.
   FlipEvents events;
@@ -176,7 +184,7 @@ TEST_F(DrmVkms, ScanoutCrcMatchesTheBytesDrawn) {
       ++matching;
     } else {
       EXPECT_EQ(matching, 0) << "frame " << entry->frame << " went back from the second picture";
-      EXPECT_EQ(entry->crc, first_crc) << "frame " << entry->frame << " is neither picture";
+      EXPECT_EQ(hex(entry->crc), hex(first_crc)) << "frame " << entry->frame << " is neither picture";
     }
   }
   EXPECT_EQ(matching, 3) << "the CRC of the flipped-to picture never came three times";
