@@ -6,7 +6,11 @@
 # board that runs them (its aarch64 build and the armhf build's) and one host
 # entry per test that reads the guest's result, all labelled `board`.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FACET_BOARD_DEVICES REQUIRED IMPORTED_TARGET libdrm libevdev libgpiod)
+pkg_check_modules(FACET_BOARD_DEVICES IMPORTED_TARGET libdrm libevdev libgpiod)
+if(NOT FACET_BOARD_DEVICES_FOUND)
+  message(FATAL_ERROR "FACET_BOARD_TESTS: the device tests need libdrm, libevdev and libgpiod for the target "
+                      "(toolchains/setup-cross.sh installs them for aarch64 and armhf); or -DFACET_BOARD_TESTS=OFF")
+endif()
 
 add_executable(facet_board_tests
   board_device.cpp

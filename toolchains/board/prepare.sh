@@ -249,6 +249,9 @@ fallback() {
 
 main() {
   mkdir -p "$cache/debs"
+  # One preparation at a time per cache: two clones testing at once share it.
+  exec 9>"$cache/lock"
+  flock 9
   local current
   if current=$(resolve_set); then
     # shellcheck disable=SC2086

@@ -59,7 +59,7 @@ boot() {
   timeout --kill-after=10 "${FACET_BOARD_BOOT_TIMEOUT:-$((count * program_timeout + 120))}" \
     qemu-system-aarch64 -M virt -cpu cortex-a53 -smp 1 -m 1024 -nographic -no-reboot -nic none \
     -kernel "$board/vmlinuz" -initrd "$board/initrd.cpio.gz" \
-    -append "console=ttyAMA0 rdinit=/init panic=-1 loglevel=4 facet.results=$dir facet.timeout=$program_timeout" \
+    -append "console=ttyAMA0 rdinit=/init panic=-1 loglevel=5 facet.results=$dir facet.timeout=$program_timeout" \
     -fsdev "local,id=hostroot,path=/,security_model=none,readonly=on,multidevs=remap" \
     -device virtio-9p-device,fsdev=hostroot,mount_tag=hostroot \
     -fsdev "local,id=results,path=$dir,security_model=none" \
