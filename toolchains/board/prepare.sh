@@ -23,7 +23,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 cache=${FACET_BOARD_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/facet-board}
 # The modules the guest loads (their dependencies come with them): the drivers
 # under test, virtio-mmio and 9p for the shared root, configfs for gpio-sim.
-wanted_modules="configfs irq_sim gpio_sim uinput evdev vivid vkms virtio_mmio 9pnet_virtio 9p"
+wanted_modules=(configfs irq_sim gpio_sim uinput evdev vivid vkms virtio_mmio 9pnet_virtio 9p)
 
 log() { echo "board-prepare: $*" >&2; }
 
@@ -108,6 +108,7 @@ build_modules() {
   cp "$src"/drivers/gpu/drm/vkms/*.[ch] "$kmod/vkms/"
   # vkms's own Makefile builds only with CONFIG_DRM_VKMS, which Debian leaves off:
   # the same object list, built unconditionally.
+  # shellcheck disable=SC2016 # $(CONFIG_DRM_VKMS) is make's, not the shell's
   sed 's/^obj-\$(CONFIG_DRM_VKMS)[[:space:]]*+=/obj-m +=/' "$src/drivers/gpu/drm/vkms/Makefile" >"$kmod/vkms/Makefile"
   grep -q '^obj-m += vkms.o' "$kmod/vkms/Makefile" ||
     { log "vkms's Makefile of this kernel has no obj-\$(CONFIG_DRM_VKMS) line"; return 1; }
@@ -155,7 +156,7 @@ make_initramfs() {
   cp "$here/init" "$root/init"
   chmod 755 "$root/init"
   module_index "$work/img/lib/modules/$abi/kernel" "$work/kmod" >"$work/modules.index"
-  load_order "$work/modules.index" $wanted_modules >"$work/modules.order"
+  load_order "$work/modules.index" "${wanted_modules[@]}" >"$work/modules.order"
   local name path
   : >"$root/lib/modules/load-order"
   while read -r name path; do
