@@ -14,7 +14,7 @@ endif()
 
 add_executable(facet_board_tests
   board_device.cpp
-  drm_card.cpp drm_crc_capture.cpp vkms_crc.cpp drm_vkms_test.cpp
+  drm_card.cpp drm_crc_capture.cpp vkms_crc.cpp vkms_crc_test.cpp drm_vkms_test.cpp
   uinput_device.cpp uinput_test.cpp
   gpio_sim_chip.cpp gpio_sim_test.cpp
   vivid_bars.cpp vivid_capture.cpp vivid_test.cpp)
