@@ -64,6 +64,7 @@ download_set() {
     return 1
   fi
   printf 'abi=%s\nversion=%s\nbusybox=%s\n' "$abi" "$version" "$busybox" >"$tmp/versions"
+  chmod 755 "$tmp"
   mkdir -p "$(dirname "$dir")"
   rm -rf "$dir"
   mv "$tmp" "$dir"
