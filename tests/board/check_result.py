@@ -25,7 +25,8 @@ def main(xml_path, full_name):
     cases = ElementTree.parse(xml_path).getroot().iter("testcase")
     case = next((c for c in cases if c.get("classname") == suite and c.get("name") == name), None)
     if case is None:
-        return fail(f"{full_name}: not in {xml_path}; the guest did not run it")
+        return fail(f"{full_name}: not in {xml_path}; the guest did not run it "
+                    f"(console: {folder}/console.log)")
     failures = case.findall("failure")
     if failures:
         for failure in failures:
