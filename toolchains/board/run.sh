@@ -86,7 +86,8 @@ main() {
   board=$("$here/prepare.sh") || die "the board could not be prepared"
   start=$SECONDS
   boot "$board" "$dir" "$program_timeout" || status=$?
-  echo "board: $(grep -c '^facet-board: run ' "$dir/console.log" || true) programs in $((SECONDS - start)) s of qemu ($(cat "$board/set"))"
+  echo "board: $(grep -c '^facet-board: exit ' "$dir/console.log" || true) of $(wc -l <"$dir/plan") programs ran," \
+    "$((SECONDS - start)) s of qemu ($(cat "$board/set"))"
   if ! grep -q '^facet-board: done' "$dir/console.log"; then
     tail -n 40 "$dir/console.log"
     ((status == 124 || status == 137)) && die "the guest did not power off in time (console: $dir/console.log)"
