@@ -52,11 +52,11 @@
 #include <vector>
 
 #include "apps/common/tool_backend.h"
+#include "runtime/backend/image.h"
 #include "runtime/math/real.h"
 #include "runtime/particles/particle_geometry.h"
 #include "runtime/particles/scene_particles.h"
 #include "runtime/render/front_end.h"
-#include "runtime/render/image.h"
 #include "runtime/scene/hierarchy.h"
 #if FACET_PARTICLE_FRAME_PNG
 #include "backends/display/png/png_io.h"

@@ -12,8 +12,8 @@
 
 #include "backends/soft/soft_backend.h"
 #include "runtime/assets/primitives.h"
+#include "runtime/backend/image.h"
 #include "runtime/core/random.h"
-#include "runtime/render/image.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 #   lib/                       libfacet_runtime.a, libfacet_null.a, libfacet_soft.a, libfacet_png.a, libfacet_gltf.a,
 #                              and where built libfacet_gles2.a (EGL) and libfacet_gles2_osmesa.a (OSMesa)
 #   include/facet/runtime/...  headers, same tree as the sources, so a consumer writes
-#   include/facet/backends/... #include "runtime/render/backend.h" as facet itself does
+#   include/facet/backends/... #include "runtime/backend/backend.h" as facet itself does
 #   lib/cmake/facet/           facetConfig.cmake: find_package(facet) -> facet::runtime, ...
 #   lib/pkgconfig/facet.pc     for builds without CMake; facet-gles2.pc, facet-gles2-osmesa.pc
 #                              add one GLES2 backend (a program links one of the two, never both)

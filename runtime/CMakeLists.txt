@@ -12,6 +12,7 @@ target_compile_features(facet_runtime PUBLIC cxx_std_20)  # consumers of the ins
 
 add_subdirectory(core)
 add_subdirectory(math)
+add_subdirectory(backend)
 add_subdirectory(render)
 add_subdirectory(assets)
 add_subdirectory(scene)
@@ -19,4 +20,4 @@ add_subdirectory(animation)
 add_subdirectory(particles)
 
 # pixel_format.cpp is per-pixel code: tests/cross checks its object alone.
-facet_unity_build(facet_runtime SKIP ${CMAKE_CURRENT_SOURCE_DIR}/render/pixel_format.cpp)
+facet_unity_build(facet_runtime SKIP ${CMAKE_CURRENT_SOURCE_DIR}/backend/pixel_format.cpp)

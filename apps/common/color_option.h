@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-#include "runtime/render/pixel_format.h"
+#include "runtime/backend/pixel_format.h"
 
 namespace facet::apps {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <string_view>
 
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
 
 namespace facet::apps {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <string_view>
 
-#include "runtime/animation/clip.h"
+#include "runtime/backend/image.h"
 #include "runtime/core/error.h"
 #include "runtime/particles/scene_particles.h"
-#include "runtime/render/image.h"
+#include "runtime/scene/animation_clip.h"
 #include "runtime/scene/scene.h"
 
 namespace facet::apps {

@@ -38,9 +38,9 @@
 #include <cstdint>
 #include <optional>
 
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
 #include "runtime/particles/scene_particles.h"
-#include "runtime/render/backend.h"
 #include "runtime/render/front_end.h"
 #include "runtime/scene/scene.h"
 

@@ -8,8 +8,8 @@
 
 #include "apps/common/demo_scene.h"
 #include "runtime/assets/primitives.h"
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
 
 namespace facet::apps {
 

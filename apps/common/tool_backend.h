@@ -14,8 +14,8 @@
 #include <string_view>
 
 #include "backends/soft/soft_backend.h"
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
 
 namespace facet::apps {
 

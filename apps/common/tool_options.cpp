@@ -6,7 +6,7 @@
 #include <string>
 
 #include "backends/soft/soft_backend.h"
-#include "runtime/render/validate.h"
+#include "runtime/backend/validate.h"
 
 namespace facet::apps {
 namespace {

@@ -9,9 +9,9 @@
 #include <string_view>
 
 #include "backends/soft/soft_backend.h"
+#include "runtime/backend/backend.h"
+#include "runtime/backend/pixel_format.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
-#include "runtime/render/pixel_format.h"
 
 namespace facet::apps {
 

@@ -58,7 +58,7 @@
 #include "apps/common/tool_main.h"
 #include "apps/common/tool_options.h"
 #include "runtime/assets/gltf/gltf_loader.h"
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 #include "runtime/scene/image_release.h"
 
 namespace facet::apps {

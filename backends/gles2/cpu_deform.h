@@ -10,7 +10,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "backends/gles2/gles2_mesh.h"
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::gles2 {
 

@@ -18,9 +18,9 @@
 #include "backends/gles2/gles2_texture.h"
 #include "backends/gles2/offscreen_target.h"
 #include "backends/gles2/shader_cache.h"
+#include "runtime/backend/validate.h"
 #include "runtime/core/check.h"
 #include "runtime/core/handle_pool.h"
-#include "runtime/render/validate.h"
 
 namespace facet::gles2 {
 namespace {

@@ -51,7 +51,7 @@
 #include <string>
 
 #include "backends/gles2/gl_context.h"
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::gles2 {
 

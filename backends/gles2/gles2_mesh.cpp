@@ -5,7 +5,7 @@
 #include <new>
 
 #include "backends/gles2/shader_source.h"
-#include "runtime/render/validate.h"
+#include "runtime/backend/validate.h"
 
 namespace facet::gles2 {
 namespace {

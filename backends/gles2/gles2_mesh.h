@@ -31,8 +31,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
 
 namespace facet::gles2 {
 
@@ -134,7 +134,7 @@ struct Gles2Mesh {
   bool deformed_mesh() const { return data.joint_count > 0 || data.morph.mode != MorphMode::none; }
 };
 
-// Validated (runtime/render/validate.h) and interleaved; morph targets as
+// Validated (runtime/backend/validate.h) and interleaved; morph targets as
 // attributes where they take at most `morph_attributes` (the driver's
 // attributes from attribute_morph_first on), else kept for the CPU.
 Result<MeshData> copy_mesh(const MeshDesc& desc, std::uint32_t morph_attributes);

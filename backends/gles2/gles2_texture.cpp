@@ -6,8 +6,8 @@
 #include <cmath>
 #include <new>
 
-#include "runtime/render/mipmaps.h"
-#include "runtime/render/validate.h"
+#include "runtime/backend/mipmaps.h"
+#include "runtime/backend/validate.h"
 
 namespace facet::gles2 {
 namespace {
@@ -121,7 +121,7 @@ std::vector<std::uint8_t> shrink_to_fit(std::vector<std::uint8_t> rgba, std::uin
 
 // Uploads `texels` (width x height of `format`) as level 0 and, with `mipmaps`,
 // every level below it built by the software backend's rule
-// (runtime/render/mipmaps.h) rather than glGenerateMipmap's own filter. Returns
+// (runtime/backend/mipmaps.h) rather than glGenerateMipmap's own filter. Returns
 // the bytes uploaded.
 std::size_t upload_levels(TextureFormat format, const std::uint8_t* texels, std::uint32_t width, std::uint32_t height,
                           bool mipmaps) {

@@ -1,6 +1,6 @@
 // A texture as GL ES 2.0 samples it: its stored values uploaded as they are
 // (RGBA8, RGB565, L8, LA88 are all ES 2.0 formats), each mipmap level built on
-// the CPU by the rule both backends share (runtime/render/mipmaps.h).
+// the CPU by the rule both backends share (runtime/backend/mipmaps.h).
 // Without OES_texture_npot a texture whose sides are not powers of two may only
 // clamp and not mipmap: one that clamps loses its mipmaps, one that repeats is
 // resized to the next powers of two (bilinear on stored values, as RGBA8). One
@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "backends/gles2/gl_caps.h"
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
 
 namespace facet::gles2 {
 
@@ -33,7 +33,7 @@ struct GpuTexture {
   std::size_t bytes = 0;
 };
 
-// Validated (runtime/render/validate.h) and copied.
+// Validated (runtime/backend/validate.h) and copied.
 Result<TextureData> copy_texture(const TextureDesc& desc);
 Result<GpuTexture> upload_texture(const TextureData& data, const GlCaps& caps, float max_anisotropy);
 void release(GpuTexture& texture);

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "runtime/render/pixel_format.h"
+#include "runtime/backend/pixel_format.h"
 
 namespace facet::gles2 {
 

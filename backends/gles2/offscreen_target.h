@@ -16,8 +16,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
 
 namespace facet::gles2 {
 

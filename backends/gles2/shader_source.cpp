@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::gles2 {
 namespace {

@@ -1,7 +1,7 @@
 #include "backends/null/null_backend.h"
 
+#include "runtime/backend/validate.h"
 #include "runtime/core/check.h"
-#include "runtime/render/validate.h"
 
 namespace facet {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/backend/backend.h"
 #include "runtime/core/handle_pool.h"
-#include "runtime/render/backend.h"
 
 namespace facet {
 

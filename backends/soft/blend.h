@@ -1,5 +1,5 @@
 // How a fragment's colour meets the pixel already in the target (BlendMode,
-// runtime/render/backend.h): straight alpha on the stored 8-bit channels, as
+// runtime/backend/backend.h): straight alpha on the stored 8-bit channels, as
 // decoded from the target's format, with no linearisation. Every product is
 // divided by 255 with rounding to nearest, once per channel, so opaque sources
 // and full-scale destinations come back exact. Integer arithmetic only.
@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "runtime/render/backend.h"
-#include "runtime/render/pixel_format.h"
+#include "runtime/backend/backend.h"
+#include "runtime/backend/pixel_format.h"
 
 namespace facet::soft {
 

@@ -17,7 +17,7 @@
 #include <array>
 #include <cstdint>
 
-#include "runtime/render/pixel_format.h"
+#include "runtime/backend/pixel_format.h"
 
 namespace facet::soft {
 

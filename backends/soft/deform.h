@@ -37,7 +37,7 @@
 
 #include "backends/soft/deform_math.h"
 #include "backends/soft/soft_mesh.h"
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::soft {
 

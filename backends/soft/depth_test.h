@@ -3,7 +3,7 @@
 // depths the first drawn wins, so equal depths resolve by draw order.
 #pragma once
 
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::soft {
 

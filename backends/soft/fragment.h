@@ -13,7 +13,7 @@
 #include "backends/soft/raster_target.h"
 #include "backends/soft/raster_types.h"
 #include "backends/soft/texture_sampler.h"
-#include "runtime/render/pixel_codec.h"
+#include "runtime/backend/pixel_codec.h"
 
 namespace facet::soft {
 

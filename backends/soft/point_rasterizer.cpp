@@ -2,7 +2,7 @@
 
 #include "backends/soft/fragment.h"
 #include "backends/soft/int_div.h"
-#include "runtime/render/pixel_codec.h"
+#include "runtime/backend/pixel_codec.h"
 
 namespace facet::soft {
 

@@ -10,8 +10,8 @@
 #include "backends/soft/line_rasterizer.h"
 #include "backends/soft/point_rasterizer.h"
 #include "backends/soft/sample_resolve.h"
+#include "runtime/backend/validate.h"
 #include "runtime/core/check.h"
-#include "runtime/render/validate.h"
 
 namespace facet::soft {
 

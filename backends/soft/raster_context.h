@@ -21,8 +21,8 @@
 #include "backends/soft/span_rasterizer.h"
 #include "backends/soft/triangle_setup.h"
 #include "backends/soft/vertex_stage.h"
+#include "runtime/backend/backend.h"
 #include "runtime/core/handle_pool.h"
-#include "runtime/render/backend.h"
 
 namespace facet::soft {
 

@@ -7,8 +7,8 @@
 
 #include "backends/soft/color_pipeline.h"
 #include "backends/soft/soft_texture.h"
-#include "runtime/render/backend.h"
-#include "runtime/render/target.h"
+#include "runtime/backend/backend.h"
+#include "runtime/backend/target.h"
 
 namespace facet::soft {
 

@@ -2,8 +2,8 @@
 
 #include <bit>
 
+#include "runtime/backend/pixel_codec.h"
 #include "runtime/core/check.h"
-#include "runtime/render/pixel_codec.h"
 
 namespace facet::soft {
 

@@ -7,8 +7,8 @@
 
 #include <cstdint>
 
-#include "runtime/render/pixel_format.h"
-#include "runtime/render/target.h"
+#include "runtime/backend/pixel_format.h"
+#include "runtime/backend/target.h"
 
 namespace facet::soft {
 

@@ -6,7 +6,7 @@
 
 #include "backends/soft/color_pipeline.h"
 #include "backends/soft/raster_types.h"
-#include "runtime/render/target.h"
+#include "runtime/backend/target.h"
 
 namespace facet::soft {
 

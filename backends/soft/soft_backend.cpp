@@ -11,8 +11,8 @@
 #include "backends/soft/deform_arena.h"
 #include "backends/soft/raster_context.h"
 #include "backends/soft/sample_resolve.h"
+#include "runtime/backend/validate.h"
 #include "runtime/core/check.h"
-#include "runtime/render/validate.h"
 
 namespace facet::soft {
 namespace {

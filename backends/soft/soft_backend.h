@@ -45,8 +45,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "runtime/render/backend.h"
-#include "runtime/render/rotation.h"
+#include "runtime/backend/backend.h"
+#include "runtime/backend/rotation.h"
 
 namespace facet::soft {
 
@@ -70,7 +70,7 @@ using BandFlush = void (*)(const Band& band, void* user);
 
 // A BandFlush that copies each band to its place in a RotatedOutput (user: a
 // RotatedOutput*, whose logical image the target is, origin 0): an image or a
-// panel's framebuffer, turned as it says (runtime/render/rotation.h).
+// panel's framebuffer, turned as it says (runtime/backend/rotation.h).
 void flush_to_output(const Band& band, void* user);
 
 struct SoftBackendDesc {

@@ -20,9 +20,9 @@
 #include <glm/vec3.hpp>
 
 #include "backends/soft/deform_math.h"
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
 #include "runtime/math/real.h"
-#include "runtime/render/backend.h"
 
 namespace facet::soft {
 

@@ -4,8 +4,8 @@
 #include <cstring>
 
 #include "backends/soft/texture_sampler.h"
-#include "runtime/render/mipmaps.h"
-#include "runtime/render/validate.h"
+#include "runtime/backend/mipmaps.h"
+#include "runtime/backend/validate.h"
 
 namespace facet::soft {
 namespace {
@@ -25,7 +25,7 @@ std::size_t lay_out_levels(SoftTexture& t, bool mipmapped) {
   return offset;
 }
 
-// Each level from the one above, by the shared rule (runtime/render/mipmaps.h).
+// Each level from the one above, by the shared rule (runtime/backend/mipmaps.h).
 void build_mipmaps(SoftTexture& t) {
   static_assert(sizeof(Rgba8) == 4, "an Rgba8 is the four bytes of an rgba8 texel");
   for (std::uint32_t k = 1; k < t.level_count; ++k) {

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "backends/soft/color_pipeline.h"
-#include "runtime/render/backend.h"
-#include "runtime/render/pixel_format.h"
+#include "runtime/backend/backend.h"
+#include "runtime/backend/pixel_format.h"
 
 namespace facet::soft {
 

@@ -11,7 +11,7 @@
 #include "backends/soft/span_interpolation.h"
 #include "backends/soft/span_shaders.h"
 #include "backends/soft/texture_lod.h"
-#include "runtime/render/pixel_codec.h"
+#include "runtime/backend/pixel_codec.h"
 
 namespace facet::soft {
 namespace {

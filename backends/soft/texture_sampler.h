@@ -31,7 +31,7 @@
 
 #include "backends/soft/raster_types.h"
 #include "backends/soft/soft_texture.h"
-#include "runtime/render/pixel_codec.h"
+#include "runtime/backend/pixel_codec.h"
 
 namespace facet::soft {
 

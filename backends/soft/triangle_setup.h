@@ -16,7 +16,7 @@
 #include <cstdint>
 
 #include "backends/soft/snap.h"
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::soft {
 

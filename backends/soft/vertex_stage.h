@@ -34,7 +34,7 @@
 #include "backends/soft/raster_types.h"
 #include "backends/soft/soft_mesh.h"
 #include "backends/soft/specular_power.h"
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::soft {
 

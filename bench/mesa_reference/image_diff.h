@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "runtime/backend/image.h"
 #include "runtime/core/error.h"
-#include "runtime/render/image.h"
 
 namespace facet::mesa_reference {
 

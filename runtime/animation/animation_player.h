@@ -24,8 +24,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "runtime/animation/clip.h"
 #include "runtime/core/error.h"
+#include "runtime/scene/animation_clip.h"
 #include "runtime/scene/scene.h"
 
 namespace facet {

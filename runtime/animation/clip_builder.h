@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/animation/clip.h"
 #include "runtime/core/error.h"
+#include "runtime/scene/animation_clip.h"
 
 namespace facet {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "runtime/animation/sampling.h"
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet {
 namespace {

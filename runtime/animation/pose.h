@@ -6,8 +6,8 @@
 
 #include <cstdint>
 
-#include "runtime/animation/clip.h"
 #include "runtime/core/error.h"
+#include "runtime/scene/animation_clip.h"
 #include "runtime/scene/scene.h"
 
 namespace facet {

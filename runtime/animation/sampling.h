@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <glm/gtc/quaternion.hpp>
 
-#include "runtime/animation/clip.h"
+#include "runtime/scene/animation_clip.h"
 
 namespace facet {
 

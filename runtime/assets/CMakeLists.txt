@@ -1,5 +1,5 @@
 # Sources of runtime/assets (procedural meshes and, in procedural/, textures).
-target_sources(facet_runtime PRIVATE primitives.cpp)
+target_sources(facet_runtime PRIVATE primitives.cpp validate_scene.cpp)
 add_subdirectory(procedural)
 if(FACET_WITH_GLTF)
   add_subdirectory(gltf)

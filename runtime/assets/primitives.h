@@ -10,7 +10,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet {
 

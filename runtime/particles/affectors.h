@@ -8,10 +8,10 @@
 
 #include <cstdint>
 
-#include "runtime/assets/procedural/noise.h"
+#include "runtime/math/noise.h"
 #include "runtime/math/real.h"
-#include "runtime/particles/particle_desc.h"
 #include "runtime/particles/particle_pool.h"
+#include "runtime/scene/particle_desc.h"
 
 namespace facet {
 

@@ -14,7 +14,7 @@
 
 #include "runtime/core/error.h"
 #include "runtime/core/random.h"
-#include "runtime/particles/particle_desc.h"
+#include "runtime/scene/particle_desc.h"
 
 namespace facet {
 

@@ -2,9 +2,9 @@
 // before the step integrates them (affectors.h).
 #include <cmath>
 
-#include "runtime/animation/clip.h"
 #include "runtime/math/saturate.h"
 #include "runtime/particles/affectors.h"
+#include "runtime/scene/animation_clip.h"
 
 namespace facet {
 namespace {

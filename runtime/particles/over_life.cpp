@@ -2,9 +2,9 @@
 // the flipbook frame (affectors.h). They act after the step's integration.
 #include <algorithm>
 
-#include "runtime/animation/clip.h"
 #include "runtime/math/saturate.h"
 #include "runtime/particles/affectors.h"
+#include "runtime/scene/animation_clip.h"
 
 namespace facet {
 namespace {

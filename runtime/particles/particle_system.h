@@ -13,14 +13,14 @@
 #include <cstdint>
 #include <glm/mat4x4.hpp>
 
-#include "runtime/animation/clip.h"
-#include "runtime/assets/procedural/noise.h"
 #include "runtime/core/error.h"
 #include "runtime/core/random.h"
+#include "runtime/math/noise.h"
 #include "runtime/particles/emitter.h"
-#include "runtime/particles/particle_desc.h"
 #include "runtime/particles/particle_pool.h"
+#include "runtime/scene/animation_clip.h"
 #include "runtime/scene/bounds.h"
+#include "runtime/scene/particle_desc.h"
 
 namespace facet {
 

@@ -35,7 +35,7 @@
 #include <span>
 #include <string_view>
 
-#include "runtime/particles/particle_desc.h"
+#include "runtime/scene/particle_desc.h"
 
 namespace facet {
 

@@ -16,9 +16,9 @@
 
 #include <cstdint>
 
-#include "runtime/animation/clip.h"
 #include "runtime/core/error.h"
-#include "runtime/particles/particle_desc.h"
+#include "runtime/scene/animation_clip.h"
+#include "runtime/scene/particle_desc.h"
 
 namespace facet {
 

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "runtime/animation/skinning.h"
+#include "runtime/assets/validate_scene.h"
 #include "runtime/core/check.h"
-#include "runtime/scene/validate_scene.h"
 
 namespace facet {
 namespace {

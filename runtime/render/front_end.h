@@ -34,8 +34,8 @@
 #include <span>
 #include <vector>
 
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
 #include "runtime/render/particle_draws.h"
 #include "runtime/scene/bounds.h"
 #include "runtime/scene/scene.h"

@@ -13,10 +13,10 @@
 #include <span>
 #include <vector>
 
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
 #include "runtime/particles/particle_geometry.h"
 #include "runtime/particles/scene_particles.h"
-#include "runtime/render/backend.h"
 #include "runtime/scene/bounds.h"
 
 namespace facet {

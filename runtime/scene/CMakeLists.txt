@@ -1,4 +1,4 @@
 # Sources of runtime/scene (the scene model: data, hierarchy, bounds, cameras,
 # queries, checks). scene.h is header-only.
 target_sources(facet_runtime PRIVATE bounds.cpp camera.cpp hierarchy.cpp index_narrowing.cpp scene_query.cpp
-  validate_scene.cpp image_release.cpp)
+  image_release.cpp)

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <glm/mat4x4.hpp>
 
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 #include "runtime/scene/scene.h"
 
 namespace facet {

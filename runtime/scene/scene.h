@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "runtime/animation/clip.h"
 #include "runtime/assets/primitives.h"
-#include "runtime/particles/particle_desc.h"
+#include "runtime/scene/animation_clip.h"
 #include "runtime/scene/bounds.h"
+#include "runtime/scene/particle_desc.h"
 
 namespace facet {
 
@@ -55,7 +55,7 @@ struct SceneImage {
 
 inline std::uint32_t texel_bytes(TextureFormat format) { return format == TextureFormat::rgb565 ? 2 : 4; }
 
-// glTF's sampler (the enums are the backend contract's, runtime/render/backend.h),
+// glTF's sampler (the enums are the backend contract's, runtime/backend/backend.h),
 // passed on to the backend whole. glTF leaves undefined filters to the renderer:
 // facet's choice is these defaults, bilinear magnification and trilinear
 // minification (mipmaps built by the backend), also for a texture with no sampler.

@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
 #include "runtime/scene/bounds.h"
 #include "runtime/scene/scene.h"
 

@@ -35,7 +35,7 @@
 #include "runtime/animation/sampling.h"
 #include "runtime/animation/skinning.h"
 #include "runtime/assets/gltf/gltf_loader.h"
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 #include "runtime/scene/hierarchy.h"
 #include "tests/support/test_paths.h"
 

@@ -10,7 +10,7 @@
 #include "apps/common/demo_scene.h"
 #include "backends/null/null_backend.h"
 #include "backends/soft/soft_backend.h"
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 
 namespace facet::apps {
 namespace {

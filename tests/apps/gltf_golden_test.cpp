@@ -14,8 +14,8 @@
 
 #include "apps/common/gltf_view.h"
 #include "runtime/assets/gltf/gltf_loader.h"
+#include "runtime/backend/image.h"
 #include "runtime/math/real.h"
-#include "runtime/render/image.h"
 #include "tests/apps/output_modes.h"
 #include "tests/golden/golden.h"
 #include "tests/golden/golden_cases.h"

@@ -12,7 +12,7 @@
 #include "backends/display/png/png_io.h"
 #include "backends/soft/soft_backend.h"
 #include "runtime/assets/gltf/gltf_loader.h"
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 #include "runtime/scene/camera.h"
 #include "runtime/scene/scene_query.h"
 #include "tests/support/test_paths.h"

@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "apps/common/demo_scene.h"
+#include "runtime/backend/image.h"
 #include "runtime/math/real.h"
-#include "runtime/render/image.h"
 #include "tests/apps/output_modes.h"
 #include "tests/golden/golden.h"
 #include "tests/golden/golden_cases.h"

@@ -16,9 +16,9 @@
 #include <string>
 
 #include "backends/soft/soft_backend.h"
-#include "runtime/render/image.h"
-#include "runtime/render/rotation.h"
-#include "runtime/render/target.h"
+#include "runtime/backend/image.h"
+#include "runtime/backend/rotation.h"
+#include "runtime/backend/target.h"
 
 namespace facet::test {
 

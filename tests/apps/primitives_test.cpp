@@ -10,7 +10,7 @@
 #include <map>
 #include <utility>
 
-#include "runtime/render/validate.h"
+#include "runtime/backend/validate.h"
 
 namespace facet {
 namespace {

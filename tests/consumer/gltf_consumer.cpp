@@ -9,8 +9,8 @@
 
 #include "backends/soft/soft_backend.h"
 #include "runtime/assets/gltf/gltf_loader.h"
+#include "runtime/backend/pixel_format.h"
 #include "runtime/render/front_end.h"
-#include "runtime/render/pixel_format.h"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "backends/soft/soft_backend.h"
+#include "runtime/backend/pixel_format.h"
 #include "runtime/math/real.h"
-#include "runtime/render/pixel_format.h"
 
 // The build that installed the package says which number type it used; reaching
 // here with the other one means the package lost FACET_FIXED_POINT on the way.

@@ -9,7 +9,7 @@
 #include <cstdlib>
 
 #include "runtime/assets/gltf/gltf_loader.h"
-#include "runtime/scene/validate_scene.h"
+#include "runtime/assets/validate_scene.h"
 
 namespace {
 

@@ -26,7 +26,7 @@
 #include "backends/display/png/png_io.h"
 #include "bench/mesa_reference/image_diff.h"
 #include "runtime/assets/gltf/gltf_loader.h"
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 #include "tests/gles2/gles2_fixture.h"
 #include "tests/golden/golden_cases.h"
 #include "tests/support/test_paths.h"

@@ -29,10 +29,10 @@
 
 #include "backends/gles2/gles2_backend.h"
 #include "bench/mesa_reference/image_diff.h"
+#include "runtime/backend/image.h"
+#include "runtime/backend/pixel_format.h"
+#include "runtime/backend/validate.h"
 #include "runtime/core/check.h"
-#include "runtime/render/image.h"
-#include "runtime/render/pixel_format.h"
-#include "runtime/render/validate.h"
 #include "tests/gles2/gles2_fixture.h"
 #include "tests/render/test_printers.h"
 #include "tests/support/srgb.h"

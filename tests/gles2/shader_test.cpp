@@ -20,7 +20,7 @@
 #include "backends/gles2/shader_source.h"
 #include "backends/soft/soft_backend.h"
 #include "bench/mesa_reference/image_diff.h"
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 #include "tests/gles2/gles2_fixture.h"
 #include "tests/soft/every_path_scene.h"
 

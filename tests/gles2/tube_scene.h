@@ -6,9 +6,9 @@
 
 #include <cstdint>
 
+#include "runtime/backend/backend.h"
+#include "runtime/backend/image.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
-#include "runtime/render/image.h"
 #include "tests/gles2/tube_model.h"
 
 namespace facet::gles2::test {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "runtime/assets/gltf/gltf_loader.h"
+#include "runtime/assets/validate_scene.h"
 #include "runtime/scene/hierarchy.h"
-#include "runtime/scene/validate_scene.h"
 #include "tests/gltf/gltf_builder.h"
 #include "tests/gltf/scene_checks.h"
 

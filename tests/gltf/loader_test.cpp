@@ -21,7 +21,7 @@
 
 #include "backends/display/png/png_io.h"
 #include "runtime/assets/gltf/gltf_loader.h"
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 #include "tests/gltf/corpus_files.h"
 #include "tests/gltf/gltf_builder.h"
 #include "tests/gltf/scene_checks.h"

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "runtime/assets/gltf/gltf_loader.h"
+#include "runtime/assets/validate_scene.h"
 #include "runtime/particles/particle_system.h"
 #include "runtime/particles/presets.h"
 #include "runtime/scene/hierarchy.h"
-#include "runtime/scene/validate_scene.h"
 #include "tests/gltf/gltf_builder.h"
 #include "tests/gltf/scene_checks.h"
 #include "tests/support/test_paths.h"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "runtime/scene/validate_scene.h"
+#include "runtime/assets/validate_scene.h"
 
 namespace facet::test {
 namespace {

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "backends/display/png/png_io.h"
+#include "runtime/backend/image.h"
 #include "runtime/core/check.h"
-#include "runtime/render/image.h"
 #include "tests/support/test_paths.h"
 
 namespace facet {

@@ -14,7 +14,7 @@
 
 #include <string>
 
-#include "runtime/render/target.h"
+#include "runtime/backend/target.h"
 
 namespace facet {
 

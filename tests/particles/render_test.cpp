@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "backends/soft/soft_backend.h"
+#include "runtime/backend/image.h"
+#include "runtime/backend/rotation.h"
 #include "runtime/math/transform.h"
 #include "runtime/particles/scene_particles.h"
 #include "runtime/render/front_end.h"
-#include "runtime/render/image.h"
-#include "runtime/render/rotation.h"
 #include "runtime/scene/hierarchy.h"
 #include "tests/particles/particle_scenes.h"
 

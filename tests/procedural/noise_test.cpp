@@ -1,7 +1,7 @@
 // Perlin noise (book 4.7): zero at lattice points, continuous across cells (the
 // book's linInt erratum breaks both), within its documented range, reproducible
 // per seed, periodic when asked; turbulence as the sum of octaves it promises.
-#include "runtime/assets/procedural/noise.h"
+#include "runtime/math/noise.h"
 
 #include <gtest/gtest.h>
 

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "runtime/assets/procedural/noise.h"
+#include "runtime/math/noise.h"
 
 namespace facet {
 namespace {

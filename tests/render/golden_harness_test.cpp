@@ -13,7 +13,7 @@
 #include <string>
 
 #include "backends/display/png/png_io.h"
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 #include "tests/render/test_printers.h"
 #include "tests/support/test_paths.h"
 

@@ -1,5 +1,5 @@
 // Owned images: creation limits, the surface view, pixel access, format conversion.
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 
 #include <gtest/gtest.h>
 

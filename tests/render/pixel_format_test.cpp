@@ -1,6 +1,6 @@
 // Pixel formats: names, sizes, the byte layout of each format in memory, exact
 // encode/decode round trips, 565 bit replication, dither thresholds, span helpers.
-#include "runtime/render/pixel_format.h"
+#include "runtime/backend/pixel_format.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "runtime/render/pixel_codec.h"
+#include "runtime/backend/pixel_codec.h"
 #include "tests/render/test_printers.h"
 
 namespace facet {

@@ -1,11 +1,11 @@
-// Output rotation (runtime/render/rotation.h). copy_rotated must put every pixel
+// Output rotation (runtime/backend/rotation.h). copy_rotated must put every pixel
 // of a 2-byte and a 4-byte format exactly where the rotation's formula says, for
 // all four rotations, whether the image comes whole, in bands of rows (as band
 // mode hands it over) or in rectangles of a few columns, and must never write a
 // padded destination's padding. The formula is written out here on its own, not
 // taken from rotation.cpp, so a slip in either shows. Also: degrees to Rotation
 // and back, and validate_rotated_output's refusals.
-#include "runtime/render/rotation.h"
+#include "runtime/backend/rotation.h"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 #include "tests/render/test_printers.h"
 
 namespace facet {

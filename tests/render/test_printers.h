@@ -3,8 +3,8 @@
 
 #include <ostream>
 
-#include "runtime/render/pixel_format.h"
-#include "runtime/render/rotation.h"
+#include "runtime/backend/pixel_format.h"
+#include "runtime/backend/rotation.h"
 
 namespace facet {
 

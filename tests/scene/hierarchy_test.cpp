@@ -6,7 +6,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "runtime/scene/validate_scene.h"
+#include "runtime/assets/validate_scene.h"
 #include "tests/scene/scene_builders.h"
 
 namespace facet {

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "backends/null/null_backend.h"
+#include "runtime/assets/validate_scene.h"
 #include "runtime/math/transform.h"
 #include "runtime/render/front_end.h"
 #include "runtime/scene/hierarchy.h"
-#include "runtime/scene/validate_scene.h"
 #include "tests/scene/scene_builders.h"
 
 namespace facet {

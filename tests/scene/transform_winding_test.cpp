@@ -7,8 +7,8 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "backends/soft/soft_backend.h"
+#include "runtime/backend/image.h"
 #include "runtime/render/front_end.h"
-#include "runtime/render/image.h"
 #include "runtime/scene/hierarchy.h"
 #include "tests/scene/scene_builders.h"
 

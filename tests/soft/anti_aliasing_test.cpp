@@ -13,7 +13,7 @@
 
 #include "backends/soft/sample_resolve.h"
 #include "backends/soft/soft_backend.h"
-#include "runtime/render/pixel_codec.h"
+#include "runtime/backend/pixel_codec.h"
 #include "tests/soft/every_path_scene.h"
 
 namespace facet {

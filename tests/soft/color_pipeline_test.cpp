@@ -13,7 +13,7 @@
 
 #include "backends/soft/fragment.h"
 #include "backends/soft/soft_texture.h"
-#include "runtime/render/pixel_codec.h"
+#include "runtime/backend/pixel_codec.h"
 
 namespace facet::soft {
 namespace {

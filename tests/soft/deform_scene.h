@@ -13,7 +13,7 @@
 #include <glm/mat4x4.hpp>
 #include <vector>
 
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::test {
 

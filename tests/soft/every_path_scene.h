@@ -9,7 +9,7 @@
 // faces after its front faces, against a coarse depth buffer).
 #pragma once
 
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::test {
 

@@ -3,7 +3,7 @@
 
 #include <initializer_list>
 
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet::test {
 

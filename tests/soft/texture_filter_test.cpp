@@ -15,7 +15,7 @@
 #include "backends/soft/texture_lod.h"
 #include "backends/soft/texture_sampler.h"
 #include "raster_test_util.h"
-#include "runtime/render/validate.h"
+#include "runtime/backend/validate.h"
 
 namespace facet::test {
 namespace {

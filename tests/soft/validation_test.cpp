@@ -1,5 +1,5 @@
 // Descriptor validation of topologies, texture formats and wrap modes
-// (runtime/render/validate.h), and that both backends take the new fields: the
+// (runtime/backend/validate.h), and that both backends take the new fields: the
 // soft backend refuses what validation refuses, the null backend records lines,
 // points and RGB565 textures and counts them as the soft backend does; dynamic
 // meshes and their updates (validate_mesh_update), refused alike by validation
@@ -11,7 +11,7 @@
 
 #include "backends/null/null_backend.h"
 #include "backends/soft/soft_backend.h"
-#include "runtime/render/validate.h"
+#include "runtime/backend/validate.h"
 
 namespace facet {
 namespace {

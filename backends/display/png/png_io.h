@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
+#include "runtime/backend/image.h"
+#include "runtime/backend/target.h"
 #include "runtime/core/error.h"
-#include "runtime/render/image.h"
-#include "runtime/render/target.h"
 
 namespace facet {
 

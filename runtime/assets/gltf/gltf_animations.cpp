@@ -11,9 +11,9 @@
 #include <set>
 #include <utility>
 
-#include "runtime/animation/clip.h"
 #include "runtime/assets/gltf/gltf_accessors.h"
 #include "runtime/assets/gltf/gltf_import.h"
+#include "runtime/scene/animation_clip.h"
 
 namespace facet::gltf {
 namespace {

@@ -15,8 +15,8 @@
 #include "runtime/assets/gltf/gltf_images.h"
 #include "runtime/assets/gltf/gltf_import.h"
 #include "runtime/assets/gltf/gltf_json_depth.h"
+#include "runtime/assets/validate_scene.h"
 #include "runtime/scene/hierarchy.h"
-#include "runtime/scene/validate_scene.h"
 
 namespace facet {
 namespace {

@@ -20,7 +20,7 @@
 // none, 16-bit indices where they fit, bounds, a linked and validated hierarchy
 // with world transforms computed, images decoded to the device's texture policy,
 // skins (joints, inverse bind matrices), morph targets with their default
-// weights, and every animation as an AnimationClip (runtime/animation/clip.h,
+// weights, and every animation as an AnimationClip (runtime/scene/animation_clip.h,
 // key times in ticks).
 //
 // Skinning attributes: JOINTS_n/WEIGHTS_n sets come in pairs from set 0; with

@@ -1,5 +1,5 @@
 // FACET_particle_emitter (docs/PARTICLES.md): a node's particle emitter, read
-// into a ParticleSystemDesc (runtime/particles/particle_desc.h). The desc starts
+// into a ParticleSystemDesc (runtime/scene/particle_desc.h). The desc starts
 // from the named preset (runtime/particles/presets.h) or from particle_desc.h's
 // defaults, and each field the file gives replaces the start's: a shape,
 // a range, a colour, the bursts and the affectors whole, the other fields one by
@@ -27,12 +27,12 @@
 #include <string_view>
 #include <utility>
 
-#include "runtime/animation/clip.h"
 #include "runtime/assets/gltf/gltf_import.h"
 #include "runtime/core/checked_arithmetic.h"
 #include "runtime/particles/emitter.h"
 #include "runtime/particles/particle_system.h"
 #include "runtime/particles/presets.h"
+#include "runtime/scene/animation_clip.h"
 
 namespace facet::gltf {
 namespace {

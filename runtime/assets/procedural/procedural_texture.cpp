@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "runtime/assets/procedural/noise.h"
 #include "runtime/math/fixed.h"
+#include "runtime/math/noise.h"
 
 namespace facet {
 namespace {

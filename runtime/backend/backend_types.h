@@ -1,12 +1,10 @@
-// The backend contract: the one interface between the render front end and every
-// renderer (null, soft, later gles2). Resources are described by plain structs whose
-// zero value is valid (sokol style), uploaded once, and released explicitly. A frame
-// is begin_frame(target, frame) ... draw(...) ... end_frame(). Backends see only
-// these records, never the scene graph.
-//
-// Failures the caller cannot prevent (memory, a budget, an unusable target) come back
-// as Status/Result. Using a destroyed handle or an index range outside its mesh is a
-// caller's bug and goes to FACET_CHECK.
+// The backend contract's types: the resource descriptors (meshes, textures,
+// materials), the handles that name created resources, the frame and draw
+// records and the counters that the Backend interface (backend.h) takes and
+// gives. Plain structs whose zero value is valid (sokol style). They are apart
+// from the interface because the scene model and the animation code describe
+// their data in these terms (topologies, texture formats, sampler filters, the
+// deformation limits) without ever calling a backend.
 #pragma once
 
 #include <cstdint>
@@ -14,9 +12,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "runtime/core/error.h"
-#include "runtime/render/handles.h"
-#include "runtime/render/target.h"
+#include "runtime/backend/handles.h"
+#include "runtime/backend/target.h"
 
 namespace facet {
 
@@ -259,31 +256,6 @@ struct BackendStats {
   // backend's coarse depth test); neither culled nor rasterized.
   std::uint64_t triangles_hidden = 0;
   std::uint64_t pixels_written = 0;        // colour writes that passed every test
-};
-
-class Backend {
- public:
-  virtual ~Backend() = default;
-  virtual const char* name() const = 0;
-
-  virtual Result<MeshHandle> create_mesh(const MeshDesc& desc) = 0;
-  virtual void destroy_mesh(MeshHandle mesh) = 0;
-  // Rewrites a dynamic mesh's vertices (MeshUpdateDesc), outside a frame only
-  // (before begin_frame or after end_frame: a band-mode frame reads its meshes
-  // at end_frame). invalid_argument, naming the mesh's label, for a mesh that is
-  // not dynamic or a vertex_count over its capacity; nothing changes then.
-  virtual Status update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) = 0;
-  virtual Result<TextureHandle> create_texture(const TextureDesc& desc) = 0;
-  virtual void destroy_texture(TextureHandle texture) = 0;
-  virtual Result<MaterialHandle> create_material(const MaterialDesc& desc) = 0;
-  virtual void destroy_material(MaterialHandle material) = 0;
-
-  virtual Status begin_frame(const RenderTarget& target, const FrameDesc& frame) = 0;
-  virtual void draw(const DrawDesc& draw) = 0;
-  virtual Status end_frame() = 0;
-
-  // Counters since the last begin_frame.
-  virtual BackendStats stats() const = 0;
 };
 
 }  // namespace facet

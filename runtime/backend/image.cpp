@@ -1,4 +1,4 @@
-#include "runtime/render/image.h"
+#include "runtime/backend/image.h"
 
 #include <new>
 #include <string>

@@ -2,8 +2,8 @@
 // same descriptors with the same error ids and messages.
 #pragma once
 
+#include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
-#include "runtime/render/backend.h"
 
 namespace facet {
 

@@ -1,9 +1,9 @@
-#include "runtime/render/pixel_format.h"
+#include "runtime/backend/pixel_format.h"
 
 #include <array>
 #include <cstring>
 
-#include "runtime/render/pixel_codec.h"
+#include "runtime/backend/pixel_codec.h"
 
 namespace facet {
 namespace {

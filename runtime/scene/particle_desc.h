@@ -6,7 +6,7 @@
 // and the presets (presets.h) fill it; ParticleSystem (particle_system.h) runs it.
 //
 // Units: metres, seconds, radians; colours linear rgba. Times in the desc are
-// seconds and become integer ticks (runtime/animation/clip.h) once, at create().
+// seconds and become integer ticks (runtime/scene/animation_clip.h) once, at create().
 #pragma once
 
 #include <cstdint>
@@ -117,7 +117,7 @@ struct WindAffector {
   float coefficient = 1.0f;  // 1/s
 };
 
-// A Perlin noise force field (runtime/assets/procedural/noise.h, book 4.7),
+// A Perlin noise force field (runtime/math/noise.h, book 4.7),
 // drifting over time: an acceleration of up to `strength` m/s^2 per axis.
 struct TurbulenceAffector {
   float strength = 1.0f;

@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "runtime/render/backend.h"
+#include "runtime/backend/backend.h"
 
 namespace facet {
 

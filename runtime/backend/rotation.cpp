@@ -1,4 +1,4 @@
-#include "runtime/render/rotation.h"
+#include "runtime/backend/rotation.h"
 
 #include <cstring>
 #include <string>

@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "runtime/backend/target.h"
 #include "runtime/core/error.h"
-#include "runtime/render/target.h"
 
 namespace facet {
 

@@ -1,4 +1,4 @@
-#include "runtime/render/validate.h"
+#include "runtime/backend/validate.h"
 
 #include <cmath>
 #include <string>

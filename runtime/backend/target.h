@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "runtime/render/pixel_format.h"
+#include "runtime/backend/pixel_format.h"
 
 namespace facet {
 

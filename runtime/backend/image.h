@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "runtime/backend/pixel_format.h"
+#include "runtime/backend/target.h"
 #include "runtime/core/error.h"
-#include "runtime/render/pixel_format.h"
-#include "runtime/render/target.h"
 
 namespace facet {
 

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <utility>
 
+#include "runtime/backend/pixel_format.h"
 #include "runtime/core/check.h"
-#include "runtime/render/pixel_format.h"
 
 namespace facet {
 namespace pixel_codec {

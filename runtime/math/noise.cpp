@@ -1,4 +1,4 @@
-#include "runtime/assets/procedural/noise.h"
+#include "runtime/math/noise.h"
 
 #include <numeric>
 

@@ -1,11 +1,11 @@
-#include "runtime/scene/validate_scene.h"
+#include "runtime/assets/validate_scene.h"
 
 #include <string>
 
 #include "runtime/animation/pose.h"
+#include "runtime/backend/validate.h"
 #include "runtime/particles/emitter.h"
 #include "runtime/particles/particle_system.h"
-#include "runtime/render/validate.h"
 
 namespace facet {
 namespace {

@@ -1,4 +1,4 @@
-#include "runtime/render/mipmaps.h"
+#include "runtime/backend/mipmaps.h"
 
 #include <algorithm>
 #include <cstddef>

@@ -1,0 +1,1 @@
+target_sources(facet_runtime PRIVATE image.cpp mipmaps.cpp pixel_format.cpp rotation.cpp validate.cpp)
