@@ -4,7 +4,7 @@
 #include <string>
 
 #include "runtime/animation/sampling.h"
-#include "runtime/backend/backend.h"
+#include "runtime/backend/backend_types.h"
 
 namespace facet {
 namespace {

@@ -1,6 +1,7 @@
 // Procedural meshes: the cube, spheres and random triangles that demo scenes,
 // tests and benchmarks draw without loading a file. Each generator returns
-// MeshData, plain arrays in the layout MeshDesc takes, built once at load time.
+// MeshData (runtime/scene/mesh_data.h), plain arrays in the layout MeshDesc
+// takes, built once at load time.
 // Front faces are counter-clockwise seen from outside, as the backend contract
 // requires. Only + - * / sqrt and facet::math::sin/cos feed the vertices, so a
 // mesh is bit-identical on every CPU.
@@ -10,47 +11,9 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "runtime/backend/backend.h"
+#include "runtime/scene/mesh_data.h"
 
 namespace facet {
-
-// One morph target (glTF "Morph Targets"): displacements added to the base
-// mesh, weighted by the draw's morph weights.
-struct MorphTargetData {
-  std::vector<float> positions;  // xyz per vertex, or empty (no displacement)
-  std::vector<float> normals;    // xyz per vertex, or empty
-};
-
-struct MeshData {
-  std::vector<float> positions;  // xyz per vertex
-  std::vector<float> normals;    // xyz per vertex, or empty
-  std::vector<float> colors;     // linear rgba per vertex, or empty
-  std::vector<float> texcoords;  // uv per vertex, or empty
-  // Skinning (MeshDesc::joints): 4 joint indices and 4 weights per vertex, or both empty.
-  std::vector<std::uint16_t> joints;
-  std::vector<float> weights;
-  std::uint32_t joint_count = 0;  // joints index [0, joint_count): the skin's joints
-  std::vector<MorphTargetData> morph_targets;
-  // At most one of the two is filled; both empty: vertices 0, 1, 2, ... in order.
-  std::vector<std::uint16_t> indices16;
-  std::vector<std::uint32_t> indices32;
-  PrimitiveTopology topology = PrimitiveTopology::triangles;
-
-  std::uint32_t vertex_count() const { return static_cast<std::uint32_t>(positions.size() / 3); }
-  // Indices a draw walks: the index count, or the vertex count when unindexed.
-  std::uint32_t element_count() const;
-  // Triangles of a triangle list; 0 for lines and points.
-  std::uint32_t triangle_count() const {
-    return topology == PrimitiveTopology::triangles ? element_count() / 3 : 0;
-  }
-  // Index k of the triangle list (k itself when unindexed).
-  std::uint32_t index(std::uint32_t k) const;
-
-  // A descriptor pointing into this data; valid while the MeshData lives unchanged.
-  // `targets` receives one MorphTargetDesc per morph target (the descriptor points
-  // into it); it may be null only when there are none.
-  MeshDesc desc(const char* label = nullptr, std::vector<MorphTargetDesc>* targets = nullptr) const;
-};
 
 // Axis-aligned cube centred on the origin: 24 vertices (4 per face, so each face
 // has its own normal and uv square) and 12 triangles. Faces in the order +X, -X,

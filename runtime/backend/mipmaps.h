@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "runtime/backend/backend.h"
+#include "runtime/backend/backend_types.h"
 
 namespace facet {
 

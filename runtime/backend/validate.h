@@ -2,7 +2,7 @@
 // same descriptors with the same error ids and messages.
 #pragma once
 
-#include "runtime/backend/backend.h"
+#include "runtime/backend/backend_types.h"
 #include "runtime/core/error.h"
 
 namespace facet {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <glm/mat4x4.hpp>
 
-#include "runtime/backend/backend.h"
+#include "runtime/backend/backend_types.h"
 #include "runtime/scene/scene.h"
 
 namespace facet {

@@ -2,7 +2,7 @@
 // GLES2 draws without an extension. A loader narrows every primitive it reads.
 #pragma once
 
-#include "runtime/assets/primitives.h"
+#include "runtime/scene/mesh_data.h"
 
 namespace facet {
 

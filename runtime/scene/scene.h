@@ -20,9 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "runtime/assets/primitives.h"
+#include "runtime/backend/backend_types.h"
 #include "runtime/scene/animation_clip.h"
 #include "runtime/scene/bounds.h"
+#include "runtime/scene/mesh_data.h"
 #include "runtime/scene/particle_desc.h"
 
 namespace facet {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "runtime/backend/backend.h"
+#include "runtime/backend/backend_types.h"
 #include "runtime/core/error.h"
 #include "runtime/scene/bounds.h"
 #include "runtime/scene/scene.h"

@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "backends/null/null_backend.h"
+#include "runtime/assets/primitives.h"
 #include "runtime/particles/scene_particles.h"
 #include "runtime/render/front_end.h"
 #include "runtime/scene/hierarchy.h"

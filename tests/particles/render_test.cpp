@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "backends/soft/soft_backend.h"
+#include "runtime/assets/primitives.h"
 #include "runtime/backend/image.h"
 #include "runtime/backend/rotation.h"
 #include "runtime/math/transform.h"

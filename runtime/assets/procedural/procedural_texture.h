@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "runtime/backend/backend.h"
+#include "runtime/backend/backend_types.h"
 #include "runtime/core/error.h"
 
 namespace facet {
