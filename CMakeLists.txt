@@ -1,5 +1,5 @@
 # facet: a 3D rendering runtime for constrained devices.
-# Libraries: facet::runtime (platform-free core), facet::null, facet::soft (software
+# Libraries: facet::runtime (platform-free core, one library a runtime/ folder), facet::null, facet::soft (software
 # scanline renderer), facet::png (headless PNG display). Apps, tests and benchmarks on top.
 cmake_minimum_required(VERSION 3.25)
 project(facet VERSION 0.1.0 LANGUAGES CXX)
@@ -32,6 +32,9 @@ include(cmake/FacetCompileOptions.cmake)
 include(cmake/FacetCompilerCache.cmake)
 
 find_package(glm REQUIRED)
+# scripts/check-layers.py: the build and ctest check every include against the
+# layer order (runtime/CMakeLists.txt, tests/layers).
+find_package(Python3 COMPONENTS Interpreter)
 if(FACET_WITH_PNG)
   find_package(PNG REQUIRED)
 endif()
