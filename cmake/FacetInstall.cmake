@@ -1,6 +1,8 @@
 # What `cmake --install` puts under the prefix, and the .deb CPack makes of it:
-#   lib/                       libfacet_runtime.a, libfacet_null.a, libfacet_soft.a, libfacet_png.a, libfacet_gltf.a,
-#                              and where built libfacet_gles2.a (EGL) and libfacet_gles2_osmesa.a (OSMesa)
+#   lib/                       facet::runtime's libfacet_core.a ... libfacet_render.a (one a runtime/ folder,
+#                              runtime/CMakeLists.txt), libfacet_null.a, libfacet_soft.a, libfacet_png.a,
+#                              libfacet_gltf.a, and where built libfacet_gles2.a (EGL) and
+#                              libfacet_gles2_osmesa.a (OSMesa)
 #   include/facet/runtime/...  headers, same tree as the sources, so a consumer writes
 #   include/facet/backends/... #include "runtime/backend/backend.h" as facet itself does
 #   lib/cmake/facet/           facetConfig.cmake: find_package(facet) -> facet::runtime, ...
@@ -20,6 +22,9 @@ foreach(library facet_png facet_gltf facet_soft facet_null facet_runtime)
     list(APPEND facet_installed_libraries ${library})
   endif()
 endforeach()
+# facet_runtime is an interface library over the runtime's folder libraries,
+# which it lists in link order: they are the archives installed in its place.
+get_target_property(facet_runtime_layers facet_runtime INTERFACE_LINK_LIBRARIES)
 
 # The GLES2 backends: in the CMake package, but not in facet.pc, which every
 # consumer links (a software-only device has no libEGL).
@@ -30,14 +35,15 @@ foreach(library facet_gles2 facet_gles2_osmesa)
   endif()
 endforeach()
 
-install(TARGETS ${facet_installed_libraries} ${facet_gl_libraries}
+install(TARGETS ${facet_installed_libraries} ${facet_runtime_layers} ${facet_gl_libraries}
   EXPORT facetTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Each library's headers live beside its sources; install them at the same path
-# relative to the project root.
+# relative to the project root. facet_runtime's folder, runtime/, holds those of
+# all its folder libraries.
 set(facet_first_gl_library)  # both are built from backends/gles2: its headers once
 if(facet_gl_libraries)
   list(GET facet_gl_libraries 0 facet_first_gl_library)
@@ -50,8 +56,8 @@ foreach(library IN LISTS facet_installed_libraries facet_first_gl_library)
     FILES_MATCHING PATTERN "*.h")
 endforeach()
 
-if(FACET_SANITIZE)
-  set_property(TARGET facet_runtime APPEND PROPERTY
+if(FACET_SANITIZE)  # on facet_core, which every facet library links
+  set_property(TARGET facet_core APPEND PROPERTY
     INTERFACE_LINK_OPTIONS "$<INSTALL_INTERFACE:${FACET_SANITIZER_LINK_FLAGS}>")
 endif()
 
@@ -83,7 +89,9 @@ else()
   set(FACET_PC_FIXED_POINT 0)
 endif()
 set(FACET_PC_LIBS)
-foreach(library IN LISTS facet_installed_libraries)
+set(facet_pc_libraries ${facet_installed_libraries})
+list(TRANSFORM facet_pc_libraries REPLACE "^facet_runtime$" "${facet_runtime_layers}")
+foreach(library IN LISTS facet_pc_libraries)
   get_target_property(library_output_name ${library} OUTPUT_NAME)
   string(APPEND FACET_PC_LIBS " -l${library_output_name}")
 endforeach()
@@ -121,7 +129,8 @@ endforeach()
 # tests were built only in part (.ci/run's bitexact presets) is staged without
 # building the rest (scripts/stage-install.sh).
 add_custom_target(facet_installed)
-add_dependencies(facet_installed ${facet_installed_libraries} ${facet_gl_libraries} ${facet_installed_apps})
+add_dependencies(facet_installed ${facet_installed_libraries} ${facet_runtime_layers} ${facet_gl_libraries}
+  ${facet_installed_apps})
 
 # `cpack` in a build directory makes facet_<version>_<arch>.deb of the above.
 set(CPACK_PACKAGE_NAME facet)

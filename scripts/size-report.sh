@@ -94,11 +94,15 @@ report_variant() {
       "$(code_and_data "${tools}size" "$program")"
   done
 
+  # facet::runtime's libraries in link order, as the staged facet.pc lists them.
+  local runtime_libraries
+  read -ra runtime_libraries <<<"$(sed -n 's/^Libs: .*-lfacet_soft //p' "$libdir/pkgconfig/facet.pc" |
+    grep -oE -- '-lfacet_[a-z_0-9]+' | tr '\n' ' ')"
   local consumer=$build_dir/size-report-consumer fixed=1 consumer_flags
   [[ $flavour != float ]] || fixed=0
   read -ra consumer_flags <<<"$compile_flags"
   "${tools}g++" "${consumer_flags[@]}" -std=c++20 -DFACET_FIXED_POINT=$fixed -I"$stage/usr/include/facet" \
-    "$firmware_repo_root/tests/consumer/main.cpp" -L"$libdir" -lfacet_soft -lfacet_runtime -o "$consumer"
+    "$firmware_repo_root/tests/consumer/main.cpp" -L"$libdir" -lfacet_soft "${runtime_libraries[@]}" -o "$consumer"
   row consumer "$(stat -c %s "$consumer")" "$(stripped_size "${tools}strip" "$consumer")" \
     "$(code_and_data "${tools}size" "$consumer")"
 

@@ -28,6 +28,6 @@ string(REPLACE ";" "|" per_pixel_regex "${per_pixel_sources}")
 add_test(NAME cross.integer_pixels
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-integer-pixels.sh ${CMAKE_NM} "${per_pixel_sources}"
           "$<FILTER:$<TARGET_OBJECTS:facet_soft>,INCLUDE,/(${per_pixel_regex})\\.o$>"
-          "$<FILTER:$<TARGET_OBJECTS:facet_runtime>,INCLUDE,/(${per_pixel_regex})\\.o$>"
+          "$<FILTER:$<TARGET_OBJECTS:facet_backend_api>,INCLUDE,/(${per_pixel_regex})\\.o$>"
   COMMAND_EXPAND_LISTS)
 set_tests_properties(cross.integer_pixels PROPERTIES LABELS "cross")

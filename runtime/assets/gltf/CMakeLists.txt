@@ -13,7 +13,8 @@ add_library(facet_gltf
 add_library(facet::gltf ALIAS facet_gltf)
 set_target_properties(facet_gltf PROPERTIES EXPORT_NAME gltf OUTPUT_NAME facet_gltf)
 facet_target_options(facet_gltf)
-target_link_libraries(facet_gltf PUBLIC facet::runtime)
+target_link_libraries(facet_gltf PUBLIC facet_assets)
+add_dependencies(facet_gltf facet_layers_check)
 target_include_directories(facet_gltf SYSTEM PRIVATE
   ${FACET_TINYGLTF_INCLUDE_DIR} ${FACET_NLOHMANN_JSON_INCLUDE_DIR} ${FACET_STB_INCLUDE_DIR})
 # TINYGLTF_NO_FS: tinygltf never opens a file itself, only through the checked

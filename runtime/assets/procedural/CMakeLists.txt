@@ -1,3 +1,3 @@
-# Sources of runtime/assets/procedural (Perlin noise and procedural textures):
-# integer only and platform-free, part of facet_runtime.
-target_sources(facet_runtime PRIVATE procedural_texture.cpp)
+# Sources of runtime/assets/procedural (procedural textures on facet::math's
+# Perlin noise): integer only and platform-free, part of facet_assets.
+target_sources(facet_assets PRIVATE procedural_texture.cpp)
