@@ -4,7 +4,7 @@
 // that every frame is computed from a kept copy of the original pose, never
 // accumulated in place).
 //
-// Time is integer ticks (clip.h). A layer's clip time is its start plus the
+// Time is integer ticks (runtime/scene/animation_clip.h). A layer's clip time is its start plus the
 // wall ticks advanced since, times its speed, rounded once (halves away from
 // zero): the same wherever the frames fall, so the pose at a time does not
 // depend on the frame rate. Changing speed or seeking re-anchors that count.

@@ -14,6 +14,12 @@
 // desc passes validate_particle_desc and Emitter::create (what
 // ParticleSystem::create checks, runtime/particles/) and its render.texture is
 // a scene texture or none.
+//
+// It lives in assets, above scene, animation and particles, because a whole
+// scene is checked by each part's own rules: the contract's for meshes
+// (runtime/backend/validate.h), the clips' (runtime/animation/pose.h) and the
+// emitters' (runtime/particles/). The loaders of assets and the render front
+// end, above it, call it.
 #pragma once
 
 #include "runtime/core/error.h"

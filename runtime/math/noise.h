@@ -1,6 +1,9 @@
 // Perlin gradient noise in 3D (book 4.7, L3151-3296) and turbulence, the sum of
 // octaves of |noise| that most of chapter 11's textures are built on. Used at
-// load time to generate procedural textures (procedural_texture.h).
+// load time to generate procedural textures
+// (runtime/assets/procedural/procedural_texture.h) and every step by the
+// particles' turbulence (runtime/particles/affectors.h): pure math, so both
+// take it from here.
 //
 // ALL INTEGER: coordinates and results are Q16.16 (65536 is 1.0), the
 // permutation table is shuffled by facet::Random, and nothing touches floating

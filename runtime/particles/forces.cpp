@@ -21,7 +21,7 @@ std::int64_t to_noise_units(real v) {
 #endif
 }
 
-// The lattice repeats every 256 cells (noise.h, period 0), 2^24 noise units, and
+// The lattice repeats every 256 cells (runtime/math/noise.h, period 0), 2^24 noise units, and
 // so does every octave (a shift left keeps a multiple of 2^24 one).
 constexpr std::uint64_t noise_repeat = std::uint64_t{1} << 24;
 

@@ -1,6 +1,6 @@
 // One particle system running: a pool of particles (particle_pool.h), an
-// emitter and its affectors (particle_desc.h), advanced in fixed steps of
-// integer ticks so that the state at time t is the same whatever frame rate
+// emitter and its affectors (runtime/scene/particle_desc.h), advanced in fixed
+// steps of integer ticks so that the state at time t is the same whatever frame rate
 // reached it (book 7.5; book 9.7.5's replay: frame n is every step up to n,
 // random numbers included). Each system draws from its own seeded facet::Random
 // in a fixed order, and the per-particle arithmetic is facet::real, so in the

@@ -1,5 +1,5 @@
 // The presets of presets.h: data only, each built field by field from the
-// desc's defaults (particle_desc.h).
+// desc's defaults (runtime/scene/particle_desc.h).
 #include "runtime/particles/presets.h"
 
 #include <array>

@@ -1,8 +1,11 @@
 // Animation clips as plain data (glTF 2.0 "Animations", book 6.1-6.2): samplers
 // of keyframes and the channels that aim them at a node's translation,
 // rotation, scale or morph weights. The glTF loader fills them from a file;
-// clip_builder.h builds them from code. They are sampled by sampling.h and
-// played by animation_player.h.
+// runtime/animation/clip_builder.h builds them from code. They are sampled by
+// runtime/animation/sampling.h and played by runtime/animation/animation_player.h.
+// They are scene data (Scene::animations), so they live with the scene model,
+// below the animation code that reads them and the particle systems that count
+// time in the same ticks.
 //
 // Time is integer ticks, ticks_per_second of them a second, so that the pose at
 // a time is the same on every CPU: a key time or a playback time given in

@@ -3,7 +3,10 @@
 // initial distributions), what acts on them while they live (affectors, applied
 // in list order every step, Irrlicht's split), how they are integrated and how
 // they are drawn. The glTF extension FACET_particle_emitter (docs/PARTICLES.md)
-// and the presets (presets.h) fill it; ParticleSystem (particle_system.h) runs it.
+// and the presets (runtime/particles/presets.h) fill it; ParticleSystem
+// (runtime/particles/particle_system.h) runs it. It is scene data
+// (Scene::particle_emitters), so it lives with the scene model, below the
+// particle code that runs it.
 //
 // Units: metres, seconds, radians; colours linear rgba. Times in the desc are
 // seconds and become integer ticks (runtime/scene/animation_clip.h) once, at create().
@@ -238,7 +241,7 @@ struct ParticleSystemDesc {
   const char* label = nullptr;  // named in errors; the glTF node's name
   std::uint32_t capacity = 256;  // 1..max_particle_capacity, allocated at create()
   std::uint64_t seed = 1;
-  float step = 1.0f / 120.0f;    // seconds a fixed step; whole ticks (clip.h), at least 1
+  float step = 1.0f / 120.0f;    // seconds a fixed step; whole ticks (animation_clip.h), at least 1
   Integrator integrator = Integrator::euler;
   ParticleSpace space = ParticleSpace::world;
   PoolOverflow overflow = PoolOverflow::replace_oldest;

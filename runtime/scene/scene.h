@@ -9,7 +9,7 @@
 //
 // After building or loading: link_node_hierarchy() (hierarchy.h) checks the
 // parent/child links and fills the parent indices and the update order, and
-// validate_scene() (validate_scene.h) checks every other index.
+// validate_scene() (runtime/assets/validate_scene.h) checks every other index.
 #pragma once
 
 #include <cstdint>

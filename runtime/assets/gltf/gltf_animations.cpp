@@ -1,5 +1,5 @@
 // Animations (glTF 2.0 "Animations", Appendix C) into AnimationClips: key times
-// read as float seconds and rounded once to ticks (clip.h), outputs as the
+// read as float seconds and rounded once to ticks (animation_clip.h), outputs as the
 // spec's "Animation Sampler" table allows (normalized integers converted by
 // read_floats), each channel's target checked against the scene already built
 // (the node exists, has no matrix unless only its weights are animated, has

@@ -1,7 +1,7 @@
 // Procedural textures (book chapter 11) generated once at load time into plain
 // RGBA8 texels, so they reach a backend through the same TextureDesc as an image
 // from a file: greyscale noise and turbulence, marble, wood rings and the dots of
-// listing 11.3. Like noise.h, every step is integer (Q16.16; sin from fixed.h's
+// listing 11.3. Like runtime/math/noise.h, every step is integer (Q16.16; sin from fixed.h's
 // table, sqrt by integer arithmetic): a descriptor gives the same bytes on every
 // CPU and in the float and the fixed-point build alike.
 //
