@@ -27,8 +27,11 @@ from collections import defaultdict
 
 # Lowest first. Each entry is one layer: the folders in it, each named by its
 # path from the repository root; a file belongs to the longest folder that is
-# a prefix of its path. Folders listed before they exist (the frame loop, the
-# input and camera drivers) keep the place they will take.
+# a prefix of its path. Folders listed before they exist (the frame loop; the
+# input, GPIO and camera drivers) keep the place they will take. The frame
+# loop is runtime/loop, platform-free: it drives the device layers through
+# interfaces of its own, which backends/display, input, gpio and camera
+# implement, as the renderers implement runtime/backend's.
 LAYERS = [
     # The platform-free runtime, facet::runtime: one CMake target a folder.
     ["runtime/core"],        # errors, checks, handle pools, random numbers
@@ -44,7 +47,7 @@ LAYERS = [
     # Platform code behind the runtime's interfaces: renderers and device
     # drivers, each using runtime/ only, none another.
     ["backends/null", "backends/soft", "backends/gles2",
-     "backends/display", "backends/input", "backends/camera"],
+     "backends/display", "backends/input", "backends/gpio", "backends/camera"],
     # Programs.
     ["apps/common"],
     ["apps/facet-render", "apps/facet-bench", "apps/facet-info", "apps/examples"],
