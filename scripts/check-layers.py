@@ -7,7 +7,8 @@ place the order is written: a folder may include its own files and those of
 any folder in a lower layer; folders that share a layer may not include each
 other. Any cycle between two directories is refused as well, also between the
 sub-folders of one folder (runtime/assets and runtime/assets/procedural, say),
-which the order alone does not see.
+which the order alone does not see, and an include of a file that is not there
+(a path that a move left behind).
 
     scripts/check-layers.py [--root DIR] [--stamp FILE]   check; exit 1 naming each bad include
     scripts/check-layers.py --graph [--root DIR]          the include graph of runtime/<folder>, backends/<folder>
@@ -100,12 +101,17 @@ def graph_folder(directory):
     return "/".join(directory.split("/")[:2])
 
 
-def order_problems(found, layers):
+def order_problems(root, found, layers):
     problems = []
     unplaced = set()
     for path, number, included in found:
         source_folder, target_folder = folder_of(path, layers), folder_of(included, layers)
         where = "%s:%d: #include \"%s\"" % (path, number, included)
+        if not os.path.isfile(os.path.join(root, included)):
+            # A path a move left behind (a branch merged after it) says so
+            # here, before the compiler's "no such file".
+            problems.append("%s: no such file" % where)
+            continue
         if source_folder is None:
             if path not in unplaced:
                 unplaced.add(path)
@@ -259,11 +265,11 @@ def main():
     if args.graph:
         print_graph(found)
         return 0
-    problems = order_problems(found, layer_of_folder()) + cycle_problems(directory_graph(found))
+    problems = order_problems(args.root, found, layer_of_folder()) + cycle_problems(directory_graph(found))
     for problem in problems:
         print(problem, file=sys.stderr)
     if problems:
-        print("check-layers: %d problem(s) with the layer order (scripts/check-layers.py --order)" % len(problems),
+        print("check-layers: %d problem(s); scripts/check-layers.py --order lists the layers" % len(problems),
               file=sys.stderr)
         return 1
     if args.stamp:
