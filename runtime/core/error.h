@@ -1,13 +1,16 @@
 // Run-time failures (a file, a device, a context, a budget) come back as values:
 // Status for "it worked or here is why not", Result<T> for "a T or here is why not".
 // Each failure carries a stable ErrorCode that tests assert on and a message that
-// names what failed. A caller's bug is not an Error: it goes to FACET_CHECK (check.h).
+// names what failed. A caller's bug is not an Error: it goes to FACET_CHECK (check.h),
+// and so does reading the value of a Result that holds an error.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <variant>
+
+#include "runtime/core/check.h"
 
 namespace facet {
 
@@ -60,14 +63,25 @@ class [[nodiscard]] Result {
 
   bool ok() const { return std::holds_alternative<T>(value_); }
   explicit operator bool() const { return ok(); }
-  T& value() { return std::get<T>(value_); }
-  const T& value() const { return std::get<T>(value_); }
+  // A caller that did not look at ok() first has a bug: FACET_CHECK, not an
+  // exception, so that a device build without exceptions fails the same way.
+  T& value() {
+    FACET_CHECK(ok(), "Result::value() of a Result that holds an error");
+    return *std::get_if<T>(&value_);
+  }
+  const T& value() const {
+    FACET_CHECK(ok(), "Result::value() of a Result that holds an error");
+    return *std::get_if<T>(&value_);
+  }
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
   T& operator*() { return value(); }
   const T& operator*() const { return value(); }
 
-  const Error& error() const { return std::get<Error>(value_); }
+  const Error& error() const {
+    FACET_CHECK(!ok(), "Result::error() of a Result that holds a value");
+    return *std::get_if<Error>(&value_);
+  }
   ErrorCode code() const { return ok() ? ErrorCode::ok : error().code; }
   Status status() const { return ok() ? Status{} : Status{error()}; }
 
@@ -76,5 +90,21 @@ class [[nodiscard]] Result {
 };
 
 inline Error make_error(ErrorCode code, std::string message) { return Error{code, std::move(message)}; }
+
+// The first failure of calls whose caller hears of it later: a frame's draws
+// return nothing and report at end_frame. keep() holds on to the first failed
+// Status and ignores the rest; take() hands it over (success when none failed)
+// and starts again.
+class FirstFailure {
+ public:
+  void keep(Status status) {
+    if (first_.ok() && !status.ok()) first_ = std::move(status);
+  }
+  bool failed() const { return !first_.ok(); }
+  Status take() { return std::exchange(first_, Status{}); }
+
+ private:
+  Status first_;
+};
 
 }  // namespace facet
