@@ -169,7 +169,6 @@ struct Gles2Backend::State {
   std::vector<glm::vec4> joint_rows;   // a palette's upload: 3 rows a joint, palette_joints joints
 
   // The frame.
-  bool in_frame = false;
   RenderTarget target;
   FrameDesc frame;
   Rect region;  // the target's pixels the frame may write, in surface coordinates
@@ -177,7 +176,9 @@ struct Gles2Backend::State {
   std::int32_t k = 1;
   FrameLights lights;
   std::uint64_t frame_id = 0;
-  Status error;  // the frame's first failed draw
+  // The frame's first failure: a restore at begin_frame, then its draws,
+  // which return nothing (backend.h) and report at end_frame.
+  FirstFailure frame_failure;
   BackendStats stats;
 
   explicit State(const Gles2BackendDesc& d)
@@ -193,9 +194,7 @@ struct Gles2Backend::State {
   Status upload(Gles2Texture& texture);
   Status upload_flat(Gles2Mesh& mesh);
   void upload_update(Gles2Mesh& mesh, std::uint32_t vertices, const FlatRange& flat);
-  void fail(Status s) {
-    if (error) error = std::move(s);
-  }
+  Status draw(Gles2Mesh& mesh, const MaterialDesc& material, const Gles2Texture* texture, const DrawDesc& d);
   ShaderFeatures features_of(const Gles2Mesh& mesh, const MaterialDesc& material, bool& use_flat);
   void add_deformation(ShaderFeatures& f, const Gles2Mesh& mesh);
   void morph_on_cpu(Gles2Mesh& mesh, const DrawDesc& d);
@@ -324,22 +323,20 @@ Status Gles2Backend::State::restore() {
   offscreen.release(false);
   gl.reset();
   query();
-  Status first;
+  FirstFailure first;
   meshes.for_each([&](Gles2Mesh& m) {
     m.gpu = GpuMesh{};
     m.flat = GpuMesh{};
     m.flat_ready = false;
-    if (!m.has_copy) return;
-    if (Status s = upload(m); !s && first) first = std::move(s);
+    if (m.has_copy) first.keep(upload(m));
   });
   textures.for_each([&](Gles2Texture& t) {
     t.gpu = GpuTexture{};
-    if (!t.has_copy) return;
-    if (Status s = upload(t); !s && first) first = std::move(s);
+    if (t.has_copy) first.keep(upload(t));
   });
   generation = context->generation();
   ++info.contexts_restored;
-  return first;
+  return first.take();
 }
 
 void Gles2Backend::State::update_memory() {
@@ -359,18 +356,26 @@ void Gles2Backend::State::update_memory() {
   info.gpu_bytes = gpu;
 }
 
-Result<MeshHandle> Gles2Backend::create_mesh(const MeshDesc& desc) {
+const MeshFacts* Gles2Backend::find_mesh(MeshHandle mesh) const {
+  const Gles2Mesh* found = state_->meshes.get(mesh.id);
+  return found ? &found->facts : nullptr;
+}
+
+bool Gles2Backend::has_texture(TextureHandle texture) const { return state_->textures.get(texture.id) != nullptr; }
+
+const MaterialDesc* Gles2Backend::find_material(MaterialHandle material) const {
+  return state_->materials.get(material.id);
+}
+
+Result<MeshHandle> Gles2Backend::do_create_mesh(const MeshDesc& desc) {
   State& st = *state_;
   Result<MeshData> data = copy_mesh(desc, st.morph_attributes);
   if (!data) return data.error();
   if (Status s = st.make_current(); !s) return s.error();
   Gles2Mesh mesh;
   mesh.data = std::move(*data);
-  mesh.morph_target_count = desc.morph_target_count;
-  mesh.index_count = mesh.data.indices.empty() ? mesh.data.vertex_count
-                                               : static_cast<std::uint32_t>(mesh.data.indices.size());
+  mesh.facts = mesh_facts_of(desc);
   mesh.has_normals = desc.normals != nullptr;
-  mesh.labelled = desc.label != nullptr;
   if (Status s = st.upload(mesh); !s) return s.error();
   // Without normals a lit face is always flat: its variant is needed anyway.
   if (!mesh.has_normals && mesh.data.topology == PrimitiveTopology::triangles)
@@ -388,10 +393,9 @@ Result<MeshHandle> Gles2Backend::create_mesh(const MeshDesc& desc) {
   return MeshHandle{*id};
 }
 
-void Gles2Backend::destroy_mesh(MeshHandle handle) {
+void Gles2Backend::do_destroy_mesh(MeshHandle handle) {
   State& st = *state_;
   Gles2Mesh* mesh = st.meshes.get(handle.id);
-  FACET_CHECK(mesh, "destroy_mesh: not a live mesh handle");
   if (st.make_current() && st.generation == st.context->generation()) {
     release(mesh->gpu);
     release(mesh->flat);
@@ -403,13 +407,9 @@ void Gles2Backend::destroy_mesh(MeshHandle handle) {
 
 // The copy first, then GL: a context lost meanwhile (make_current recreates
 // it) has no buffers to send to, and begin_frame uploads the copy again.
-Status Gles2Backend::update_mesh(MeshHandle handle, const MeshUpdateDesc& update) {
+Status Gles2Backend::do_update_mesh(MeshHandle handle, const MeshUpdateDesc& update) {
   State& st = *state_;
-  FACET_CHECK(!st.in_frame, "update_mesh: inside a frame (update between end_frame and begin_frame)");
   Gles2Mesh* mesh = st.meshes.get(handle.id);
-  FACET_CHECK(mesh, "update_mesh: not a live mesh handle");
-  const char* label = mesh->labelled ? mesh->data.label.c_str() : nullptr;
-  if (Status s = validate_mesh_update(update, label, mesh->data.dynamic, mesh->data.vertex_count); !s) return s;
   const std::uint32_t n = update.vertex_count;
   if (n == 0 || !(update.positions || update.colors || update.texcoords)) return {};
   if (Status s = st.make_current(); !s) return s;
@@ -432,7 +432,7 @@ void Gles2Backend::State::upload_update(Gles2Mesh& mesh, std::uint32_t vertices,
   info.dynamic_bytes_uploaded += bytes;
 }
 
-Result<TextureHandle> Gles2Backend::create_texture(const TextureDesc& desc) {
+Result<TextureHandle> Gles2Backend::do_create_texture(const TextureDesc& desc) {
   State& st = *state_;
   Result<TextureData> data = copy_texture(desc);
   if (!data) return data.error();
@@ -451,10 +451,9 @@ Result<TextureHandle> Gles2Backend::create_texture(const TextureDesc& desc) {
   return TextureHandle{*id};
 }
 
-void Gles2Backend::destroy_texture(TextureHandle handle) {
+void Gles2Backend::do_destroy_texture(TextureHandle handle) {
   State& st = *state_;
   Gles2Texture* texture = st.textures.get(handle.id);
-  FACET_CHECK(texture, "destroy_texture: not a live texture handle");
   if (st.make_current() && st.generation == st.context->generation()) {
     release(texture->gpu);
     st.gl.reset();
@@ -463,26 +462,17 @@ void Gles2Backend::destroy_texture(TextureHandle handle) {
   st.update_memory();
 }
 
-Result<MaterialHandle> Gles2Backend::create_material(const MaterialDesc& desc) {
-  State& st = *state_;
-  if (Status s = validate_material_desc(desc); !s) return s.error();
-  if (desc.base_color_texture && !st.textures.get(desc.base_color_texture.id))
-    return make_error(ErrorCode::invalid_handle, "material: base_color_texture is not a live texture");
-  Result<std::uint32_t> id = st.materials.insert(desc);
+Result<MaterialHandle> Gles2Backend::do_create_material(const MaterialDesc& desc) {
+  Result<std::uint32_t> id = state_->materials.insert(desc);
   if (!id) return id.error();
   return MaterialHandle{*id};
 }
 
-void Gles2Backend::destroy_material(MaterialHandle material) {
-  FACET_CHECK(state_->materials.erase(material.id), "destroy_material: not a live material handle");
-}
+void Gles2Backend::do_destroy_material(MaterialHandle material) { state_->materials.erase(material.id); }
 
-Status Gles2Backend::begin_frame(const RenderTarget& target, const FrameDesc& frame) {
+Status Gles2Backend::do_begin_frame(const RenderTarget& target, const FrameDesc& frame) {
   State& st = *state_;
-  FACET_CHECK(!st.in_frame, "begin_frame: the previous frame was not ended");
-  if (Status s = validate_render_target(target); !s) return s;
-  const int k = samples_per_axis(frame.anti_aliasing);
-  if (k == 0) return make_error(ErrorCode::invalid_argument, "frame: unknown anti_aliasing");
+  const int k = samples_per_axis(frame.anti_aliasing);  // known: validate_frame_desc
   const std::int32_t width = target.color.width * k, height = target.color.height * k;
   if (std::uint32_t(std::max(width, height)) > st.caps.limits.renderbuffer_size)
     return make_error(ErrorCode::out_of_range, "gles2: a " + std::to_string(width) + "x" + std::to_string(height) +
@@ -533,8 +523,8 @@ Status Gles2Backend::begin_frame(const RenderTarget& target, const FrameDesc& fr
   st.lights = prepare_lights(frame.lights, frame.camera.view);
   ++st.frame_id;
   st.stats = {};
-  st.error = std::move(restored);
-  st.in_frame = true;
+  st.frame_failure = {};
+  st.frame_failure.keep(std::move(restored));
   return {};
 }
 
@@ -737,74 +727,67 @@ void Gles2Backend::State::draw_batches(const Gles2Mesh& mesh, const GpuMesh& gpu
   }
 }
 
-void Gles2Backend::draw(const DrawDesc& d) {
+void Gles2Backend::do_draw(const DrawDesc& d) {
   State& st = *state_;
-  FACET_CHECK(st.in_frame, "draw: outside begin_frame/end_frame");
-  Gles2Mesh* mesh = st.meshes.get(d.mesh.id);
-  FACET_CHECK(mesh, "draw: not a live mesh handle");
-  const MaterialDesc* material = st.materials.get(d.material.id);
-  FACET_CHECK(material, "draw: not a live material handle");
-  const std::uint32_t count = resolved_index_count(d, mesh->index_count);
-  FACET_CHECK(d.first_index <= mesh->index_count && count <= mesh->index_count - d.first_index,
-              "draw: index range outside the mesh");
-  const std::uint32_t per_primitive = indices_per_primitive(mesh->data.topology);
-  FACET_CHECK(count % per_primitive == 0 && d.first_index % per_primitive == 0,
-              "draw: index range is not whole primitives");
-  const Gles2Texture* texture =
-      material->base_color_texture ? st.textures.get(material->base_color_texture.id) : nullptr;
-  FACET_CHECK(!material->base_color_texture || texture, "draw: the material's texture was destroyed");
-  check_draw_deformation(d, mesh->data.joint_count > 0, mesh->morph_target_count);
-  ++st.stats.draws;
-  if (mesh->data.topology == PrimitiveTopology::triangles) st.stats.triangles_submitted += count / 3;
-  if (count == 0) return;
-
-  bool use_flat = false;
-  ShaderFeatures features = st.features_of(*mesh, *material, use_flat);
-  // Flat faces of a deformed mesh come deformed from the CPU (deform_flat).
-  const bool deform_on_cpu = use_flat && mesh->deformed_mesh();
-  if (!use_flat) st.add_deformation(features, *mesh);
-  if (!mesh->gpu.vertices || (texture && !texture->gpu.texture))
-    return st.fail(make_error(ErrorCode::device_unavailable,
-                              "gles2: the context was lost with " +
-                                  (mesh->gpu.vertices ? "texture '" + texture->data.label : "mesh '" + mesh->data.label) +
-                                  "', which has no copy to upload again (Gles2BackendDesc::keep_copies)"));
-  if (use_flat && !mesh->flat_ready) {
-    if (Status s = st.upload_flat(*mesh); !s) return st.fail(std::move(s));
-    st.gl.reset();
-    st.update_memory();
-  }
-  if (deform_on_cpu)
-    st.deform_flat(*mesh, d);
-  else if (mesh->data.morph.mode == MorphMode::cpu)
-    st.morph_on_cpu(*mesh, d);
-  else if (features.morph_targets > 0)
-    ++st.info.gpu_morphed_draws;
-  const std::uint32_t built = st.shaders.built();
-  Result<ShaderProgram*> program = st.shaders.get(features);
-  if (!program) return st.fail(program.error());
-  if (st.shaders.built() != built) {
-    st.gl.reset();  // linking left the new program current
-    st.info.programs_built = st.shaders.built();
-  }
-  st.gl.use_program((*program)->program);
-  st.gl.set_pipeline(pipeline_of(*material, d.mirrored));
-  st.set_uniforms(**program, d, *material, texture);
-  const glm::mat4* joints = features.skinned ? d.joint_matrices : nullptr;
-  st.draw_batches(*mesh, use_flat ? mesh->flat : mesh->gpu, use_flat, d.first_index, count, **program, joints);
+  Gles2Mesh& mesh = *st.meshes.get(d.mesh.id);
+  const MaterialDesc& material = *st.materials.get(d.material.id);
+  const Gles2Texture* texture = material.base_color_texture ? st.textures.get(material.base_color_texture.id) : nullptr;
+  st.frame_failure.keep(st.draw(mesh, material, texture, d));
 }
 
-Status Gles2Backend::end_frame() {
+Status Gles2Backend::State::draw(Gles2Mesh& mesh, const MaterialDesc& material, const Gles2Texture* texture,
+                                 const DrawDesc& d) {
+  const std::uint32_t count = resolved_index_count(d, mesh.facts.index_count);
+  ++stats.draws;
+  if (mesh.data.topology == PrimitiveTopology::triangles) stats.triangles_submitted += count / 3;
+  if (count == 0) return {};
+
+  bool use_flat = false;
+  ShaderFeatures features = features_of(mesh, material, use_flat);
+  // Flat faces of a deformed mesh come deformed from the CPU (deform_flat).
+  const bool deform_on_cpu = use_flat && mesh.deformed_mesh();
+  if (!use_flat) add_deformation(features, mesh);
+  if (!mesh.gpu.vertices || (texture && !texture->gpu.texture))
+    return make_error(ErrorCode::device_unavailable,
+                      "gles2: the context was lost with " +
+                          (mesh.gpu.vertices ? "texture '" + texture->data.label : "mesh '" + mesh.data.label) +
+                          "', which has no copy to upload again (Gles2BackendDesc::keep_copies)");
+  if (use_flat && !mesh.flat_ready) {
+    if (Status s = upload_flat(mesh); !s) return s;
+    gl.reset();
+    update_memory();
+  }
+  if (deform_on_cpu)
+    deform_flat(mesh, d);
+  else if (mesh.data.morph.mode == MorphMode::cpu)
+    morph_on_cpu(mesh, d);
+  else if (features.morph_targets > 0)
+    ++info.gpu_morphed_draws;
+  const std::uint32_t built = shaders.built();
+  Result<ShaderProgram*> program = shaders.get(features);
+  if (!program) return program.error();
+  if (shaders.built() != built) {
+    gl.reset();  // linking left the new program current
+    info.programs_built = shaders.built();
+  }
+  gl.use_program((*program)->program);
+  gl.set_pipeline(pipeline_of(material, d.mirrored));
+  set_uniforms(**program, d, material, texture);
+  const glm::mat4* joints = features.skinned ? d.joint_matrices : nullptr;
+  draw_batches(mesh, use_flat ? mesh.flat : mesh.gpu, use_flat, d.first_index, count, **program, joints);
+  return {};
+}
+
+Status Gles2Backend::do_end_frame() {
   State& st = *state_;
-  FACET_CHECK(st.in_frame, "end_frame: no frame was begun");
-  st.in_frame = false;
   const bool cleared = st.frame.clear.color || st.k > 1;
   st.offscreen.read_back(st.target, st.region, st.k, cleared ? &st.frame.clear.color_value : nullptr);
   st.info.state_changes_made = st.gl.made();
   st.info.state_changes_skipped = st.gl.skipped();
-  const GLenum error = glGetError();
-  if (st.error && error != GL_NO_ERROR)
-    st.error = make_error(ErrorCode::device_unavailable, "gles2: GL error " + std::to_string(error) + " in the frame");
-  return std::exchange(st.error, Status{});
+  if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+    st.frame_failure.keep(
+        make_error(ErrorCode::device_unavailable, "gles2: GL error " + std::to_string(error) + " in the frame"));
+  return st.frame_failure.take();
 }
 
 BackendStats Gles2Backend::stats() const { return state_->stats; }

@@ -156,31 +156,34 @@ class Gles2Backend final : public Backend {
 
   const char* name() const override { return "gles2"; }
 
-  Result<MeshHandle> create_mesh(const MeshDesc& desc) override;
-  void destroy_mesh(MeshHandle mesh) override;
-  // Rewrites a dynamic mesh's copy and sends the updated vertices to GL; it
-  // allocates nothing. Inside a frame it is a caller's bug (FACET_CHECK), as in
-  // every backend. device_unavailable where the context cannot be made current.
-  Status update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
-  Result<TextureHandle> create_texture(const TextureDesc& desc) override;
-  void destroy_texture(TextureHandle texture) override;
-  Result<MaterialHandle> create_material(const MaterialDesc& desc) override;
-  void destroy_material(MaterialHandle material) override;
-
-  // Makes the context current (recreating it and uploading every resource again
-  // where it was lost) and sizes the framebuffer to the target.
-  Status begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
-  // Issues the draw. Errors (a shader that does not compile, a resource lost
-  // with its copy) are kept and returned by end_frame.
-  void draw(const DrawDesc& draw) override;
-  // Reads the framebuffer back into the target.
-  Status end_frame() override;
-
   BackendStats stats() const override;
   const Gles2Info& info() const;
   GlContext& context();
 
  private:
+  const MeshFacts* find_mesh(MeshHandle mesh) const override;
+  bool has_texture(TextureHandle texture) const override;
+  const MaterialDesc* find_material(MaterialHandle material) const override;
+
+  Result<MeshHandle> do_create_mesh(const MeshDesc& desc) override;
+  void do_destroy_mesh(MeshHandle mesh) override;
+  // Rewrites a dynamic mesh's copy and sends the updated vertices to GL; it
+  // allocates nothing. device_unavailable where the context cannot be made
+  // current.
+  Status do_update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
+  Result<TextureHandle> do_create_texture(const TextureDesc& desc) override;
+  void do_destroy_texture(TextureHandle texture) override;
+  Result<MaterialHandle> do_create_material(const MaterialDesc& desc) override;
+  void do_destroy_material(MaterialHandle material) override;
+  // Makes the context current (recreating it and uploading every resource again
+  // where it was lost) and sizes the framebuffer to the target.
+  Status do_begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
+  // Issues the draw. A failure (a shader that does not compile, a resource lost
+  // with its copy) is kept, the first of the frame, for end_frame.
+  void do_draw(const DrawDesc& draw) override;
+  // Reads the framebuffer back into the target.
+  Status do_end_frame() override;
+
   struct State;
   explicit Gles2Backend(std::unique_ptr<State> state);
   std::unique_ptr<State> state_;

@@ -258,7 +258,6 @@ void whole_palette(const MeshData& data, GpuMesh& gpu) {
 }  // namespace
 
 Result<MeshData> copy_mesh(const MeshDesc& d, std::uint32_t morph_attributes) {
-  if (Status s = validate_mesh_desc(d); !s) return s.error();
   MeshData m;
   m.morph = morph_of(d, morph_attributes);
   m.layout = layout_of(d, m.morph);

@@ -33,6 +33,7 @@
 
 #include "runtime/core/error.h"
 #include "runtime/render/backend.h"
+#include "runtime/render/validate.h"
 
 namespace facet::gles2 {
 
@@ -115,13 +116,11 @@ struct UploadOptions {
 struct Gles2Mesh {
   MeshData data;       // emptied after upload without keep_copies (kept where deformed)
   bool has_copy = true;
-  std::uint32_t index_count = 0;  // of the mesh as described (vertex_count without indices)
+  MeshFacts facts;  // as described, what the contract's checks read (validate.h)
   bool has_normals = false;
   GpuMesh gpu;
   GpuMesh flat;  // de-indexed, made by upload_flat on first use
   bool flat_ready = false;
-  std::uint32_t morph_target_count = 0;  // as described, for check_draw_deformation
-  bool labelled = false;                 // MeshDesc::label was given (data.label is "(unnamed)" if not)
   // CPU work of deformed meshes, sized once (creation, first flat draw) so
   // that draws allocate nothing: morphed (MorphMode::cpu), the last weights
   // it holds; deformed (flat draws: every mesh vertex morphed and skinned,
@@ -134,7 +133,7 @@ struct Gles2Mesh {
   bool deformed_mesh() const { return data.joint_count > 0 || data.morph.mode != MorphMode::none; }
 };
 
-// Validated (runtime/render/validate.h) and interleaved; morph targets as
+// A descriptor validate_mesh_desc accepted (Backend::create_mesh), interleaved; morph targets as
 // attributes where they take at most `morph_attributes` (the driver's
 // attributes from attribute_morph_first on), else kept for the CPU.
 Result<MeshData> copy_mesh(const MeshDesc& desc, std::uint32_t morph_attributes);

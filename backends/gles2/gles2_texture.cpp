@@ -181,7 +181,6 @@ std::vector<std::uint8_t> resample_rgba8(const std::vector<std::uint8_t>& rgba, 
 }
 
 Result<TextureData> copy_texture(const TextureDesc& desc) {
-  if (Status s = validate_texture_desc(desc); !s) return s.error();
   TextureData t;
   t.desc = desc;
   t.label = desc.label ? desc.label : "(unnamed)";

@@ -33,7 +33,7 @@ struct GpuTexture {
   std::size_t bytes = 0;
 };
 
-// Validated (runtime/render/validate.h) and copied.
+// A descriptor validate_texture_desc accepted (Backend::create_texture), copied.
 Result<TextureData> copy_texture(const TextureDesc& desc);
 Result<GpuTexture> upload_texture(const TextureData& data, const GlCaps& caps, float max_anisotropy);
 void release(GpuTexture& texture);

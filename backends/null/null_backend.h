@@ -9,6 +9,7 @@
 
 #include "runtime/core/handle_pool.h"
 #include "runtime/render/backend.h"
+#include "runtime/render/validate.h"
 
 namespace facet {
 
@@ -21,14 +22,8 @@ struct NullBackendDesc {
 
 class NullBackend final : public Backend {
  public:
-  struct MeshInfo {
-    std::uint32_t vertex_count = 0;
-    std::uint32_t index_count = 0;
-    PrimitiveTopology topology = PrimitiveTopology::triangles;
-    std::uint32_t joint_count = 0;  // skinned: its joints
-    std::uint32_t morph_targets = 0;
-    bool dynamic = false;
-    std::string label;  // MeshDesc::label, kept for update_mesh's errors; empty: none
+  // What a mesh was created with (the contract's facts of it), and its updates.
+  struct MeshInfo : MeshFacts {
     std::uint32_t updates = 0;                   // update_mesh calls that succeeded
     std::uint32_t last_update_vertex_count = 0;  // the last such call's vertex_count
   };
@@ -36,18 +31,6 @@ class NullBackend final : public Backend {
   explicit NullBackend(const NullBackendDesc& desc = {});
   const char* name() const override { return "null"; }
 
-  Result<MeshHandle> create_mesh(const MeshDesc& desc) override;
-  void destroy_mesh(MeshHandle mesh) override;
-  // Checks and counts the update; there are no vertices to rewrite.
-  Status update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
-  Result<TextureHandle> create_texture(const TextureDesc& desc) override;
-  void destroy_texture(TextureHandle texture) override;
-  Result<MaterialHandle> create_material(const MaterialDesc& desc) override;
-  void destroy_material(MaterialHandle material) override;
-
-  Status begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
-  void draw(const DrawDesc& draw) override;
-  Status end_frame() override;
   // As the soft backend counts: triangles_* count triangles only.
   BackendStats stats() const override { return stats_; }
 
@@ -66,6 +49,22 @@ class NullBackend final : public Backend {
   const MaterialDesc* material_desc(MaterialHandle material) const { return materials_.get(material.id); }
 
  private:
+  const MeshFacts* find_mesh(MeshHandle mesh) const override { return meshes_.get(mesh.id); }
+  bool has_texture(TextureHandle texture) const override { return textures_.get(texture.id) != nullptr; }
+  const MaterialDesc* find_material(MaterialHandle material) const override { return materials_.get(material.id); }
+
+  Result<MeshHandle> do_create_mesh(const MeshDesc& desc) override;
+  void do_destroy_mesh(MeshHandle mesh) override { meshes_.erase(mesh.id); }
+  // Counts the update; there are no vertices to rewrite.
+  Status do_update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
+  Result<TextureHandle> do_create_texture(const TextureDesc& desc) override;
+  void do_destroy_texture(TextureHandle texture) override { textures_.erase(texture.id); }
+  Result<MaterialHandle> do_create_material(const MaterialDesc& desc) override;
+  void do_destroy_material(MaterialHandle material) override { materials_.erase(material.id); }
+  Status do_begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
+  void do_draw(const DrawDesc& draw) override;
+  Status do_end_frame() override;
+
   HandlePool<MeshInfo> meshes_;
   HandlePool<TextureDesc> textures_;
   HandlePool<MaterialDesc> materials_;
@@ -74,7 +73,6 @@ class NullBackend final : public Backend {
   FrameDesc frame_;
   RenderTarget target_;
   BackendStats stats_;
-  bool in_frame_ = false;
   std::uint32_t frames_ended_ = 0;
 };
 

@@ -65,7 +65,7 @@ struct DrawDeformation {
   bool deforms() const { return joints.matrices || position_targets || normal_targets; }
 };
 
-// The draw was checked (check_draw_deformation). joint_scratch: room for the
+// The draw was checked (check_draw, validate.h). joint_scratch: room for the
 // mesh's joint_count matrices, which it converts (float -> real, once per draw).
 DrawDeformation prepare_deformation(const SoftMesh& mesh, const DrawDesc& draw, JointMatrix* joint_scratch);
 

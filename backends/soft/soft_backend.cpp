@@ -78,7 +78,6 @@ struct SoftBackend::State {
   std::uint32_t max_vertices = 0;  // of the meshes created so far
   bool back_sides = false;         // a two-sided material exists: scratch holds back colours
 
-  bool in_frame = false;
   BackendStats stats;  // recorded frames: summed over the bands at end_frame
   int samples = 1;      // the frame's anti-aliasing: samples a pixel, per axis
   bool recorded = false;  // the frame's draws are recorded and drawn at end_frame, band by band
@@ -146,8 +145,18 @@ struct SoftBackend::State {
 SoftBackend::SoftBackend(const SoftBackendDesc& desc) : state_(std::make_unique<State>(desc)) {}
 SoftBackend::~SoftBackend() = default;
 
-Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
-  if (Status s = validate_mesh_desc(desc); !s) return s.error();
+const MeshFacts* SoftBackend::find_mesh(MeshHandle mesh) const {
+  const SoftMesh* found = state_->res.meshes.get(mesh.id);
+  return found ? &found->facts : nullptr;
+}
+
+bool SoftBackend::has_texture(TextureHandle texture) const { return state_->res.textures.get(texture.id) != nullptr; }
+
+const MaterialDesc* SoftBackend::find_material(MaterialHandle material) const {
+  return state_->res.materials.get(material.id);
+}
+
+Result<MeshHandle> SoftBackend::do_create_mesh(const MeshDesc& desc) {
   Result<SoftMesh> mesh = make_soft_mesh(desc);
   if (!mesh) return mesh.error();
   const std::uint32_t vertices = mesh->vertex_count();
@@ -164,39 +173,30 @@ Result<MeshHandle> SoftBackend::create_mesh(const MeshDesc& desc) {
 
 // Band mode draws at end_frame what draw() recorded, so nothing a frame
 // draws may go before then.
-void SoftBackend::destroy_mesh(MeshHandle mesh) {
-  FACET_CHECK(!(state_->in_frame && state_->visibility != Visibility::full), "destroy_mesh: inside a band-mode frame");
-  FACET_CHECK(state_->res.meshes.erase(mesh.id), "destroy_mesh: not a live mesh handle");
+void SoftBackend::do_destroy_mesh(MeshHandle mesh) {
+  FACET_CHECK(!(in_frame() && state_->visibility != Visibility::full), "destroy_mesh: inside a band-mode frame");
+  state_->res.meshes.erase(mesh.id);
 }
 
-// Outside frames only, in every mode, so that a program tried in full mode
-// works in the band modes, whose frames read the meshes at end_frame.
-Status SoftBackend::update_mesh(MeshHandle handle, const MeshUpdateDesc& update) {
-  FACET_CHECK(!state_->in_frame, "update_mesh: inside a frame (update between end_frame and begin_frame)");
-  SoftMesh* mesh = state_->res.meshes.get(handle.id);
-  FACET_CHECK(mesh, "update_mesh: not a live mesh handle");
-  const char* label = mesh->label.empty() ? nullptr : mesh->label.c_str();
-  if (Status s = validate_mesh_update(update, label, mesh->dynamic, mesh->vertex_count()); !s) return s;
-  return update_soft_mesh(*mesh, update);
+// Outside frames only (Backend::update_mesh), in every mode, so that a program
+// tried in full mode works in the band modes, whose frames read the meshes at
+// end_frame.
+Status SoftBackend::do_update_mesh(MeshHandle handle, const MeshUpdateDesc& update) {
+  return update_soft_mesh(*state_->res.meshes.get(handle.id), update);
 }
 
-Result<TextureHandle> SoftBackend::create_texture(const TextureDesc& desc) {
-  if (Status s = validate_texture_desc(desc); !s) return s.error();
+Result<TextureHandle> SoftBackend::do_create_texture(const TextureDesc& desc) {
   Result<std::uint32_t> id = state_->res.textures.insert(make_soft_texture(desc));
   if (!id) return id.error();
   return TextureHandle{*id};
 }
 
-void SoftBackend::destroy_texture(TextureHandle texture) {
-  FACET_CHECK(!(state_->in_frame && state_->visibility != Visibility::full),
-              "destroy_texture: inside a band-mode frame");
-  FACET_CHECK(state_->res.textures.erase(texture.id), "destroy_texture: not a live texture handle");
+void SoftBackend::do_destroy_texture(TextureHandle texture) {
+  FACET_CHECK(!(in_frame() && state_->visibility != Visibility::full), "destroy_texture: inside a band-mode frame");
+  state_->res.textures.erase(texture.id);
 }
 
-Result<MaterialHandle> SoftBackend::create_material(const MaterialDesc& desc) {
-  if (Status s = validate_material_desc(desc); !s) return s.error();
-  if (desc.base_color_texture && !state_->res.textures.get(desc.base_color_texture.id))
-    return make_error(ErrorCode::invalid_handle, "material: base_color_texture is not a live texture");
+Result<MaterialHandle> SoftBackend::do_create_material(const MaterialDesc& desc) {
   Result<std::uint32_t> id = state_->res.materials.insert(desc);
   if (!id) return id.error();
   State& st = *state_;
@@ -207,10 +207,9 @@ Result<MaterialHandle> SoftBackend::create_material(const MaterialDesc& desc) {
   return MaterialHandle{*id};
 }
 
-void SoftBackend::destroy_material(MaterialHandle material) {
-  FACET_CHECK(!(state_->in_frame && state_->visibility != Visibility::full),
-              "destroy_material: inside a band-mode frame");
-  FACET_CHECK(state_->res.materials.erase(material.id), "destroy_material: not a live material handle");
+void SoftBackend::do_destroy_material(MaterialHandle material) {
+  FACET_CHECK(!(in_frame() && state_->visibility != Visibility::full), "destroy_material: inside a band-mode frame");
+  state_->res.materials.erase(material.id);
 }
 
 namespace {
@@ -245,13 +244,15 @@ Rect scaled(const Rect& r, int k) { return {r.x * k, r.y * k, r.width * k, r.hei
 
 }  // namespace
 
-Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& frame) {
+Status SoftBackend::check_target(const RenderTarget& target) const {
+  const State& st = *state_;
+  return st.visibility != Visibility::full ? validate_band_target(target, st.flush) : validate_render_target(target);
+}
+
+Status SoftBackend::do_begin_frame(const RenderTarget& target, const FrameDesc& frame) {
   State& st = *state_;
-  FACET_CHECK(!st.in_frame, "begin_frame: the previous frame was not ended");
   const bool band = st.visibility != Visibility::full;
-  if (Status s = band ? validate_band_target(target, st.flush) : validate_render_target(target); !s) return s;
-  const int k = samples_per_axis(frame.anti_aliasing);
-  if (k == 0) return make_error(ErrorCode::invalid_argument, "frame: unknown anti_aliasing");
+  const int k = samples_per_axis(frame.anti_aliasing);  // known: validate_frame_desc
   const Rect surface{target.origin_x, target.origin_y, target.color.width, target.color.height};
   const Rect viewport = target.viewport.empty() ? surface : target.viewport;
   if (std::max(viewport.width, viewport.height) * k > max_viewport_size)
@@ -266,7 +267,6 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   st.frame.shading_override = frame.shading_override;
   st.frame.clear = frame.clear;
   st.stats = {};
-  st.in_frame = true;
   st.samples = k;
   st.recorded = band || k > 1;
   if (!st.recorded) {
@@ -286,22 +286,9 @@ Status SoftBackend::begin_frame(const RenderTarget& target, const FrameDesc& fra
   return {};
 }
 
-void SoftBackend::draw(const DrawDesc& draw) {
+void SoftBackend::do_draw(const DrawDesc& draw) {
   State& st = *state_;
-  FACET_CHECK(st.in_frame, "draw: outside begin_frame/end_frame");
   const SoftMesh* mesh = st.res.meshes.get(draw.mesh.id);
-  FACET_CHECK(mesh, "draw: not a live mesh handle");
-  const MaterialDesc* material = st.res.materials.get(draw.material.id);
-  FACET_CHECK(material, "draw: not a live material handle");
-  const std::uint32_t count = resolved_index_count(draw, mesh->index_count);
-  FACET_CHECK(draw.first_index <= mesh->index_count && count <= mesh->index_count - draw.first_index,
-              "draw: index range outside the mesh");
-  const std::uint32_t per_primitive = indices_per_primitive(mesh->topology);
-  FACET_CHECK(count % per_primitive == 0 && draw.first_index % per_primitive == 0,
-              "draw: index range is not whole primitives");
-  FACET_CHECK(!material->base_color_texture || st.res.textures.get(material->base_color_texture.id),
-              "draw: the material's texture was destroyed");
-  check_draw_deformation(draw, mesh->skinned(), std::uint32_t(mesh->morph_targets.size()));
   const DrawDeformation deformation =
       mesh->deformable() ? prepare_deformation(*mesh, draw, st.deform.joints()) : DrawDeformation{};
   if (!st.recorded) {
@@ -501,10 +488,8 @@ void SoftBackend::State::render_bands(std::uint32_t thread, void* user) {
   }
 }
 
-Status SoftBackend::end_frame() {
+Status SoftBackend::do_end_frame() {
   State& st = *state_;
-  FACET_CHECK(st.in_frame, "end_frame: no frame begun");
-  st.in_frame = false;
   if (!st.recorded) {
     st.stats = st.contexts[0]->stats();
     return {};
@@ -536,7 +521,7 @@ Status SoftBackend::end_frame() {
 
 BackendStats SoftBackend::stats() const {
   const State& st = *state_;
-  return !st.recorded && st.in_frame ? st.contexts[0]->stats() : st.stats;
+  return !st.recorded && in_frame() ? st.contexts[0]->stats() : st.stats;
 }
 
 SoftMemory SoftBackend::memory() const {

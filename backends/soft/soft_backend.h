@@ -121,22 +121,6 @@ class SoftBackend final : public Backend {
   SoftBackend& operator=(const SoftBackend&) = delete;
 
   const char* name() const override { return "soft"; }
-
-  Result<MeshHandle> create_mesh(const MeshDesc& desc) override;
-  void destroy_mesh(MeshHandle mesh) override;
-  // Rewrites a dynamic mesh's vertices in place, in every visibility mode; it
-  // allocates nothing. Inside a frame it is a caller's bug (FACET_CHECK): the
-  // band modes draw the frame's meshes at end_frame.
-  Status update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
-  Result<TextureHandle> create_texture(const TextureDesc& desc) override;
-  void destroy_texture(TextureHandle texture) override;
-  Result<MaterialHandle> create_material(const MaterialDesc& desc) override;
-  void destroy_material(MaterialHandle material) override;
-
-  Status begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
-  void draw(const DrawDesc& draw) override;
-  Status end_frame() override;
-
   BackendStats stats() const override;
 
   // What the backend holds now (grown by create_mesh and the first frame of a size).
@@ -146,6 +130,28 @@ class SoftBackend final : public Backend {
   std::uint32_t threads() const;
 
  private:
+  const MeshFacts* find_mesh(MeshHandle mesh) const override;
+  bool has_texture(TextureHandle texture) const override;
+  const MaterialDesc* find_material(MaterialHandle material) const override;
+  // Band modes: validate_render_target's checks, the colour pixels taken as
+  // present (unused), with a flush and no depth surface.
+  Status check_target(const RenderTarget& target) const override;
+
+  Result<MeshHandle> do_create_mesh(const MeshDesc& desc) override;
+  // Band modes draw at end_frame what draw() recorded: destroying a resource
+  // inside such a frame is a caller's bug (FACET_CHECK).
+  void do_destroy_mesh(MeshHandle mesh) override;
+  // Rewrites a dynamic mesh's vertices in place, in every visibility mode; it
+  // allocates nothing.
+  Status do_update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
+  Result<TextureHandle> do_create_texture(const TextureDesc& desc) override;
+  void do_destroy_texture(TextureHandle texture) override;
+  Result<MaterialHandle> do_create_material(const MaterialDesc& desc) override;
+  void do_destroy_material(MaterialHandle material) override;
+  Status do_begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
+  void do_draw(const DrawDesc& draw) override;
+  Status do_end_frame() override;
+
   struct State;
   std::unique_ptr<State> state_;
 };

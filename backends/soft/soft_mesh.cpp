@@ -175,7 +175,7 @@ Result<SoftMesh> make_soft_mesh(const MeshDesc& d) {
   if (d.indices32) m.indices32.assign(d.indices32, d.indices32 + d.index_count);
   m.index_count = (d.indices16 || d.indices32) ? d.index_count : n;
   m.topology = d.topology;
-  if (d.label) m.label = d.label;
+  m.facts = mesh_facts_of(d);
   if (d.dynamic) {
     make_dynamic(m, n);
   } else if (d.topology == PrimitiveTopology::triangles) {
@@ -187,8 +187,7 @@ Result<SoftMesh> make_soft_mesh(const MeshDesc& d) {
 
 Status update_soft_mesh(SoftMesh& m, const MeshUpdateDesc& u) {
   if (real_is_fixed) {
-    const char* label = m.label.empty() ? nullptr : m.label.c_str();
-    if (Status s = check_coordinates(label, u.vertex_count, u.positions, ""); !s) return s;
+    if (Status s = check_coordinates(m.facts.label_or_null(), u.vertex_count, u.positions, ""); !s) return s;
   }
   for (std::uint32_t v = 0; u.positions && v < u.vertex_count; ++v) m.positions[v] = to_real(vec3_at(u.positions, v));
   for (std::uint32_t v = 0; u.colors && v < u.vertex_count; ++v)

@@ -23,6 +23,7 @@
 #include "runtime/core/error.h"
 #include "runtime/math/real.h"
 #include "runtime/render/backend.h"
+#include "runtime/render/validate.h"
 
 namespace facet::soft {
 
@@ -77,7 +78,7 @@ struct SoftMesh {
   std::uint32_t joint_count = 0;           // the joint matrices a draw of a skinned mesh gives
   std::vector<SoftMorphTarget> morph_targets;
   bool dynamic = false;  // its vertices are rewritten by update_soft_mesh; vertex_count() is its capacity
-  std::string label;     // MeshDesc::label, named by update_mesh's errors; empty: none
+  MeshFacts facts;       // what the contract's checks read (validate.h)
 
   std::uint32_t vertex_count() const { return std::uint32_t(positions.size()); }
   std::uint32_t index(std::uint32_t i) const {

@@ -128,10 +128,36 @@ Status validate_mesh_deformation(const MeshDesc& desc) {
   return {};
 }
 
-void check_draw_deformation(const DrawDesc& draw, bool skinned, std::uint32_t morph_targets) {
-  FACET_CHECK(!skinned || draw.joint_matrices, "draw: a skinned mesh needs joint matrices");
-  FACET_CHECK(draw.morph_weight_count <= morph_targets, "draw: more morph weights than the mesh has targets");
+MeshFacts mesh_facts_of(const MeshDesc& desc) {
+  MeshFacts facts;
+  facts.vertex_count = desc.vertex_count;
+  facts.index_count = desc.indices16 || desc.indices32 ? desc.index_count : desc.vertex_count;
+  facts.topology = desc.topology;
+  facts.joint_count = desc.joints ? desc.joint_count : 0;
+  facts.morph_target_count = desc.morph_target_count;
+  facts.dynamic = desc.dynamic;
+  facts.labelled = desc.label != nullptr;
+  if (desc.label) facts.label = desc.label;
+  return facts;
+}
+
+void check_draw(const DrawDesc& draw, const MeshFacts& mesh, bool texture_live) {
+  const std::uint32_t count = resolved_index_count(draw, mesh.index_count);
+  FACET_CHECK(draw.first_index <= mesh.index_count && count <= mesh.index_count - draw.first_index,
+              "draw: index range outside the mesh");
+  const std::uint32_t per_primitive = indices_per_primitive(mesh.topology);
+  FACET_CHECK(count % per_primitive == 0 && draw.first_index % per_primitive == 0,
+              "draw: index range is not whole primitives");
+  FACET_CHECK(texture_live, "draw: the material's texture was destroyed");
+  FACET_CHECK(mesh.joint_count == 0 || draw.joint_matrices, "draw: a skinned mesh needs joint matrices");
+  FACET_CHECK(draw.morph_weight_count <= mesh.morph_target_count, "draw: more morph weights than the mesh has targets");
   FACET_CHECK(draw.morph_weight_count == 0 || draw.morph_weights, "draw: morph_weight_count without weights");
+}
+
+Status validate_frame_desc(const FrameDesc& frame) {
+  if (frame.anti_aliasing > AntiAliasing::grid4x4)
+    return make_error(ErrorCode::invalid_argument, "frame: unknown anti_aliasing");
+  return {};
 }
 
 Status validate_texture_desc(const TextureDesc& desc) {
@@ -205,6 +231,76 @@ Status validate_material_desc(const MaterialDesc& desc) {
   if (!(desc.shininess >= 0.0f))
     return make_error(ErrorCode::invalid_argument, "material: shininess must be 0 or more (and not NaN)");
   return {};
+}
+
+// ---- the Backend entry points -------------------------------------------------
+
+Result<MeshHandle> Backend::create_mesh(const MeshDesc& desc) {
+  if (Status s = validate_mesh_desc(desc); !s) return s.error();
+  return do_create_mesh(desc);
+}
+
+void Backend::destroy_mesh(MeshHandle mesh) {
+  FACET_CHECK(find_mesh(mesh), "destroy_mesh: not a live mesh handle");
+  do_destroy_mesh(mesh);
+}
+
+Status Backend::update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) {
+  FACET_CHECK(!in_frame_, "update_mesh: inside a frame (update between end_frame and begin_frame)");
+  const MeshFacts* facts = find_mesh(mesh);
+  FACET_CHECK(facts, "update_mesh: not a live mesh handle");
+  if (Status s = validate_mesh_update(update, facts->label_or_null(), facts->dynamic, facts->vertex_count); !s)
+    return s;
+  return do_update_mesh(mesh, update);
+}
+
+Result<TextureHandle> Backend::create_texture(const TextureDesc& desc) {
+  if (Status s = validate_texture_desc(desc); !s) return s.error();
+  return do_create_texture(desc);
+}
+
+void Backend::destroy_texture(TextureHandle texture) {
+  FACET_CHECK(has_texture(texture), "destroy_texture: not a live texture handle");
+  do_destroy_texture(texture);
+}
+
+Result<MaterialHandle> Backend::create_material(const MaterialDesc& desc) {
+  if (Status s = validate_material_desc(desc); !s) return s.error();
+  if (desc.base_color_texture && !has_texture(desc.base_color_texture))
+    return make_error(ErrorCode::invalid_handle, "material: base_color_texture is not a live texture");
+  return do_create_material(desc);
+}
+
+void Backend::destroy_material(MaterialHandle material) {
+  FACET_CHECK(find_material(material), "destroy_material: not a live material handle");
+  do_destroy_material(material);
+}
+
+Status Backend::check_target(const RenderTarget& target) const { return validate_render_target(target); }
+
+Status Backend::begin_frame(const RenderTarget& target, const FrameDesc& frame) {
+  FACET_CHECK(!in_frame_, "begin_frame: the previous frame was not ended");
+  if (Status s = check_target(target); !s) return s;
+  if (Status s = validate_frame_desc(frame); !s) return s;
+  if (Status s = do_begin_frame(target, frame); !s) return s;
+  in_frame_ = true;
+  return {};
+}
+
+void Backend::draw(const DrawDesc& draw) {
+  FACET_CHECK(in_frame_, "draw: outside begin_frame/end_frame");
+  const MeshFacts* mesh = find_mesh(draw.mesh);
+  FACET_CHECK(mesh, "draw: not a live mesh handle");
+  const MaterialDesc* material = find_material(draw.material);
+  FACET_CHECK(material, "draw: not a live material handle");
+  check_draw(draw, *mesh, !material->base_color_texture || has_texture(material->base_color_texture));
+  do_draw(draw);
+}
+
+Status Backend::end_frame() {
+  FACET_CHECK(in_frame_, "end_frame: no frame begun");
+  in_frame_ = false;
+  return do_end_frame();
 }
 
 }  // namespace facet

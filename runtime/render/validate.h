@@ -1,11 +1,31 @@
-// Checks every backend runs on what it is handed, so that all backends refuse the
-// same descriptors with the same error ids and messages.
+// Checks of what every backend is handed, and the Backend entry points that run
+// them (validate.cpp) before a backend's own do_* function: all backends refuse
+// the same call with the same error code and message, or the same FACET_CHECK.
 #pragma once
+
+#include <string>
 
 #include "runtime/core/error.h"
 #include "runtime/render/backend.h"
 
 namespace facet {
+
+// What the checks of draw and update_mesh read of a live mesh: each backend
+// keeps the one mesh_facts_of made at creation beside its own copy.
+struct MeshFacts {
+  std::uint32_t vertex_count = 0;  // a dynamic mesh's capacity
+  std::uint32_t index_count = 0;   // its indices; a mesh without: its vertices
+  PrimitiveTopology topology = PrimitiveTopology::triangles;
+  std::uint32_t joint_count = 0;   // skinned: its joints; else 0
+  std::uint32_t morph_target_count = 0;
+  bool dynamic = false;
+  bool labelled = false;  // MeshDesc::label was given (it may be "")
+  std::string label;
+  const char* label_or_null() const { return labelled ? label.c_str() : nullptr; }
+};
+
+// The facts of a mesh made from a descriptor validate_mesh_desc accepted.
+MeshFacts mesh_facts_of(const MeshDesc& desc);
 
 // Positions present (a dynamic mesh may have none: all zero), a known
 // topology, counts consistent (whole triangles or lines), every index below
@@ -22,9 +42,13 @@ Status validate_mesh_update(const MeshUpdateDesc& update, const char* label, boo
 // weight below joint_count; at
 // most max_morph_targets targets, every displacement finite.
 Status validate_mesh_deformation(const MeshDesc& desc);
-// FACET_CHECKs of a draw of a mesh (skinned: it has joints; morph_targets: its
-// count): joint matrices present when skinned, no more weights than targets.
-void check_draw_deformation(const DrawDesc& draw, bool skinned, std::uint32_t morph_targets);
+// FACET_CHECKs of a draw of a live mesh with a live material (texture_live:
+// the material has no texture, or it is live): the index range inside the mesh,
+// starting and ending on whole primitives; the texture live; joint matrices
+// present when skinned, no more weights than targets.
+void check_draw(const DrawDesc& draw, const MeshFacts& mesh, bool texture_live);
+// A known anti-aliasing.
+Status validate_frame_desc(const FrameDesc& frame);
 // Pixels present, a size within the limits, a known format, wrap modes and filters.
 Status validate_texture_desc(const TextureDesc& desc);
 // Known blend mode and shading; alpha cutoff, specular and shininess 0 or more
