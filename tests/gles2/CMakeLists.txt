@@ -53,6 +53,9 @@ endfunction()
 
 if(TARGET facet_gles2)
   facet_gles2_test(facet_gles2_backend_test SOURCES gles2_backend_test.cpp LIBS facet::gles2)
+  # The contract's checks alike on the null, software and GLES2 backends.
+  facet_gles2_test(facet_backend_contract_test SOURCES backend_contract_test.cpp
+    LIBS facet::gles2 facet::soft facet::null)
   facet_gles2_test(facet_gles2_deformation_test SOURCES deformation_test.cpp tube_model.cpp tube_scene.cpp
     LIBS facet::gles2 facet::png)
   facet_gles2_test(facet_gles2_deformation_agreement_test SOURCES deformation_agreement_test.cpp tube_model.cpp
