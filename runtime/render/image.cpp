@@ -50,11 +50,11 @@ std::uint8_t* surface_row(const ColorSurface& surface, std::int32_t y) {
   return static_cast<std::uint8_t*>(surface.pixels) + std::ptrdiff_t(y) * surface_stride(surface);
 }
 
-Image convert(const ColorSurface& source, PixelFormat format) {
+Result<Image> convert(const ColorSurface& source, PixelFormat format) {
   FACET_CHECK(source.pixels != nullptr, "convert: surface has no pixels");
   Result<Image> created = Image::create(source.width, source.height, format);
-  FACET_CHECK(created.ok(), created.error().message.c_str());
-  Image& image = created.value();
+  if (!created) return created.error();
+  Image& image = *created;
   std::vector<Rgba8> colors(std::size_t(source.width));
   for (std::int32_t y = 0; y < source.height; ++y) {
     decode_row(source.format, surface_row(source, y), source.width, colors.data());

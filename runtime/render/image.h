@@ -41,8 +41,9 @@ std::int32_t surface_stride(const ColorSurface& surface);
 std::uint8_t* surface_row(const ColorSurface& surface, std::int32_t y);
 
 // A copy of source in another format: each pixel decoded and re-encoded, with no
-// dither. The source must be a valid surface no larger than max_image_size, and
-// memory for the copy must be there (a failed check otherwise).
-Image convert(const ColorSurface& source, PixelFormat format);
+// dither. The source must have pixels (a failed check otherwise); what
+// Image::create refuses (a size past max_image_size, no memory for the copy)
+// comes back as its error.
+Result<Image> convert(const ColorSurface& source, PixelFormat format);
 
 }  // namespace facet

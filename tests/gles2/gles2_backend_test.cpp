@@ -878,7 +878,7 @@ TEST(Gles2Formats, EveryFormatHoldsTheSameColours) {
     SCOPED_TRACE(pixel_format_name(format));
     Image copy = reference;
     // convert() truncates to 565 and writes X = 0xFF, as the backend must.
-    EXPECT_TRUE(identical(render_formats_scene(*backend, format, false), convert(copy.surface(), format)));
+    EXPECT_TRUE(identical(render_formats_scene(*backend, format, false), convert(copy.surface(), format).value()));
   }
 }
 

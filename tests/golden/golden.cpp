@@ -167,7 +167,9 @@ int golden_comparisons_run() { return g_comparisons.load(); }
                                          << size_text(reference->width, reference->height) << "; "
                                          << keep_actual(files, actual);
 
-  const Image expected = convert(reference->surface(), actual.format);
+  const Result<Image> converted = convert(reference->surface(), actual.format);
+  if (!converted) return ::testing::AssertionFailure() << what << ": " << converted.error().message;
+  const Image& expected = *converted;
   Comparison comparison = compare(actual, expected, tolerance);
   if (comparison.differing == 0) {
     std::error_code ignored;  // a passing check removes what an earlier failure left

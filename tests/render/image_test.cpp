@@ -59,15 +59,24 @@ TEST(Image, ConvertDecodesAndReencodesEachPixelOfAPaddedSurface) {
       0x84, 0x82, 0x84, 0xFF, 0x00, 0x00, 0x00, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xEE, 0xEE, 0xEE, 0xEE,
   };
   const ColorSurface source{bytes.data(), 16, 3, 2, PixelFormat::abgr8888};
-  const Image rgb565 = convert(source, PixelFormat::rgb565);
+  const Image rgb565 = convert(source, PixelFormat::rgb565).value();
   EXPECT_EQ(rgb565.format, PixelFormat::rgb565);
   EXPECT_EQ(rgb565.stride_bytes, 6);
   EXPECT_EQ(rgb565.pixels, (std::vector<std::uint8_t>{0x00, 0xF8, 0xE0, 0x07, 0x3F, 0x08,  //
                                                        0x10, 0x84, 0x00, 0x00, 0xFF, 0xFF}));
-  const Image argb = convert(source, PixelFormat::argb8888);
+  const Image argb = convert(source, PixelFormat::argb8888).value();
   EXPECT_EQ(argb.pixel(0, 0), (Rgba8{0xFF, 0x00, 0x00, 0x80}));
   EXPECT_EQ(argb.pixel(2, 0), (Rgba8{0x08, 0x04, 0xF8, 0x00}));
   EXPECT_EQ(argb.row(1)[0], 0x84);  // B first in memory
+}
+
+// A copy Image::create refuses comes back as its error, not an abort.
+TEST(Image, ConvertReturnsWhatCreateRefuses) {
+  std::uint8_t byte = 0;
+  const ColorSurface too_wide{&byte, 4, max_image_size + 1, 1, PixelFormat::xrgb8888};
+  const Result<Image> converted = convert(too_wide, PixelFormat::rgb565);
+  ASSERT_FALSE(converted.ok());
+  EXPECT_EQ(converted.code(), ErrorCode::out_of_range);
 }
 
 }  // namespace
