@@ -140,37 +140,33 @@ struct Request {
   DepthFormat depth = DepthFormat::d32;
 };
 
-// The checks CLI11 does not do; an empty optional has already reported why.
-std::optional<Request> check(const Options& o, int& status) {
-  auto refuse = [&status](const std::string& message) {
-    status = fail(ExitStatus::bad_command_line, message);
-    return std::nullopt;
-  };
+// The checks CLI11 does not do.
+Result<Request> check(const Options& o) {
   Request request;
   if (!is_gltf_path(o.scene)) {
     request.demo = find_demo_scene(o.scene);
-    if (!request.demo) return refuse("unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");
+    if (!request.demo) return bad_option("unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");
   }
   const std::optional<Size> size = parse_size(o.size);
-  if (!size) return refuse("--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
+  if (!size) return bad_option("--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
   request.size = *size;
   const std::optional<PixelFormat> format = parse_render_format(o.format);
-  if (!format) return refuse("unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
+  if (!format) return bad_option("unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
   request.format = *format;
-  if (o.frames == 0) return refuse("--frames must be at least 1");
+  if (o.frames == 0) return bad_option("--frames must be at least 1");
   const std::optional<VisibilityOption> visibility = parse_visibility(o.visibility);
-  if (!visibility) return refuse("--visibility '" + o.visibility + "' is not full, band:N or scanline[:N]");
+  if (!visibility) return bad_option("--visibility '" + o.visibility + "' is not full, band:N or scanline[:N]");
   request.visibility = *visibility;
-  if (o.threads < 1 || o.threads > 16) return refuse("--threads must be 1..16");
+  if (o.threads < 1 || o.threads > 16) return bad_option("--threads must be 1..16");
   if (o.backend != "soft" && (visibility->mode != soft::Visibility::full || o.threads > 1))
-    return refuse("--visibility and --threads are options of the soft backend, not of --backend " + o.backend);
+    return bad_option("--visibility and --threads are options of the soft backend, not of --backend " + o.backend);
   if (o.threads > 1 && visibility->mode == soft::Visibility::full)
-    return refuse("--threads renders bands at once: it needs --visibility band:N or scanline");
+    return bad_option("--threads renders bands at once: it needs --visibility band:N or scanline");
   const std::optional<AntiAliasing> aa = parse_anti_aliasing(o.aa);
-  if (!aa) return refuse("--aa '" + o.aa + "' is not none, 2x2 or 4x4");
+  if (!aa) return bad_option("--aa '" + o.aa + "' is not none, 2x2 or 4x4");
   request.anti_aliasing = *aa;
   const std::optional<DepthFormat> depth = parse_depth_format(o.depth);
-  if (!depth) return refuse("--depth '" + o.depth + "' is not d32 or d16");
+  if (!depth) return bad_option("--depth '" + o.depth + "' is not d32 or d16");
   request.depth = *depth;
   return request;
 }
@@ -208,9 +204,8 @@ Status time_scene(const Options& o, const Request& request, Backend& backend, co
 }
 
 int bench(const Options& o) {
-  int status = 0;
-  const std::optional<Request> request = check(o, status);
-  if (!request) return status;
+  const Result<Request> request = check(o);
+  if (!request) return fail(exit_status_for(request.code(), ToolStep::command_line), request.error().message);
 
   Result<Image> image = Image::create(request->size.width, request->size.height, request->format);
   if (!image) return fail(ExitStatus::unrenderable_input, image.error().message);
@@ -229,11 +224,7 @@ int bench(const Options& o) {
   Timings timings;
   const Clock::time_point load_start = Clock::now();
   Result<std::unique_ptr<Backend>> backend = create_backend(o.backend, desc);
-  if (!backend) {
-    const ExitStatus s = backend.code() == ErrorCode::invalid_argument ? ExitStatus::bad_command_line
-                                                                       : ExitStatus::backend_unavailable;
-    return fail(s, backend.error().message);
-  }
+  if (!backend) return fail(exit_status_for(backend.code(), ToolStep::backend), backend.error().message);
   if (Status s = time_scene(o, *request, **backend, target, load_start, timings); !s)
     return fail(exit_status_for(s.code()), s.message());
   print_line(o, request->format, request->size, timings);

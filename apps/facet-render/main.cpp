@@ -266,127 +266,110 @@ std::optional<std::uint32_t> parse_index(const std::string& text) {
   return value;
 }
 
-// The file's half of the checks; an empty optional has already reported why.
-std::optional<GltfViewOptions> check_gltf(const Options& o, int& status) {
-  auto refuse = [&status](const std::string& message) {
-    status = fail(ExitStatus::bad_command_line, message);
-    return std::nullopt;
-  };
-  if (o.frame_option->count()) return refuse("--frame is for built-in scenes; a glTF file's animations take --time");
+// The file's half of the checks.
+Result<GltfViewOptions> check_gltf(const Options& o) {
+  if (o.frame_option->count()) return bad_option("--frame is for built-in scenes; a glTF file's animations take --time");
   GltfViewOptions view;
   if (!o.scene.empty()) {
     view.scene = parse_index(o.scene);
-    if (!view.scene) return refuse("--scene '" + o.scene + "': with a glTF file --scene is a scene index");
+    if (!view.scene) return bad_option("--scene '" + o.scene + "': with a glTF file --scene is a scene index");
   }
   if (o.camera_option->count()) view.camera = o.camera;
   const std::optional<Rgba8> background = parse_hex_color(o.background);
-  if (!background) return refuse("--background '" + o.background + "' is not RRGGBB or RRGGBBAA in hex");
+  if (!background) return bad_option("--background '" + o.background + "' is not RRGGBB or RRGGBBAA in hex");
   view.background = *background;
   const std::optional<ShadingOverride> shading = parse_shading(o.shading);
-  if (!shading) return refuse("--shading '" + o.shading + "' is not material, gouraud or phong");
+  if (!shading) return bad_option("--shading '" + o.shading + "' is not material, gouraud or phong");
   view.shading = *shading;
   return view;
 }
 
 // The built-in scene's half of the checks.
-const DemoScene* check_demo(const Options& o, int& status) {
-  auto refuse = [&status](const std::string& message) {
-    status = fail(ExitStatus::bad_command_line, message);
-    return nullptr;
-  };
+Result<const DemoScene*> check_demo(const Options& o) {
   if (o.camera_option->count() || o.background_option->count())
-    return refuse("--camera and --background need a glTF file");
-  if (o.shading_option->count()) return refuse("--shading needs a glTF file");
+    return bad_option("--camera and --background need a glTF file");
+  if (o.shading_option->count()) return bad_option("--shading needs a glTF file");
   if (o.time_option->count() || o.animation_option->count())
-    return refuse("--time and --animation are for glTF files; a built-in scene takes --frame");
-  if (o.scene.empty()) return refuse("--scene or a glTF file is required (try --help)");
+    return bad_option("--time and --animation are for glTF files; a built-in scene takes --frame");
+  if (o.scene.empty()) return bad_option("--scene or a glTF file is required (try --help)");
   const DemoScene* demo = find_demo_scene(o.scene);
-  if (!demo) return refuse("unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");
+  if (!demo) return bad_option("unknown scene '" + o.scene + "' (scenes: " + demo_scene_names() + ")");
   return demo;
 }
 
-// --time, --animation, --frames, --fps and --sheet; false has reported why.
-bool check_sequence(const Options& o, Request& request, int& status) {
-  auto refuse = [&status](const std::string& message) {
-    status = fail(ExitStatus::bad_command_line, message);
-    return false;
-  };
+// --time, --animation, --frames, --fps and --sheet.
+Status check_sequence(const Options& o, Request& request) {
   const std::string limit = std::to_string(int(max_sequence_seconds));
   if (!(std::fabs(o.time) <= max_sequence_seconds))  // false for NaN too
-    return refuse("--time must be a number of seconds within +-" + limit);
-  if (!(o.fps > 0.0 && o.fps <= 1000.0)) return refuse("--fps must be above 0 and at most 1000");
+    return bad_option("--time must be a number of seconds within +-" + limit);
+  if (!(o.fps > 0.0 && o.fps <= 1000.0)) return bad_option("--fps must be above 0 and at most 1000");
   if (o.animation_option->count()) request.animation = o.animation;
   request.frames = o.frames;
   if (!o.sheet.empty()) {
     request.sheet = parse_sheet_layout(o.sheet);
-    if (!request.sheet) return refuse("--sheet '" + o.sheet + "' is not COLSxROWS with each in 1..64");
+    if (!request.sheet) return bad_option("--sheet '" + o.sheet + "' is not COLSxROWS with each in 1..64");
     const std::uint32_t tiles = request.sheet->columns * request.sheet->rows;
     if (!o.frames_option->count()) request.frames = tiles;
     if (request.frames > tiles)
-      return refuse("--frames " + std::to_string(request.frames) + " do not fit a " + o.sheet + " sheet");
+      return bad_option("--frames " + std::to_string(request.frames) + " do not fit a " + o.sheet + " sheet");
   }
-  if (request.frames < 1 || request.frames > 10000) return refuse("--frames must be 1..10000");
+  if (request.frames < 1 || request.frames > 10000) return bad_option("--frames must be 1..10000");
   if (const double last = o.time + double(request.frames - 1) / o.fps; !(last <= max_sequence_seconds))
-    return refuse("--frames " + std::to_string(request.frames) + " at --fps " + std::to_string(o.fps) +
+    return bad_option("--frames " + std::to_string(request.frames) + " at --fps " + std::to_string(o.fps) +
                   " end at " + std::to_string(last) + " s, past " + limit + " s");
   if (request.frames > 1 && !request.sheet) {
     request.pattern = parse_frame_pattern(o.out);
     if (!request.pattern)
-      return refuse("--out '" + o.out + "': a sequence needs a file name with one %d or %0Nd (frame_%04d.png)");
+      return bad_option("--out '" + o.out + "': a sequence needs a file name with one %d or %0Nd (frame_%04d.png)");
   }
-  if (o.stats && (request.frames > 1 || request.sheet)) return refuse("--stats times one frame; not with --frames or --sheet");
+  if (o.stats && (request.frames > 1 || request.sheet)) return bad_option("--stats times one frame; not with --frames or --sheet");
   request.animated = !o.gltf_path.empty() && (o.time_option->count() || o.animation_option->count() || request.frames > 1);
-  return true;
+  return {};
 }
 
-// The checks CLI11 does not do; an empty optional has already reported why.
-std::optional<Request> check(const Options& o, int& status) {
-  auto refuse = [&status](const std::string& message) {
-    status = fail(ExitStatus::bad_command_line, message);
-    return std::nullopt;
-  };
-  if (o.out.empty()) return refuse("--out is required (try --help)");
+// The checks CLI11 does not do.
+Result<Request> check(const Options& o) {
+  if (o.out.empty()) return bad_option("--out is required (try --help)");
   Request request;
   if (o.gltf_path.empty()) {
-    request.demo = check_demo(o, status);
-    if (!request.demo) return std::nullopt;
+    Result<const DemoScene*> demo = check_demo(o);
+    if (!demo) return demo.error();
+    request.demo = *demo;
   } else {
-    std::optional<GltfViewOptions> view = check_gltf(o, status);
-    if (!view) return std::nullopt;
+    Result<GltfViewOptions> view = check_gltf(o);
+    if (!view) return view.error();
     request.view = *view;
   }
   request.load.textures.max_size = o.max_texture;
   request.load.textures.storage = *parse_texture_storage(o.texture_storage);  // CLI11 checked the name
   const std::optional<Size> size = parse_size(o.size);
-  if (!size) return refuse("--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
+  if (!size) return bad_option("--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
   request.size = *size;
   const std::optional<PixelFormat> format = parse_render_format(o.format);
-  if (!format) return refuse("unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
+  if (!format) return bad_option("unknown --format '" + o.format + "' (formats: " + render_format_names() + ")");
   request.format = *format;
   const std::optional<VisibilityOption> visibility = parse_visibility(o.visibility);
   if (!visibility)
-    return refuse("--visibility '" + o.visibility + "' is not full, band:N or scanline[:N] (N in 1..8192)");
+    return bad_option("--visibility '" + o.visibility + "' is not full, band:N or scanline[:N] (N in 1..8192)");
   request.visibility = *visibility;
-  if (o.threads < 1 || o.threads > 16) return refuse("--threads must be 1..16");
+  if (o.threads < 1 || o.threads > 16) return bad_option("--threads must be 1..16");
   if (o.backend != "soft" && (visibility->mode != soft::Visibility::full || o.threads > 1))
-    return refuse("--visibility and --threads are options of the soft backend, not of --backend " + o.backend);
+    return bad_option("--visibility and --threads are options of the soft backend, not of --backend " + o.backend);
   if (o.threads > 1 && visibility->mode == soft::Visibility::full)
-    return refuse("--threads renders bands at once: it needs --visibility band:N or scanline");
+    return bad_option("--threads renders bands at once: it needs --visibility band:N or scanline");
   const std::optional<Rotation> rotation = parse_rotation(o.rotate);
-  if (!rotation) return refuse("--rotate '" + o.rotate + "' is not 0, 90, 180 or 270");
+  if (!rotation) return bad_option("--rotate '" + o.rotate + "' is not 0, 90, 180 or 270");
   request.rotation = *rotation;
   const std::optional<AntiAliasing> aa = parse_anti_aliasing(o.aa);
-  if (!aa) return refuse("--aa '" + o.aa + "' is not none, 2x2 or 4x4");
+  if (!aa) return bad_option("--aa '" + o.aa + "' is not none, 2x2 or 4x4");
   request.anti_aliasing = *aa;
   request.view.anti_aliasing = *aa;
   const std::optional<DepthFormat> depth = parse_depth_format(o.depth);
-  if (!depth) return refuse("--depth '" + o.depth + "' is not d32 or d16");
+  if (!depth) return bad_option("--depth '" + o.depth + "' is not d32 or d16");
   request.depth = *depth;
-  if (!check_sequence(o, request, status)) return std::nullopt;
-  if (Status s = request.pattern ? Status{} : check_output_path(o.out); !s) {
-    status = fail(ExitStatus::output_unwritable, "--out " + s.message());
-    return std::nullopt;
-  }
+  if (Status s = check_sequence(o, request); !s) return s.error();
+  if (Status s = request.pattern ? Status{} : check_output_path(o.out); !s)
+    return make_error(s.code(), "--out " + s.message());
   return request;
 }
 
@@ -583,11 +566,7 @@ int render(const Options& o, const Request& request) {
   desc.flush = soft::flush_to_output;
   desc.flush_user = const_cast<RotatedOutput*>(&turned);
   Result<std::unique_ptr<Backend>> backend = create_backend(o.backend, desc);
-  if (!backend) {
-    const ExitStatus status = backend.code() == ErrorCode::invalid_argument ? ExitStatus::bad_command_line
-                                                                            : ExitStatus::backend_unavailable;
-    return fail(status, backend.error().message);
-  }
+  if (!backend) return fail(exit_status_for(backend.code(), ToolStep::backend), backend.error().message);
   // Full mode renders into the output itself, or, turned, into a logical image
   // copied to it; band mode has no image of its own.
   std::optional<Image> logical;
@@ -634,9 +613,8 @@ int run(int argc, char** argv) {
     const int cli_status = app.exit(e);
     return cli_status == 0 ? exit_code(ExitStatus::success) : exit_code(ExitStatus::bad_command_line);
   }
-  int status = 0;
-  const std::optional<Request> request = check(options, status);
-  if (!request) return status;
+  const Result<Request> request = check(options);
+  if (!request) return fail(exit_status_for(request.code(), ToolStep::command_line), request.error().message);
   return render(options, *request);
 }
 
