@@ -6,7 +6,7 @@ namespace facet::gles2 {
 namespace {
 
 // p' = p + sum_t w_t dp_t, n' = n + sum_t w_t dn_t; n null: the position only.
-void morph_vertex(const MeshData& d, std::uint32_t v, const MorphWeights& w, float* p, float* n) {
+void morph_vertex(const InterleavedMesh& d, std::uint32_t v, const MorphWeights& w, float* p, float* n) {
   const float* vertex = &d.vertices[std::size_t(v) * std::size_t(d.layout.stride)];
   std::copy_n(vertex + d.layout.position, 3, p);
   if (n) std::copy_n(vertex + d.layout.normal, 3, n);
@@ -22,7 +22,7 @@ void morph_vertex(const MeshData& d, std::uint32_t v, const MorphWeights& w, flo
 // p'' = M p', n'' = upper3x3(M) n', M = sum_i w_i J[j_i]: the joints blended
 // first, as the vertex shader and the software backend blend them; J affine
 // (its bottom row read as 0 0 0 1), weight-0 influences skipped.
-void skin_vertex(const MeshData& d, std::uint32_t v, const glm::mat4* joints, float* p, float* n) {
+void skin_vertex(const InterleavedMesh& d, std::uint32_t v, const glm::mat4* joints, float* p, float* n) {
   const float* vertex = &d.vertices[std::size_t(v) * std::size_t(d.layout.stride)];
   float m[3][4] = {};  // rows
   for (std::int32_t i = 0; i < 4; ++i) {
@@ -50,7 +50,7 @@ MorphWeights morph_weights_of(const DrawDesc& draw) {
   return w;
 }
 
-void morph_vertices(const MeshData& data, const GpuMesh& gpu, const MorphWeights& weights, float* out) {
+void morph_vertices(const InterleavedMesh& data, const GpuMesh& gpu, const MorphWeights& weights, float* out) {
   const std::uint32_t floats = morphed_floats(data);
   for (std::uint32_t b = 0; b < gpu.vertex_count; ++b) {
     const std::uint32_t v = gpu.source_vertices.empty() ? b : gpu.source_vertices[b];
@@ -59,7 +59,7 @@ void morph_vertices(const MeshData& data, const GpuMesh& gpu, const MorphWeights
   }
 }
 
-void deform_vertices(const MeshData& data, const MorphWeights& weights, const glm::mat4* joints, float* out) {
+void deform_vertices(const InterleavedMesh& data, const MorphWeights& weights, const glm::mat4* joints, float* out) {
   const bool normals = data.layout.normal >= 0;
   for (std::uint32_t v = 0; v < data.vertex_count; ++v) {
     float* p = out + std::size_t(v) * 6;

@@ -20,11 +20,11 @@ MorphWeights morph_weights_of(const DrawDesc& draw);
 
 // p' and n' of every vertex of `gpu`'s buffer (its copy of a mesh vertex, or
 // that vertex): morphed_floats(data) a vertex into `out`, position then normal.
-void morph_vertices(const MeshData& data, const GpuMesh& gpu, const MorphWeights& weights, float* out);
+void morph_vertices(const InterleavedMesh& data, const GpuMesh& gpu, const MorphWeights& weights, float* out);
 
 // p'' and n'' of every mesh vertex: morphed, then skinned by `joints` (the
 // draw's joint matrices; null: not skinned). 6 floats a vertex into `out`,
 // position then normal (0 where the mesh has no normals).
-void deform_vertices(const MeshData& data, const MorphWeights& weights, const glm::mat4* joints, float* out);
+void deform_vertices(const InterleavedMesh& data, const MorphWeights& weights, const glm::mat4* joints, float* out);
 
 }  // namespace facet::gles2

@@ -293,7 +293,7 @@ Status Gles2Backend::State::upload_flat(Gles2Mesh& mesh) {
   if (!mesh.has_copy)
     return make_error(ErrorCode::unsupported, "gles2: mesh '" + mesh.data.label +
                                                   "' is drawn flat, which needs its copy (Gles2BackendDesc::keep_copies)");
-  MeshData flat = flat_variant(mesh.data);
+  InterleavedMesh flat = flat_variant(mesh.data);
   UploadOptions options;
   options.uint_indices = true;  // not indexed
   options.dynamic = mesh.deformed_mesh() || mesh.data.dynamic;
@@ -369,7 +369,7 @@ const MaterialDesc* Gles2Backend::find_material(MaterialHandle material) const {
 
 Result<MeshHandle> Gles2Backend::do_create_mesh(const MeshDesc& desc) {
   State& st = *state_;
-  Result<MeshData> data = copy_mesh(desc, st.morph_attributes);
+  Result<InterleavedMesh> data = copy_mesh(desc, st.morph_attributes);
   if (!data) return data.error();
   if (Status s = st.make_current(); !s) return s.error();
   Gles2Mesh mesh;

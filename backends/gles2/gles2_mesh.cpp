@@ -75,11 +75,11 @@ void put_morph(const MeshDesc& d, const MorphData& m, std::uint32_t v, float* ou
     }
 }
 
-const float* vertex_of(const MeshData& d, std::uint32_t v) { return &d.vertices[std::size_t(v) * d.layout.stride]; }
+const float* vertex_of(const InterleavedMesh& d, std::uint32_t v) { return &d.vertices[std::size_t(v) * d.layout.stride]; }
 
-std::uint32_t index_at(const MeshData& d, std::uint32_t i) { return d.indices.empty() ? i : d.indices[i]; }
+std::uint32_t index_at(const InterleavedMesh& d, std::uint32_t i) { return d.indices.empty() ? i : d.indices[i]; }
 
-std::uint32_t index_count_of(const MeshData& d) {
+std::uint32_t index_count_of(const InterleavedMesh& d) {
   return d.indices.empty() ? d.vertex_count : static_cast<std::uint32_t>(d.indices.size());
 }
 
@@ -97,7 +97,7 @@ std::uint32_t palette_size_for(std::uint32_t most, std::uint32_t limit) {
 // `remap` takes a mesh vertex to its place in the batch, `joint_remap` a mesh
 // joint to its place in the batch's palette.
 struct Splitter {
-  const MeshData& data;
+  const InterleavedMesh& data;
   std::uint32_t per_primitive;
   std::uint32_t max_joints;  // 0: not split for joints
   bool keep_sources;         // record GpuMesh::source_vertices
@@ -197,7 +197,7 @@ GLuint make_buffer(GLenum target, const void* bytes, std::size_t size, GLenum us
   return buffer;
 }
 
-Status check_upload(const MeshData& data) {
+Status check_upload(const InterleavedMesh& data) {
   const GLenum error = glGetError();
   if (error == GL_NO_ERROR) return {};
   return make_error(error == GL_OUT_OF_MEMORY ? ErrorCode::out_of_memory : ErrorCode::device_unavailable,
@@ -205,7 +205,7 @@ Status check_upload(const MeshData& data) {
 }
 
 // One vertex buffer as the copy holds it; indices as they are, or narrowed.
-void upload_whole(const MeshData& data, GLenum usage, GpuMesh& gpu) {
+void upload_whole(const InterleavedMesh& data, GLenum usage, GpuMesh& gpu) {
   const auto index_count = static_cast<std::uint32_t>(data.indices.size());
   gpu.vertices = make_buffer(GL_ARRAY_BUFFER, data.vertices.data(), data.vertices.size() * sizeof(float), usage);
   gpu.bytes = data.vertices.size() * sizeof(float);
@@ -225,7 +225,7 @@ void upload_whole(const MeshData& data, GLenum usage, GpuMesh& gpu) {
 }
 
 // Batches of their own vertices and 16-bit indices (see Splitter).
-void upload_split(const MeshData& data, std::uint32_t max_joints, GLenum usage, GpuMesh& gpu) {
+void upload_split(const InterleavedMesh& data, std::uint32_t max_joints, GLenum usage, GpuMesh& gpu) {
   Splitter s{data,
              indices_per_primitive(data.topology),
              max_joints,
@@ -250,15 +250,15 @@ void upload_split(const MeshData& data, std::uint32_t max_joints, GLenum usage, 
 }
 
 // The palette of a mesh not split for its joints: all of them, in order.
-void whole_palette(const MeshData& data, GpuMesh& gpu) {
+void whole_palette(const InterleavedMesh& data, GpuMesh& gpu) {
   gpu.palette.resize(data.joint_count);
   for (std::uint32_t j = 0; j < data.joint_count; ++j) gpu.palette[j] = static_cast<std::uint16_t>(j);
 }
 
 }  // namespace
 
-Result<MeshData> copy_mesh(const MeshDesc& d, std::uint32_t morph_attributes) {
-  MeshData m;
+Result<InterleavedMesh> copy_mesh(const MeshDesc& d, std::uint32_t morph_attributes) {
+  InterleavedMesh m;
   m.morph = morph_of(d, morph_attributes);
   m.layout = layout_of(d, m.morph);
   m.vertex_count = d.vertex_count;
@@ -291,7 +291,7 @@ Result<MeshData> copy_mesh(const MeshDesc& d, std::uint32_t morph_attributes) {
   return m;
 }
 
-Result<GpuMesh> upload_mesh(const MeshData& data, const UploadOptions& options) {
+Result<GpuMesh> upload_mesh(const InterleavedMesh& data, const UploadOptions& options) {
   const bool joint_split = data.joint_count > options.palette_joints;
   if (joint_split && options.palette_joints < max_primitive_joints)
     return make_error(ErrorCode::unsupported,
@@ -325,9 +325,9 @@ Result<GpuMesh> upload_mesh(const MeshData& data, const UploadOptions& options) 
   return gpu;
 }
 
-std::uint32_t morphed_floats(const MeshData& data) { return data.layout.normal >= 0 ? 6u : 3u; }
+std::uint32_t morphed_floats(const InterleavedMesh& data) { return data.layout.normal >= 0 ? 6u : 3u; }
 
-const float* morph_delta(const MeshData& data, std::uint32_t v, std::uint32_t t, bool normal) {
+const float* morph_delta(const InterleavedMesh& data, std::uint32_t v, std::uint32_t t, bool normal) {
   const MorphData& m = data.morph;
   if (m.mode == MorphMode::none || (normal ? !m.normals : !m.positions)) return nullptr;
   const std::uint32_t slot = morph_slot(t, normal, m.positions, m.normals);
@@ -353,7 +353,7 @@ void face_normal(const float* a, const float* b, const float* c, float* n) {
 // (null: none) `stride` floats apart: each vertex's position, the primitive's
 // normal (triangles: the face normal) and its first vertex's position as the
 // light position.
-void place_primitive(const MeshData& d, std::uint32_t first, std::uint32_t per, const float* positions,
+void place_primitive(const InterleavedMesh& d, std::uint32_t first, std::uint32_t per, const float* positions,
                      const float* normals, std::size_t stride, float* flat_vertices) {
   const auto position = [&](std::uint32_t i) { return positions + std::size_t(index_at(d, i)) * stride; };
   float normal[3] = {0, 0, 0};
@@ -371,7 +371,7 @@ void place_primitive(const MeshData& d, std::uint32_t first, std::uint32_t per, 
 
 // Primitive `first`'s colours, its first vertex's (white without), and each
 // vertex's own texcoords.
-void colour_primitive(const MeshData& d, std::uint32_t first, std::uint32_t per, float* flat_vertices) {
+void colour_primitive(const InterleavedMesh& d, std::uint32_t first, std::uint32_t per, float* flat_vertices) {
   const float* provoking = vertex_of(d, index_at(d, first));
   for (std::uint32_t k = 0; k < per; ++k) {
     const float* v = vertex_of(d, index_at(d, first + k));
@@ -384,11 +384,11 @@ void colour_primitive(const MeshData& d, std::uint32_t first, std::uint32_t per,
   }
 }
 
-const float* normals_of(const MeshData& d) { return d.layout.normal >= 0 ? d.vertices.data() + d.layout.normal : nullptr; }
+const float* normals_of(const InterleavedMesh& d) { return d.layout.normal >= 0 ? d.vertices.data() + d.layout.normal : nullptr; }
 
 }  // namespace
 
-void place_flat(const MeshData& d, const float* positions, const float* normals, std::size_t stride,
+void place_flat(const InterleavedMesh& d, const float* positions, const float* normals, std::size_t stride,
                 float* flat_vertices) {
   const std::uint32_t count = index_count_of(d);
   const std::uint32_t per = indices_per_primitive(d.topology);
@@ -396,8 +396,8 @@ void place_flat(const MeshData& d, const float* positions, const float* normals,
     place_primitive(d, first, per, positions, normals, stride, flat_vertices);
 }
 
-MeshData flat_variant(const MeshData& d) {
-  MeshData f;
+InterleavedMesh flat_variant(const InterleavedMesh& d) {
+  InterleavedMesh f;
   f.label = d.label;
   f.topology = d.topology;
   f.layout = flat_vertex_layout;
@@ -410,7 +410,7 @@ MeshData flat_variant(const MeshData& d) {
   return f;
 }
 
-void write_update(MeshData& data, const MeshUpdateDesc& u) {
+void write_update(InterleavedMesh& data, const MeshUpdateDesc& u) {
   const VertexLayout& l = data.layout;
   for (std::uint32_t v = 0; v < u.vertex_count; ++v) {
     float* out = &data.vertices[std::size_t(v) * std::size_t(l.stride)];
@@ -420,7 +420,7 @@ void write_update(MeshData& data, const MeshUpdateDesc& u) {
   }
 }
 
-std::size_t upload_vertices(const MeshData& data, const GpuMesh& gpu, std::uint32_t vertices) {
+std::size_t upload_vertices(const InterleavedMesh& data, const GpuMesh& gpu, std::uint32_t vertices) {
   const std::size_t vertex_bytes = std::size_t(data.layout.stride) * sizeof(float);
   const auto send = [&](std::uint32_t to, std::uint32_t from, std::uint32_t n) {
     glBufferSubData(GL_ARRAY_BUFFER, GLintptr(to * vertex_bytes), GLsizeiptr(n * vertex_bytes),
@@ -443,7 +443,7 @@ std::size_t upload_vertices(const MeshData& data, const GpuMesh& gpu, std::uint3
   return sent;
 }
 
-FlatRange refresh_flat(const MeshData& d, std::uint32_t vertices, float* flat_vertices) {
+FlatRange refresh_flat(const InterleavedMesh& d, std::uint32_t vertices, float* flat_vertices) {
   const std::uint32_t count = index_count_of(d);
   const std::uint32_t per = indices_per_primitive(d.topology);
   FlatRange range{count, 0};

@@ -66,8 +66,10 @@ struct MorphData {
   std::vector<float> deltas;  // cpu: per vertex, `slots` xyz displacements (morph_slot order)
 };
 
-// The CPU copy: what is uploaded, kept to upload again after a context loss.
-struct MeshData {
+// The CPU copy of a mesh, its vertices interleaved as `layout`: what is
+// uploaded, kept to upload again after a context loss. (Not the asset side's
+// MeshData, runtime/assets/primitives.h, which is a mesh built in code.)
+struct InterleavedMesh {
   std::vector<float> vertices;  // interleaved, as `layout`
   VertexLayout layout;
   std::uint32_t vertex_count = 0;
@@ -114,7 +116,7 @@ struct UploadOptions {
 };
 
 struct Gles2Mesh {
-  MeshData data;       // emptied after upload without keep_copies (kept where deformed)
+  InterleavedMesh data;  // emptied after upload without keep_copies (kept where deformed)
   bool has_copy = true;
   MeshFacts facts;  // as described, what the contract's checks read (validate.h)
   bool has_normals = false;
@@ -133,30 +135,30 @@ struct Gles2Mesh {
   bool deformed_mesh() const { return data.joint_count > 0 || data.morph.mode != MorphMode::none; }
 };
 
-// A descriptor validate_mesh_desc accepted (Backend::create_mesh), interleaved; morph targets as
-// attributes where they take at most `morph_attributes` (the driver's
-// attributes from attribute_morph_first on), else kept for the CPU.
-Result<MeshData> copy_mesh(const MeshDesc& desc, std::uint32_t morph_attributes);
+// A descriptor validate_mesh_desc accepted (Backend::create_mesh), interleaved;
+// morph targets as attributes where they take at most `morph_attributes` (the
+// driver's attributes from attribute_morph_first on), else kept for the CPU.
+Result<InterleavedMesh> copy_mesh(const MeshDesc& desc, std::uint32_t morph_attributes);
 // Uploads `data` in batches as needed (see above); with MorphMode::cpu also
 // the buffer of morphed vertices.
-Result<GpuMesh> upload_mesh(const MeshData& data, const UploadOptions& options);
+Result<GpuMesh> upload_mesh(const InterleavedMesh& data, const UploadOptions& options);
 // The flat variant: per index, its own vertex, with the primitive's first
 // vertex's normal (triangles: the face normal), colour and position as the
 // light position.
-MeshData flat_variant(const MeshData& data);
+InterleavedMesh flat_variant(const InterleavedMesh& data);
 // Rewrites the flat variant's positions, normals and light positions from
 // xyz positions and normals (null: none) `stride` floats apart, indexed as
 // the mesh's vertices: the flat faces of a deformed mesh.
-void place_flat(const MeshData& data, const float* positions, const float* normals, std::size_t stride,
+void place_flat(const InterleavedMesh& data, const float* positions, const float* normals, std::size_t stride,
                 float* flat_vertices);
 // A dynamic mesh's update (validated) written into its copy: the first
 // update.vertex_count vertices' given attributes.
-void write_update(MeshData& data, const MeshUpdateDesc& update);
+void write_update(InterleavedMesh& data, const MeshUpdateDesc& update);
 // The copy's first `vertices` vertices sent to the buffer bound as
 // GL_ARRAY_BUFFER, gpu's vertex buffer: one glBufferSubData of the prefix, or
 // where batches copied them (GpuMesh::source_vertices), one per run of
 // consecutive mesh vertices. The bytes sent.
-std::size_t upload_vertices(const MeshData& data, const GpuMesh& gpu, std::uint32_t vertices);
+std::size_t upload_vertices(const InterleavedMesh& data, const GpuMesh& gpu, std::uint32_t vertices);
 // Flat vertices [first, end) (of flat_vertex_layout); empty: first == end.
 struct FlatRange {
   std::uint32_t first = 0, end = 0;
@@ -164,12 +166,12 @@ struct FlatRange {
 // Places again, from the copy, the flat variant's primitives that use any of
 // the mesh's first `vertices` vertices (a dynamic mesh's update): the smallest
 // range holding them.
-FlatRange refresh_flat(const MeshData& data, std::uint32_t vertices, float* flat_vertices);
+FlatRange refresh_flat(const InterleavedMesh& data, std::uint32_t vertices, float* flat_vertices);
 // Floats a vertex of GpuMesh::morphed: position, and normal where the mesh has normals.
-std::uint32_t morphed_floats(const MeshData& data);
+std::uint32_t morphed_floats(const InterleavedMesh& data);
 // Target t's displacement of mesh vertex v's position (normal), or null where
 // no target displaces it.
-const float* morph_delta(const MeshData& data, std::uint32_t v, std::uint32_t t, bool normal);
+const float* morph_delta(const InterleavedMesh& data, std::uint32_t v, std::uint32_t t, bool normal);
 void release(GpuMesh& mesh);
 
 }  // namespace facet::gles2
