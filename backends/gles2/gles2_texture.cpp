@@ -126,13 +126,13 @@ std::vector<std::uint8_t> shrink_to_fit(std::vector<std::uint8_t> rgba, std::uin
 std::size_t upload_levels(TextureFormat format, const std::uint8_t* texels, std::uint32_t width, std::uint32_t height,
                           bool mipmaps) {
   const GlFormat f = gl_format(format);
-  const std::size_t texel_bytes = texture_bytes_per_texel(format);
+  const std::size_t bytes_per_texel = texel_bytes(format);
   glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.format), GLsizei(width), GLsizei(height), 0, f.format, f.type, texels);
-  std::size_t bytes = std::size_t(width) * height * texel_bytes;
+  std::size_t bytes = std::size_t(width) * height * bytes_per_texel;
   std::vector<std::uint8_t> above(texels, texels + bytes), below;
   for (GLint level = 1; mipmaps && (width > 1 || height > 1); ++level) {
     const std::uint32_t w = next_mip_size(width), h = next_mip_size(height);
-    below.resize(std::size_t(w) * h * texel_bytes);
+    below.resize(std::size_t(w) * h * bytes_per_texel);
     reduce_mip_level(format, above.data(), width, height, below.data());
     glTexImage2D(GL_TEXTURE_2D, level, GLint(f.format), GLsizei(w), GLsizei(h), 0, f.format, f.type, below.data());
     bytes += below.size();
@@ -184,7 +184,7 @@ Result<TextureData> copy_texture(const TextureDesc& desc) {
   TextureData t;
   t.desc = desc;
   t.label = desc.label ? desc.label : "(unnamed)";
-  const std::size_t bytes = std::size_t(desc.width) * desc.height * texture_bytes_per_texel(desc.format);
+  const std::size_t bytes = std::size_t(desc.width) * desc.height * texel_bytes(desc.format);
   try {
     const auto* p = static_cast<const std::uint8_t*>(desc.pixels);
     t.pixels.assign(p, p + bytes);

@@ -64,7 +64,7 @@ SoftTexture make_soft_texture(const TextureDesc& desc) {
   t.nearest_only = desc.mag_filter == TextureFilter::nearest && desc.min_filter == TextureFilter::nearest &&
                    desc.mipmap_filter == MipmapFilter::none;
   const std::size_t total = lay_out_levels(t, desc.mipmap_filter != MipmapFilter::none);
-  const std::size_t base_bytes = std::size_t(desc.width) * desc.height * texture_bytes_per_texel(desc.format);
+  const std::size_t base_bytes = std::size_t(desc.width) * desc.height * texel_bytes(desc.format);
   // memcpy: the caller's pixels need no alignment, and RGB565 keeps its native-endian uint16s.
   void* base = nullptr;
   switch (desc.format) {

@@ -95,6 +95,19 @@ enum class TextureFormat : std::uint8_t {
   la88,       // 2 bytes a texel: luminance, alpha, sampled as (l, l, l, a)
 };
 
+// Bytes a texel of the format takes in TextureDesc::pixels (and in a scene
+// image's, SceneImage): 4 (rgba8), 2 (rgb565, la88), 1 (l8); 0 for a value that
+// is no TextureFormat.
+constexpr std::uint32_t texel_bytes(TextureFormat format) {
+  switch (format) {
+    case TextureFormat::rgba8: return 4;
+    case TextureFormat::rgb565: return 2;
+    case TextureFormat::l8: return 1;
+    case TextureFormat::la88: return 2;
+  }
+  return 0;
+}
+
 enum class TextureWrapMode : std::uint8_t { repeat = 0, clamp_to_edge, mirrored_repeat };
 // glTF's (and GL's) sampler filters.
 enum class TextureFilter : std::uint8_t { nearest = 0, linear };

@@ -134,6 +134,10 @@ inline std::uint8_t add_saturated(std::uint8_t v, std::uint32_t add) {
   return std::uint8_t(sum > 0xFF ? 0xFF : sum);
 }
 
+// 4x4 ordered (Bayer) dither for 565 targets, keyed to logical pixel coordinates
+// so that bands, tiles and rotated outputs dither identically, the one every
+// backend applies (the GLES2 backend at read-back). Returns the colour to
+// truncate: each channel raised by a threshold below one 5- or 6-bit step.
 // The thresholds cover one quantisation step evenly (0..7 for the 8-wide steps of a
 // 5-bit channel, 0..3 for the 4-wide steps of 6-bit green), so truncating the
 // dithered value rounds v up with probability (v mod step) / step: the average

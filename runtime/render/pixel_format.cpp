@@ -71,8 +71,6 @@ Rgba8 decode_pixel(PixelFormat format, const void* p) {
       format, [&](auto codec) { return codec.decode(static_cast<const std::uint8_t*>(p)); });
 }
 
-Rgba8 dither_565(Rgba8 color, std::int32_t x, std::int32_t y) { return pixel_codec::dither_565(color, x, y); }
-
 void fill_row(PixelFormat format, void* row, std::int32_t count, Rgba8 color) {
   pixel_codec::with_pixel_codec(format, [&](auto codec) {
     constexpr int bytes = decltype(codec)::bytes;

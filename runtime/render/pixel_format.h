@@ -47,10 +47,7 @@ void encode_pixel(PixelFormat format, Rgba8 color, void* p);
 // formats without alpha reads as 0xFF.
 Rgba8 decode_pixel(PixelFormat format, const void* p);
 
-// 4x4 ordered (Bayer) dither for 565 targets, keyed to logical pixel coordinates
-// so that bands, tiles and rotated outputs dither identically. Returns the colour
-// to truncate: each channel raised by a threshold below one 5- or 6-bit step.
-Rgba8 dither_565(Rgba8 color, std::int32_t x, std::int32_t y);
+// The 4x4 ordered dither of 565 targets is pixel_codec::dither_565 (pixel_codec.h).
 
 // Span helpers: one switch on the format per call, not per pixel. The inline
 // per-pixel codecs for a rasterizer's own loops are in pixel_codec.h.

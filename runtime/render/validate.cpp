@@ -166,7 +166,7 @@ Status validate_texture_desc(const TextureDesc& desc) {
   if (desc.width == 0 || desc.height == 0) return invalid(what, "zero size");
   if (desc.width > 8192 || desc.height > 8192)
     return make_error(ErrorCode::out_of_range, what + ": larger than 8192 texels on a side");
-  if (texture_bytes_per_texel(desc.format) == 0) return unknown(what, "format", unsigned(desc.format));
+  if (texel_bytes(desc.format) == 0) return unknown(what, "format", unsigned(desc.format));
   if (!known_wrap(desc.wrap_s)) return unknown(what, "wrap_s", unsigned(desc.wrap_s));
   if (!known_wrap(desc.wrap_t)) return unknown(what, "wrap_t", unsigned(desc.wrap_t));
   if (!known_filter(desc.mag_filter)) return unknown(what, "mag_filter", unsigned(desc.mag_filter));
@@ -174,16 +174,6 @@ Status validate_texture_desc(const TextureDesc& desc) {
   if (!known_mipmap_filter(desc.mipmap_filter)) return unknown(what, "mipmap_filter", unsigned(desc.mipmap_filter));
   if (desc.color_space > TextureColorSpace::linear) return unknown(what, "color_space", unsigned(desc.color_space));
   return {};
-}
-
-std::uint32_t texture_bytes_per_texel(TextureFormat format) {
-  switch (format) {
-    case TextureFormat::rgba8: return 4;
-    case TextureFormat::rgb565: return 2;
-    case TextureFormat::l8: return 1;
-    case TextureFormat::la88: return 2;
-  }
-  return 0;
 }
 
 Status validate_render_target(const RenderTarget& target) {

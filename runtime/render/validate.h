@@ -62,10 +62,6 @@ Status validate_render_target(const RenderTarget& target);
 // value that is no PrimitiveTopology.
 std::uint32_t indices_per_primitive(PrimitiveTopology topology);
 
-// Bytes a texel of the format takes in TextureDesc::pixels: 4 (rgba8), 2 (rgb565,
-// la88), 1 (l8); 0 for a value that is no TextureFormat.
-std::uint32_t texture_bytes_per_texel(TextureFormat format);
-
 // The index count a draw covers once 0 ("to the end") is resolved.
 std::uint32_t resolved_index_count(const DrawDesc& draw, std::uint32_t mesh_index_count);
 

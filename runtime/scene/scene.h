@@ -23,6 +23,7 @@
 #include "runtime/animation/clip.h"
 #include "runtime/assets/primitives.h"
 #include "runtime/particles/particle_desc.h"
+#include "runtime/render/backend.h"
 #include "runtime/scene/bounds.h"
 
 namespace facet {
@@ -35,7 +36,8 @@ inline constexpr std::uint32_t scene_no_index = 0xFFFFFFFFu;
 
 // Decoded texels in the storage the device's texture policy chose (the glTF
 // loader's TexturePolicy): rgba8 is 4 bytes a texel, rgb565 one native-endian
-// uint16 a texel. Rows top to bottom; texcoord (0,0) is the first texel.
+// uint16 a texel (texel_bytes, backend.h); no other format. Rows top to bottom;
+// texcoord (0,0) is the first texel.
 struct SceneImage {
   std::string name;
   std::uint32_t width = 0, height = 0;
@@ -52,8 +54,6 @@ struct SceneImage {
   // and the scene cannot be uploaded again.
   bool released = false;
 };
-
-inline std::uint32_t texel_bytes(TextureFormat format) { return format == TextureFormat::rgb565 ? 2 : 4; }
 
 // glTF's sampler (the enums are the backend contract's, runtime/render/backend.h),
 // passed on to the backend whole. glTF leaves undefined filters to the renderer:

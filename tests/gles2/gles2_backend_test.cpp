@@ -31,6 +31,7 @@
 #include "bench/mesa_reference/image_diff.h"
 #include "runtime/core/check.h"
 #include "runtime/render/image.h"
+#include "runtime/render/pixel_codec.h"
 #include "runtime/render/pixel_format.h"
 #include "runtime/render/validate.h"
 #include "tests/gles2/gles2_fixture.h"
@@ -898,7 +899,7 @@ TEST(Gles2Formats, Rgb565IsDitheredAsTheSoftwareBackendDithers) {
         // The gradient and the triangle never meet the clear colour exactly.
         const bool only_cleared = reference.pixel(x, y) == Rgba8{odd_clear.r, odd_clear.g, odd_clear.b, 0xFF};
         cleared += only_cleared;
-        const Rgba8 c = only_cleared ? odd_clear : dither_565(reference.pixel(x, y), x, y);
+        const Rgba8 c = only_cleared ? odd_clear : pixel_codec::dither_565(reference.pixel(x, y), x, y);
         encode_pixel(format, c, expected.row(y) + x * bytes_per_pixel(format));
       }
     EXPECT_TRUE(identical(render_formats_scene(*backend, format, true), expected));

@@ -160,11 +160,11 @@ TEST(PixelFormat, Expands565ByBitReplication) {
 
 TEST(Dither565, IsTheIdentityAtTheOriginAndKeepsAlpha) {
   const Rgba8 c = {10, 20, 30, 40};
-  EXPECT_EQ(dither_565(c, 0, 0), c);
+  EXPECT_EQ(pixel_codec::dither_565(c, 0, 0), c);
   for (int y = 0; y < 4; ++y)
-    for (int x = 0; x < 4; ++x) EXPECT_EQ(dither_565(c, x, y).a, 40);
-  EXPECT_EQ(dither_565(c, 1, 0), (Rgba8{14, 22, 34, 40}));  // Bayer value 8: +4 on 5-bit, +2 on 6-bit
-  EXPECT_EQ(dither_565(c, 0, 3), (Rgba8{17, 23, 37, 40}));  // Bayer value 15: +7, +3
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(pixel_codec::dither_565(c, x, y).a, 40);
+  EXPECT_EQ(pixel_codec::dither_565(c, 1, 0), (Rgba8{14, 22, 34, 40}));  // Bayer value 8: +4 on 5-bit, +2 on 6-bit
+  EXPECT_EQ(pixel_codec::dither_565(c, 0, 3), (Rgba8{17, 23, 37, 40}));  // Bayer value 15: +7, +3
 }
 
 TEST(Dither565, ThresholdsCoverOneStepEvenly) {
@@ -172,7 +172,7 @@ TEST(Dither565, ThresholdsCoverOneStepEvenly) {
   std::array<int, 4> six_bit_count = {};
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 4; ++x) {
-      const Rgba8 d = dither_565({0, 0, 0, 0}, x, y);
+      const Rgba8 d = pixel_codec::dither_565({0, 0, 0, 0}, x, y);
       ASSERT_LT(d.r, 8);
       ASSERT_LT(d.g, 4);
       ASSERT_EQ(d.r, d.b);
@@ -187,8 +187,8 @@ TEST(Dither565, IsKeyedToCoordinatesModuloFour) {
   const Rgba8 c = {100, 100, 100, 255};
   for (int y = -4; y < 4; ++y)
     for (int x = -4; x < 4; ++x) {
-      EXPECT_EQ(dither_565(c, x, y), dither_565(c, x & 3, y & 3)) << x << "," << y;
-      EXPECT_EQ(dither_565(c, x + 4000, y - 4000), dither_565(c, x, y)) << x << "," << y;
+      EXPECT_EQ(pixel_codec::dither_565(c, x, y), pixel_codec::dither_565(c, x & 3, y & 3)) << x << "," << y;
+      EXPECT_EQ(pixel_codec::dither_565(c, x + 4000, y - 4000), pixel_codec::dither_565(c, x, y)) << x << "," << y;
     }
 }
 
@@ -199,7 +199,7 @@ TEST(Dither565, AveragesToTheInputOverABlock) {
     int red_codes = 0, green_codes = 0;
     for (int y = 0; y < 4; ++y)
       for (int x = 0; x < 4; ++x) {
-        const Rgba8 d = dither_565({std::uint8_t(v), std::uint8_t(v), 0, 0}, x, y);
+        const Rgba8 d = pixel_codec::dither_565({std::uint8_t(v), std::uint8_t(v), 0, 0}, x, y);
         red_codes += d.r >> 3;
         green_codes += d.g >> 2;
       }
@@ -212,9 +212,9 @@ TEST(Dither565, BlackAndWhiteStayBlackAndWhite) {
   for (PixelFormat format : formats_565)
     for (int y = 0; y < 4; ++y)
       for (int x = 0; x < 4; ++x) {
-        EXPECT_EQ(dither_565({255, 255, 255, 255}, x, y), (Rgba8{255, 255, 255, 255}));
-        EXPECT_EQ(raw565(format, encoded(format, dither_565({0, 0, 0, 255}, x, y))), 0x0000);
-        EXPECT_EQ(raw565(format, encoded(format, dither_565({255, 255, 255, 255}, x, y))), 0xFFFF);
+        EXPECT_EQ(pixel_codec::dither_565({255, 255, 255, 255}, x, y), (Rgba8{255, 255, 255, 255}));
+        EXPECT_EQ(raw565(format, encoded(format, pixel_codec::dither_565({0, 0, 0, 255}, x, y))), 0x0000);
+        EXPECT_EQ(raw565(format, encoded(format, pixel_codec::dither_565({255, 255, 255, 255}, x, y))), 0xFFFF);
       }
 }
 

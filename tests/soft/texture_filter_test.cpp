@@ -406,11 +406,11 @@ TEST(TextureFilter, UnknownFiltersAndFormatsAreRefusedByName) {
   const Status s = validate_texture_desc(d);
   EXPECT_EQ(s.error().code, ErrorCode::unsupported);
   EXPECT_EQ(s.error().message, "texture 't': unknown mipmap_filter 3");
-  EXPECT_EQ(texture_bytes_per_texel(TextureFormat::rgba8), 4u);
-  EXPECT_EQ(texture_bytes_per_texel(TextureFormat::rgb565), 2u);
-  EXPECT_EQ(texture_bytes_per_texel(TextureFormat::l8), 1u);
-  EXPECT_EQ(texture_bytes_per_texel(TextureFormat::la88), 2u);
-  EXPECT_EQ(texture_bytes_per_texel(TextureFormat(7)), 0u);
+  EXPECT_EQ(texel_bytes(TextureFormat::rgba8), 4u);
+  EXPECT_EQ(texel_bytes(TextureFormat::rgb565), 2u);
+  EXPECT_EQ(texel_bytes(TextureFormat::l8), 1u);
+  EXPECT_EQ(texel_bytes(TextureFormat::la88), 2u);
+  EXPECT_EQ(texel_bytes(TextureFormat(7)), 0u);
 }
 
 }  // namespace
