@@ -1,6 +1,6 @@
 #include "backends/null/null_backend.h"
 
-namespace facet {
+namespace facet::null {
 
 // Every check is the contract's (Backend, validate.cpp), so a front end tested
 // here meets the refusals and FACET_CHECKs of the backends that draw.
@@ -60,4 +60,4 @@ Status NullBackend::do_end_frame() {
   return {};
 }
 
-}  // namespace facet
+}  // namespace facet::null

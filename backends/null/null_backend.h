@@ -11,7 +11,7 @@
 #include "runtime/render/backend.h"
 #include "runtime/render/validate.h"
 
-namespace facet {
+namespace facet::null {
 
 struct NullBackendDesc {
   std::uint32_t max_meshes = 256;
@@ -76,4 +76,4 @@ class NullBackend final : public Backend {
   std::uint32_t frames_ended_ = 0;
 };
 
-}  // namespace facet
+}  // namespace facet::null

@@ -44,7 +44,7 @@ Scene skinned_scene() {
 
 struct FrontEndAnimation : ::testing::Test {
   Scene scene = skinned_scene();
-  NullBackend backend;
+  null::NullBackend backend;
   RenderFrontEnd front{backend};
   std::vector<std::uint8_t> pixels = std::vector<std::uint8_t>(64 * 64 * 4);
   RenderTarget target;
@@ -118,7 +118,7 @@ TEST(FrontEndSkins, AMeshSharedBySkinnedNodesDrawsEachWithItsOwnSkin) {
   scene.nodes[0].translation = {0, 0, 0};
   ASSERT_TRUE(link_node_hierarchy(scene).ok());
   update_world_transforms(scene);
-  NullBackend backend;
+  null::NullBackend backend;
   RenderFrontEnd front(backend);
   ASSERT_TRUE(front.upload(scene, 0).ok());
   EXPECT_EQ(front.joint_matrix_capacity(), 4u);

@@ -36,7 +36,7 @@ class DemoScenesTest : public ::testing::Test {
 
   Image image_;
   RenderTarget target_;
-  NullBackend backend_;
+  null::NullBackend backend_;
 };
 
 TEST(DemoRegistry, ListsEveryScene) {

@@ -219,7 +219,7 @@ TEST(GltfView, ASceneWithNoLightDrawnGetsTheHeadlight) {
 TEST(GltfView, PrepareUploadsAndFillsTheFrame) {
   Scene scene = box_scene();
   link_and_update(scene);
-  NullBackend backend;
+  null::NullBackend backend;
   GltfView view(backend);
   GltfViewOptions options;
   options.scene = 1u;
@@ -236,7 +236,7 @@ TEST(GltfView, PrepareUploadsAndFillsTheFrame) {
 TEST(GltfView, AFailedPrepareLeavesNothingUploaded) {
   Scene scene = box_scene();
   link_and_update(scene);
-  NullBackend backend;
+  null::NullBackend backend;
   GltfView view(backend);
   GltfViewOptions options;
   options.camera = 3u;

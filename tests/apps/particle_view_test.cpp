@@ -62,7 +62,7 @@ std::vector<glm::vec3> positions(const SceneParticles& particles) {
 
 TEST(ParticleView, PrepareMakesAndUploadsTheChosenScenesSystems) {
   Scene scene = emitter_scene(false);
-  NullBackend backend;
+  null::NullBackend backend;
   GltfView view(backend);
   ASSERT_TRUE(view.prepare(scene, {}, 1.5f).ok());
   ASSERT_EQ(view.particles().systems().size(), 1u);
@@ -83,7 +83,7 @@ TEST(ParticleView, PrepareMakesAndUploadsTheChosenScenesSystems) {
 TEST(ParticleView, BadParticleDataIsRefusedWithNothingUploaded) {
   Scene scene = emitter_scene(false);
   scene.particle_emitters[0].capacity = 0;
-  NullBackend backend;
+  null::NullBackend backend;
   GltfView view(backend);
   const Status status = view.prepare(scene, {}, 1.5f);
   EXPECT_FALSE(status.ok());
@@ -160,7 +160,7 @@ TEST(ParticleView, FramingBoundsHoldTheParticlesOfEveryFrame) {
   // The framing camera takes them: the view looks at their centre.
   GltfViewOptions options;
   options.framed_bounds = bounds;
-  NullBackend backend;
+  null::NullBackend backend;
   GltfView view(backend);
   ASSERT_TRUE(view.prepare(scene, options, 1.0f).ok());
   const glm::vec3 centre = bounds->center();

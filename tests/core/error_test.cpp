@@ -67,7 +67,7 @@ TEST(HandlePool, StaleHandlesAreRejected) {
 const float kTriangle[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
 
 TEST(NullBackend, RecordsDrawsAndFrames) {
-  NullBackend backend;
+  null::NullBackend backend;
   MeshDesc mesh_desc;
   mesh_desc.positions = kTriangle;
   mesh_desc.vertex_count = 3;
@@ -94,7 +94,7 @@ TEST(NullBackend, RecordsDrawsAndFrames) {
 }
 
 TEST(NullBackend, RefusesBadDescriptorsWithIds) {
-  NullBackend backend;
+  null::NullBackend backend;
   MeshDesc no_positions;
   no_positions.vertex_count = 3;
   EXPECT_EQ(backend.create_mesh(no_positions).code(), ErrorCode::invalid_argument);
@@ -113,7 +113,7 @@ TEST(NullBackend, RefusesBadDescriptorsWithIds) {
 }
 
 TEST_F(ThrowingChecks, DestroyedHandleIsAContractViolation) {
-  NullBackend backend;
+  null::NullBackend backend;
   Result<MaterialHandle> material = backend.create_material({});
   ASSERT_TRUE(material.ok());
   backend.destroy_material(*material);
@@ -121,7 +121,7 @@ TEST_F(ThrowingChecks, DestroyedHandleIsAContractViolation) {
 }
 
 TEST_F(ThrowingChecks, DrawOutsideAFrameIsAContractViolation) {
-  NullBackend backend;
+  null::NullBackend backend;
   EXPECT_THROW(backend.draw({}), CheckFailure);
 }
 

@@ -356,7 +356,7 @@ bool gles2_available() {
 
 std::vector<Maker> backends() {
   std::vector<Maker> makers = {
-      {"null", [] { return std::unique_ptr<Backend>(std::make_unique<NullBackend>()); }},
+      {"null", [] { return std::unique_ptr<Backend>(std::make_unique<null::NullBackend>()); }},
       {"soft", [] { return std::unique_ptr<Backend>(std::make_unique<soft::SoftBackend>()); }},
   };
   if (gles2_available())

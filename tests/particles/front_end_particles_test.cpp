@@ -41,7 +41,7 @@ Scene particle_scene() {
 struct FrontEndParticles : ::testing::Test {
   Scene scene = particle_scene();
   SceneParticles particles = *SceneParticles::create(scene, 0);
-  NullBackend backend;
+  null::NullBackend backend;
   RenderFrontEnd front{backend};
   std::vector<std::uint8_t> pixels = std::vector<std::uint8_t>(64 * 64 * 4);
   RenderTarget target;
@@ -79,7 +79,7 @@ TEST_F(FrontEndParticles, DrawnAfterOpaqueWithoutDepthWrites) {
   EXPECT_FALSE(m->depth_write);
   EXPECT_TRUE(m->unlit);
   EXPECT_EQ(m->cull, CullMode::none);
-  const NullBackend::MeshInfo* mesh = backend.mesh_info(draws[1].mesh);
+  const null::NullBackend::MeshInfo* mesh = backend.mesh_info(draws[1].mesh);
   ASSERT_NE(mesh, nullptr);
   EXPECT_TRUE(mesh->dynamic);
   EXPECT_EQ(mesh->updates, 1u);

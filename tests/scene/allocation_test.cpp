@@ -28,7 +28,7 @@ TEST(FrontEndAllocation, FramesAfterTheFirstAllocateNothing) {
   scene.scenes.push_back({"", {root}});
   ASSERT_TRUE(link_node_hierarchy(scene).ok());
 
-  NullBackend backend;
+  null::NullBackend backend;
   RenderFrontEnd front(backend);
   ASSERT_TRUE(front.upload(scene, 0).ok());
   std::vector<std::uint32_t> pixels(16 * 16);

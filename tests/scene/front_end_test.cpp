@@ -46,7 +46,7 @@ class FrontEndTest : public ::testing::Test {
     return positions;
   }
 
-  NullBackend backend;
+  null::NullBackend backend;
   RenderFrontEnd front{backend};
   std::vector<std::uint32_t> pixels;
   RenderTarget target;
@@ -283,7 +283,7 @@ TEST_F(FrontEndTest, UploadRefusesAMissingSceneAndAnInvalidOne) {
 }
 
 TEST_F(FrontEndTest, ABackendFailureReleasesWhatWasUploaded) {
-  NullBackend small({.max_meshes = 1});
+  null::NullBackend small({.max_meshes = 1});
   RenderFrontEnd limited(small);
   Scene scene;
   scene.scenes.push_back({"", {add_node(scene, {0, 0, -5}, add_mesh(scene, {scene_no_index, scene_no_index}))}});

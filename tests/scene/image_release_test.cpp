@@ -46,7 +46,7 @@ FrameDesc frame_at_origin() {
 TEST(UnsampledImages, AreValidAndGetNoBackendTexture) {
   Scene scene = textured_scene();
   ASSERT_TRUE(validate_scene(scene).ok()) << validate_scene(scene).message();
-  NullBackend backend;
+  null::NullBackend backend;
   RenderFrontEnd front(backend);
   ASSERT_TRUE(front.upload(scene, 0).ok());
   EXPECT_EQ(backend.live_textures(), 1u) << "only the sampled image is a backend texture";
@@ -70,7 +70,7 @@ TEST(UnsampledImages, PixelsOnAnUnsampledImageAreRefused) {
 
 TEST(ImageRelease, FreesTheDecodedPixelsAfterUploadAndTheFrameStillDraws) {
   Scene scene = textured_scene();
-  NullBackend backend;
+  null::NullBackend backend;
   RenderFrontEnd front(backend);
   ASSERT_TRUE(front.upload(scene, 0).ok());
   EXPECT_EQ(image_bytes(scene), 8u);
@@ -91,7 +91,7 @@ TEST(ImageRelease, FreesTheDecodedPixelsAfterUploadAndTheFrameStillDraws) {
 
 TEST(ImageRelease, AReleasedSceneCannotBeUploadedAgain) {
   Scene scene = textured_scene();
-  NullBackend backend;
+  null::NullBackend backend;
   RenderFrontEnd front(backend);
   ASSERT_TRUE(front.upload(scene, 0).ok());
   release_image_pixels(scene);

@@ -98,7 +98,7 @@ TEST(Validation, SoftBackendRefusesOddLineCounts) {
 }
 
 TEST(Validation, NullBackendTakesLinesPointsAndRgb565) {
-  NullBackend backend;
+  null::NullBackend backend;
   const MeshHandle lines = *backend.create_mesh(unindexed(PrimitiveTopology::lines, 6));
   const MeshHandle points = *backend.create_mesh(unindexed(PrimitiveTopology::points, 5));
   const MeshHandle triangles = *backend.create_mesh(unindexed(PrimitiveTopology::triangles, 6));
@@ -191,7 +191,7 @@ TEST(Validation, MeshUpdatesStayWithinADynamicMeshsCapacity) {
 }
 
 TEST(Validation, NullBackendCountsTheUpdatesItTakes) {
-  NullBackend backend;
+  null::NullBackend backend;
   const MeshHandle sparks = *backend.create_mesh(dynamic_quads(6));
   const MeshHandle rock = *backend.create_mesh(unindexed(PrimitiveTopology::triangles, 6));
   ASSERT_TRUE(backend.mesh_info(sparks) && backend.mesh_info(rock));
