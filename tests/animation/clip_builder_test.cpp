@@ -42,6 +42,7 @@ TEST(ClipBuilder, WeightsKeysNeedOneCount) {
   const WeightsKey keys[] = {{0.0, {0.0f, 1.0f}}, {1.0, {1.0f}}};
   Result<AnimationClip> clip = ClipBuilder("morph").weights(0, keys).build();
   ASSERT_FALSE(clip);
+  EXPECT_EQ(clip.code(), ErrorCode::bad_format);
   EXPECT_NE(clip.error().message.find("clip 'morph': weights of node 0"), std::string::npos) << clip.error().message;
 }
 
@@ -51,17 +52,22 @@ TEST(ValidateClip, ChecksTheClipAgainstTheScene) {
   EXPECT_TRUE(validate_clip(*ClipBuilder().translation(1, keys).build(), scene));
   Status missing = validate_clip(*ClipBuilder("x").translation(5, keys).build(), scene);
   ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.code(), ErrorCode::bad_format);
   EXPECT_NE(missing.error().message.find("node 5 does not exist"), std::string::npos);
   const WeightsKey w[] = {{0.0, {1.0f}}};
   Status no_targets = validate_clip(*ClipBuilder().weights(0, w).build(), scene);
   ASSERT_FALSE(no_targets);
+  EXPECT_EQ(no_targets.code(), ErrorCode::bad_format);
   EXPECT_NE(no_targets.error().message.find("no targets"), std::string::npos);
   scene.nodes[0].use_matrix = true;
-  EXPECT_FALSE(validate_clip(*ClipBuilder().translation(0, keys).build(), scene));
+  const Status on_a_matrix = validate_clip(*ClipBuilder().translation(0, keys).build(), scene);
+  EXPECT_FALSE(on_a_matrix);
+  EXPECT_EQ(on_a_matrix.code(), ErrorCode::bad_format) << on_a_matrix.message();
   AnimationClip short_values = *ClipBuilder().translation(1, keys).build();
   short_values.samplers[0].values.pop_back();
   Status s = validate_clip(short_values, scene);
   ASSERT_FALSE(s);
+  EXPECT_EQ(s.code(), ErrorCode::bad_format);
   EXPECT_NE(s.error().message.find("2 values for 1 keys of 3"), std::string::npos) << s.error().message;
 }
 

@@ -134,7 +134,9 @@ TEST_F(PlayerTest, LimitsAndBadRequests) {
   ASSERT_FALSE(missing);
   EXPECT_NE(missing.error().message.find("clip 9"), std::string::npos);
   EXPECT_FALSE(player.play({.clip = 0, .weight = -1.0f}));
+  EXPECT_EQ(player.play({.clip = 0, .weight = -1.0f}).code(), ErrorCode::out_of_range);
   EXPECT_FALSE(AnimationPlayer::create(scene, {.max_layers = 0}));
+  EXPECT_EQ(AnimationPlayer::create(scene, {.max_layers = 0}).code(), ErrorCode::out_of_range);
   // A stopped layer's id stays dead even when its slot plays again.
   const LayerId old = *player.play({.clip = 0});
   player.stop(old);
@@ -150,6 +152,7 @@ TEST_F(PlayerTest, CreateRefusesABadClip) {
   scene.animations[0].samplers[0].values.resize(6);
   Result<AnimationPlayer> p = AnimationPlayer::create(scene);
   ASSERT_FALSE(p);
+  EXPECT_EQ(p.code(), ErrorCode::bad_format);
   EXPECT_NE(p.error().message.find("animation 'ramp': sampler 0: key times must increase"), std::string::npos)
       << p.error().message;
 }

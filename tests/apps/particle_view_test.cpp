@@ -87,6 +87,7 @@ TEST(ParticleView, BadParticleDataIsRefusedWithNothingUploaded) {
   GltfView view(backend);
   const Status status = view.prepare(scene, {}, 1.5f);
   EXPECT_FALSE(status.ok());
+  EXPECT_EQ(status.code(), ErrorCode::bad_format) << status.message();
   EXPECT_NE(status.message().find("particle emitter 0"), std::string::npos) << status.message();
   EXPECT_NE(status.message().find("capacity"), std::string::npos) << status.message();
   EXPECT_EQ(backend.live_meshes(), 0u);

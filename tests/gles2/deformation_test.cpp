@@ -446,6 +446,7 @@ TEST(Gles2DeformationBadInput, MeshesAreRefusedAsValidationRefusesThem) {
     ASSERT_FALSE(mesh.ok());
     const Status expected = validate_mesh_desc(desc);
     ASSERT_FALSE(expected.ok());
+    EXPECT_EQ(mesh.code(), expected.code());
     EXPECT_EQ(mesh.error().message, expected.message());
   }
 }

@@ -764,6 +764,7 @@ TEST(Gles2ContextLoss, WithoutCopiesTheFrameSaysWhatWasLost) {
   ASSERT_TRUE(backend->context().recreate().ok());
   const Status lost = render_loss_scene(*backend, scene, after);
   EXPECT_FALSE(lost.ok());
+  EXPECT_EQ(lost.code(), ErrorCode::device_unavailable) << lost.message();
   EXPECT_THAT(lost.message(), AnyOf(HasSubstr("loss texture"), HasSubstr("loss quad"), HasSubstr("loss triangle")));
   // Created again, the same resources draw the same picture.
   backend->destroy_mesh(scene.quad);

@@ -448,6 +448,7 @@ TEST(HostileMessages, AFarPlaneBeyondAFloatIsCalledThat) {
   doc["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 1}, {"znear", 0.1}, {"zfar", 1e300}}}}});
   const Result<LoadedScene> loaded = load_text(doc.dump());
   ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.code(), ErrorCode::bad_format) << loaded.error().message;
   EXPECT_TRUE(contains(loaded.error().message, "test.gltf: /cameras/0/perspective/zfar")) << loaded.error().message;
   EXPECT_TRUE(contains(loaded.error().message, "finite number (a float")) << loaded.error().message;
 }

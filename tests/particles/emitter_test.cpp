@@ -568,6 +568,7 @@ TEST(EmitterCreate, TheDocumentedMessage) {
   EXPECT_EQ(e.error().message, "fountain: emitter.shape.sphere.radius is -1; it must be >= 0");
   Result<Emitter> unnamed = Emitter::create(with_shape(SphereShape{-1.0f, false}), nullptr);
   ASSERT_FALSE(unnamed.ok());
+  EXPECT_EQ(unnamed.code(), ErrorCode::invalid_argument);
   EXPECT_EQ(unnamed.error().message.rfind("particle system: ", 0), 0u) << unnamed.error().message;
 }
 

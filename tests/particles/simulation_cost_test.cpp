@@ -63,7 +63,9 @@ TEST(SimulationCost, TheBudgetCoversEverySystemFromItsTime) {
   const std::uint64_t ten_seconds = simulation_cost(particles.systems()[0].system.desc(), 0, 10 * ticks_per_second) +
                                     simulation_cost(particles.systems()[1].system.desc(), 0, 10 * ticks_per_second);
   EXPECT_TRUE(check_simulation_budget(particles, 10 * ticks_per_second, ten_seconds).ok());
-  EXPECT_FALSE(check_simulation_budget(particles, 10 * ticks_per_second, ten_seconds - 1).ok());
+  const Status over = check_simulation_budget(particles, 10 * ticks_per_second, ten_seconds - 1);
+  EXPECT_FALSE(over.ok());
+  EXPECT_EQ(over.code(), ErrorCode::out_of_range) << over.message();
   // Stepped on to 5 s, only the steps after count.
   particles.advance_to(scene, 5 * ticks_per_second);
   EXPECT_TRUE(check_simulation_budget(particles, 10 * ticks_per_second, ten_seconds / 2 + 1024 * 53).ok());

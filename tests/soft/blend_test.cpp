@@ -243,11 +243,14 @@ TEST(Blend, MaterialsWithABadCutoffOrModeAreRefused) {
   MaterialDesc mat;
   mat.alpha_cutoff = -0.1f;
   EXPECT_FALSE(backend.create_material(mat).ok());
+  EXPECT_EQ(backend.create_material(mat).code(), ErrorCode::invalid_argument);
   mat.alpha_cutoff = std::nanf("");
   EXPECT_FALSE(backend.create_material(mat).ok());
+  EXPECT_EQ(backend.create_material(mat).code(), ErrorCode::invalid_argument);
   mat.alpha_cutoff = 0.5f;
   mat.blend = BlendMode(7);
   EXPECT_FALSE(backend.create_material(mat).ok());
+  EXPECT_EQ(backend.create_material(mat).code(), ErrorCode::invalid_argument);
   mat.blend = BlendMode::additive;
   EXPECT_TRUE(backend.create_material(mat).ok());
 }

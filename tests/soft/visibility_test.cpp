@@ -421,7 +421,9 @@ TEST(BandMode, RefusesWhatItCannotDraw) {
     EXPECT_NE(s.message().find("depth"), std::string::npos) << s.message();
     RenderTarget no_size = target;
     no_size.color.width = 0;
-    EXPECT_FALSE(backend.begin_frame(no_size, {}).ok());
+    const Status sizeless = backend.begin_frame(no_size, {});
+    EXPECT_FALSE(sizeless.ok());
+    EXPECT_EQ(sizeless.code(), ErrorCode::invalid_argument) << sizeless.message();
   }
   {
     // More draws than max_draws: end_frame says so and flushes nothing.
