@@ -45,6 +45,31 @@ TEST(Error, ResultHoldsValueOrError) {
   EXPECT_EQ(error.status().message(), "too big");
 }
 
+// Reading what a Result does not hold is the caller's bug: FACET_CHECK, not an exception of its own.
+TEST_F(ThrowingChecks, TheValueOfAnErrorIsACheckedBug) {
+  Result<int> error = make_error(ErrorCode::out_of_range, "too big");
+  EXPECT_THROW((void)error.value(), CheckFailure);
+  EXPECT_THROW((void)*error, CheckFailure);
+  const Result<int> value = 42;
+  EXPECT_THROW((void)value.error(), CheckFailure);
+  EXPECT_EQ(value.value(), 42);
+}
+
+TEST(Error, FirstFailureKeepsTheFirstFailedStatus) {
+  FirstFailure first;
+  first.keep({});
+  EXPECT_FALSE(first.failed());
+  first.keep(make_error(ErrorCode::device_unavailable, "context lost"));
+  first.keep({});
+  first.keep(make_error(ErrorCode::out_of_memory, "later"));
+  EXPECT_TRUE(first.failed());
+  const Status taken = first.take();
+  EXPECT_EQ(taken.code(), ErrorCode::device_unavailable);
+  EXPECT_EQ(taken.message(), "context lost");
+  EXPECT_FALSE(first.failed()) << "take() starts again";
+  EXPECT_TRUE(first.take().ok());
+}
+
 TEST(HandlePool, StaleHandlesAreRejected) {
   HandlePool<int> pool(2);
   const std::uint32_t a = *pool.insert(1);
