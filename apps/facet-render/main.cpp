@@ -268,7 +268,8 @@ std::optional<std::uint32_t> parse_index(const std::string& text) {
 
 // The file's half of the checks.
 Result<GltfViewOptions> check_gltf(const Options& o) {
-  if (o.frame_option->count()) return bad_option("--frame is for built-in scenes; a glTF file's animations take --time");
+  if (o.frame_option->count())
+    return bad_option("--frame is for built-in scenes; a glTF file's animations take --time");
   GltfViewOptions view;
   if (!o.scene.empty()) {
     view.scene = parse_index(o.scene);
@@ -322,7 +323,8 @@ Status check_sequence(const Options& o, Request& request) {
     if (!request.pattern)
       return bad_option("--out '" + o.out + "': a sequence needs a file name with one %d or %0Nd (frame_%04d.png)");
   }
-  if (o.stats && (request.frames > 1 || request.sheet)) return bad_option("--stats times one frame; not with --frames or --sheet");
+  if (o.stats && (request.frames > 1 || request.sheet))
+    return bad_option("--stats times one frame; not with --frames or --sheet");
   request.animated = !o.gltf_path.empty() && (o.time_option->count() || o.animation_option->count() || request.frames > 1);
   return {};
 }

@@ -75,7 +75,9 @@ void put_morph(const MeshDesc& d, const MorphData& m, std::uint32_t v, float* ou
     }
 }
 
-const float* vertex_of(const InterleavedMesh& d, std::uint32_t v) { return &d.vertices[std::size_t(v) * d.layout.stride]; }
+const float* vertex_of(const InterleavedMesh& d, std::uint32_t v) {
+  return &d.vertices[std::size_t(v) * d.layout.stride];
+}
 
 std::uint32_t index_at(const InterleavedMesh& d, std::uint32_t i) { return d.indices.empty() ? i : d.indices[i]; }
 
@@ -384,7 +386,9 @@ void colour_primitive(const InterleavedMesh& d, std::uint32_t first, std::uint32
   }
 }
 
-const float* normals_of(const InterleavedMesh& d) { return d.layout.normal >= 0 ? d.vertices.data() + d.layout.normal : nullptr; }
+const float* normals_of(const InterleavedMesh& d) {
+  return d.layout.normal >= 0 ? d.vertices.data() + d.layout.normal : nullptr;
+}
 
 }  // namespace
 

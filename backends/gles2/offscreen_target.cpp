@@ -99,7 +99,8 @@ void OffscreenTarget::read_back(const RenderTarget& target, const Rect& region, 
       Rgba8 c{std::uint8_t((sum[0] + samples / 2) / samples), std::uint8_t((sum[1] + samples / 2) / samples),
               std::uint8_t((sum[2] + samples / 2) / samples), std::uint8_t((sum[3] + samples / 2) / samples)};
       const bool background = keep_background && c == (clear ? *clear : before_[std::size_t(x)]);
-      if (dither && !background) c = pixel_codec::dither_565(c, region.x + x + target.origin_x, region.y + y + target.origin_y);
+      if (dither && !background)
+        c = pixel_codec::dither_565(c, region.x + x + target.origin_x, region.y + y + target.origin_y);
       colors_[std::size_t(x)] = c;
     }
     encode_row(s.format, colors_.data(), region.width, out);
