@@ -4,7 +4,7 @@
 # formats, render targets, owned images, the shared mipmap rule, output
 # rotation.
 facet_runtime_library(backend NAME backend_api
-  SOURCES image.cpp mipmaps.cpp pixel_format.cpp rotation.cpp validate.cpp
+  SOURCES backend.cpp image.cpp mipmaps.cpp pixel_format.cpp rotation.cpp validate.cpp
   USES facet_math facet_core)
 # pixel_format.cpp is per-pixel code: tests/cross checks its object alone.
 facet_unity_build(facet_backend_api SKIP pixel_format.cpp)

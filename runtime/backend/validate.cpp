@@ -128,10 +128,36 @@ Status validate_mesh_deformation(const MeshDesc& desc) {
   return {};
 }
 
-void check_draw_deformation(const DrawDesc& draw, bool skinned, std::uint32_t morph_targets) {
-  FACET_CHECK(!skinned || draw.joint_matrices, "draw: a skinned mesh needs joint matrices");
-  FACET_CHECK(draw.morph_weight_count <= morph_targets, "draw: more morph weights than the mesh has targets");
+MeshFacts mesh_facts_of(const MeshDesc& desc) {
+  MeshFacts facts;
+  facts.vertex_count = desc.vertex_count;
+  facts.index_count = desc.indices16 || desc.indices32 ? desc.index_count : desc.vertex_count;
+  facts.topology = desc.topology;
+  facts.joint_count = desc.joints ? desc.joint_count : 0;
+  facts.morph_target_count = desc.morph_target_count;
+  facts.dynamic = desc.dynamic;
+  facts.labelled = desc.label != nullptr;
+  if (desc.label) facts.label = desc.label;
+  return facts;
+}
+
+void check_draw(const DrawDesc& draw, const MeshFacts& mesh, bool texture_live) {
+  const std::uint32_t count = resolved_index_count(draw, mesh.index_count);
+  FACET_CHECK(draw.first_index <= mesh.index_count && count <= mesh.index_count - draw.first_index,
+              "draw: index range outside the mesh");
+  const std::uint32_t per_primitive = indices_per_primitive(mesh.topology);
+  FACET_CHECK(count % per_primitive == 0 && draw.first_index % per_primitive == 0,
+              "draw: index range is not whole primitives");
+  FACET_CHECK(texture_live, "draw: the material's texture was destroyed");
+  FACET_CHECK(mesh.joint_count == 0 || draw.joint_matrices, "draw: a skinned mesh needs joint matrices");
+  FACET_CHECK(draw.morph_weight_count <= mesh.morph_target_count, "draw: more morph weights than the mesh has targets");
   FACET_CHECK(draw.morph_weight_count == 0 || draw.morph_weights, "draw: morph_weight_count without weights");
+}
+
+Status validate_frame_desc(const FrameDesc& frame) {
+  if (frame.anti_aliasing > AntiAliasing::grid4x4)
+    return make_error(ErrorCode::invalid_argument, "frame: unknown anti_aliasing");
+  return {};
 }
 
 Status validate_texture_desc(const TextureDesc& desc) {
@@ -140,7 +166,7 @@ Status validate_texture_desc(const TextureDesc& desc) {
   if (desc.width == 0 || desc.height == 0) return invalid(what, "zero size");
   if (desc.width > 8192 || desc.height > 8192)
     return make_error(ErrorCode::out_of_range, what + ": larger than 8192 texels on a side");
-  if (texture_bytes_per_texel(desc.format) == 0) return unknown(what, "format", unsigned(desc.format));
+  if (texel_bytes(desc.format) == 0) return unknown(what, "format", unsigned(desc.format));
   if (!known_wrap(desc.wrap_s)) return unknown(what, "wrap_s", unsigned(desc.wrap_s));
   if (!known_wrap(desc.wrap_t)) return unknown(what, "wrap_t", unsigned(desc.wrap_t));
   if (!known_filter(desc.mag_filter)) return unknown(what, "mag_filter", unsigned(desc.mag_filter));
@@ -148,16 +174,6 @@ Status validate_texture_desc(const TextureDesc& desc) {
   if (!known_mipmap_filter(desc.mipmap_filter)) return unknown(what, "mipmap_filter", unsigned(desc.mipmap_filter));
   if (desc.color_space > TextureColorSpace::linear) return unknown(what, "color_space", unsigned(desc.color_space));
   return {};
-}
-
-std::uint32_t texture_bytes_per_texel(TextureFormat format) {
-  switch (format) {
-    case TextureFormat::rgba8: return 4;
-    case TextureFormat::rgb565: return 2;
-    case TextureFormat::l8: return 1;
-    case TextureFormat::la88: return 2;
-  }
-  return 0;
 }
 
 Status validate_render_target(const RenderTarget& target) {

@@ -45,6 +45,31 @@ TEST(Error, ResultHoldsValueOrError) {
   EXPECT_EQ(error.status().message(), "too big");
 }
 
+// Reading what a Result does not hold is the caller's bug: FACET_CHECK, not an exception of its own.
+TEST_F(ThrowingChecks, TheValueOfAnErrorIsACheckedBug) {
+  Result<int> error = make_error(ErrorCode::out_of_range, "too big");
+  EXPECT_THROW((void)error.value(), CheckFailure);
+  EXPECT_THROW((void)*error, CheckFailure);
+  const Result<int> value = 42;
+  EXPECT_THROW((void)value.error(), CheckFailure);
+  EXPECT_EQ(value.value(), 42);
+}
+
+TEST(Error, FirstFailureKeepsTheFirstFailedStatus) {
+  FirstFailure first;
+  first.keep({});
+  EXPECT_FALSE(first.failed());
+  first.keep(make_error(ErrorCode::device_unavailable, "context lost"));
+  first.keep({});
+  first.keep(make_error(ErrorCode::out_of_memory, "later"));
+  EXPECT_TRUE(first.failed());
+  const Status taken = first.take();
+  EXPECT_EQ(taken.code(), ErrorCode::device_unavailable);
+  EXPECT_EQ(taken.message(), "context lost");
+  EXPECT_FALSE(first.failed()) << "take() starts again";
+  EXPECT_TRUE(first.take().ok());
+}
+
 TEST(HandlePool, StaleHandlesAreRejected) {
   HandlePool<int> pool(2);
   const std::uint32_t a = *pool.insert(1);
@@ -67,7 +92,7 @@ TEST(HandlePool, StaleHandlesAreRejected) {
 const float kTriangle[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
 
 TEST(NullBackend, RecordsDrawsAndFrames) {
-  NullBackend backend;
+  null::NullBackend backend;
   MeshDesc mesh_desc;
   mesh_desc.positions = kTriangle;
   mesh_desc.vertex_count = 3;
@@ -94,7 +119,7 @@ TEST(NullBackend, RecordsDrawsAndFrames) {
 }
 
 TEST(NullBackend, RefusesBadDescriptorsWithIds) {
-  NullBackend backend;
+  null::NullBackend backend;
   MeshDesc no_positions;
   no_positions.vertex_count = 3;
   EXPECT_EQ(backend.create_mesh(no_positions).code(), ErrorCode::invalid_argument);
@@ -113,7 +138,7 @@ TEST(NullBackend, RefusesBadDescriptorsWithIds) {
 }
 
 TEST_F(ThrowingChecks, DestroyedHandleIsAContractViolation) {
-  NullBackend backend;
+  null::NullBackend backend;
   Result<MaterialHandle> material = backend.create_material({});
   ASSERT_TRUE(material.ok());
   backend.destroy_material(*material);
@@ -121,7 +146,7 @@ TEST_F(ThrowingChecks, DestroyedHandleIsAContractViolation) {
 }
 
 TEST_F(ThrowingChecks, DrawOutsideAFrameIsAContractViolation) {
-  NullBackend backend;
+  null::NullBackend backend;
   EXPECT_THROW(backend.draw({}), CheckFailure);
 }
 

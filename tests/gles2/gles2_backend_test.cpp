@@ -30,7 +30,11 @@
 #include "backends/gles2/gles2_backend.h"
 #include "bench/mesa_reference/image_diff.h"
 #include "runtime/backend/image.h"
+#include "runtime/backend/image.h"
+#include "runtime/backend/pixel_codec.h"
 #include "runtime/backend/pixel_format.h"
+#include "runtime/backend/pixel_format.h"
+#include "runtime/backend/validate.h"
 #include "runtime/backend/validate.h"
 #include "runtime/core/check.h"
 #include "tests/gles2/gles2_fixture.h"
@@ -763,6 +767,7 @@ TEST(Gles2ContextLoss, WithoutCopiesTheFrameSaysWhatWasLost) {
   ASSERT_TRUE(backend->context().recreate().ok());
   const Status lost = render_loss_scene(*backend, scene, after);
   EXPECT_FALSE(lost.ok());
+  EXPECT_EQ(lost.code(), ErrorCode::device_unavailable) << lost.message();
   EXPECT_THAT(lost.message(), AnyOf(HasSubstr("loss texture"), HasSubstr("loss quad"), HasSubstr("loss triangle")));
   // Created again, the same resources draw the same picture.
   backend->destroy_mesh(scene.quad);
@@ -878,7 +883,7 @@ TEST(Gles2Formats, EveryFormatHoldsTheSameColours) {
     SCOPED_TRACE(pixel_format_name(format));
     Image copy = reference;
     // convert() truncates to 565 and writes X = 0xFF, as the backend must.
-    EXPECT_TRUE(identical(render_formats_scene(*backend, format, false), convert(copy.surface(), format)));
+    EXPECT_TRUE(identical(render_formats_scene(*backend, format, false), convert(copy.surface(), format).value()));
   }
 }
 
@@ -898,7 +903,7 @@ TEST(Gles2Formats, Rgb565IsDitheredAsTheSoftwareBackendDithers) {
         // The gradient and the triangle never meet the clear colour exactly.
         const bool only_cleared = reference.pixel(x, y) == Rgba8{odd_clear.r, odd_clear.g, odd_clear.b, 0xFF};
         cleared += only_cleared;
-        const Rgba8 c = only_cleared ? odd_clear : dither_565(reference.pixel(x, y), x, y);
+        const Rgba8 c = only_cleared ? odd_clear : pixel_codec::dither_565(reference.pixel(x, y), x, y);
         encode_pixel(format, c, expected.row(y) + x * bytes_per_pixel(format));
       }
     EXPECT_TRUE(identical(render_formats_scene(*backend, format, true), expected));
