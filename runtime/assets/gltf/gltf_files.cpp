@@ -40,28 +40,30 @@ bool under_base_dir(const FileAccess& access, const std::string& path) {
   return path.compare(0, prefix.size(), prefix) == 0;
 }
 
+Error refused(const FileAccess& access, const std::string& path, const std::string& why,
+              ErrorCode code = ErrorCode::file_unreadable) {
+  return make_error(code, access.file + ": external file '" + path + "' refused: " + why);
+}
+
 // Why `path` (tinygltf's join of the base directory and a URI) may not be read;
 // ok when it is a regular file under the base directory.
 Status check_external(const FileAccess& access, const std::string& path) {
-  auto refuse = [&](ErrorCode code, const std::string& why) {
-    return make_error(code, access.file + ": external file '" + path + "' refused: " + why);
-  };
-  if (access.base_dir.empty()) return refuse(ErrorCode::file_unreadable, "this glTF was given without a directory");
+  if (access.base_dir.empty()) return refused(access, path, "this glTF was given without a directory");
   const std::string prefix = as_directory_prefix(access.base_dir);
-  if (!under_base_dir(access, path)) return refuse(ErrorCode::file_unreadable, "not under the glTF's directory");
+  if (!under_base_dir(access, path)) return refused(access, path, "not under the glTF's directory");
   const std::string rel = path.substr(prefix.size());
-  if (rel.empty()) return refuse(ErrorCode::file_unreadable, "an empty URI");
-  if (rel[0] == '/') return refuse(ErrorCode::file_unreadable, "an absolute path");
+  if (rel.empty()) return refused(access, path, "an empty URI");
+  if (rel[0] == '/') return refused(access, path, "an absolute path");
   if (rel.find("://") != std::string::npos)
-    return refuse(ErrorCode::file_unreadable, "only relative paths and data URIs are read");
-  if (has_dot_dot_segment(rel)) return refuse(ErrorCode::file_unreadable, "'..' leads out of the glTF's directory");
+    return refused(access, path, "only relative paths and data URIs are read");
+  if (has_dot_dot_segment(rel)) return refused(access, path, "'..' leads out of the glTF's directory");
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
-    return refuse(errno == ENOENT ? ErrorCode::file_not_found : ErrorCode::file_unreadable, std::strerror(errno));
-  if (!S_ISREG(st.st_mode)) return refuse(ErrorCode::file_unreadable, "not a regular file");
+    return refused(access, path, std::strerror(errno), errno == ENOENT ? ErrorCode::file_not_found : ErrorCode::file_unreadable);
+  if (!S_ISREG(st.st_mode)) return refused(access, path, "not a regular file");
   const std::string base = canonical(access.base_dir), real = canonical(path);
   if (base.empty() || real.compare(0, as_directory_prefix(base).size(), as_directory_prefix(base)) != 0)
-    return refuse(ErrorCode::file_unreadable, "a symbolic link leads out of the glTF's directory");
+    return refused(access, path, "a symbolic link leads out of the glTF's directory");
   return {};
 }
 
