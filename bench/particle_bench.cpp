@@ -73,9 +73,7 @@ ParticleSystemDesc make_desc(Kind kind) {
   }
   switch (kind) {
     case Kind::gravity:
-    case Kind::gravity_static:
-      d.affectors = {GravityAffector{}};
-      break;
+    case Kind::gravity_static: d.affectors = {GravityAffector{}}; break;
     case Kind::busy:
       d.affectors = {
           GravityAffector{},

@@ -9,9 +9,9 @@ namespace {
 
 constexpr std::array<DemoScene, 16> scenes = {{
     {"cube", "a rotating cube, one colour per face, lit per vertex (Gouraud)", load_cube_scene},
-    {"icosphere", "three rotating 320-triangle icospheres, lit flat, Gouraud and Phong (left to right)", load_icosphere_scene},
-    {"triangles", "200 seeded random triangles with vertex colours, overlapping in depth, unlit",
-     load_triangles_scene},
+    {"icosphere", "three rotating 320-triangle icospheres, lit flat, Gouraud and Phong (left to right)",
+     load_icosphere_scene},
+    {"triangles", "200 seeded random triangles with vertex colours, overlapping in depth, unlit", load_triangles_scene},
     {"sphere10k", "the SPHERE10K benchmark: a 10000-triangle sphere, Gouraud, no culling, one turn in 100 frames",
      load_sphere10k_scene},
     {"fixture_f", "a red 'F' on a blue quad, unlit and still: shows flips and swapped channels", load_fixture_f_scene},

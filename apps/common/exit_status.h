@@ -49,17 +49,13 @@ constexpr ExitStatus exit_status_for(ErrorCode code, ToolStep step = ToolStep::w
       return code == ErrorCode::file_unwritable ? ExitStatus::output_unwritable : ExitStatus::bad_command_line;
     case ToolStep::backend:
       return code == ErrorCode::invalid_argument ? ExitStatus::bad_command_line : ExitStatus::backend_unavailable;
-    case ToolStep::work:
-      break;
+    case ToolStep::work: break;
   }
   switch (code) {
-    case ErrorCode::file_unwritable:
-      return ExitStatus::output_unwritable;
+    case ErrorCode::file_unwritable: return ExitStatus::output_unwritable;
     case ErrorCode::backend_unavailable:
-    case ErrorCode::device_unavailable:
-      return ExitStatus::backend_unavailable;
-    default:
-      return ExitStatus::unrenderable_input;
+    case ErrorCode::device_unavailable: return ExitStatus::backend_unavailable;
+    default: return ExitStatus::unrenderable_input;
   }
 }
 

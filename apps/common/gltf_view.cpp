@@ -115,8 +115,8 @@ Result<CameraDesc> choose_camera(const Scene& scene, std::uint32_t scene_index, 
                                                        what_the_file_has(scene.cameras.size(), "camera"));
   const std::uint32_t node = find_camera_node(scene, scene_index, *camera);
   if (node == scene_no_index)
-    return make_error(ErrorCode::invalid_argument, "camera " + std::to_string(*camera) + " is on no node of scene " +
-                                                       std::to_string(scene_index));
+    return make_error(ErrorCode::invalid_argument,
+                      "camera " + std::to_string(*camera) + " is on no node of scene " + std::to_string(scene_index));
   return camera_at_node(scene, node, aspect);
 }
 

@@ -47,9 +47,9 @@
 namespace facet::apps {
 
 struct GltfViewOptions {
-  std::optional<std::uint32_t> scene;   // a glTF scene index; none: the file's default scene
-  std::optional<std::uint32_t> camera;  // a glTF camera index; none: the camera rules above
-  Rgba8 background = {0, 0, 0, 0xFF};   // in the target's encoding, written unchanged
+  std::optional<std::uint32_t> scene;               // a glTF scene index; none: the file's default scene
+  std::optional<std::uint32_t> camera;              // a glTF camera index; none: the camera rules above
+  Rgba8 background = {0, 0, 0, 0xFF};               // in the target's encoding, written unchanged
   ShadingOverride shading = ShadingOverride::none;  // FrameDesc::shading_override
   AntiAliasing anti_aliasing = AntiAliasing::none;  // FrameDesc::anti_aliasing
   // The framing camera (no camera chosen) frames these world bounds instead of

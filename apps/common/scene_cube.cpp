@@ -14,12 +14,12 @@ constexpr std::uint32_t cube_frames_per_turn = 120;
 
 // Linear rgba per face, in the cube's face order +X, -X, +Y, -Y, +Z, -Z.
 constexpr std::array<glm::vec4, 6> face_colors = {{
-    {0.9f, 0.15f, 0.1f, 1},  // red
-    {0.1f, 0.8f, 0.8f, 1},   // cyan
-    {0.2f, 0.85f, 0.2f, 1},  // green
-    {0.8f, 0.2f, 0.8f, 1},   // magenta
-    {0.15f, 0.3f, 0.95f, 1}, // blue
-    {0.95f, 0.85f, 0.1f, 1}, // yellow
+    {0.9f, 0.15f, 0.1f, 1},   // red
+    {0.1f, 0.8f, 0.8f, 1},    // cyan
+    {0.2f, 0.85f, 0.2f, 1},   // green
+    {0.8f, 0.2f, 0.8f, 1},    // magenta
+    {0.15f, 0.3f, 0.95f, 1},  // blue
+    {0.95f, 0.85f, 0.1f, 1},  // yellow
 }};
 
 class CubeScene final : public SingleMeshScene {

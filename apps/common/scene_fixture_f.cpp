@@ -19,10 +19,10 @@ struct Quad {
 constexpr glm::vec4 blue = {0, 0, 1, 1};
 constexpr glm::vec4 red = {1, 0, 0, 1};
 constexpr std::array<Quad, 4> quads = {{
-    {-1.0f, -1.0f, 1.0f, 1.0f, 0.5f, blue},    // background, behind the F
-    {-0.5f, -0.7f, -0.2f, 0.7f, 0.0f, red},    // stem
-    {-0.2f, 0.4f, 0.5f, 0.7f, 0.0f, red},      // top arm, the longer
-    {-0.2f, -0.1f, 0.25f, 0.2f, 0.0f, red},    // middle arm
+    {-1.0f, -1.0f, 1.0f, 1.0f, 0.5f, blue},  // background, behind the F
+    {-0.5f, -0.7f, -0.2f, 0.7f, 0.0f, red},  // stem
+    {-0.2f, 0.4f, 0.5f, 0.7f, 0.0f, red},    // top arm, the longer
+    {-0.2f, -0.1f, 0.25f, 0.2f, 0.0f, red},  // middle arm
 }};
 
 MeshData fixture_mesh() {

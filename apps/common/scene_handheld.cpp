@@ -170,9 +170,10 @@ class HandheldScene final : public DemoInstance {
   }
 
   Status create_meshes() {
-    const std::pair<MeshHandle*, MeshData> meshes[] = {
-        {&mesh_.cube, cube(0.5f)}, {&mesh_.orb, uv_sphere(8, 16, 0.18f)}, {&mesh_.floor, floor_mesh()},
-        {&mesh_.quad, quad_mesh()}};
+    const std::pair<MeshHandle*, MeshData> meshes[] = {{&mesh_.cube, cube(0.5f)},
+                                                       {&mesh_.orb, uv_sphere(8, 16, 0.18f)},
+                                                       {&mesh_.floor, floor_mesh()},
+                                                       {&mesh_.quad, quad_mesh()}};
     const char* labels[] = {"handheld cube", "handheld orb", "handheld floor", "handheld quad"};
     for (std::size_t i = 0; i < std::size(meshes); ++i) {
       Result<MeshHandle> handle = resources_.add_mesh(meshes[i].second, labels[i]);
@@ -209,9 +210,11 @@ class HandheldScene final : public DemoInstance {
     icon.base_color = {1, 1, 1, 1};
     icon.base_color_texture = icon_;
     icon.label = "handheld status icon";
-    const std::pair<MaterialHandle*, MaterialDesc> materials[] = {
-        {&material_.cube, cube}, {&material_.orb, orb}, {&material_.floor, floor}, {&material_.bar, bar},
-        {&material_.icon, icon}};
+    const std::pair<MaterialHandle*, MaterialDesc> materials[] = {{&material_.cube, cube},
+                                                                  {&material_.orb, orb},
+                                                                  {&material_.floor, floor},
+                                                                  {&material_.bar, bar},
+                                                                  {&material_.icon, icon}};
     for (const auto& [handle, desc] : materials) {
       Result<MaterialHandle> made = resources_.add_material(desc);
       if (!made) return made.status();
@@ -226,7 +229,8 @@ class HandheldScene final : public DemoInstance {
     desc.clear.color_value = {24, 28, 40, 0xFF};
     desc.camera.view = math::look_at({0, 1.1f, 3.2f}, {0, -0.1f, 0}, {0, 1, 0});
     desc.camera.projection = math::perspective(fov_y, target_aspect(target), 0.1f, 20.0f);
-    add_light(desc.lights, LightType::directional, {0.75f, 0.78f, 0.85f}, glm::normalize(glm::vec3(0.6f, -0.8f, -0.5f)));
+    add_light(desc.lights, LightType::directional, {0.75f, 0.78f, 0.85f},
+              glm::normalize(glm::vec3(0.6f, -0.8f, -0.5f)));
     add_light(desc.lights, LightType::point, {1.6f, 1.1f, 0.6f});
     LightDesc& warm = desc.lights.lights[desc.lights.count - 1];
     warm.position = {0.9f, 0.6f, 0.9f};

@@ -50,7 +50,7 @@ class OverdrawScene final : public DemoInstance {
     DrawDesc draw;
     draw.mesh = mesh_;
     for (std::uint32_t i = 0; i < layers; ++i) {  // farthest first
-      const float back = float(layers - 1 - i);  // 0 for the nearest
+      const float back = float(layers - 1 - i);   // 0 for the nearest
       const glm::vec3 at = {-0.9f + 0.75f * back + sway * back, 0.35f - 0.3f * back, -1.6f * back};
       draw.material = materials_[i];
       draw.model = glm::scale(glm::translate(glm::mat4(1.0f), at), glm::vec3(1.0f + 0.42f * back));

@@ -175,7 +175,8 @@ class ParticleScene final : public DemoInstance {
   }
 
   Status render(const RenderTarget& target, std::uint32_t frame) override {
-    const Ticks t = ticks_from_seconds(demo_.start_seconds) + Ticks(frame) * ticks_per_second / particles_frames_per_second;
+    const Ticks t =
+        ticks_from_seconds(demo_.start_seconds) + Ticks(frame) * ticks_per_second / particles_frames_per_second;
     advance_particles(scene_, particles_, t, !scene_.animations.empty());
     FrameDesc desc;
     desc.anti_aliasing = anti_aliasing;

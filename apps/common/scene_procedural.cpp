@@ -17,7 +17,7 @@ ProceduralTextureDesc marble_desc() {
   desc.pattern = ProceduralPattern::marble;
   desc.width = 128;
   desc.height = 128;
-  desc.seed = 2014;  // the book's year: any seed gives a marble, this one the committed pictures
+  desc.seed = 2014;                    // the book's year: any seed gives a marble, this one the committed pictures
   desc.color0 = {38, 28, 46, 255};     // dark veins
   desc.color1 = {236, 228, 214, 255};  // cream stone
   desc.scale = 3;
@@ -85,7 +85,8 @@ class ProceduralScene final : public DemoInstance {
     DrawDesc draw;
     draw.mesh = mesh_;
     draw.material = material_;
-    draw.model = math::rotate(0.5f, {1, 0, 0}) * math::rotate(turn_angle(frame, procedural_frames_per_turn) - 0.7f, {0, 1, 0});
+    draw.model =
+        math::rotate(0.5f, {1, 0, 0}) * math::rotate(turn_angle(frame, procedural_frames_per_turn) - 0.7f, {0, 1, 0});
     backend.draw(draw);
     return backend.end_frame();
   }

@@ -54,7 +54,8 @@ MeshData tube() {
   for (std::uint32_t r = 0; r + 1 < rings; ++r)
     for (std::uint32_t s = 0; s < sides; ++s) {
       const auto a = std::uint16_t(r * (sides + 1) + s), b = std::uint16_t(a + sides + 1);
-      m.indices16.insert(m.indices16.end(), {a, b, std::uint16_t(a + 1), std::uint16_t(a + 1), b, std::uint16_t(b + 1)});
+      m.indices16.insert(m.indices16.end(),
+                         {a, b, std::uint16_t(a + 1), std::uint16_t(a + 1), b, std::uint16_t(b + 1)});
     }
   m.joint_count = joints;
   m.morph_targets.push_back(std::move(swell));

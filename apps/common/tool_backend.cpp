@@ -54,9 +54,9 @@ std::string counter_fields(const gles2::Gles2Info& info) {
                 "deformation_scratch_bytes=%zu",
                 info.programs_built, info.phong_fallbacks, info.index_batches_split, info.textures_resized,
                 info.contexts_restored, ull(info.state_changes_made), ull(info.state_changes_skipped), info.gpu_bytes,
-                info.resource_copy_bytes, info.palette_joints, info.joint_batches_split, ull(info.skinned_batches_drawn),
-                ull(info.gpu_morphed_draws), ull(info.cpu_morphed_draws), ull(info.cpu_deformed_flat_draws),
-                info.deformation_scratch_bytes);
+                info.resource_copy_bytes, info.palette_joints, info.joint_batches_split,
+                ull(info.skinned_batches_drawn), ull(info.gpu_morphed_draws), ull(info.cpu_morphed_draws),
+                ull(info.cpu_deformed_flat_draws), info.deformation_scratch_bytes);
   return text;
 }
 

@@ -247,7 +247,8 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--aa", o.aa, "anti-aliasing: none, 2x2 or 4x4")->capture_default_str();
   app.add_option("--depth", o.depth, "depth buffer: d32 or d16 bits a pixel")->capture_default_str();
-  app.add_option("--max-texture", o.max_texture, "glTF: largest texture edge kept; larger images are halved until they fit")
+  app.add_option("--max-texture", o.max_texture,
+                 "glTF: largest texture edge kept; larger images are halved until they fit")
       ->check(CLI::Range(1, 8192))
       ->capture_default_str();
   app.add_option("--texture-storage", o.texture_storage, "glTF: how textures are stored, rgba8888 or rgb565")

@@ -146,10 +146,12 @@ void print_textures(const Scene& scene) {
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
     const SceneTexture& texture = scene.textures[i];
     const SceneImage& image = scene.images[texture.image];
-    std::printf("texture %zu: size=%ux%u source=%ux%u storage=%s image=%u sampler=%s%s\n", i, image.width,
-                image.height, image.source_width, image.source_height, storage_name(image.format), texture.image,
+    std::printf("texture %zu: size=%ux%u source=%ux%u storage=%s image=%u sampler=%s%s\n", i, image.width, image.height,
+                image.source_width, image.source_height, storage_name(image.format), texture.image,
                 index_or_none(texture.sampler).c_str(),
-                image.placeholder ? " placeholder" : image.unsampled ? " unsampled" : "");
+                image.placeholder ? " placeholder"
+                : image.unsampled ? " unsampled"
+                                  : "");
   }
   std::printf("samplers: %zu\n", scene.samplers.size());
 }
@@ -206,7 +208,8 @@ void print_scenes(const Scene& scene) {
 // Skins, morph targets and animations (docs/ANIMATION.md).
 void print_animation(const Scene& scene) {
   std::printf("skins: %zu\n", scene.skins.size());
-  for (std::size_t i = 0; i < scene.skins.size(); ++i) std::printf("skin %zu: joints=%zu\n", i, scene.skins[i].joints.size());
+  for (std::size_t i = 0; i < scene.skins.size(); ++i)
+    std::printf("skin %zu: joints=%zu\n", i, scene.skins[i].joints.size());
   std::size_t morphed = 0, targets = 0;
   for (const SceneMesh& mesh : scene.meshes)
     for (const ScenePrimitive& p : mesh.primitives)
@@ -226,9 +229,9 @@ void print_animation(const Scene& scene) {
 // Particle emitters (docs/PARTICLES.md), one line per node that has one.
 void print_particles(const Scene& scene) {
   static const char* const shapes[] = {"point", "box", "sphere", "cone", "ring", "mesh"};
-  static const char* const affectors[] = {"gravity",   "drag",           "wind",           "turbulence",
-                                          "attractor", "color_over_life", "size_over_life", "rotation",
-                                          "flipbook",  "plane_collision"};
+  static const char* const affectors[] = {
+      "gravity",         "drag",           "wind",     "turbulence", "attractor",
+      "color_over_life", "size_over_life", "rotation", "flipbook",   "plane_collision"};
   static const char* const modes[] = {"billboard", "stretched", "points"};
   static_assert(std::size(shapes) == std::variant_size_v<EmitterShape>);
   static_assert(std::size(affectors) == std::variant_size_v<AffectorDesc>);
@@ -242,13 +245,13 @@ void print_particles(const Scene& scene) {
       kinds += (kinds.empty() ? "" : ",") + std::string(affectors[a.index()]);
     const Result<ParticleSystem> system = ParticleSystem::create(desc);
     const std::string bytes = system ? std::to_string(system->bytes()) : "none";
-    std::printf("particle emitter %u: node=%zu name=%s shape=%s capacity=%u rate=%s bursts=%zu affectors=%s mode=%s "
-                "blend=%s bytes=%s\n",
-                node.particle_emitter, i, node.name.empty() ? "none" : one_line(node.name).c_str(),
-                shapes[desc.emitter.shape.index()], desc.capacity, number(desc.emitter.rate).c_str(),
-                desc.emitter.bursts.size(), kinds.empty() ? "none" : kinds.c_str(),
-                modes[static_cast<int>(desc.render.mode)],
-                desc.render.blend == ParticleBlend::additive ? "additive" : "alpha", bytes.c_str());
+    std::printf(
+        "particle emitter %u: node=%zu name=%s shape=%s capacity=%u rate=%s bursts=%zu affectors=%s mode=%s "
+        "blend=%s bytes=%s\n",
+        node.particle_emitter, i, node.name.empty() ? "none" : one_line(node.name).c_str(),
+        shapes[desc.emitter.shape.index()], desc.capacity, number(desc.emitter.rate).c_str(),
+        desc.emitter.bursts.size(), kinds.empty() ? "none" : kinds.c_str(), modes[static_cast<int>(desc.render.mode)],
+        desc.render.blend == ParticleBlend::additive ? "additive" : "alpha", bytes.c_str());
   }
 }
 

@@ -234,7 +234,8 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--backend", o.backend, "renderer: soft, or gles2 (OpenGL ES 2.0 on a headless EGL context)")
       ->capture_default_str();
   app.add_flag("--dither", o.dither, "ordered dither when rendering to a 565 format");
-  app.add_option("--visibility", o.visibility, "soft backend: full (one depth buffer), band:N (bands of N rows) or scanline[:N]")
+  app.add_option("--visibility", o.visibility,
+                 "soft backend: full (one depth buffer), band:N (bands of N rows) or scanline[:N]")
       ->capture_default_str();
   app.add_option("--threads", o.threads, "soft backend, band and scanline modes: bands rendered at once, 1..16")
       ->capture_default_str();
@@ -244,7 +245,8 @@ void add_options(CLI::App& app, Options& o) {
   app.add_flag("--stats", o.stats, "render 10 more frames and print memory and time per frame");
   o.time_option = app.add_option("--time", o.time,
                                  "glTF: seconds at which every animation is sampled; it and a sequence's last frame "
-                                 "within +-" + std::to_string(int(max_sequence_seconds)));
+                                 "within +-" +
+                                     std::to_string(int(max_sequence_seconds)));
   o.animation_option = app.add_option("--animation", o.animation, "glTF: sample only animation N");
   o.frames_option = app.add_option("--frames", o.frames, "frames to render, 1..10000, into --out's %04d pattern");
   app.add_option("--fps", o.fps, "frames a second of a sequence")->capture_default_str();
@@ -316,8 +318,8 @@ Status check_sequence(const Options& o, Request& request) {
   }
   if (request.frames < 1 || request.frames > 10000) return bad_option("--frames must be 1..10000");
   if (const double last = o.time + double(request.frames - 1) / o.fps; !(last <= max_sequence_seconds))
-    return bad_option("--frames " + std::to_string(request.frames) + " at --fps " + std::to_string(o.fps) +
-                  " end at " + std::to_string(last) + " s, past " + limit + " s");
+    return bad_option("--frames " + std::to_string(request.frames) + " at --fps " + std::to_string(o.fps) + " end at " +
+                      std::to_string(last) + " s, past " + limit + " s");
   if (request.frames > 1 && !request.sheet) {
     request.pattern = parse_frame_pattern(o.out);
     if (!request.pattern)
@@ -325,7 +327,8 @@ Status check_sequence(const Options& o, Request& request) {
   }
   if (o.stats && (request.frames > 1 || request.sheet))
     return bad_option("--stats times one frame; not with --frames or --sheet");
-  request.animated = !o.gltf_path.empty() && (o.time_option->count() || o.animation_option->count() || request.frames > 1);
+  request.animated =
+      !o.gltf_path.empty() && (o.time_option->count() || o.animation_option->count() || request.frames > 1);
   return {};
 }
 
@@ -381,9 +384,9 @@ Result<Request> check(const Options& o) {
 struct Measured : FrameTimes {
   std::size_t memory_bytes = 0;
   BackendStats stats;
-  std::string gles2_fields;  // gles2_info_fields
+  std::string gles2_fields;        // gles2_info_fields
   std::size_t particle_bytes = 0;  // the particle systems' and their geometry's
-  std::string texture_fields;  // a file's: the texture budget, the image bytes held and released after upload
+  std::string texture_fields;      // a file's: the texture budget, the image bytes held and released after upload
 };
 
 // What happens to each finished frame: written to its file, or placed on the sheet.
@@ -520,10 +523,10 @@ void print_stats(const Request& request, const Backend& backend, const Measured&
       "facet-render stats visibility=%s threads=%u aa=%s first_frame_ms=%.3f median_ms=%.3f memory_bytes=%zu "
       "color=%zu depth=%zu samples=%zu ids=%zu vertices=%zu triangles=%zu tiles=%zu draws=%zu pipeline=%zu "
       "%sparticle_bytes=%zu peak_rss_kb=%ld\n",
-      visibility_name(request.visibility).c_str(), soft ? soft->threads() : 1u, anti_aliasing_name(request.anti_aliasing),
-      measured.first_frame_ms, median(measured.frame_ms), m.total(), m.color, m.depth, m.samples, m.ids, m.vertices,
-      m.triangles, m.tiles, m.draws, m.pipeline, texture_fields(measured).c_str(), measured.particle_bytes,
-      peak_rss_kb());
+      visibility_name(request.visibility).c_str(), soft ? soft->threads() : 1u,
+      anti_aliasing_name(request.anti_aliasing), measured.first_frame_ms, median(measured.frame_ms), m.total(), m.color,
+      m.depth, m.samples, m.ids, m.vertices, m.triangles, m.tiles, m.draws, m.pipeline,
+      texture_fields(measured).c_str(), measured.particle_bytes, peak_rss_kb());
 }
 
 // The output image, the size the rotation turns the logical one to.

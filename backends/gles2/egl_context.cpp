@@ -79,17 +79,13 @@ Status EglContext::open_display() {
   if (!eglBindAPI(EGL_OPENGL_ES_API)) return egl_error("eglBindAPI(EGL_OPENGL_ES_API)");
   const bool surfaceless = names_extension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context");
   switch (desc_.surface) {
-    case EglSurfaceKind::automatic:
-      kind_ = surfaceless ? EglSurfaceKind::surfaceless : EglSurfaceKind::pbuffer;
-      break;
+    case EglSurfaceKind::automatic: kind_ = surfaceless ? EglSurfaceKind::surfaceless : EglSurfaceKind::pbuffer; break;
     case EglSurfaceKind::surfaceless:
       if (!surfaceless)
         return make_error(ErrorCode::device_unavailable, "EGL: the display lacks EGL_KHR_surfaceless_context");
       kind_ = EglSurfaceKind::surfaceless;
       break;
-    case EglSurfaceKind::pbuffer:
-      kind_ = EglSurfaceKind::pbuffer;
-      break;
+    case EglSurfaceKind::pbuffer: kind_ = EglSurfaceKind::pbuffer; break;
   }
   const EGLint surface_type = kind_ == EglSurfaceKind::pbuffer ? EGL_PBUFFER_BIT : 0;
   const EGLint attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT, EGL_SURFACE_TYPE, surface_type, EGL_NONE};

@@ -38,10 +38,8 @@ void GlState::bind_texture(GLuint texture) {
 }
 
 void GlState::set_capability(GLenum capability, bool enabled) {
-  if (enabled)
-    glEnable(capability);
-  else
-    glDisable(capability);
+  if (enabled) glEnable(capability);
+  else glDisable(capability);
 }
 
 // One comparison for the whole record: draws of one material repeat all of it.
@@ -73,10 +71,8 @@ void GlState::enable_attribute_array(std::uint32_t index, bool enabled) {
   known_attributes_ |= bit;
   enabled_attributes_ = enabled ? (enabled_attributes_ | bit) : (enabled_attributes_ & ~bit);
   ++made_;
-  if (enabled)
-    glEnableVertexAttribArray(index);
-  else
-    glDisableVertexAttribArray(index);
+  if (enabled) glEnableVertexAttribArray(index);
+  else glDisableVertexAttribArray(index);
 }
 
 }  // namespace facet::gles2

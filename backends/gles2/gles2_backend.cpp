@@ -52,9 +52,7 @@ FrameLights prepare_lights(const LightSet& set, const glm::mat4& view) {
   for (std::uint32_t i = 0; i < set.count && i < max_lights; ++i) {
     const LightDesc& l = set.lights[i];
     switch (l.type) {
-      case LightType::ambient:
-        out.ambient += l.color;
-        break;
+      case LightType::ambient: out.ambient += l.color; break;
       case LightType::directional: {
         const int k = out.directional_count++;
         out.directional[2 * k] = glm::vec4(unit_or_zero(view3 * -l.direction), 0.0f);
@@ -164,14 +162,14 @@ struct Gles2Backend::State {
   ShaderCache shaders;
   GlState gl;
   OffscreenTarget offscreen;
-  std::uint32_t generation = 0;  // the context generation the GL objects belong to
+  std::uint32_t generation = 0;        // the context generation the GL objects belong to
   std::uint32_t morph_attributes = 0;  // attributes from attribute_morph_first on, for GPU morphing
   std::vector<glm::vec4> joint_rows;   // a palette's upload: 3 rows a joint, palette_joints joints
 
   // The frame.
   RenderTarget target;
   FrameDesc frame;
-  Rect region;  // the target's pixels the frame may write, in surface coordinates
+  Rect region;               // the target's pixels the frame may write, in surface coordinates
   glm::vec4 viewport{0.0f};  // the shaders' u_viewport
   std::int32_t k = 1;
   FrameLights lights;
@@ -278,10 +276,8 @@ Status Gles2Backend::State::upload(Gles2Mesh& mesh) {
   if (!gpu) return gpu.error();
   mesh.gpu = std::move(*gpu);
   const auto batches = static_cast<std::uint32_t>(mesh.gpu.batches.size());
-  if (mesh.gpu.joint_split)
-    info.joint_batches_split += batches;
-  else if (batches > 1)
-    info.index_batches_split += batches;
+  if (mesh.gpu.joint_split) info.joint_batches_split += batches;
+  else if (batches > 1) info.index_batches_split += batches;
   // The CPU's morphing writes here, sized now so that draws allocate nothing.
   if (mesh.data.morph.mode == MorphMode::cpu)
     mesh.morphed.resize(std::size_t(mesh.gpu.vertex_count) * morphed_floats(mesh.data));
@@ -291,8 +287,9 @@ Status Gles2Backend::State::upload(Gles2Mesh& mesh) {
 
 Status Gles2Backend::State::upload_flat(Gles2Mesh& mesh) {
   if (!mesh.has_copy)
-    return make_error(ErrorCode::unsupported, "gles2: mesh '" + mesh.data.label +
-                                                  "' is drawn flat, which needs its copy (Gles2BackendDesc::keep_copies)");
+    return make_error(
+        ErrorCode::unsupported,
+        "gles2: mesh '" + mesh.data.label + "' is drawn flat, which needs its copy (Gles2BackendDesc::keep_copies)");
   InterleavedMesh flat = flat_variant(mesh.data);
   UploadOptions options;
   options.uint_indices = true;  // not indexed
@@ -489,7 +486,9 @@ Status Gles2Backend::do_begin_frame(const RenderTarget& target, const FrameDesc&
   const Rect surface{target.origin_x, target.origin_y, target.color.width, target.color.height};
   const Rect logical_viewport = target.viewport.empty() ? surface : target.viewport;
   const Rect logical_region = target.scissor.empty() ? surface : intersect(surface, target.scissor);
-  const auto to_surface = [&](const Rect& r) { return Rect{r.x - target.origin_x, r.y - target.origin_y, r.width, r.height}; };
+  const auto to_surface = [&](const Rect& r) {
+    return Rect{r.x - target.origin_x, r.y - target.origin_y, r.width, r.height};
+  };
   st.region = to_surface(logical_region);
   // GL's rows are the image's, top first (shader_source.cpp, on_pixel_grid), in
   // samples.
@@ -537,16 +536,13 @@ ShaderFeatures Gles2Backend::State::features_of(const Gles2Mesh& mesh, const Mat
     shading = frame.shading_override == ShadingOverride::phong ? Shading::phong : Shading::gouraud;
   // Flat faces, and lit faces without normals, are one colour each; flat lines
   // take their first vertex's colour (the software backend's provoking vertex).
-  use_flat = (triangles && (shading == Shading::flat || (lit && !mesh.has_normals))) ||
-             (lines && shading == Shading::flat);
+  use_flat =
+      (triangles && (shading == Shading::flat || (lit && !mesh.has_normals))) || (lines && shading == Shading::flat);
   ShaderFeatures f;
   if (lit) {
-    if (use_flat)
-      f.lighting = triangles || mesh.has_normals ? Lighting::face : Lighting::none;
-    else if (!mesh.has_normals)
-      f.lighting = Lighting::none;
-    else
-      f.lighting = triangles && shading == Shading::phong ? Lighting::pixel : Lighting::vertex;
+    if (use_flat) f.lighting = triangles || mesh.has_normals ? Lighting::face : Lighting::none;
+    else if (!mesh.has_normals) f.lighting = Lighting::none;
+    else f.lighting = triangles && shading == Shading::phong ? Lighting::pixel : Lighting::vertex;
   }
   f.textured = m.base_color_texture ? true : false;
   f.alpha_test = m.alpha_cutoff > 0.0f;
@@ -643,8 +639,7 @@ void Gles2Backend::State::deform_flat(Gles2Mesh& mesh, const DrawDesc& d) {
   const float* normals = mesh.data.layout.normal >= 0 ? mesh.deformed.data() + 3 : nullptr;
   place_flat(mesh.data, mesh.deformed.data(), normals, 6, mesh.flat_vertices.data());
   gl.bind_array_buffer(mesh.flat.vertices);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(mesh.flat_vertices.size() * sizeof(float)),
-                  mesh.flat_vertices.data());
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(mesh.flat_vertices.size() * sizeof(float)), mesh.flat_vertices.data());
 }
 
 // The palette's joints' matrices as the shader takes them: the top three rows
@@ -694,8 +689,8 @@ void Gles2Backend::State::set_attributes(const VertexLayout& l, const GpuMesh& g
   array(attribute_light_position, l.light_position, l.stride, 3, zero);
   array(attribute_joints, l.joints, l.stride, 4, nullptr);
   array(attribute_weights, l.weights, l.stride, 4, nullptr);
-  for (std::uint32_t slot = 0; slot < 2 * max_morph_targets && attribute_morph_first + slot < caps.limits.vertex_attributes;
-       ++slot)
+  for (std::uint32_t slot = 0;
+       slot < 2 * max_morph_targets && attribute_morph_first + slot < caps.limits.vertex_attributes; ++slot)
     array(attribute_morph_first + slot, std::int32_t(slot) < l.morph_slots ? l.morph + 3 * std::int32_t(slot) : -1,
           l.stride, 3, nullptr);
 }
@@ -757,12 +752,9 @@ Status Gles2Backend::State::draw(Gles2Mesh& mesh, const MaterialDesc& material, 
     gl.reset();
     update_memory();
   }
-  if (deform_on_cpu)
-    deform_flat(mesh, d);
-  else if (mesh.data.morph.mode == MorphMode::cpu)
-    morph_on_cpu(mesh, d);
-  else if (features.morph_targets > 0)
-    ++info.gpu_morphed_draws;
+  if (deform_on_cpu) deform_flat(mesh, d);
+  else if (mesh.data.morph.mode == MorphMode::cpu) morph_on_cpu(mesh, d);
+  else if (features.morph_targets > 0) ++info.gpu_morphed_draws;
   const std::uint32_t built = shaders.built();
   Result<ShaderProgram*> program = shaders.get(features);
   if (!program) return program.error();

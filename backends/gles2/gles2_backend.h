@@ -120,21 +120,21 @@ struct Gles2BackendDesc {
 
 // What the backend found and did: for --stats, logs and tests.
 struct Gles2Info {
-  std::string context;    // GlContext::name()
-  std::string renderer;   // GL_RENDERER
-  std::string version;    // GL_VERSION
+  std::string context;           // GlContext::name()
+  std::string renderer;          // GL_RENDERER
+  std::string version;           // GL_VERSION
   std::uint32_t extensions = 0;  // Gles2Extension bits in use
   bool strict = false;
   Gles2Limits limits;
-  std::uint32_t programs_built = 0;           // shader programs compiled and linked
-  std::uint32_t phong_fallbacks = 0;          // draws lit per vertex because per-pixel lighting was over the limits
-  std::uint32_t index_batches_split = 0;      // 16-bit batches made from 32-bit indices (no element_index_uint)
-  std::uint32_t textures_resized = 0;         // non-power-of-two textures resized (no texture_npot)
-  std::uint32_t contexts_restored = 0;        // times resources were uploaded again after a context loss
-  std::uint64_t state_changes_skipped = 0;    // GL calls not made because the state was already set
+  std::uint32_t programs_built = 0;         // shader programs compiled and linked
+  std::uint32_t phong_fallbacks = 0;        // draws lit per vertex because per-pixel lighting was over the limits
+  std::uint32_t index_batches_split = 0;    // 16-bit batches made from 32-bit indices (no element_index_uint)
+  std::uint32_t textures_resized = 0;       // non-power-of-two textures resized (no texture_npot)
+  std::uint32_t contexts_restored = 0;      // times resources were uploaded again after a context loss
+  std::uint64_t state_changes_skipped = 0;  // GL calls not made because the state was already set
   std::uint64_t state_changes_made = 0;
-  std::size_t resource_copy_bytes = 0;        // CPU copies kept for a context loss
-  std::size_t gpu_bytes = 0;                  // buffers, textures and the framebuffer, as uploaded
+  std::size_t resource_copy_bytes = 0;  // CPU copies kept for a context loss
+  std::size_t gpu_bytes = 0;            // buffers, textures and the framebuffer, as uploaded
   // Deformation.
   std::uint32_t palette_joints = 0;           // most joints a skinned batch references (the vertex uniforms')
   std::uint32_t joint_batches_split = 0;      // batches made of skinned meshes with more joints than that

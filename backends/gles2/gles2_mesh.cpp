@@ -68,10 +68,8 @@ void put_morph(const MeshDesc& d, const MorphData& m, std::uint32_t v, float* ou
       if (normal ? !m.normals : !m.positions) continue;
       const float* from = normal ? d.morph_targets[t].normals : d.morph_targets[t].positions;
       float* to = out + 3 * morph_slot(t, normal, m.positions, m.normals);
-      if (from)
-        put(to, from, v, 3);
-      else
-        std::fill_n(to, 3, 0.0f);
+      if (from) put(to, from, v, 3);
+      else std::fill_n(to, 3, 0.0f);
     }
 }
 
@@ -276,10 +274,8 @@ Result<InterleavedMesh> copy_mesh(const MeshDesc& d, std::uint32_t morph_attribu
       float* out = &m.vertices[std::size_t(v) * std::size_t(l.stride)];
       put(out, d.positions, v, 3);
       if (d.normals) put(out + l.normal, d.normals, v, 3);
-      if (d.colors)
-        put(out + l.color, d.colors, v, 4);
-      else if (l.color >= 0)
-        std::fill_n(out + l.color, 4, 1.0f);  // a dynamic mesh's colours start white
+      if (d.colors) put(out + l.color, d.colors, v, 4);
+      else if (l.color >= 0) std::fill_n(out + l.color, 4, 1.0f);  // a dynamic mesh's colours start white
       if (d.texcoords) put(out + l.texcoord, d.texcoords, v, 2);
       if (d.joints) put_skin(d, v, out + l.joints, out + l.weights);
       if (m.morph.mode == MorphMode::gpu) put_morph(d, m.morph, v, out + l.morph);
@@ -303,10 +299,8 @@ Result<GpuMesh> upload_mesh(const InterleavedMesh& data, const UploadOptions& op
   GpuMesh gpu;
   const GLenum usage = options.dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW;
   const bool whole = data.indices.empty() || options.uint_indices || data.vertex_count <= max_short_vertices;
-  if (!joint_split && whole)
-    upload_whole(data, usage, gpu);
-  else
-    upload_split(data, joint_split ? options.palette_joints : 0, usage, gpu);
+  if (!joint_split && whole) upload_whole(data, usage, gpu);
+  else upload_split(data, joint_split ? options.palette_joints : 0, usage, gpu);
   if (data.joint_count > 0) {
     if (!joint_split) whole_palette(data, gpu);
     std::uint32_t most = joint_split ? 0 : data.joint_count;
@@ -361,8 +355,7 @@ void place_primitive(const InterleavedMesh& d, std::uint32_t first, std::uint32_
   float normal[3] = {0, 0, 0};
   if (d.topology == PrimitiveTopology::triangles)
     face_normal(position(first), position(first + 1), position(first + 2), normal);
-  else if (normals)
-    std::copy_n(normals + std::size_t(index_at(d, first)) * stride, 3, normal);
+  else if (normals) std::copy_n(normals + std::size_t(index_at(d, first)) * stride, 3, normal);
   for (std::uint32_t k = 0; k < per; ++k) {
     float* out = flat_vertices + std::size_t(first + k) * std::size_t(flat_vertex_layout.stride);
     std::copy_n(position(first + k), 3, out);
@@ -378,10 +371,8 @@ void colour_primitive(const InterleavedMesh& d, std::uint32_t first, std::uint32
   for (std::uint32_t k = 0; k < per; ++k) {
     const float* v = vertex_of(d, index_at(d, first + k));
     float* out = flat_vertices + std::size_t(first + k) * std::size_t(flat_vertex_layout.stride);
-    if (d.layout.color >= 0)
-      std::copy_n(provoking + d.layout.color, 4, out + 6);
-    else
-      std::fill_n(out + 6, 4, 1.0f);
+    if (d.layout.color >= 0) std::copy_n(provoking + d.layout.color, 4, out + 6);
+    else std::fill_n(out + 6, 4, 1.0f);
     if (d.layout.texcoord >= 0) std::copy_n(v + d.layout.texcoord, 2, out + 10);
   }
 }
@@ -427,8 +418,7 @@ void write_update(InterleavedMesh& data, const MeshUpdateDesc& u) {
 std::size_t upload_vertices(const InterleavedMesh& data, const GpuMesh& gpu, std::uint32_t vertices) {
   const std::size_t vertex_bytes = std::size_t(data.layout.stride) * sizeof(float);
   const auto send = [&](std::uint32_t to, std::uint32_t from, std::uint32_t n) {
-    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(to * vertex_bytes), GLsizeiptr(n * vertex_bytes),
-                    vertex_of(data, from));
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(to * vertex_bytes), GLsizeiptr(n * vertex_bytes), vertex_of(data, from));
     return n * vertex_bytes;
   };
   if (gpu.source_vertices.empty()) return vertices ? send(0, 0, vertices) : 0;

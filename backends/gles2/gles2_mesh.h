@@ -32,7 +32,6 @@
 #include <vector>
 
 #include "runtime/backend/backend.h"
-#include "runtime/backend/backend.h"
 #include "runtime/backend/validate.h"
 #include "runtime/core/error.h"
 

@@ -18,26 +18,19 @@ struct GlFormat {
 
 GlFormat gl_format(TextureFormat f) {
   switch (f) {
-    case TextureFormat::rgba8:
-      return {GL_RGBA, GL_UNSIGNED_BYTE};
-    case TextureFormat::rgb565:
-      return {GL_RGB, GL_UNSIGNED_SHORT_5_6_5};  // a native-endian u16, as TextureDesc's
-    case TextureFormat::l8:
-      return {GL_LUMINANCE, GL_UNSIGNED_BYTE};
-    case TextureFormat::la88:
-      return {GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE};
+    case TextureFormat::rgba8: return {GL_RGBA, GL_UNSIGNED_BYTE};
+    case TextureFormat::rgb565: return {GL_RGB, GL_UNSIGNED_SHORT_5_6_5};  // a native-endian u16, as TextureDesc's
+    case TextureFormat::l8: return {GL_LUMINANCE, GL_UNSIGNED_BYTE};
+    case TextureFormat::la88: return {GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE};
   }
   return {GL_RGBA, GL_UNSIGNED_BYTE};
 }
 
 GLenum gl_wrap(TextureWrapMode w) {
   switch (w) {
-    case TextureWrapMode::repeat:
-      return GL_REPEAT;
-    case TextureWrapMode::clamp_to_edge:
-      return GL_CLAMP_TO_EDGE;
-    case TextureWrapMode::mirrored_repeat:
-      return GL_MIRRORED_REPEAT;
+    case TextureWrapMode::repeat: return GL_REPEAT;
+    case TextureWrapMode::clamp_to_edge: return GL_CLAMP_TO_EDGE;
+    case TextureWrapMode::mirrored_repeat: return GL_MIRRORED_REPEAT;
   }
   return GL_REPEAT;
 }
@@ -45,12 +38,9 @@ GLenum gl_wrap(TextureWrapMode w) {
 GLenum gl_min_filter(TextureFilter f, MipmapFilter m) {
   const bool linear = f == TextureFilter::linear;
   switch (m) {
-    case MipmapFilter::none:
-      return linear ? GL_LINEAR : GL_NEAREST;
-    case MipmapFilter::nearest:
-      return linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
-    case MipmapFilter::linear:
-      return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+    case MipmapFilter::none: return linear ? GL_LINEAR : GL_NEAREST;
+    case MipmapFilter::nearest: return linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+    case MipmapFilter::linear: return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
   }
   return GL_NEAREST;
 }
@@ -69,9 +59,7 @@ std::vector<std::uint8_t> to_rgba8(const TextureData& t) {
   for (std::uint32_t i = 0; i < count; ++i) {
     std::uint8_t* o = &out[std::size_t(i) * 4];
     switch (t.desc.format) {
-      case TextureFormat::rgba8:
-        std::copy_n(&t.pixels[std::size_t(i) * 4], 4, o);
-        break;
+      case TextureFormat::rgba8: std::copy_n(&t.pixels[std::size_t(i) * 4], 4, o); break;
       case TextureFormat::rgb565: {
         std::uint16_t v;
         std::copy_n(&t.pixels[std::size_t(i) * 2], 2, reinterpret_cast<std::uint8_t*>(&v));
@@ -108,8 +96,8 @@ std::vector<std::uint8_t> shrink_to_fit(std::vector<std::uint8_t> rgba, std::uin
           const auto at = [&](std::uint32_t sx, std::uint32_t sy) {
             return std::uint32_t(rgba[(std::size_t(std::min(sy, h - 1)) * w + std::min(sx, w - 1)) * 4 + c]);
           };
-          const std::uint32_t sum = at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) +
-                                    at(2 * x + 1, 2 * y + 1);
+          const std::uint32_t sum =
+              at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1);
           half[(std::size_t(y) * nw + x) * 4 + c] = std::uint8_t((sum + 2) / 4);
         }
     rgba.swap(half);
@@ -170,7 +158,9 @@ std::vector<std::uint8_t> resample_rgba8(const std::vector<std::uint8_t>& rgba, 
       std::uint32_t x0, x1;
       const float fx = tap((float(x) + 0.5f) * float(width) / float(to_width), width, x0, x1);
       for (int c = 0; c < 4; ++c) {
-        const auto at = [&](std::uint32_t tx, std::uint32_t ty) { return float(rgba[(std::size_t(ty) * width + tx) * 4 + c]); };
+        const auto at = [&](std::uint32_t tx, std::uint32_t ty) {
+          return float(rgba[(std::size_t(ty) * width + tx) * 4 + c]);
+        };
         const float top = at(x0, y0) + (at(x1, y0) - at(x0, y0)) * fx;
         const float bottom = at(x0, y1) + (at(x1, y1) - at(x0, y1)) * fx;
         out[(std::size_t(y) * to_width + x) * 4 + c] = std::uint8_t(std::lround(top + (bottom - top) * fy));
@@ -225,7 +215,8 @@ Result<GpuTexture> upload_texture(const TextureData& t, const GlCaps& caps, floa
   } else {
     gpu.bytes = upload_levels(d.format, t.pixels.data(), d.width, d.height, mipmaps);
   }
-  const float anisotropy = caps.has(extension_texture_filter_anisotropic) ? std::min(max_anisotropy, caps.max_anisotropy) : 1.0f;
+  const float anisotropy =
+      caps.has(extension_texture_filter_anisotropic) ? std::min(max_anisotropy, caps.max_anisotropy) : 1.0f;
   set_sampler(d, mipmaps, anisotropy);
   glBindTexture(GL_TEXTURE_2D, 0);
   const GLenum error = glGetError();

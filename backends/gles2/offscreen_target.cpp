@@ -37,10 +37,9 @@ Status OffscreenTarget::prepare(std::int32_t width, std::int32_t height, bool de
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     release(true);
-    return make_error(ErrorCode::device_unavailable, "gles2: the " + std::to_string(width) + "x" +
-                                                         std::to_string(height) +
-                                                         " RGBA8 framebuffer is incomplete (status " +
-                                                         std::to_string(status) + ")");
+    return make_error(ErrorCode::device_unavailable,
+                      "gles2: the " + std::to_string(width) + "x" + std::to_string(height) +
+                          " RGBA8 framebuffer is incomplete (status " + std::to_string(status) + ")");
   }
   return {};
 }
@@ -118,8 +117,6 @@ void OffscreenTarget::release(bool context_alive) {
   width_ = height_ = 0;
 }
 
-std::size_t OffscreenTarget::gpu_bytes() const {
-  return std::size_t(width_) * height_ * (4 + (depth24_ ? 4 : 2));
-}
+std::size_t OffscreenTarget::gpu_bytes() const { return std::size_t(width_) * height_ * (4 + (depth24_ ? 4 : 2)); }
 
 }  // namespace facet::gles2

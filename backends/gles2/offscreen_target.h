@@ -1,14 +1,12 @@
 // The framebuffer object a frame is drawn into (RGBA8 colour texture, 16- or
 // 24-bit depth renderbuffer) and the way its pixels reach the caller's target:
 // glReadPixels of the scissor's rows (GL's row 0 is the image's top row: the
-// shaders draw the image y-down, shader_source.cpp), each anti-aliased pixel the rounded mean of its k x k samples, then
-// dithered (565, keyed to logical pixels) and encoded into the target's format.
-// As in the software backend, the clear colour is written undithered and pixels
-// nothing was drawn on keep their bytes: a read-back pixel that is still the
-// clear colour (or the target's pixel it was drawn over) is not dithered. (A
-// drawn pixel of exactly that colour is then undithered too: at most one 565
-// step from the software backend's.)
-// The read-back buffer is kept, so frames of one size allocate nothing.
+// shaders draw the image y-down, shader_source.cpp), each anti-aliased pixel the rounded mean of its k x k samples,
+// then dithered (565, keyed to logical pixels) and encoded into the target's format. As in the software backend, the
+// clear colour is written undithered and pixels nothing was drawn on keep their bytes: a read-back pixel that is still
+// the clear colour (or the target's pixel it was drawn over) is not dithered. (A drawn pixel of exactly that colour is
+// then undithered too: at most one 565 step from the software backend's.) The read-back buffer is kept, so frames of
+// one size allocate nothing.
 #pragma once
 
 #include <GLES2/gl2.h>
@@ -47,8 +45,8 @@ class OffscreenTarget {
   std::int32_t width_ = 0, height_ = 0;
   bool depth24_ = false;
   std::vector<std::uint8_t> rows_;  // read back, RGBA8
-  std::vector<Rgba8> colors_;      // one resolved row
-  std::vector<Rgba8> before_;      // the target's row as it was (dithered frames without a clear)
+  std::vector<Rgba8> colors_;       // one resolved row
+  std::vector<Rgba8> before_;       // the target's row as it was (dithered frames without a clear)
 };
 
 }  // namespace facet::gles2

@@ -43,11 +43,21 @@ Status OsMesaContext::open() {
   // has the depth it needs. The compatibility profile keeps GL_EXTENSIONS and
   // client-side state working as ES 2.0 code expects; Mesa gives its highest
   // compatibility version (4.5 on llvmpipe) for a request of 2.1.
-  const int attributes[] = {OSMESA_FORMAT,        OSMESA_RGBA,           OSMESA_DEPTH_BITS,
-                            0,                    OSMESA_STENCIL_BITS,   0,
-                            OSMESA_ACCUM_BITS,    0,                     OSMESA_PROFILE,
-                            OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 2,
-                            OSMESA_CONTEXT_MINOR_VERSION, 1,             0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_COMPAT_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            2,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            1,
+                            0};
   context_ = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!context_)
     return osmesa_error("OSMesaCreateContextAttribs(RGBA, compatibility profile, GL 2.1) failed: no context");

@@ -14,15 +14,11 @@ constexpr GLint morph_locations_end = GLint(attribute_morph_first + 2 * max_morp
 
 std::string info_log(GLuint object, bool program) {
   GLint length = 0;
-  if (program)
-    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-  else
-    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  if (program) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<std::size_t>(length > 1 ? length : 1), '\0');
-  if (program)
-    glGetProgramInfoLog(object, length, nullptr, log.data());
-  else
-    glGetShaderInfoLog(object, length, nullptr, log.data());
+  if (program) glGetProgramInfoLog(object, length, nullptr, log.data());
+  else glGetShaderInfoLog(object, length, nullptr, log.data());
   while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
   return log.empty() ? "(no log)" : log;
 }
@@ -38,8 +34,8 @@ Result<GLuint> compile(GLenum stage, const std::string& source, const std::strin
   const std::string log = info_log(shader, false);
   glDeleteShader(shader);
   return make_error(ErrorCode::unsupported, std::string("gles2: the ") +
-                                                (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                                                " shader of [" + what + "] does not compile: " + log);
+                                                (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader of [" +
+                                                what + "] does not compile: " + log);
 }
 
 void bind_attributes(GLuint program) {

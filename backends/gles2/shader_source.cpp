@@ -392,7 +392,8 @@ std::uint64_t ShaderFeatures::key() const {
   return deformation << 32 | std::uint32_t(lighting) | std::uint32_t(textured) << 2 | std::uint32_t(alpha_test) << 3 |
          std::uint32_t(two_sided) << 4 | std::uint32_t(specular) << 5 | std::uint32_t(point_size) << 6 |
          std::uint32_t(mediump) << 7 | std::uint32_t(directional_lights) << 8 | std::uint32_t(point_lights) << 12 |
-         std::uint32_t(spot_lights) << 16 | std::uint32_t(area_lod) << 20 | std::uint32_t(slant_lod) << 21 | std::uint32_t(lines) << 22;
+         std::uint32_t(spot_lights) << 16 | std::uint32_t(area_lod) << 20 | std::uint32_t(slant_lod) << 21 |
+         std::uint32_t(lines) << 22;
 }
 
 std::string describe(const ShaderFeatures& f) {
@@ -425,7 +426,7 @@ std::uint32_t vertex_uniform_vectors(const ShaderFeatures& f) {
   if (f.point_size) n += 1;
   const bool slant_lod = f.textured && !f.area_lod && f.slant_lod;
   if (f.lighting != Lighting::none || slant_lod) n += 4 + 3;  // model-view, normal-to-view
-  if (slant_lod) n += 1;                                       // perspective
+  if (slant_lod) n += 1;                                      // perspective
   if (f.lighting == Lighting::vertex || f.lighting == Lighting::face) n += light_vectors(f);
   if (f.skinned) n += 3u * f.joints;
   n += (f.morph_targets + 3u) / 4u;  // the weights, four a vector
@@ -444,9 +445,9 @@ std::uint32_t palette_joints(std::uint32_t limit) {
 
 std::uint32_t fragment_uniform_vectors(const ShaderFeatures& f) {
   std::uint32_t n = 0;
-  if (f.textured) n += 1;    // u_texture_srgb (the sampler is not a vector)
+  if (f.textured) n += 1;                // u_texture_srgb (the sampler is not a vector)
   if (f.textured && f.area_lod) n += 1;  // u_texture_size
-  if (f.alpha_test) n += 1;  // u_alpha_cutoff
+  if (f.alpha_test) n += 1;              // u_alpha_cutoff
   if (f.lighting == Lighting::pixel) n += light_vectors(f);
   return n;
 }
@@ -469,8 +470,8 @@ std::string fragment_shader_source(const ShaderFeatures& f) {
   // highp is optional in ES 2.0 fragment shaders: mediump where the driver lacks
   // it or strict mode holds the shaders to the minimum.
   std::string s = std::string("#version 100\n") +
-                  (f.textured && f.area_lod ? "#extension GL_OES_standard_derivatives : enable\n" : "") +
-                  "precision " + (f.mediump ? "mediump" : "highp") + " float;\n" + feature_defines(f);
+                  (f.textured && f.area_lod ? "#extension GL_OES_standard_derivatives : enable\n" : "") + "precision " +
+                  (f.mediump ? "mediump" : "highp") + " float;\n" + feature_defines(f);
   if (f.lighting == Lighting::pixel) s += lighting_source;
   return s + varyings_source + fragment_main;
 }

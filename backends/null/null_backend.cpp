@@ -5,7 +5,9 @@ namespace facet::null {
 // Every check is the contract's (Backend, validate.cpp), so a front end tested
 // here meets the refusals and FACET_CHECKs of the backends that draw.
 NullBackend::NullBackend(const NullBackendDesc& desc)
-    : meshes_(desc.max_meshes), textures_(desc.max_textures), materials_(desc.max_materials),
+    : meshes_(desc.max_meshes),
+      textures_(desc.max_textures),
+      materials_(desc.max_materials),
       max_recorded_draws_(desc.max_recorded_draws) {
   draws_.reserve(max_recorded_draws_);
 }

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "runtime/backend/backend.h"
-#include "runtime/backend/backend.h"
 #include "runtime/backend/validate.h"
 #include "runtime/core/handle_pool.h"
 

@@ -43,8 +43,8 @@ constexpr Rgba8 blend(BlendMode mode, Rgba8 src, Rgba8 dst) {
     case BlendMode::alpha:
       return {mix(src.r, dst.r, src.a), mix(src.g, dst.g, src.a), mix(src.b, dst.b, src.a), cover_alpha(src.a, dst.a)};
     case BlendMode::additive:
-      return {add_weighted(src.r, dst.r, src.a), add_weighted(src.g, dst.g, src.a),
-              add_weighted(src.b, dst.b, src.a), cover_alpha(src.a, dst.a)};
+      return {add_weighted(src.r, dst.r, src.a), add_weighted(src.g, dst.g, src.a), add_weighted(src.b, dst.b, src.a),
+              cover_alpha(src.a, dst.a)};
   }
   return src;
 }

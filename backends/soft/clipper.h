@@ -17,7 +17,12 @@ constexpr int max_clip_vertices = max_polygon_vertices;  // a triangle gains at 
 
 // Bits of the planes a vertex lies outside of.
 enum ClipPlaneBit : std::uint8_t {
-  clip_near = 1, clip_far = 2, clip_left = 4, clip_right = 8, clip_bottom = 16, clip_top = 32,
+  clip_near = 1,
+  clip_far = 2,
+  clip_left = 4,
+  clip_right = 8,
+  clip_bottom = 16,
+  clip_top = 32,
   // Not a plane: a coordinate is NaN, infinite or beyond +-max_clip_coordinate
   // (float builds; Q16.16 has no such values). Such a vertex is outside every
   // plane too, and a triangle or segment with one is dropped whole: clipping it

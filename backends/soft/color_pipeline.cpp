@@ -40,8 +40,7 @@ constexpr std::array<std::uint8_t, linear_one + 1> srgb_encode_table = [] {
 // sRGB 8-bit -> linear 0.16, and the identity 8-bit -> 0.16 for linear textures.
 constexpr std::array<std::uint32_t, 256> srgb_decode_table = [] {
   std::array<std::uint32_t, 256> t{};
-  for (int i = 0; i < 256; ++i)
-    t[i] = std::uint32_t(round_half_up(srgb_to_linear(i / 255.0) * decoded_one));
+  for (int i = 0; i < 256; ++i) t[i] = std::uint32_t(round_half_up(srgb_to_linear(i / 255.0) * decoded_one));
   return t;
 }();
 constexpr std::array<std::uint32_t, 256> linear_decode_table = [] {

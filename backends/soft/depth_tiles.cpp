@@ -84,7 +84,8 @@ bool DepthTiles::hidden(const Rect& box, std::uint32_t z, CompareFunc compare) c
   return true;
 }
 
-bool DepthTiles::hidden(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, CompareFunc compare) const {
+bool DepthTiles::hidden(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c,
+                        CompareFunc compare) const {
   const Rect box = covered_pixels(std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::max({a.x, b.x, c.x}),
                                   std::max({a.y, b.y, c.y}));
   const std::uint32_t z = std::min({a.z, b.z, c.z});

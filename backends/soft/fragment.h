@@ -71,9 +71,9 @@ inline Rgba8 textured_color(const RasterState& state, const LinearColor& c, std:
 template <class Sample>
 inline Rgba8 fragment_color(const RasterState& state, const std::int64_t varyings[max_varyings], Sample&& sample) {
   if (state.flat && !state.texture) return state.flat_color;
-  const LinearColor c = state.flat ? state.flat_linear
-                                   : linear_color(varyings[varying_r], varyings[varying_g], varyings[varying_b],
-                                                  varyings[varying_a]);
+  const LinearColor c =
+      state.flat ? state.flat_linear
+                 : linear_color(varyings[varying_r], varyings[varying_g], varyings[varying_b], varyings[varying_a]);
   if (!state.texture) return encode_srgb(c);
   return textured_color(state, c, sample(varyings[varying_u], varyings[varying_v]));
 }
@@ -115,9 +115,8 @@ bool write_fragment(const RasterState& state, const RasterTarget& target, std::i
                     std::uint32_t z, Shade&& shade) {
   const std::int64_t sx = px - target.origin_x, sy = py - target.origin_y;
   std::uint8_t* p = target.color + sy * target.color_stride + sx * Codec::bytes;
-  Depth* d = target.depth && state.depth_test
-                 ? reinterpret_cast<Depth*>(target.depth + sy * target.depth_stride) + sx
-                 : nullptr;
+  Depth* d = target.depth && state.depth_test ? reinterpret_cast<Depth*>(target.depth + sy * target.depth_stride) + sx
+                                              : nullptr;
   if (blends(state)) return write_blended_fragment<Codec>(state, target, px, py, p, d, z, shade);
   if (d && !depth_pass(state, d, z)) return false;
   Rgba8 c = shade();

@@ -104,8 +104,8 @@ std::uint64_t walk_line(const SnappedVertex& from, const SnappedVertex& to, Line
   // The minor coordinate at the first centre line, floor(num / den), kept as a
   // quotient and an error term 0 <= err < den; each step adds 16 dy / dx exactly.
   const std::int64_t den = subpixel_one * w.d_major * w.step;
-  const std::int64_t num = w.s_minor * w.d_major * w.step +
-                           (w.first * subpixel_one + half_pixel - w.s_major) * w.step * w.d_minor;
+  const std::int64_t num =
+      w.s_minor * w.d_major * w.step + (w.first * subpixel_one + half_pixel - w.s_major) * w.step * w.d_minor;
   std::int64_t minor = floor_div(num, den);
   std::int64_t err = num - minor * den;
   const std::int64_t inc = subpixel_one * w.d_minor;  // |inc| <= den: the slope is at most 1

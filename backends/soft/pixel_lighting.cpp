@@ -89,8 +89,8 @@ std::int64_t range_window(const PixelLocal& light, std::int64_t d) {
 
 // The cone factor clamp((cos - outer) * scale, 0, 1)^2, 16.16.
 std::int64_t cone_factor(const PixelLocal& light, const IVec3& l) {
-  const std::int64_t t = std::clamp<std::int64_t>(((dot(light.toward, l) - light.cone_outer) * light.cone_scale) >> 16,
-                                                  0, one);
+  const std::int64_t t =
+      std::clamp<std::int64_t>(((dot(light.toward, l) - light.cone_outer) * light.cone_scale) >> 16, 0, one);
   return (t * t) >> 16;
 }
 
@@ -102,7 +102,7 @@ void add_local(const PixelLighting& pl, const PixelLocal& light, const IVec3& p,
   if (magnitude(to_light.x) >= reach || magnitude(to_light.y) >= reach || magnitude(to_light.z) >= reach) return;
   const std::uint64_t len2 = std::uint64_t(to_light.x * to_light.x) + std::uint64_t(to_light.y * to_light.y) +
                              std::uint64_t(to_light.z * to_light.z);  // 32.32 view units^2
-  if (len2 == 0) return;  // at the light: no direction to light from
+  if (len2 == 0) return;                                              // at the light: no direction to light from
   const InverseSqrt inv = inverse_sqrt(len2);
   const IVec3 l{rounded_shift(to_light.x * std::int64_t(inv.mantissa), inv.shift - 16),
                 rounded_shift(to_light.y * std::int64_t(inv.mantissa), inv.shift - 16),
@@ -111,7 +111,8 @@ void add_local(const PixelLighting& pl, const PixelLocal& light, const IVec3& p,
   if (lambert <= 0) return;
   // 1/d in 8.24, at most 16 (d at least 1/16); d itself in 16.16.
   constexpr std::uint64_t max_inverse = std::uint64_t(16) << 24;
-  const std::uint64_t inverse_d = inv.shift >= 40 ? std::min(inv.mantissa >> (inv.shift - 40), max_inverse) : max_inverse;
+  const std::uint64_t inverse_d =
+      inv.shift >= 40 ? std::min(inv.mantissa >> (inv.shift - 40), max_inverse) : max_inverse;
   const int k = std::max(0, int(std::bit_width(len2)) - 32);
   constexpr std::int64_t min_d = one / 16;  // vertex_stage.h's min_light_distance
   const std::int64_t d = std::max(std::int64_t(((len2 >> k) * inv.mantissa) >> (inv.shift - k)), min_d);
@@ -181,8 +182,7 @@ IVec3 unit_vector(IVec3 v) {
           rounded_shift(v.z * mantissa, inv.shift - 16)};
 }
 
-PixelLighting prepare_pixel_lighting(const FrameLights& lights, const DrawTransform& t, bool two_sided,
-                                     bool mirrored) {
+PixelLighting prepare_pixel_lighting(const FrameLights& lights, const DrawTransform& t, bool two_sided, bool mirrored) {
   PixelLighting pl;
   pl.ambient = to_ivec(lights.ambient);
   for (std::uint32_t i = 0; i < lights.directional_count; ++i)

@@ -48,10 +48,10 @@ struct PixelLocal {
   IVec3 position;  // view space, 16.16
   IVec3 color;     // 16.16
   bool windowed = false;
-  std::int64_t range = 0;          // 16.16
+  std::int64_t range = 0;           // 16.16
   std::uint64_t inverse_range = 0;  // 2^48 / range
   bool spot = false;
-  IVec3 toward;                // unit, from the lit point back to the light
+  IVec3 toward;                 // unit, from the lit point back to the light
   std::int64_t cone_outer = 0;  // 16.16 cosine
   std::int64_t cone_scale = 0;  // 16.16, 1 / max(inner - outer, min_cone_width)
 };
@@ -63,16 +63,15 @@ struct PixelLighting {
   std::uint32_t directional_count = 0;
   PixelLocal local[max_lights];
   std::uint32_t local_count = 0;
-  IVec3 emissive;  // 16.16 in 0..255
-  IVec3 specular;  // 16.16 in 0..255
+  IVec3 emissive;                 // 16.16 in 0..255
+  IVec3 specular;                 // 16.16 in 0..255
   std::uint32_t shininess = 256;  // 8.8
   bool has_specular = false;
   bool two_sided = false;  // back faces are lit with the normal reversed
   bool mirrored = false;   // the draw's front faces wind clockwise (DrawDesc::mirrored)
 };
 
-PixelLighting prepare_pixel_lighting(const FrameLights& lights, const DrawTransform& t, bool two_sided,
-                                     bool mirrored);
+PixelLighting prepare_pixel_lighting(const FrameLights& lights, const DrawTransform& t, bool two_sided, bool mirrored);
 
 // Whether a triangle that is counter-clockwise on screen (front_facing) shows
 // its back: then two-sided lighting reverses the normal.

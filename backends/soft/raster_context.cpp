@@ -567,7 +567,7 @@ void RasterContext::draw(const DrawDesc& draw, VisibilityPass pass, std::uint32_
   // read (colour; texcoords with a texture; all lit per pixel), and their back
   // sides share the front's snap but for the colour.
   const int read_varyings = resolve                        ? 0
-                            : lit_per_pixel                  ? max_varyings
+                            : lit_per_pixel                ? max_varyings
                             : material->base_color_texture ? varying_v + 1
                                                            : varying_a + 1;
   const VertexLighting vertex_lighting = resolve ? VertexLighting::per_face : lighting;
@@ -609,12 +609,8 @@ void RasterContext::draw(const DrawDesc& draw, VisibilityPass pass, std::uint32_
     case PrimitiveTopology::triangles:
       draw_triangles(*mesh, draw.first_index, count, t, raster, culled_faces(material->cull, draw.mirrored), sides);
       break;
-    case PrimitiveTopology::lines:
-      draw_lines(*mesh, draw.first_index, count, raster);
-      break;
-    case PrimitiveTopology::points:
-      draw_points(*mesh, draw.first_index, count, raster);
-      break;
+    case PrimitiveTopology::lines: draw_lines(*mesh, draw.first_index, count, raster); break;
+    case PrimitiveTopology::points: draw_points(*mesh, draw.first_index, count, raster); break;
   }
 }
 

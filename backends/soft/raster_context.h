@@ -140,7 +140,7 @@ class RasterContext {
   // Scratch sized when meshes are created, never per frame.
   std::vector<ClipVertex> clip_vertices_;
   std::vector<std::uint8_t> outcodes_;
-  std::vector<std::uint8_t> needed_;  // bands: the vertices of the band's triangles
+  std::vector<std::uint8_t> needed_;                // bands: the vertices of the band's triangles
   std::vector<ScreenVertex> screen_vertices_;       // snapped once per draw, for vertices that need no clipping
   std::vector<rvec4> back_colors_;                  // Gouraud two-sided lighting: each vertex's colour on back faces
   std::vector<ScreenVertex> back_screen_vertices_;  // the same snapped once per draw, for unclipped vertices
@@ -151,8 +151,8 @@ class RasterContext {
   std::vector<std::uint32_t> ids_;       // scanline mode's polygon ids
   std::vector<std::uint8_t> samples_buffer_;  // anti-aliasing's samples
   int samples_ = 1;                           // per axis, in the current target
-  std::uint32_t id_base_ = 0;            // the current draw's first polygon id
-  std::uint32_t first_index_ = 0;        // and its first index
+  std::uint32_t id_base_ = 0;                 // the current draw's first polygon id
+  std::uint32_t first_index_ = 0;             // and its first index
   // Bands: the draw whose positions, outcodes and needed vertices the scratch
   // holds for this band (prepare_band_vertices); null when it holds all of a draw's.
   const DrawDesc* positions_of_ = nullptr;

@@ -44,9 +44,9 @@ struct RasterState {
   bool depth_test = true;
   bool depth_write = true;
   CompareFunc depth_compare = CompareFunc::less;
-  bool flat = false;  // every fragment takes the flat colour instead of the interpolated one
-  LinearColor flat_linear;  // the flat colour, linear (color_pipeline.h)
-  Rgba8 flat_color;         // flat_linear encoded: the whole fragment when there is no texture
+  bool flat = false;                     // every fragment takes the flat colour instead of the interpolated one
+  LinearColor flat_linear;               // the flat colour, linear (color_pipeline.h)
+  Rgba8 flat_color;                      // flat_linear encoded: the whole fragment when there is no texture
   const SoftTexture* texture = nullptr;  // modulates the colour when set
   std::int32_t texture_lod = 0;          // lambda, 8.8 (texture_lod.h); set per triangle, 0 for lines and points
   BlendMode blend = BlendMode::opaque;
@@ -56,7 +56,7 @@ struct RasterState {
   // Per-pixel (Phong) lighting of a triangle draw (pixel_lighting.h); null for
   // every other draw, whose colour is per vertex or flat.
   const PixelLighting* lighting = nullptr;
-  bool lighting_back = false;  // per triangle: the face shows its back, lit with the normal reversed
+  bool lighting_back = false;                  // per triangle: the face shows its back, lit with the normal reversed
   VisibilityPass pass = VisibilityPass::draw;  // resolve and shade: opaque draws that test and write depth
 };
 

@@ -59,7 +59,9 @@ constexpr std::int64_t round_to_int(double v) { return round_saturated(v); }
 
 // A coordinate's offset from the viewport's corner, rounded and held within
 // +-2^32 so that adding the corner cannot overflow; clamp_screen does the rest.
-constexpr std::int64_t round_offset(double v) { return round_clamped(v, -(std::int64_t(1) << 32), std::int64_t(1) << 32); }
+constexpr std::int64_t round_offset(double v) {
+  return round_clamped(v, -(std::int64_t(1) << 32), std::int64_t(1) << 32);
+}
 
 // w_min x 2^16, the numerator of every weight of a polygon, formed once for it.
 using Numerator = double;
@@ -67,7 +69,9 @@ Numerator weight_numerator(real w_min) { return double(w_min) * double(1 << pers
 
 // round(w_min / w x 2^16), as (w_min x 2^16) / w: scaling by a power of two is
 // exact, so the quotient is the same double.
-std::uint32_t perspective_weight(Numerator numerator, real w) { return clamp_weight(round_to_int(numerator / double(w))); }
+std::uint32_t perspective_weight(Numerator numerator, real w) {
+  return clamp_weight(round_to_int(numerator / double(w)));
+}
 
 std::uint8_t snap_channel(real v) {
   return std::uint8_t(std::clamp<std::int64_t>(round_to_int(double(v) * 255.0), 0, 255));
@@ -159,7 +163,8 @@ ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyin
 // keeps more than float's 24 bits; rounding is explicit and deterministic.
 [[gnu::always_inline]] inline std::int32_t snapped_row(const ClipVertex& v, const SnapViewport& vp) {
   const double half_h = double(vp.height) * (subpixel_one / 2);
-  return clamp_screen(vp.y * subpixel_one + round_offset(half_h - double(v.position.y) / double(v.position.w) * half_h));
+  return clamp_screen(vp.y * subpixel_one +
+                      round_offset(half_h - double(v.position.y) / double(v.position.w) * half_h));
 }
 
 ScreenVertex snap_vertex(const ClipVertex& v, const SnapViewport& vp, int varyings) {

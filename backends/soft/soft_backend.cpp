@@ -78,21 +78,21 @@ struct SoftBackend::State {
   std::uint32_t max_vertices = 0;  // of the meshes created so far
   bool back_sides = false;         // a two-sided material exists: scratch holds back colours
 
-  BackendStats stats;  // recorded frames: summed over the bands at end_frame
-  int samples = 1;      // the frame's anti-aliasing: samples a pixel, per axis
+  BackendStats stats;     // recorded frames: summed over the bands at end_frame
+  int samples = 1;        // the frame's anti-aliasing: samples a pixel, per axis
   bool recorded = false;  // the frame's draws are recorded and drawn at end_frame, band by band
   // A recorded frame: the logical target, and the draws recorded for it.
   RenderTarget target;
   Rect viewport;
-  Rect scissored;               // the target's pixels inside its scissor: what bands flush
-  std::vector<DrawDesc> draws;  // reserved at construction, or grown by the largest frame
-  std::vector<DrawRows> draw_rows;  // each recorded draw's
+  Rect scissored;                            // the target's pixels inside its scissor: what bands flush
+  std::vector<DrawDesc> draws;               // reserved at construction, or grown by the largest frame
+  std::vector<DrawRows> draw_rows;           // each recorded draw's
   std::vector<std::uint32_t> draw_deformed;  // each recorded draw's run of the arena, or DeformArena::none
   DeformArena deform;  // deformed draws' vertices: the scratch of the draw at hand, the arena of a recorded frame
   bool draws_overflowed = false;
   std::mutex band_mutex;  // guards next_band
   std::uint32_t next_band = 0;
-  std::mutex flush_mutex;  // one flush at a time
+  std::mutex flush_mutex;            // one flush at a time
   std::uint32_t resolved_draws = 0;  // scanline: the leading draws resolved by polygon id
 
   explicit State(const SoftBackendDesc& d)
@@ -463,8 +463,8 @@ std::uint32_t SoftBackend::State::order_free_prefix() const {
   std::uint32_t n = 0;
   for (const DrawDesc& d : draws) {
     const MaterialDesc& m = *res.materials.get(d.material.id);
-    const bool order_free = m.blend == BlendMode::opaque && m.alpha_cutoff == 0.0f && m.depth_test &&
-                            m.depth_write && (m.depth_compare == CompareFunc::less || m.depth_compare == CompareFunc::lequal);
+    const bool order_free = m.blend == BlendMode::opaque && m.alpha_cutoff == 0.0f && m.depth_test && m.depth_write &&
+                            (m.depth_compare == CompareFunc::less || m.depth_compare == CompareFunc::lequal);
     ids += std::uint64_t(draw_triangles(d)) * ids_per_triangle;
     if (!order_free || draw_triangles(d) == 0 || ids > UINT32_MAX) break;
     ++n;

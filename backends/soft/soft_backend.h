@@ -91,7 +91,7 @@ struct SoftBackendDesc {
   // (more: an error at end_frame); 0: the room grows on a frame needing more
   // than any before. Frames drawn as they go (full mode) need none of it.
   std::uint32_t max_deformed_vertices = 0;
-  BandFlush flush = nullptr;      // band: required
+  BandFlush flush = nullptr;  // band: required
   void* flush_user = nullptr;
 };
 

@@ -105,8 +105,7 @@ void convert_deformation(const MeshDesc& d, SoftMesh& m) {
 void place_dynamic(SoftMesh& m, std::uint32_t changed) {
   for (std::uint32_t t = 0; t < m.face_normals.size(); ++t) {
     const std::uint32_t a = m.index(3 * t), b = m.index(3 * t + 1), c = m.index(3 * t + 2);
-    if (std::min({a, b, c}) < changed)
-      m.face_normals[t] = face_normal(m.positions[a], m.positions[b], m.positions[c]);
+    if (std::min({a, b, c}) < changed) m.face_normals[t] = face_normal(m.positions[a], m.positions[b], m.positions[c]);
   }
   bounds_of(m.positions.data(), m.vertex_count(), m.box_min, m.box_max);
 }
@@ -170,7 +169,8 @@ Result<SoftMesh> make_soft_mesh(const MeshDesc& d) {
       m.colors.push_back(
           to_real(glm::vec4(d.colors[4 * v], d.colors[4 * v + 1], d.colors[4 * v + 2], d.colors[4 * v + 3])));
   if (d.texcoords)
-    for (std::uint32_t v = 0; v < n; ++v) m.texcoords.push_back(to_real(glm::vec2(d.texcoords[2 * v], d.texcoords[2 * v + 1])));
+    for (std::uint32_t v = 0; v < n; ++v)
+      m.texcoords.push_back(to_real(glm::vec2(d.texcoords[2 * v], d.texcoords[2 * v + 1])));
   if (d.indices16) m.indices16.assign(d.indices16, d.indices16 + d.index_count);
   if (d.indices32) m.indices32.assign(d.indices32, d.indices32 + d.index_count);
   m.index_count = (d.indices16 || d.indices32) ? d.index_count : n;

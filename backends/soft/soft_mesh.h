@@ -21,7 +21,6 @@
 
 #include "backends/soft/deform_math.h"
 #include "runtime/backend/backend.h"
-#include "runtime/backend/backend.h"
 #include "runtime/backend/validate.h"
 #include "runtime/core/error.h"
 #include "runtime/math/real.h"

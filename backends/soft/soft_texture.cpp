@@ -68,10 +68,22 @@ SoftTexture make_soft_texture(const TextureDesc& desc) {
   // memcpy: the caller's pixels need no alignment, and RGB565 keeps its native-endian uint16s.
   void* base = nullptr;
   switch (desc.format) {
-    case TextureFormat::rgba8: t.rgba8.resize(total); base = t.rgba8.data(); break;
-    case TextureFormat::rgb565: t.rgb565.resize(total); base = t.rgb565.data(); break;
-    case TextureFormat::l8: t.bytes8.resize(total); base = t.bytes8.data(); break;
-    case TextureFormat::la88: t.bytes8.resize(total * 2); base = t.bytes8.data(); break;
+    case TextureFormat::rgba8:
+      t.rgba8.resize(total);
+      base = t.rgba8.data();
+      break;
+    case TextureFormat::rgb565:
+      t.rgb565.resize(total);
+      base = t.rgb565.data();
+      break;
+    case TextureFormat::l8:
+      t.bytes8.resize(total);
+      base = t.bytes8.data();
+      break;
+    case TextureFormat::la88:
+      t.bytes8.resize(total * 2);
+      base = t.bytes8.data();
+      break;
   }
   std::memcpy(base, desc.pixels, base_bytes);
   build_mipmaps(t);

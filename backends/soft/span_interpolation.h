@@ -65,13 +65,13 @@ struct PixelWeights {
 // Per-triangle constants of the interpolation.
 // All set by setup_interpolants (no default values: it is built per triangle).
 struct TriangleInterpolants {
-  std::int64_t q[3];                // the vertices' perspective weights, 0.16
-  std::int64_t m_step[3];           // per pixel in x: M_1, M_2 and S
-  int shift;                        // S >> shift < 2^31 over the whole triangle
-  std::int64_t z0, dz1, dz2;        // depth at v0, v1 - v0, v2 - v0 (0.32)
-  std::int64_t z_step;              // depth per pixel in x, 0.32 with 16 more fraction bits
-  std::uint32_t groups;             // VaryingGroup bits: the varyings fragments read
-  std::uint32_t varying_groups;     // those of them whose varyings differ between the vertices
+  std::int64_t q[3];             // the vertices' perspective weights, 0.16
+  std::int64_t m_step[3];        // per pixel in x: M_1, M_2 and S
+  int shift;                     // S >> shift < 2^31 over the whole triangle
+  std::int64_t z0, dz1, dz2;     // depth at v0, v1 - v0, v2 - v0 (0.32)
+  std::int64_t z_step;           // depth per pixel in x, 0.32 with 16 more fraction bits
+  std::uint32_t groups;          // VaryingGroup bits: the varyings fragments read
+  std::uint32_t varying_groups;  // those of them whose varyings differ between the vertices
   // f_0, f_1 - f_0, f_2 - f_0 of the draw's groups (those of the others unset).
   std::int64_t base[max_varyings], d1[max_varyings], d2[max_varyings];
 };
@@ -92,8 +92,7 @@ class SpanCursor {
 
   // The same with the stepped depth z (start_depth()'s format) given: a
   // span that found its first visible pixel by depth alone starts there.
-  SpanCursor(const TriangleSetup& t, const TriangleInterpolants& ip, std::int64_t e1, std::int64_t e2,
-             std::int64_t z) {
+  SpanCursor(const TriangleSetup& t, const TriangleInterpolants& ip, std::int64_t e1, std::int64_t e2, std::int64_t z) {
     m1_ = e1 * ip.q[1];
     m2_ = e2 * ip.q[2];
     s_ = (t.area2 - e1 - e2) * ip.q[0] + m1_ + m2_;

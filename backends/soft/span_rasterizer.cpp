@@ -58,8 +58,8 @@ class RowWalker {
     if (second_ >= 0) {
       // The first row with 16 py + 8 > y of the shared vertex (the upper edge's lower end).
       const std::int64_t shared_y = lower_end_y(t, second_left_ ? left[0] : right[0]);
-      switch_row_ = std::int32_t(std::clamp<std::int64_t>(((shared_y - subpixel_one / 2) >> subpixel_bits) + 1,
-                                                          y0_, std::int64_t(y1_) + 1));
+      switch_row_ = std::int32_t(
+          std::clamp<std::int64_t>(((shared_y - subpixel_one / 2) >> subpixel_bits) + 1, y0_, std::int64_t(y1_) + 1));
     }
   }
 
@@ -184,14 +184,13 @@ template <class Codec, class Depth, DepthMode Mode, bool Blended, class Shader>
     e2 += t.edge[2].a * dx;
   }
   SpanCursor at(t, ip, e1, e2, z);
-  std::uint8_t* color = target.color + std::int64_t(sy) * target.color_stride +
-                        std::int64_t(px - target.origin_x) * Codec::bytes;
+  std::uint8_t* color =
+      target.color + std::int64_t(sy) * target.color_stride + std::int64_t(px - target.origin_x) * Codec::bytes;
   std::uint64_t written = 0;
   for (; px <= x1; ++px, at.step(ip), color += Codec::bytes, depth += has_depth || depth ? 1 : 0) {
     if constexpr (Blended) {
       const std::uint32_t z = depth ? at.depth<clamp>() : 0;
-      written += write_blended_fragment<Codec>(state, target, px, py, color, depth, z,
-                                               [&] { return shader(ip, at); });
+      written += write_blended_fragment<Codec>(state, target, px, py, color, depth, z, [&] { return shader(ip, at); });
     } else {
       if (!depth_passes<Mode, clamp>(state, depth, at, t.id)) continue;
       Rgba8 c = shader(ip, at);
@@ -241,8 +240,8 @@ std::uint64_t rasterize_opaque(const TriangleSetup& t, const TriangleInterpolant
     return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target, FlatShader{state.flat_color});
   if (ip.groups == gouraud && constant_alpha && in_range<true>(t)) {
     if (!ip.varying_groups) {
-      const Rgba8 c = encode_srgb(linear_color(ip.base[varying_r], ip.base[varying_g], ip.base[varying_b],
-                                               ip.base[varying_a]));
+      const Rgba8 c =
+          encode_srgb(linear_color(ip.base[varying_r], ip.base[varying_g], ip.base[varying_b], ip.base[varying_a]));
       return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target, FlatShader{c});
     }
     return rasterize_rows<Codec, Depth, mode, false>(t, ip, state, target, GouraudShader(ip));
@@ -282,7 +281,8 @@ std::uint64_t resolve_visibility(const TriangleSetup& t, const TriangleInterpola
 template <class Codec, class Depth>
 TriangleRasterizer::Loop choose_loop(const RasterState& state, const RasterTarget& target) {
   if (state.pass == VisibilityPass::resolve)
-    return state.depth_compare == CompareFunc::lequal ? resolve_visibility<Depth, true> : resolve_visibility<Depth, false>;
+    return state.depth_compare == CompareFunc::lequal ? resolve_visibility<Depth, true>
+                                                      : resolve_visibility<Depth, false>;
   // Scanline mode's shading takes the general shader only: its cost is in the
   // geometry its bands replay, and written-out shaders would add six loops.
   if (state.pass == VisibilityPass::shade) return rasterize_general<Codec, std::uint32_t, DepthMode::id_equal, false>;

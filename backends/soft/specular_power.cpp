@@ -60,8 +60,8 @@ std::int64_t interpolate(const std::array<std::int32_t, N>& t, std::uint32_t i, 
 
 // -log2(x / 2^16) in 8.24, for x in [1, 2^16].
 std::int64_t negative_log2(std::uint32_t x) {
-  const int top = int(std::bit_width(x)) - 1;                   // 0..16
-  const std::uint32_t m = x << (16 - top);                     // [2^16, 2^17): 1 + f in 1.16
+  const int top = int(std::bit_width(x)) - 1;  // 0..16
+  const std::uint32_t m = x << (16 - top);     // [2^16, 2^17): 1 + f in 1.16
   const std::uint32_t f = m - (1u << 16);
   constexpr int frac_bits = 16 - log_table_bits;
   const std::int64_t log_m = interpolate(log2_table, f >> frac_bits, f & ((1u << frac_bits) - 1), frac_bits);

@@ -23,8 +23,8 @@ bool setup_triangle(CullMode cull, TriangleSetup& t) {
   const ScreenVertex& s0 = t.v[0].screen;
   const ScreenVertex& s1 = t.v[1].screen;
   const ScreenVertex& s2 = t.v[2].screen;
-  const std::int64_t area2 =
-      (std::int64_t(s1.x) - s0.x) * (std::int64_t(s2.y) - s0.y) - (std::int64_t(s2.x) - s0.x) * (std::int64_t(s1.y) - s0.y);
+  const std::int64_t area2 = (std::int64_t(s1.x) - s0.x) * (std::int64_t(s2.y) - s0.y) -
+                             (std::int64_t(s2.x) - s0.x) * (std::int64_t(s1.y) - s0.y);
   if (area2 == 0) return false;
   // Counter-clockwise in NDC (y up) is a negative area in image coordinates (y down).
   const bool front = area2 < 0;

@@ -34,7 +34,7 @@ struct TriangleSetup {
   SnappedVertex v[3];    // reordered to a positive area
   EdgeFunction edge[3];  // edge[i] is opposite v[i]: zero on it, area2 at v[i]
   std::int64_t area2 = 0;
-  std::uint64_t inv_area = 0;  // 2^(28 + 32) / area2, so b_i = (E_i * inv_area) >> 32
+  std::uint64_t inv_area = 0;                               // 2^(28 + 32) / area2, so b_i = (E_i * inv_area) >> 32
   std::int32_t min_x = 0, max_x = 0, min_y = 0, max_y = 0;  // covered pixel bounds (inclusive), unclipped
   bool front_facing = true;  // counter-clockwise in NDC, as drawn (before any mirror swap of the cull side)
   std::uint32_t id = 0;      // scanline mode's polygon id, set by the caller (setup leaves it)

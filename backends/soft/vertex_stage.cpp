@@ -139,8 +139,8 @@ DrawTransform prepare_draw(const CameraDesc& camera, const glm::mat4& model, con
 }
 
 rvec4 unlit_color(const DrawTransform& t, const rvec4& color) {
-  return rvec4(clamp01(t.base_color.x * color.x), clamp01(t.base_color.y * color.y),
-               clamp01(t.base_color.z * color.z), clamp01(t.base_color.w * color.w));
+  return rvec4(clamp01(t.base_color.x * color.x), clamp01(t.base_color.y * color.y), clamp01(t.base_color.z * color.z),
+               clamp01(t.base_color.w * color.w));
 }
 
 // Each factor (Lambert, window, cone) is in [0, 1] and scales colour / d / d last,
@@ -226,8 +226,8 @@ rvec4 light_color(const DrawTransform& t, const FrameLights& lights, const rvec3
 // One surface, lit on both sides: the normal's transform, the position and the
 // view direction are shared, and the back's normal is the front's negated where
 // that gives the same bits as transforming the reversed normal.
-[[gnu::flatten]] TwoSidedColor light_two_sided(const DrawTransform& t, const FrameLights& lights,
-                                               const rvec3& position, const rvec3& normal, const rvec4& c) {
+[[gnu::flatten]] TwoSidedColor light_two_sided(const DrawTransform& t, const FrameLights& lights, const rvec3& position,
+                                               const rvec3& normal, const rvec4& c) {
   if (!t.lit) return {c, c};
   const rvec3 to_view = t.normal_to_view * normal;
   Surface s = view_surface(t, lights, position, to_view);

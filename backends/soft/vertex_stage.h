@@ -73,8 +73,8 @@ struct DrawTransform {
   rmat4 model_view;      // object -> view, for point and spot lights
   rmat3 normal_to_view;  // inverse transpose of the model-view's upper 3x3
   rvec4 base_color;
-  rvec3 emissive;        // added after lighting; unlit materials have none
-  rvec3 specular;        // Blinn-Phong highlight colour; unlit materials have none
+  rvec3 emissive;                 // added after lighting; unlit materials have none
+  rvec3 specular;                 // Blinn-Phong highlight colour; unlit materials have none
   std::uint32_t shininess = 256;  // 8.8 (specular_power.h)
   bool has_specular = false;      // specular is not zero: the highlight is computed
   bool lit = true;

@@ -15,9 +15,9 @@ namespace facet::mesa_reference {
 
 struct ImageDiff {
   std::uint64_t pixels = 0;
-  std::uint64_t pixels_off = 0;      // some channel differs by more than the threshold
-  double mean_abs[3] = {0, 0, 0};    // r, g, b, in levels
-  int max_diff = 0;                  // over every pixel and channel
+  std::uint64_t pixels_off = 0;    // some channel differs by more than the threshold
+  double mean_abs[3] = {0, 0, 0};  // r, g, b, in levels
+  int max_diff = 0;                // over every pixel and channel
   // 10 log10(255^2 / MSE), the MSE over every pixel's r, g and b, in dB; +infinity
   // for identical pictures (no error to divide by), which every ">= bar" passes
   // and printf writes as "inf".

@@ -52,11 +52,12 @@ int run(int argc, char** argv) {
   if (!b) return fail(apps::ExitStatus::unrenderable_input, b.error().message);
   const Result<ImageDiff> diff = diff_images(*a, *b, threshold);
   if (!diff) return fail(apps::ExitStatus::unrenderable_input, a_path + ", " + b_path + ": " + diff.error().message);
-  std::printf("facet-image-diff a=%s b=%s pixels=%llu threshold=%d off=%llu off_pct=%.3f mean_abs=%.3f,%.3f,%.3f "
-              "max_diff=%d\n",
-              a_path.c_str(), b_path.c_str(), static_cast<unsigned long long>(diff->pixels), threshold,
-              static_cast<unsigned long long>(diff->pixels_off), diff->off_percent(), diff->mean_abs[0],
-              diff->mean_abs[1], diff->mean_abs[2], diff->max_diff);
+  std::printf(
+      "facet-image-diff a=%s b=%s pixels=%llu threshold=%d off=%llu off_pct=%.3f mean_abs=%.3f,%.3f,%.3f "
+      "max_diff=%d\n",
+      a_path.c_str(), b_path.c_str(), static_cast<unsigned long long>(diff->pixels), threshold,
+      static_cast<unsigned long long>(diff->pixels_off), diff->off_percent(), diff->mean_abs[0], diff->mean_abs[1],
+      diff->mean_abs[2], diff->max_diff);
   if (max_off_percent && diff->off_percent() >= *max_off_percent) return over_the_bar;
   return 0;
 }

@@ -81,8 +81,9 @@ const AnimationPlayer::Layer* AnimationPlayer::live_layer(LayerId id) const {
 
 Result<LayerId> AnimationPlayer::play(const PlayDesc& desc) {
   if (desc.clip >= scene_->animations.size())
-    return make_error(ErrorCode::out_of_range, "animation player: clip " + std::to_string(desc.clip) + " is not one of the " +
-                                                   std::to_string(scene_->animations.size()) + " clips");
+    return make_error(ErrorCode::out_of_range, "animation player: clip " + std::to_string(desc.clip) +
+                                                   " is not one of the " + std::to_string(scene_->animations.size()) +
+                                                   " clips");
   if (!(desc.weight >= 0.0f) || !std::isfinite(desc.speed))
     return make_error(ErrorCode::out_of_range, "animation player: weight must be >= 0 and speed finite");
   for (std::uint32_t i = 0; i < layers_.size(); ++i) {
@@ -103,7 +104,8 @@ Result<LayerId> AnimationPlayer::play(const PlayDesc& desc) {
 
 Result<LayerId> AnimationPlayer::crossfade(LayerId from, const PlayDesc& to, Ticks duration) {
   Layer* out = live_layer(from);
-  if (!out) return make_error(ErrorCode::invalid_argument, "animation player: crossfade from a layer that is not playing");
+  if (!out)
+    return make_error(ErrorCode::invalid_argument, "animation player: crossfade from a layer that is not playing");
   Result<LayerId> in = play(to);
   if (!in) return in;
   if (duration <= 0) {
@@ -172,7 +174,9 @@ void AnimationPlayer::advance(Ticks dt) {
   }
 }
 
-Ticks AnimationPlayer::unfolded_time(const Layer& l) const { return l.anchor_time + scaled(l.since_anchor, l.desc.speed); }
+Ticks AnimationPlayer::unfolded_time(const Layer& l) const {
+  return l.anchor_time + scaled(l.since_anchor, l.desc.speed);
+}
 
 Ticks AnimationPlayer::clip_time(LayerId layer) const {
   const Layer* l = live_layer(layer);

@@ -89,8 +89,8 @@ class AnimationPlayer {
     bool live = false;
     bool paused = false;
     PlayDesc desc;
-    Ticks anchor_time = 0;  // clip time at the anchor
-    Ticks since_anchor = 0; // wall ticks advanced since
+    Ticks anchor_time = 0;   // clip time at the anchor
+    Ticks since_anchor = 0;  // wall ticks advanced since
     // Fade: weight ramps from fade_from to fade_to over fade_length wall ticks.
     Ticks fade_elapsed = 0, fade_length = 0;
     float fade_from = 1.0f, fade_to = 1.0f;
@@ -118,7 +118,7 @@ class AnimationPlayer {
   std::vector<Layer> layers_;
   std::vector<Slot> slots_;
   std::vector<std::vector<std::uint32_t>> channel_slots_;  // per clip, per channel
-  std::vector<std::uint32_t> cursors_;                      // per layer, per channel of the longest clip
+  std::vector<std::uint32_t> cursors_;                     // per layer, per channel of the longest clip
   std::uint32_t max_channels_ = 0;
 };
 

@@ -97,7 +97,8 @@ ClipBuilder& ClipBuilder::weights(std::uint32_t node, std::span<const WeightsKey
   const std::size_t count = keys.empty() ? 0 : keys[0].weights.size();
   for (const WeightsKey& k : keys) {
     if (k.weights.size() != count || count == 0) {
-      if (error_.empty()) error_ = "weights of node " + std::to_string(node) + ": every key needs the same, non-zero count";
+      if (error_.empty())
+        error_ = "weights of node " + std::to_string(node) + ": every key needs the same, non-zero count";
       return *this;
     }
     t.push_back(k.seconds);

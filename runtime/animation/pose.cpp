@@ -35,15 +35,18 @@ Status validate_sampler(const AnimationClip& clip, std::size_t index, std::uint3
   if (s.times.empty()) return clip_error(clip, at, "no keys");
   for (std::size_t k = 1; k < s.times.size(); ++k)
     if (s.times[k] <= s.times[k - 1])
-      return clip_error(clip, at, "key times must increase (key " + std::to_string(k) + " at " +
-                                      std::to_string(s.times[k]) + " ticks follows " + std::to_string(s.times[k - 1]) + ")");
+      return clip_error(clip, at,
+                        "key times must increase (key " + std::to_string(k) + " at " + std::to_string(s.times[k]) +
+                            " ticks follows " + std::to_string(s.times[k - 1]) + ")");
   if (s.interpolation > Interpolation::cubic_spline) return clip_error(clip, at, "unknown interpolation");
   if (s.components != components)
-    return clip_error(clip, at, std::to_string(s.components) + " components, the channel needs " + std::to_string(components));
+    return clip_error(clip, at,
+                      std::to_string(s.components) + " components, the channel needs " + std::to_string(components));
   const std::size_t per_key = std::size_t(components) * (s.interpolation == Interpolation::cubic_spline ? 3 : 1);
   if (s.values.size() != per_key * s.times.size())
-    return clip_error(clip, at, std::to_string(s.values.size()) + " values for " + std::to_string(s.times.size()) +
-                                    " keys of " + std::to_string(per_key));
+    return clip_error(clip, at,
+                      std::to_string(s.values.size()) + " values for " + std::to_string(s.times.size()) + " keys of " +
+                          std::to_string(per_key));
   return {};
 }
 
@@ -53,7 +56,8 @@ Status validate_clip(const AnimationClip& clip, const Scene& scene) {
   for (std::size_t c = 0; c < clip.channels.size(); ++c) {
     const AnimationChannel& ch = clip.channels[c];
     const std::string at = "channel " + std::to_string(c);
-    if (ch.node >= scene.nodes.size()) return clip_error(clip, at, "node " + std::to_string(ch.node) + " does not exist");
+    if (ch.node >= scene.nodes.size())
+      return clip_error(clip, at, "node " + std::to_string(ch.node) + " does not exist");
     if (ch.path > AnimationPath::weights) return clip_error(clip, at, "unknown path");
     if (ch.sampler >= clip.samplers.size())
       return clip_error(clip, at, "sampler " + std::to_string(ch.sampler) + " does not exist");

@@ -32,7 +32,8 @@ void store(const glm::quat& q, float* out) {
 // Values of key k: cubic splines keep (in-tangent, value, out-tangent) a key.
 const float* key_value(const AnimationSampler& s, std::uint32_t k) {
   const std::uint32_t c = s.components;
-  return s.interpolation == Interpolation::cubic_spline ? &s.values[std::size_t(3 * k + 1) * c] : &s.values[std::size_t(k) * c];
+  return s.interpolation == Interpolation::cubic_spline ? &s.values[std::size_t(3 * k + 1) * c]
+                                                        : &s.values[std::size_t(k) * c];
 }
 
 void copy_key(const AnimationSampler& s, AnimationPath path, std::uint32_t k, float* out) {

@@ -21,10 +21,8 @@ void push(std::vector<float>& v, glm::vec3 p) { v.insert(v.end(), {p.x, p.y, p.z
 
 // Fills indices16 when every vertex is reachable with 16 bits, else indices32.
 void set_indices(MeshData& mesh, const std::vector<std::uint32_t>& indices) {
-  if (mesh.vertex_count() <= max_u16_vertices)
-    mesh.indices16.assign(indices.begin(), indices.end());
-  else
-    mesh.indices32 = indices;
+  if (mesh.vertex_count() <= max_u16_vertices) mesh.indices16.assign(indices.begin(), indices.end());
+  else mesh.indices32 = indices;
 }
 
 // Vertices of sphere meshes: normal = position / radius.
@@ -72,13 +70,13 @@ MeshData icosphere(std::uint32_t level, float radius) {
   // The icosahedron: the 12 corners of three golden rectangles in the planes
   // x = 0, y = 0, z = 0, and its 20 faces, counter-clockwise seen from outside.
   const float g = (1.0f + std::sqrt(5.0f)) * 0.5f;
-  const glm::vec3 corners[12] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                                 {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  const glm::vec3 corners[12] = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+                                 {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
   std::vector<std::uint32_t> triangles = {
-      0, 11, 5, 0, 5, 1,  0,  1, 7,  0, 7,  10, 0, 10, 11,  // around corner 0
-      1, 5,  9, 5, 11, 4, 11, 10, 2, 10, 7,  6,  7, 1,  8,  // the band below them
-      3, 9,  4, 3, 4,  2, 3,  2,  6, 3,  6,  8,  3, 8,  9,  // around corner 3
-      4, 9,  5, 2, 4, 11, 6,  2, 10, 8,  6,  7,  9, 8,  1,  // the band above them
+      0, 11, 5, 0, 5,  1,  0,  1,  7,  0,  7, 10, 0, 10, 11,  // around corner 0
+      1, 5,  9, 5, 11, 4,  11, 10, 2,  10, 7, 6,  7, 1,  8,   // the band below them
+      3, 9,  4, 3, 4,  2,  3,  2,  6,  3,  6, 8,  3, 8,  9,   // around corner 3
+      4, 9,  5, 2, 4,  11, 6,  2,  10, 8,  6, 7,  9, 8,  1,   // the band above them
   };
   std::vector<glm::vec3> units;
   for (const glm::vec3& c : corners) units.push_back(glm::normalize(c));

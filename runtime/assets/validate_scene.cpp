@@ -13,9 +13,7 @@ namespace {
 Error scene_error(std::string message) { return make_error(ErrorCode::bad_format, std::move(message)); }
 
 bool names_one_of(std::uint32_t index, std::size_t count) { return index < count; }
-bool optional_names_one_of(std::uint32_t index, std::size_t count) {
-  return index == scene_no_index || index < count;
-}
+bool optional_names_one_of(std::uint32_t index, std::size_t count) { return index == scene_no_index || index < count; }
 
 std::string n(std::size_t value) { return std::to_string(value); }
 
@@ -60,7 +58,8 @@ Status validate_node_deformation(const Scene& scene) {
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
       if (mesh.primitives[p].data.joint_count > joints)
         return scene_error("node " + n(i) + ": mesh " + n(node.mesh) + " primitive " + n(p) + " indexes " +
-                           n(mesh.primitives[p].data.joint_count) + " joints, skin " + n(node.skin) + " has " + n(joints));
+                           n(mesh.primitives[p].data.joint_count) + " joints, skin " + n(node.skin) + " has " +
+                           n(joints));
   }
   return {};
 }
@@ -99,8 +98,7 @@ Status validate_primitive_data(const MeshData& data, const std::string& what) {
     return scene_error(what + ": colours do not match the positions");
   if (!data.texcoords.empty() && data.texcoords.size() != 2 * vertices)
     return scene_error(what + ": texcoords do not match the positions");
-  if (!data.indices16.empty() && !data.indices32.empty())
-    return scene_error(what + ": both 16-bit and 32-bit indices");
+  if (!data.indices16.empty() && !data.indices32.empty()) return scene_error(what + ": both 16-bit and 32-bit indices");
   if (!data.joints.empty() && (data.joints.size() != 4 * vertices || data.weights.size() != 4 * vertices))
     return scene_error(what + ": joints and weights are not 4 a vertex");
   if (data.joints.empty() && !data.weights.empty()) return scene_error(what + ": weights without joints");
@@ -190,8 +188,7 @@ Status validate_camera(const SceneCamera& camera, const std::string& what) {
     return {};
   }
   if (!(camera.xmag != 0.0f && camera.ymag != 0.0f)) return scene_error(what + ": xmag or ymag is zero");
-  if (!(camera.znear >= 0.0f && camera.zfar > camera.znear))
-    return scene_error(what + ": needs 0 <= znear < zfar");
+  if (!(camera.znear >= 0.0f && camera.zfar > camera.znear)) return scene_error(what + ": needs 0 <= znear < zfar");
   return {};
 }
 
@@ -234,9 +231,8 @@ Status validate_scene_roots(const Scene& scene) {
 }  // namespace
 
 Status validate_scene(const Scene& scene) {
-  for (auto check : {validate_nodes, validate_meshes, validate_materials_and_textures, validate_cameras,
-                     validate_skins, validate_node_deformation, validate_scene_roots, validate_animations,
-                     validate_particle_emitters})
+  for (auto check : {validate_nodes, validate_meshes, validate_materials_and_textures, validate_cameras, validate_skins,
+                     validate_node_deformation, validate_scene_roots, validate_animations, validate_particle_emitters})
     if (Status s = check(scene); !s) return s;
   return {};
 }

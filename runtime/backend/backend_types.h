@@ -58,13 +58,13 @@ struct MeshDesc {
   const std::uint32_t* indices32 = nullptr;  // neither: vertices 0, 1, 2, ... in order
   std::uint32_t index_count = 0;             // a multiple of 3 (triangles) or 2 (lines)
   PrimitiveTopology topology = PrimitiveTopology::triangles;
-  const char* label = nullptr;               // named in error messages
+  const char* label = nullptr;  // named in error messages
   // Skinning: 4 joint indices (each < joint_count) and 4 weights (finite, >= 0,
   // not all 0, summing to about 1: they are used as given) per vertex, or both
   // null. An influence of weight 0 is ignored whatever its joint.
   const std::uint16_t* joints = nullptr;
   const float* weights = nullptr;
-  std::uint32_t joint_count = 0;  // 1..max_mesh_joints with joints
+  std::uint32_t joint_count = 0;                   // 1..max_mesh_joints with joints
   const MorphTargetDesc* morph_targets = nullptr;  // morph_target_count of them
   std::uint32_t morph_target_count = 0;            // 0..max_morph_targets
   // Dynamic: its vertices are rewritten between frames by update_mesh (particle
@@ -192,11 +192,11 @@ enum class LightType : std::uint8_t { directional = 0, ambient, point, spot };
 // also by its cone, smoothly from inner to outer.
 struct LightDesc {
   LightType type = LightType::directional;
-  glm::vec3 color = {1, 1, 1};       // linear, already multiplied by intensity
-  glm::vec3 direction = {0, 0, -1};  // world space, the direction the light travels (directional, spot)
-  glm::vec3 position = {0, 0, 0};    // world space (point, spot)
-  float range = 0.0f;                // point, spot: 0 is infinite
-  float inner_cone_cos = 1.0f;       // spot: cosines of the inner and outer cone angles,
+  glm::vec3 color = {1, 1, 1};         // linear, already multiplied by intensity
+  glm::vec3 direction = {0, 0, -1};    // world space, the direction the light travels (directional, spot)
+  glm::vec3 position = {0, 0, 0};      // world space (point, spot)
+  float range = 0.0f;                  // point, spot: 0 is infinite
+  float inner_cone_cos = 1.0f;         // spot: cosines of the inner and outer cone angles,
   float outer_cone_cos = 0.70710678f;  // inner > outer; full light inside inner, none outside outer
 };
 
@@ -268,7 +268,7 @@ struct BackendStats {
   // Dropped whole before setup as behind what was already drawn (the software
   // backend's coarse depth test); neither culled nor rasterized.
   std::uint64_t triangles_hidden = 0;
-  std::uint64_t pixels_written = 0;        // colour writes that passed every test
+  std::uint64_t pixels_written = 0;  // colour writes that passed every test
 };
 
 }  // namespace facet

@@ -28,9 +28,7 @@ Result<Image> Image::create(std::int32_t width, std::int32_t height, PixelFormat
   return image;
 }
 
-ColorSurface Image::surface() {
-  return ColorSurface{pixels.data(), stride_bytes, width, height, format};
-}
+ColorSurface Image::surface() { return ColorSurface{pixels.data(), stride_bytes, width, height, format}; }
 
 Rgba8 Image::pixel(std::int32_t x, std::int32_t y) const {
   FACET_CHECK(x >= 0 && x < width && y >= 0 && y < height, "pixel outside the image");

@@ -28,9 +28,7 @@ struct Image {
 
   ColorSurface surface();
   std::uint8_t* row(std::int32_t y) { return pixels.data() + std::size_t(y) * std::size_t(stride_bytes); }
-  const std::uint8_t* row(std::int32_t y) const {
-    return pixels.data() + std::size_t(y) * std::size_t(stride_bytes);
-  }
+  const std::uint8_t* row(std::int32_t y) const { return pixels.data() + std::size_t(y) * std::size_t(stride_bytes); }
   Rgba8 pixel(std::int32_t x, std::int32_t y) const;
   void set_pixel(std::int32_t x, std::int32_t y, Rgba8 color);
 };

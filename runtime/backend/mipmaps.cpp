@@ -7,7 +7,9 @@ namespace facet {
 namespace {
 
 // The rounded mean of four stored channel values.
-std::uint32_t mean4(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) { return (a + b + c + d + 2) >> 2; }
+std::uint32_t mean4(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+  return (a + b + c + d + 2) >> 2;
+}
 
 std::uint16_t mean565(std::uint16_t a, std::uint16_t b, std::uint16_t c, std::uint16_t d) {
   const auto field = [&](int shift, std::uint32_t mask) {
@@ -35,8 +37,8 @@ void reduce(std::uint32_t src_width, std::uint32_t src_height, Average average) 
 void reduce_bytes(const std::uint8_t* src, std::uint32_t w, std::uint32_t h, std::uint8_t* dst, std::size_t channels) {
   reduce(w, h, [&](std::size_t o, std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
     for (std::size_t i = 0; i < channels; ++i)
-      dst[o * channels + i] = std::uint8_t(mean4(src[a * channels + i], src[b * channels + i], src[c * channels + i],
-                                                 src[d * channels + i]));
+      dst[o * channels + i] = std::uint8_t(
+          mean4(src[a * channels + i], src[b * channels + i], src[c * channels + i], src[d * channels + i]));
   });
 }
 
@@ -46,11 +48,14 @@ void reduce_mip_level(TextureFormat format, const void* src, std::uint32_t src_w
                       void* dst) {
   switch (format) {
     case TextureFormat::rgba8:
-      return reduce_bytes(static_cast<const std::uint8_t*>(src), src_width, src_height, static_cast<std::uint8_t*>(dst), 4);
+      return reduce_bytes(static_cast<const std::uint8_t*>(src), src_width, src_height, static_cast<std::uint8_t*>(dst),
+                          4);
     case TextureFormat::la88:
-      return reduce_bytes(static_cast<const std::uint8_t*>(src), src_width, src_height, static_cast<std::uint8_t*>(dst), 2);
+      return reduce_bytes(static_cast<const std::uint8_t*>(src), src_width, src_height, static_cast<std::uint8_t*>(dst),
+                          2);
     case TextureFormat::l8:
-      return reduce_bytes(static_cast<const std::uint8_t*>(src), src_width, src_height, static_cast<std::uint8_t*>(dst), 1);
+      return reduce_bytes(static_cast<const std::uint8_t*>(src), src_width, src_height, static_cast<std::uint8_t*>(dst),
+                          1);
     case TextureFormat::rgb565: {
       const auto* s = static_cast<const std::uint16_t*>(src);
       auto* out = static_cast<std::uint16_t*>(dst);

@@ -45,9 +45,7 @@ template <>
 struct PixelCodec<PixelFormat::argb8888> {
   static constexpr PixelFormat format = PixelFormat::argb8888;
   static constexpr int bytes = 4;
-  static void encode(Rgba8 c, std::uint8_t* p) {
-    p[0] = c.b, p[1] = c.g, p[2] = c.r, p[3] = c.a;
-  }
+  static void encode(Rgba8 c, std::uint8_t* p) { p[0] = c.b, p[1] = c.g, p[2] = c.r, p[3] = c.a; }
   static Rgba8 decode(const std::uint8_t* p) { return {p[2], p[1], p[0], p[3]}; }
 };
 
@@ -55,9 +53,7 @@ template <>
 struct PixelCodec<PixelFormat::xrgb8888> {
   static constexpr PixelFormat format = PixelFormat::xrgb8888;
   static constexpr int bytes = 4;
-  static void encode(Rgba8 c, std::uint8_t* p) {
-    p[0] = c.b, p[1] = c.g, p[2] = c.r, p[3] = 0xFF;
-  }
+  static void encode(Rgba8 c, std::uint8_t* p) { p[0] = c.b, p[1] = c.g, p[2] = c.r, p[3] = 0xFF; }
   static Rgba8 decode(const std::uint8_t* p) { return {p[2], p[1], p[0], 0xFF}; }
 };
 
@@ -65,9 +61,7 @@ template <>
 struct PixelCodec<PixelFormat::abgr8888> {
   static constexpr PixelFormat format = PixelFormat::abgr8888;
   static constexpr int bytes = 4;
-  static void encode(Rgba8 c, std::uint8_t* p) {
-    p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = c.a;
-  }
+  static void encode(Rgba8 c, std::uint8_t* p) { p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = c.a; }
   static Rgba8 decode(const std::uint8_t* p) { return {p[0], p[1], p[2], p[3]}; }
 };
 

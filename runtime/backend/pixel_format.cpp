@@ -67,8 +67,8 @@ void encode_pixel(PixelFormat format, Rgba8 color, void* p) {
 }
 
 Rgba8 decode_pixel(PixelFormat format, const void* p) {
-  return pixel_codec::with_pixel_codec(
-      format, [&](auto codec) { return codec.decode(static_cast<const std::uint8_t*>(p)); });
+  return pixel_codec::with_pixel_codec(format,
+                                       [&](auto codec) { return codec.decode(static_cast<const std::uint8_t*>(p)); });
 }
 
 void fill_row(PixelFormat format, void* row, std::int32_t count, Rgba8 color) {

@@ -9,16 +9,11 @@ namespace facet {
 
 std::optional<Rotation> rotation_from_degrees(int degrees) {
   switch (degrees) {
-    case 0:
-      return Rotation::none;
-    case 90:
-      return Rotation::cw90;
-    case 180:
-      return Rotation::cw180;
-    case 270:
-      return Rotation::cw270;
-    default:
-      return std::nullopt;
+    case 0: return Rotation::none;
+    case 90: return Rotation::cw90;
+    case 180: return Rotation::cw180;
+    case 270: return Rotation::cw270;
+    default: return std::nullopt;
   }
 }
 

@@ -186,11 +186,11 @@ Status validate_render_target(const RenderTarget& target) {
     return invalid("render target", "stride " + std::to_string(c.stride_bytes) + " is shorter than a row");
   const Rect& v = target.viewport;
   if (!v.empty() && (v.width > max_viewport_size || v.height > max_viewport_size))
-    return make_error(ErrorCode::out_of_range, "render target: viewport larger than " +
-                                                   std::to_string(max_viewport_size) + " pixels");
+    return make_error(ErrorCode::out_of_range,
+                      "render target: viewport larger than " + std::to_string(max_viewport_size) + " pixels");
   if (v.empty() && (c.width > max_viewport_size || c.height > max_viewport_size))
-    return make_error(ErrorCode::out_of_range, "render target: surface larger than " +
-                                                   std::to_string(max_viewport_size) + " pixels");
+    return make_error(ErrorCode::out_of_range,
+                      "render target: surface larger than " + std::to_string(max_viewport_size) + " pixels");
   if (target.depth.pixels && target.depth.stride_bytes != 0 &&
       target.depth.stride_bytes < c.width * (target.depth.format == DepthFormat::d16 ? 2 : 4))
     return invalid("render target", "depth stride is shorter than a row");

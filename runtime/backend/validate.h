@@ -16,7 +16,7 @@ struct MeshFacts {
   std::uint32_t vertex_count = 0;  // a dynamic mesh's capacity
   std::uint32_t index_count = 0;   // its indices; a mesh without: its vertices
   PrimitiveTopology topology = PrimitiveTopology::triangles;
-  std::uint32_t joint_count = 0;   // skinned: its joints; else 0
+  std::uint32_t joint_count = 0;  // skinned: its joints; else 0
   std::uint32_t morph_target_count = 0;
   bool dynamic = false;
   bool labelled = false;  // MeshDesc::label was given (it may be "")

@@ -18,8 +18,8 @@ namespace detail {
 
 }  // namespace facet
 
-#define FACET_CHECK(condition, message)                                        \
-  do {                                                                         \
-    if (!(condition)) [[unlikely]]                                             \
+#define FACET_CHECK(condition, message)                                         \
+  do {                                                                          \
+    if (!(condition)) [[unlikely]]                                              \
       ::facet::detail::check_failed(#condition, (message), __FILE__, __LINE__); \
   } while (false)

@@ -17,16 +17,16 @@ namespace facet {
 // Stable ids: values never change meaning; new codes are appended.
 enum class ErrorCode : std::uint16_t {
   ok = 0,
-  invalid_argument = 1,   // a value outside what the function accepts
-  unsupported = 2,        // valid, but this build or backend cannot do it
+  invalid_argument = 1,  // a value outside what the function accepts
+  unsupported = 2,       // valid, but this build or backend cannot do it
   file_not_found = 3,
   file_unreadable = 4,
   file_unwritable = 5,
-  bad_format = 6,         // the bytes are not what they claim to be
-  out_of_range = 7,       // a number or coordinate outside a representable range
-  budget_exceeded = 8,    // a memory or resource budget would be exceeded
+  bad_format = 6,       // the bytes are not what they claim to be
+  out_of_range = 7,     // a number or coordinate outside a representable range
+  budget_exceeded = 8,  // a memory or resource budget would be exceeded
   out_of_memory = 9,
-  pool_full = 10,         // a fixed-capacity pool has no free slot
+  pool_full = 10,  // a fixed-capacity pool has no free slot
   device_unavailable = 11,
   backend_unavailable = 12,
   invalid_handle = 13,

@@ -206,7 +206,7 @@ constexpr Fixed<F> clamp(Fixed<F> x, Fixed<F> lo, Fixed<F> hi) {
 template <int F>
 constexpr Fixed<F> mix(Fixed<F> a, Fixed<F> b, Fixed<F> t) {
   const std::int64_t difference = std::int64_t{b.raw()} - a.raw();  // |difference| < 2^32
-  const std::int64_t step = difference * t.raw();                     // |step| < 2^63
+  const std::int64_t step = difference * t.raw();                   // |step| < 2^63
   return Fixed<F>::from_raw(detail::saturate_to_raw(std::int64_t{a.raw()} + detail::round_shift_wide(step, F)));
 }
 
@@ -255,7 +255,7 @@ template <int F>
 constexpr std::uint32_t angle_to_phase(std::int32_t raw) {
   constexpr std::uint64_t scale_high = 0xA2F9836Eu;  // round(2^66 / (2 pi)) = 0xA2F9836E'4E44152A
   constexpr std::uint64_t scale_low = 0x4E44152Au;
-  const std::uint64_t m = magnitude(raw);                                  // <= 2^31
+  const std::uint64_t m = magnitude(raw);                                 // <= 2^31
   const std::uint64_t scaled = m * scale_high + ((m * scale_low) >> 32);  // m * 2^34 / (2 pi)
   const auto phase = static_cast<std::uint32_t>((scaled + (std::uint64_t{1} << (F + 1))) >> (F + 2));
   return raw < 0 ? 0u - phase : phase;  // symmetric, so sin(-x) == -sin(x) exactly

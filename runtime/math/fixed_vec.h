@@ -290,21 +290,18 @@ class FixedMat {
   explicit constexpr FixedMat(Fixed16 diagonal) {
     for (int c = 0; c < N; ++c) columns_[c][c] = diagonal;
   }
-  constexpr FixedMat(const col_type& c0, const col_type& c1, const col_type& c2)
-    requires(N == 3)
+  constexpr FixedMat(const col_type& c0, const col_type& c1, const col_type& c2) requires(N == 3)
       : columns_{c0, c1, c2} {}
-  constexpr FixedMat(const col_type& c0, const col_type& c1, const col_type& c2, const col_type& c3)
-    requires(N == 4)
+  constexpr FixedMat(const col_type& c0, const col_type& c1, const col_type& c2, const col_type& c3) requires(N == 4)
       : columns_{c0, c1, c2, c3} {}
   // The upper-left 3x3 of a 4x4, like glm::mat3(m4). (Templates, so that neither
   // is ever taken for a copy constructor.)
   template <int M>
-    requires(M == 4 && N == 3)
-  explicit constexpr FixedMat(const FixedMat<M>& m) : columns_{col_type(m[0]), col_type(m[1]), col_type(m[2])} {}
+  requires(M == 4 && N == 3) explicit constexpr FixedMat(const FixedMat<M>& m)
+      : columns_{col_type(m[0]), col_type(m[1]), col_type(m[2])} {}
   // A 3x3 in the upper left of the identity, like glm::mat4(m3).
   template <int M>
-    requires(M == 3 && N == 4)
-  explicit constexpr FixedMat(const FixedMat<M>& m)
+  requires(M == 3 && N == 4) explicit constexpr FixedMat(const FixedMat<M>& m)
       : columns_{col_type(m[0], Fixed16{}), col_type(m[1], Fixed16{}), col_type(m[2], Fixed16{}),
                  col_type(Fixed16{}, Fixed16{}, Fixed16{}, Fixed16(1))} {}
 

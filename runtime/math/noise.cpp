@@ -16,10 +16,22 @@ struct Gradient {
 // (1,1,0), (-1,1,0), (0,-1,1), (0,-1,-1) again, so the low 4 bits of a hash pick
 // one. Every component is -1, 0 or 1: the dot products need no real multiply.
 constexpr std::array<Gradient, 16> gradients = {{
-    {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0},
-    {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
-    {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1},
-    {1, 1, 0}, {-1, 1, 0}, {0, -1, 1}, {0, -1, -1},
+    {1, 1, 0},
+    {-1, 1, 0},
+    {1, -1, 0},
+    {-1, -1, 0},
+    {1, 0, 1},
+    {-1, 0, 1},
+    {1, 0, -1},
+    {-1, 0, -1},
+    {0, 1, 1},
+    {0, -1, 1},
+    {0, 1, -1},
+    {0, -1, -1},
+    {1, 1, 0},
+    {-1, 1, 0},
+    {0, -1, 1},
+    {0, -1, -1},
 }};
 
 // A lattice index reduced to the table: mod period first (period 0: none), so

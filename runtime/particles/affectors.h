@@ -17,8 +17,8 @@ namespace facet {
 
 struct AffectorStep {
   ParticlePool& pool;
-  real dt;                      // seconds a step
-  std::int64_t time_ticks = 0;  // the step's start
+  real dt;                             // seconds a step
+  std::int64_t time_ticks = 0;         // the step's start
   const PerlinNoise* noise = nullptr;  // the system's, for turbulence
 };
 

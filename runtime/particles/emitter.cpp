@@ -376,8 +376,7 @@ void Emitter::sample_shape(Random& random, glm::vec3& position, glm::vec3& direc
       [&](const auto& shape) {
         if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, MeshSurfaceShape>)
           return sample(random, shape, cumulative_area_);
-        else
-          return sample(random, shape);
+        else return sample(random, shape);
       },
       desc_.shape);
   position = s.position;

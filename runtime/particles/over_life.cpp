@@ -90,7 +90,8 @@ void apply(const FlipbookAffector& a, AffectorStep& step) {
     }
     return;
   }
-  const std::int64_t per_life_milli = llround_clamped(double(frames) * double(a.cycles) * 1000.0, std::int64_t{1} << 31);
+  const std::int64_t per_life_milli =
+      llround_clamped(double(frames) * double(a.cycles) * 1000.0, std::int64_t{1} << 31);
   for (std::uint32_t i = 0; i < p.count; ++i) {
     const std::int64_t frame = std::int64_t{p.age[i]} * per_life_milli / (std::int64_t{p.life[i]} * 1000);
     p.frame[i] = static_cast<std::uint16_t>(std::min<std::int64_t>(frame, frames * 65535LL) % frames);

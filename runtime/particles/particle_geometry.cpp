@@ -154,8 +154,9 @@ std::uint32_t ParticleGeometry::build(const ParticleSystem& system, const glm::m
     const float s = to_float(pool.size[i]);
     glm::vec3 axis_x, axis_y;
     glm::vec3 tail(0.0f);
-    const bool stretched = mode_ == ParticleRenderMode::stretched &&
-                           stretched_axes(basis * to_float(pool.velocity[i]), back, render.stretch, axis_x, axis_y, tail);
+    const bool stretched =
+        mode_ == ParticleRenderMode::stretched &&
+        stretched_axes(basis * to_float(pool.velocity[i]), back, render.stretch, axis_x, axis_y, tail);
     if (!stretched) {  // a billboard turned by the particle's rotation
       const float angle = to_float(pool.rotation[i]);
       const float c = math::cos(angle), sn = math::sin(angle);

@@ -19,15 +19,15 @@ struct ParticlePool {
 
   std::vector<rvec3> position;
   std::vector<rvec3> velocity;
-  std::vector<rvec3> acceleration;  // a step's scratch: the force affectors' sum
-  std::vector<std::int32_t> age;   // ticks lived
-  std::vector<std::int32_t> life;  // ticks it lives, > 0
-  std::vector<real> size;          // half width now
-  std::vector<real> base_size;     // half width at birth (SizeOverLife scales it)
-  std::vector<real> rotation;      // radians
-  std::vector<real> spin;          // radians a second
-  std::vector<rvec4> color;        // linear rgba now
-  std::vector<rvec4> base_color;   // at birth (ColorOverLife multiplies it)
+  std::vector<rvec3> acceleration;   // a step's scratch: the force affectors' sum
+  std::vector<std::int32_t> age;     // ticks lived
+  std::vector<std::int32_t> life;    // ticks it lives, > 0
+  std::vector<real> size;            // half width now
+  std::vector<real> base_size;       // half width at birth (SizeOverLife scales it)
+  std::vector<real> rotation;        // radians
+  std::vector<real> spin;            // radians a second
+  std::vector<rvec4> color;          // linear rgba now
+  std::vector<rvec4> base_color;     // at birth (ColorOverLife multiplies it)
   std::vector<std::uint16_t> frame;  // flipbook frame
   std::vector<std::uint8_t> dead;    // set by an affector during a step; removed at its end
 

@@ -103,7 +103,8 @@ std::uint32_t ParticleSystem::due_particles() {
     rate_accumulator_ -= whole * particle_units;
     due += static_cast<std::uint64_t>(whole);
   }
-  for (const Burst& burst : e.bursts) due += std::uint64_t{burst_fires(burst, time_, time_ + step_ticks_)} * burst.count;
+  for (const Burst& burst : e.bursts)
+    due += std::uint64_t{burst_fires(burst, time_, time_ + step_ticks_)} * burst.count;
   return static_cast<std::uint32_t>(std::min<std::uint64_t>(due, 0xFFFFFFFFu));
 }
 

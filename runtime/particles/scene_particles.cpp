@@ -23,7 +23,8 @@ void collect(const Scene& scene, std::uint32_t root, std::vector<std::uint32_t>&
 
 Result<SceneParticles> SceneParticles::create(const Scene& scene, std::uint32_t scene_index) {
   if (scene_index >= scene.scenes.size())
-    return make_error(ErrorCode::invalid_argument, "particles: scene " + std::to_string(scene_index) + " is not a scene");
+    return make_error(ErrorCode::invalid_argument,
+                      "particles: scene " + std::to_string(scene_index) + " is not a scene");
   std::vector<std::uint32_t> nodes;
   for (std::uint32_t root : scene.scenes[scene_index].nodes) collect(scene, root, nodes);
   SceneParticles particles;
@@ -31,9 +32,9 @@ Result<SceneParticles> SceneParticles::create(const Scene& scene, std::uint32_t 
   for (std::uint32_t node : nodes) {
     const std::uint32_t emitter = scene.nodes[node].particle_emitter;
     if (emitter >= scene.particle_emitters.size())
-      return make_error(ErrorCode::invalid_argument,
-                        "particles: node " + std::to_string(node) + " names emitter " + std::to_string(emitter) +
-                            " of " + std::to_string(scene.particle_emitters.size()));
+      return make_error(ErrorCode::invalid_argument, "particles: node " + std::to_string(node) + " names emitter " +
+                                                         std::to_string(emitter) + " of " +
+                                                         std::to_string(scene.particle_emitters.size()));
     ParticleSystemDesc desc = scene.particle_emitters[emitter];
     if (desc.label == nullptr) desc.label = scene.nodes[node].name.c_str();
     Result<ParticleSystem> system = ParticleSystem::create(desc);

@@ -44,8 +44,8 @@ class SceneParticles {
   std::vector<Entry>& systems() { return systems_; }
   const std::vector<Entry>& systems() const { return systems_; }
   Ticks time() const { return time_; }
-  std::uint32_t living() const;     // particles alive, all systems
-  std::size_t bytes() const;        // the systems' memory
+  std::uint32_t living() const;  // particles alive, all systems
+  std::size_t bytes() const;     // the systems' memory
 
  private:
   std::vector<Entry> systems_;

@@ -35,8 +35,7 @@ class DescCheck {
 
 template <class Stop>
 void check_stops(DescCheck& check, const std::vector<Stop>& stops, const std::string& field) {
-  check.require(!stops.empty() && stops.size() <= max_gradient_stops, field + " count", double(stops.size()),
-                "1 to 8");
+  check.require(!stops.empty() && stops.size() <= max_gradient_stops, field + " count", double(stops.size()), "1 to 8");
   for (std::size_t i = 0; i < stops.size(); ++i) {
     const std::string at = field + "[" + std::to_string(i) + "].at";
     check.require(stops[i].at >= 0.0f && stops[i].at <= 1.0f, at, stops[i].at, "within [0, 1]");
@@ -69,26 +68,23 @@ void check_affector(DescCheck& check, const AffectorDesc& affector, std::size_t 
     const std::uint64_t cells = std::uint64_t{flipbook->columns} * flipbook->rows;
     check.require(cells <= 65536, field + ".columns", flipbook->columns, "such that columns x rows <= 65536");
     check.require(flipbook->frames <= cells, field + ".frames", flipbook->frames, "at most columns x rows");
-    check.require(flipbook->fps >= 0.0f && flipbook->cycles >= 0.0f, field + ".fps", flipbook->fps,
-                  ">= 0, as cycles");
+    check.require(flipbook->fps >= 0.0f && flipbook->cycles >= 0.0f, field + ".fps", flipbook->fps, ">= 0, as cycles");
   } else if (const auto* plane = std::get_if<PlaneCollisionAffector>(&affector)) {
     const float length = std::sqrt(glm::dot(plane->normal, plane->normal));
     check.require(std::fabs(length - 1.0f) < 1e-3f, field + ".normal length", length, "1");
-    check.require(plane->restitution >= 0.0f && plane->restitution <= 1.0f, field + ".restitution",
-                  plane->restitution, "within [0, 1]");
+    check.require(plane->restitution >= 0.0f && plane->restitution <= 1.0f, field + ".restitution", plane->restitution,
+                  "within [0, 1]");
     check.require(plane->friction >= 0.0f && plane->friction <= 1.0f, field + ".friction", plane->friction,
                   "within [0, 1]");
   }
 }
 
 void check_emitter(DescCheck& check, const EmitterDesc& e) {
-  check.require(std::isfinite(e.rate) && e.rate >= 0.0f && e.rate <= 1e6f, "emitter.rate", e.rate,
-                "within [0, 1e6]");
+  check.require(std::isfinite(e.rate) && e.rate >= 0.0f && e.rate <= 1e6f, "emitter.rate", e.rate, "within [0, 1e6]");
   check.require(e.start >= 0.0f, "emitter.start", e.start, ">= 0");
   check.require(e.duration >= 0.0f, "emitter.duration", e.duration, ">= 0");
   check.require(e.spread >= 0.0f, "emitter.spread", e.spread, ">= 0");
-  check.require(e.axis_blend >= 0.0f && e.axis_blend <= 1.0f, "emitter.axis_blend", e.axis_blend,
-                "within [0, 1]");
+  check.require(e.axis_blend >= 0.0f && e.axis_blend <= 1.0f, "emitter.axis_blend", e.axis_blend, "within [0, 1]");
   check.range(e.speed, "emitter.speed", false);
   check.range(e.life, "emitter.life", true);
   check.require(e.life.max > 0.0f, "emitter.life.max", e.life.max, "> 0");
@@ -107,12 +103,11 @@ void check_emitter(DescCheck& check, const EmitterDesc& e) {
 
 Status validate_particle_desc(const ParticleSystemDesc& desc) {
   DescCheck check(desc);
-  check.require(desc.capacity >= 1 && desc.capacity <= max_particle_capacity, "capacity", desc.capacity,
-                "1 to 65536");
+  check.require(desc.capacity >= 1 && desc.capacity <= max_particle_capacity, "capacity", desc.capacity, "1 to 65536");
   const Ticks step = ticks_from_seconds(desc.step);
   check.require(step >= 1 && step <= ticks_per_second, "step", desc.step, "1/48000 s to 1 s");
-  check.require(std::fabs(double(step) - double(desc.step) * ticks_per_second) < 1e-3 * ticks_per_second * 1e-3,
-                "step", desc.step, "a whole number of ticks (1/48000 s)");
+  check.require(std::fabs(double(step) - double(desc.step) * ticks_per_second) < 1e-3 * ticks_per_second * 1e-3, "step",
+                desc.step, "a whole number of ticks (1/48000 s)");
   check_emitter(check, desc.emitter);
   for (std::size_t i = 0; i < desc.affectors.size(); ++i) check_affector(check, desc.affectors[i], i);
   check.require(desc.render.atlas_columns >= 1 && desc.render.atlas_rows >= 1, "render.atlas_columns",

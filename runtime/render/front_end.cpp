@@ -44,7 +44,7 @@ MaterialDesc material_desc(const SceneMaterial& material, TextureHandle base_col
   desc.emissive = material.emissive;
   map_metallic_roughness(material, desc);
   desc.cull = material.double_sided ? CullMode::none : CullMode::back;
-  desc.two_sided_lighting = material.double_sided;  // glTF: back faces lit with the normal reversed
+  desc.two_sided_lighting = material.double_sided;             // glTF: back faces lit with the normal reversed
   desc.depth_write = material.alpha_mode != AlphaMode::blend;  // blended surfaces do not hide what follows
   // glTF 3.9.4: MASK keeps a fragment when its alpha >= alphaCutoff, BLEND composes
   // it over what is behind ("over", straight alpha).
@@ -65,14 +65,15 @@ bool draws_before(const auto& a, const auto& b) {
 
 Status RenderFrontEnd::upload(const Scene& scene, std::uint32_t scene_index) {
   release();
-  FACET_CHECK(scene.update_order.size() == scene.nodes.size(), "upload: the hierarchy is not linked (link_node_hierarchy)");
+  FACET_CHECK(scene.update_order.size() == scene.nodes.size(),
+              "upload: the hierarchy is not linked (link_node_hierarchy)");
   if (scene_index >= scene.scenes.size())
     return make_error(ErrorCode::invalid_argument, "front end: scene " + std::to_string(scene_index) +
                                                        " is not one of the " + std::to_string(scene.scenes.size()) +
                                                        " scenes");
   if (Status s = validate_scene(scene); !s) return s;
-  for (auto step : {&RenderFrontEnd::upload_textures, &RenderFrontEnd::upload_materials,
-                    &RenderFrontEnd::upload_meshes}) {
+  for (auto step :
+       {&RenderFrontEnd::upload_textures, &RenderFrontEnd::upload_materials, &RenderFrontEnd::upload_meshes}) {
     if (Status s = (this->*step)(scene); !s) {
       release();
       return s;
@@ -127,8 +128,7 @@ Status RenderFrontEnd::upload_materials(const Scene& scene) {
   for (std::size_t i = 0; i < scene.materials.size(); ++i) {
     const SceneMaterial& material = scene.materials[i];
     TextureHandle texture;
-    if (material.base_color_texture != scene_no_index)
-      texture = textures_[material.base_color_texture];
+    if (material.base_color_texture != scene_no_index) texture = textures_[material.base_color_texture];
     Result<MaterialHandle> handle = backend_.create_material(material_desc(material, texture));
     if (!handle) return upload_error("material " + std::to_string(i), handle.error());
     materials_.push_back(*handle);
@@ -207,10 +207,8 @@ std::uint32_t RenderFrontEnd::palette_for(const Scene& scene, std::uint32_t node
 void RenderFrontEnd::update_palettes() {
   for (const Palette& p : palettes_) {
     glm::mat4* out = &joint_matrices_[p.first];
-    if (p.skin != scene_no_index)
-      compute_joint_matrices(*scene_, scene_->skins[p.skin], out);
-    else
-      std::fill(out, out + p.count, scene_->nodes[p.node].world);
+    if (p.skin != scene_no_index) compute_joint_matrices(*scene_, scene_->skins[p.skin], out);
+    else std::fill(out, out + p.count, scene_->nodes[p.node].world);
   }
 }
 

@@ -43,10 +43,10 @@
 namespace facet {
 
 struct FrontEndStats {
-  std::uint32_t candidates = 0;  // (node, primitive) pairs walked
-  std::uint32_t culled = 0;      // outside the view frustum
-  std::uint32_t drawn = 0;       // handed to the backend
-  std::uint32_t particle_systems_drawn = 0;  // of drawn
+  std::uint32_t candidates = 0;               // (node, primitive) pairs walked
+  std::uint32_t culled = 0;                   // outside the view frustum
+  std::uint32_t drawn = 0;                    // handed to the backend
+  std::uint32_t particle_systems_drawn = 0;   // of drawn
   std::uint32_t particle_systems_culled = 0;  // not counted in culled
 };
 
@@ -121,7 +121,7 @@ class RenderFrontEnd {
   // A draw that survived culling, with the depth it sorts by.
   struct QueuedDraw {
     bool blend = false;
-    float sort_key = 0;     // view depth (opaque) or its negation (blend): ascending
+    float sort_key = 0;      // view depth (opaque) or its negation (blend): ascending
     std::uint32_t item = 0;  // scene order
   };
 
@@ -140,14 +140,14 @@ class RenderFrontEnd {
   std::vector<TextureHandle> textures_;  // per scene texture
   std::vector<MaterialHandle> materials_;
   MaterialHandle default_material_;
-  std::vector<MeshHandle> primitives_;               // every mesh's primitives, mesh after mesh
-  std::vector<std::uint32_t> first_primitive_;       // per mesh, into primitives_
+  std::vector<MeshHandle> primitives_;          // every mesh's primitives, mesh after mesh
+  std::vector<std::uint32_t> first_primitive_;  // per mesh, into primitives_
   std::vector<DrawItem> items_;
   std::vector<Palette> palettes_;
   std::vector<glm::mat4> joint_matrices_;
-  std::vector<Aabb> target_bounds_;                  // per morph target of each item
-  std::vector<QueuedDraw> queue_;  // capacity items_.size() + particle systems, reserved at upload
-  ParticleDraws particles_;        // queued as items items_.size() + k
+  std::vector<Aabb> target_bounds_;  // per morph target of each item
+  std::vector<QueuedDraw> queue_;    // capacity items_.size() + particle systems, reserved at upload
+  ParticleDraws particles_;          // queued as items items_.size() + k
   FrontEndStats stats_;
 };
 

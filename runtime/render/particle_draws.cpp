@@ -25,7 +25,8 @@ PrimitiveTopology topology_of(ParticleRenderMode mode) {
 
 }  // namespace
 
-Status ParticleDraws::upload(Backend& backend, const SceneParticles& particles, std::span<const TextureHandle> textures) {
+Status ParticleDraws::upload(Backend& backend, const SceneParticles& particles,
+                             std::span<const TextureHandle> textures) {
   release(backend);
   systems_.resize(particles.systems().size());
   for (std::size_t i = 0; i < systems_.size(); ++i) {
@@ -45,8 +46,9 @@ Status ParticleDraws::upload_system(Backend& backend, System& s, std::span<const
   TextureHandle texture;
   if (desc.render.texture != 0xFFFFFFFFu) {
     if (desc.render.texture >= textures.size())
-      return make_error(ErrorCode::invalid_argument, std::string(label) + ": render.texture " +
-                                                         std::to_string(desc.render.texture) + " is not a scene texture");
+      return make_error(
+          ErrorCode::invalid_argument,
+          std::string(label) + ": render.texture " + std::to_string(desc.render.texture) + " is not a scene texture");
     texture = textures[desc.render.texture];
   } else if (desc.render.sprite == ParticleSprite::soft_dot) {
     if (!sprite_) {

@@ -20,8 +20,8 @@ Status link_parents(Scene& scene) {
         return hierarchy_error("node " + std::to_string(i) + ": child " + std::to_string(child) + " is not a node");
       SceneNode& c = scene.nodes[child];
       if (c.parent != scene_no_index)
-        return hierarchy_error("node " + std::to_string(child) + " has two parents (nodes " +
-                               std::to_string(c.parent) + " and " + std::to_string(i) + ")");
+        return hierarchy_error("node " + std::to_string(child) + " has two parents (nodes " + std::to_string(c.parent) +
+                               " and " + std::to_string(i) + ")");
       c.parent = i;
     }
   }

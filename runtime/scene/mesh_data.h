@@ -38,9 +38,7 @@ struct MeshData {
   // Indices a draw walks: the index count, or the vertex count when unindexed.
   std::uint32_t element_count() const;
   // Triangles of a triangle list; 0 for lines and points.
-  std::uint32_t triangle_count() const {
-    return topology == PrimitiveTopology::triangles ? element_count() / 3 : 0;
-  }
+  std::uint32_t triangle_count() const { return topology == PrimitiveTopology::triangles ? element_count() / 3 : 0; }
   // Index k of the triangle list (k itself when unindexed).
   std::uint32_t index(std::uint32_t k) const;
 

@@ -74,28 +74,28 @@ struct ColorRange {
 };
 
 struct Burst {
-  float time = 0.0f;          // seconds after the system starts
-  std::uint32_t count = 0;    // particles emitted at once
-  std::uint32_t cycles = 1;   // times it fires; 0: forever
-  float interval = 1.0f;      // seconds between cycles
+  float time = 0.0f;         // seconds after the system starts
+  std::uint32_t count = 0;   // particles emitted at once
+  std::uint32_t cycles = 1;  // times it fires; 0: forever
+  float interval = 1.0f;     // seconds between cycles
 };
 
 struct EmitterDesc {
   EmitterShape shape = PointShape{};
-  float rate = 0.0f;           // particles a second, continuous
+  float rate = 0.0f;  // particles a second, continuous
   std::vector<Burst> bursts;
-  float start = 0.0f;          // seconds: the continuous rate runs from start ...
-  float duration = 0.0f;       // ... for duration seconds; 0: forever
+  float start = 0.0f;     // seconds: the continuous rate runs from start ...
+  float duration = 0.0f;  // ... for duration seconds; 0: forever
   // Direction: the shape's direction turned towards the emitter axis (+Y) by
   // `axis_blend` in [0, 1] (1: the axis), then bent by up to `spread` radians
   // (uniform over the spherical cap around it).
   float spread = 0.0f;
   float axis_blend = 0.0f;
-  FloatRange speed = {1.0f, 1.0f};        // m/s along the direction
-  FloatRange life = {1.0f, 1.0f};         // seconds
-  FloatRange size = {0.1f, 0.1f};         // m, the billboard's half width
-  FloatRange rotation = {0.0f, 0.0f};     // radians, the billboard's initial turn
-  FloatRange spin = {0.0f, 0.0f};         // radians a second
+  FloatRange speed = {1.0f, 1.0f};     // m/s along the direction
+  FloatRange life = {1.0f, 1.0f};      // seconds
+  FloatRange size = {0.1f, 0.1f};      // m, the billboard's half width
+  FloatRange rotation = {0.0f, 0.0f};  // radians, the billboard's initial turn
+  FloatRange spin = {0.0f, 0.0f};      // radians a second
   ColorRange color;
   // The emitter's own velocity (m/s) times this is added to each particle's:
   // sparks thrown from a moving object keep some of its motion.
@@ -124,9 +124,9 @@ struct WindAffector {
 // drifting over time: an acceleration of up to `strength` m/s^2 per axis.
 struct TurbulenceAffector {
   float strength = 1.0f;
-  float frequency = 1.0f;       // noise cells per metre
-  float scroll = 0.5f;          // noise cells per second the field drifts by
-  std::uint32_t octaves = 1;    // 1..4
+  float frequency = 1.0f;     // noise cells per metre
+  float scroll = 0.5f;        // noise cells per second the field drifts by
+  std::uint32_t octaves = 1;  // 1..4
 };
 
 // Pulls (strength > 0) or pushes (< 0) particles toward a point, with an
@@ -188,9 +188,9 @@ struct PlaneCollisionAffector {
   float friction = 0.0f;     // 0..1
 };
 
-using AffectorDesc = std::variant<GravityAffector, DragAffector, WindAffector, TurbulenceAffector,
-                                  AttractorAffector, ColorOverLifeAffector, SizeOverLifeAffector,
-                                  RotationAffector, FlipbookAffector, PlaneCollisionAffector>;
+using AffectorDesc = std::variant<GravityAffector, DragAffector, WindAffector, TurbulenceAffector, AttractorAffector,
+                                  ColorOverLifeAffector, SizeOverLifeAffector, RotationAffector, FlipbookAffector,
+                                  PlaneCollisionAffector>;
 
 // ---- the system ----------------------------------------------------------------
 
@@ -230,18 +230,18 @@ struct ParticleRenderDesc {
   ParticleRenderMode mode = ParticleRenderMode::billboard;
   ParticleBlend blend = ParticleBlend::alpha;
   ParticleSprite sprite = ParticleSprite::soft_dot;
-  std::uint32_t texture = 0xFFFFFFFFu;  // a scene texture (scene.h), over `sprite`; none: the sprite
+  std::uint32_t texture = 0xFFFFFFFFu;              // a scene texture (scene.h), over `sprite`; none: the sprite
   std::uint32_t atlas_columns = 1, atlas_rows = 1;  // the texture's frames (FlipbookAffector)
-  float stretch = 0.1f;  // stretched: the quad's extra length is stretch * speed (seconds)
+  float stretch = 0.1f;                             // stretched: the quad's extra length is stretch * speed (seconds)
 };
 
 constexpr std::uint32_t max_particle_capacity = 65536;
 
 struct ParticleSystemDesc {
-  const char* label = nullptr;  // named in errors; the glTF node's name
+  const char* label = nullptr;   // named in errors; the glTF node's name
   std::uint32_t capacity = 256;  // 1..max_particle_capacity, allocated at create()
   std::uint64_t seed = 1;
-  float step = 1.0f / 120.0f;    // seconds a fixed step; whole ticks (animation_clip.h), at least 1
+  float step = 1.0f / 120.0f;  // seconds a fixed step; whole ticks (animation_clip.h), at least 1
   Integrator integrator = Integrator::euler;
   ParticleSpace space = ParticleSpace::world;
   PoolOverflow overflow = PoolOverflow::replace_oldest;

@@ -42,9 +42,9 @@ struct SceneImage {
   std::string name;
   std::uint32_t width = 0, height = 0;
   TextureFormat format = TextureFormat::rgba8;
-  std::vector<std::uint8_t> pixels;  // width * height * texel_bytes(format)
+  std::vector<std::uint8_t> pixels;                   // width * height * texel_bytes(format)
   std::uint32_t source_width = 0, source_height = 0;  // as encoded in the file, before downscaling
-  bool placeholder = false;  // the file's image could not be used; this stands in for it
+  bool placeholder = false;                           // the file's image could not be used; this stands in for it
   // No material or particle emitter samples it, so the loader read its size but
   // did not decode it (GltfLoadOptions::decode_unsampled_images): width and
   // height 0, no pixels. Its textures get no backend texture.
@@ -83,7 +83,7 @@ struct SceneMaterial {
   AlphaMode alpha_mode = AlphaMode::opaque;
   float alpha_cutoff = 0.5f;  // used with AlphaMode::mask
   bool double_sided = false;
-  bool unlit = false;  // KHR_materials_unlit
+  bool unlit = false;              // KHR_materials_unlit
   glm::vec3 emissive = {0, 0, 0};  // linear (glTF emissiveFactor); KHR_materials_emissive_strength is not read
   // glTF pbrMetallicRoughness factors, in [0, 1]; the front end maps them to a
   // Blinn-Phong highlight (front_end.cpp). Their texture is not sampled.
@@ -148,11 +148,11 @@ enum class PunctualLightType : std::uint8_t { directional = 0, point, spot };
 struct SceneLight {
   std::string name;
   PunctualLightType type = PunctualLightType::directional;
-  glm::vec3 color = {1, 1, 1};  // linear
-  float intensity = 1.0f;       // lux (directional) or candela (point, spot)
-  float range = 0.0f;           // 0: infinite (point, spot)
-  float inner_cone_angle = 0.0f;                   // radians, spot only
-  float outer_cone_angle = 0.78539816339744831f;   // radians (pi / 4), spot only
+  glm::vec3 color = {1, 1, 1};                    // linear
+  float intensity = 1.0f;                         // lux (directional) or candela (point, spot)
+  float range = 0.0f;                             // 0: infinite (point, spot)
+  float inner_cone_angle = 0.0f;                  // radians, spot only
+  float outer_cone_angle = 0.78539816339744831f;  // radians (pi / 4), spot only
 };
 
 // ---- nodes and scenes -------------------------------------------------------

@@ -92,7 +92,8 @@ std::optional<Aabb> scene_world_bounds(const Scene& scene, std::uint32_t scene_i
         // Skinned: the mesh follows its joints, not its node (as the front end draws it).
         const SceneSkin& skin = scene.skins[node.skin];
         for (std::size_t j = 0; j < skin.joints.size(); ++j) {
-          const Aabb box = transform_aabb(primitive.bounds, scene.nodes[skin.joints[j]].world * skin.inverse_bind_matrices[j]);
+          const Aabb box =
+              transform_aabb(primitive.bounds, scene.nodes[skin.joints[j]].world * skin.inverse_bind_matrices[j]);
           bounds = bounds ? union_of(*bounds, box) : box;
         }
         continue;

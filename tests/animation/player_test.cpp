@@ -117,7 +117,8 @@ TEST_F(PlayerTest, RotationsBlendAlongTheShorterWay) {
   (void)b;
   player.apply(scene);
   const glm::quat q = scene.nodes[0].rotation;
-  const glm::quat expected = glm::angleAxis(0.78539816f, glm::vec3(0, 0, 1));  // the normalized lerp of the two: 45 degrees
+  const glm::quat expected =
+      glm::angleAxis(0.78539816f, glm::vec3(0, 0, 1));  // the normalized lerp of the two: 45 degrees
   EXPECT_NEAR(q.w, expected.w, 1e-6f);
   EXPECT_NEAR(q.z, expected.z, 1e-6f);
 }

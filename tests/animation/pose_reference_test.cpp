@@ -142,8 +142,10 @@ RefSampler ref_sampler(const Document& d, const json& animation, const json& cha
   RefSampler s;
   s.interpolation = sampler.value("interpolation", std::string("LINEAR"));
   s.rotation = path == "rotation";
-  s.components = path == "rotation" ? 4 : path == "weights"
-                     ? morph_targets(d.doc, d.doc["nodes"][channel["target"]["node"].get<std::size_t>()]) : 3;
+  s.components = path == "rotation" ? 4
+                 : path == "weights"
+                     ? morph_targets(d.doc, d.doc["nodes"][channel["target"]["node"].get<std::size_t>()])
+                     : 3;
   for (double t : read_accessor(d, sampler["input"].get<int>())) {
     s.ticks.push_back(ticks_from_seconds(t));
     s.times.push_back(seconds_from_ticks(s.ticks.back()));
@@ -356,8 +358,9 @@ TEST_P(PoseReference, ApplyClipPosesTheNodes) {
       for (std::size_t c = 0; c < clip.channels.size(); ++c) {
         const std::vector<float> got = node_property(scene.nodes[clip.channels[c].node], clip.channels[c].path);
         ASSERT_EQ(got.size(), refs[c].components);
-        expect_close(got.data(), evaluate(refs[c], seconds_from_ticks(t)), refs[c],
-                     "animation " + std::to_string(a) + " channel " + std::to_string(c) + " at tick " + std::to_string(t));
+        expect_close(
+            got.data(), evaluate(refs[c], seconds_from_ticks(t)), refs[c],
+            "animation " + std::to_string(a) + " channel " + std::to_string(c) + " at tick " + std::to_string(t));
       }
     }
     for (std::size_t n = 0; n < scene.nodes.size(); ++n) {

@@ -37,7 +37,7 @@ TEST(Ticks, RoundToNearestHalvesAwayFromZero) {
   EXPECT_EQ(ticks_from_seconds(1.0), 48000);
   EXPECT_EQ(ticks_from_seconds(1.0 / 60.0), 800);
   EXPECT_EQ(ticks_from_seconds(1.0 / 24.0), 2000);
-  EXPECT_EQ(ticks_from_seconds(0.5 / 48000.0), 1);    // exactly half a tick: away from zero
+  EXPECT_EQ(ticks_from_seconds(0.5 / 48000.0), 1);  // exactly half a tick: away from zero
   EXPECT_EQ(ticks_from_seconds(-0.5 / 48000.0), -1);
   EXPECT_EQ(ticks_from_seconds(0.49 / 48000.0), 0);
   EXPECT_EQ(ticks_from_seconds(double(0.1f)), 4800);  // a float key time, rounded once
@@ -85,8 +85,8 @@ TEST(Sample, LinearLerpsAndClampsAtBothEnds) {
 TEST(Sample, CubicSplineScalesTangentsByTheInterval) {
   // One component, keys at 0 s and 2 s: values 0 and 1, out-tangent of key 0 is
   // 3/s, in-tangent of key 1 is -1/s. p(u) = h00 0 + h10 (2 s) 3 + h01 1 + h11 (2 s) (-1).
-  const AnimationSampler s = track({0, 2}, {/*a0*/ 9, /*v0*/ 0, /*b0*/ 3, /*a1*/ -1, /*v1*/ 1, /*b1*/ 9}, 1,
-                                   Interpolation::cubic_spline);
+  const AnimationSampler s =
+      track({0, 2}, {/*a0*/ 9, /*v0*/ 0, /*b0*/ 3, /*a1*/ -1, /*v1*/ 1, /*b1*/ 9}, 1, Interpolation::cubic_spline);
   for (double u : {0.0, 0.25, 0.5, 0.75}) {
     const double h10 = u * u * u - 2 * u * u + u, h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
     const double expected = h10 * 2 * 3 + h01 * 1 + h11 * 2 * -1;
@@ -127,7 +127,8 @@ TEST(Slerp, EdgeCases) {
   EXPECT_LT(angle_between(mid, glm::angleAxis(float(M_PI / 2), glm::vec3(1, 0, 0))), 1e-6f);
   // Constant angular speed: a third of the way is a third of the angle.
   const glm::quat z120 = glm::angleAxis(float(2 * M_PI / 3), glm::vec3(0, 0, 1));
-  EXPECT_LT(angle_between(slerp(glm::quat(1, 0, 0, 0), z120, 1.0f / 3), glm::angleAxis(float(2 * M_PI / 9), glm::vec3(0, 0, 1))),
+  EXPECT_LT(angle_between(slerp(glm::quat(1, 0, 0, 0), z120, 1.0f / 3),
+                          glm::angleAxis(float(2 * M_PI / 9), glm::vec3(0, 0, 1))),
             1e-6f);
   // The ends are the ends.
   EXPECT_LT(angle_between(slerp(a, z120, 0.0f), a), 1e-6f);

@@ -100,7 +100,9 @@ INSTANTIATE_TEST_SUITE_P(Particles, ParticleSheetGolden, ::testing::ValuesIn(tes
                          });
 
 INSTANTIATE_TEST_SUITE_P(Models, AnimatedGolden, ::testing::ValuesIn(test::animated_cases),
-                         [](const ::testing::TestParamInfo<AnimatedCase>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<AnimatedCase>& info) {
+                           return std::string(info.param.name);
+                         });
 
 }  // namespace
 }  // namespace facet::apps

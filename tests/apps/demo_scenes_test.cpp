@@ -62,9 +62,10 @@ TEST(DemoRegistry, ListsEveryScene) {
     EXPECT_EQ(find_demo_scene(expected[i]), &demo_scenes()[i]);
     EXPECT_NE(std::string(demo_scenes()[i].summary), "");
   }
-  EXPECT_EQ(demo_scene_names(),
-            "cube, icosphere, triangles, sphere10k, fixture_f, procedural, overdraw, handheld, tentacle, particles, "
-            "particles_fireworks, particles_flame, particles_fountain, particles_smoke, particles_snow, particles_sparks");
+  EXPECT_EQ(
+      demo_scene_names(),
+      "cube, icosphere, triangles, sphere10k, fixture_f, procedural, overdraw, handheld, tentacle, particles, "
+      "particles_fireworks, particles_flame, particles_fountain, particles_smoke, particles_snow, particles_sparks");
   EXPECT_EQ(demo_scene_names("|"),
             "cube|icosphere|triangles|sphere10k|fixture_f|procedural|overdraw|handheld|tentacle|particles|"
             "particles_fireworks|particles_flame|particles_fountain|particles_smoke|particles_snow|particles_sparks");
@@ -119,8 +120,8 @@ TEST_F(DemoScenesTest, TriangleCounts) {
 }
 
 TEST_F(DemoScenesTest, AnimationIsAFunctionOfTheFrameNumber) {
-  const std::pair<const char*, std::uint32_t> turns[] = {
-      {"cube", 120}, {"icosphere", 180}, {"triangles", 360}, {"sphere10k", 100}, {"procedural", 150}, {"handheld", 240}};
+  const std::pair<const char*, std::uint32_t> turns[] = {{"cube", 120},      {"icosphere", 180},  {"triangles", 360},
+                                                         {"sphere10k", 100}, {"procedural", 150}, {"handheld", 240}};
   for (const auto& [name, frames_per_turn] : turns) {
     std::unique_ptr<DemoInstance> instance = load(name);
     ASSERT_NE(instance, nullptr);
@@ -253,7 +254,7 @@ TEST_F(DemoScenesTest, Sphere10kKeepsTheSphereRoundAtOtherAspects) {
 // their memory reported.
 TEST_F(DemoScenesTest, ParticleScenesDrawTheirSystemsAfterTheOpaqueDraws) {
   const std::pair<const char*, std::uint32_t> systems[] = {
-      {"particles", 6},      {"particles_fireworks", 1}, {"particles_flame", 1}, {"particles_fountain", 1},
+      {"particles", 6},       {"particles_fireworks", 1}, {"particles_flame", 1}, {"particles_fountain", 1},
       {"particles_smoke", 1}, {"particles_snow", 1},      {"particles_sparks", 1}};
   for (const auto& [name, count] : systems) {
     std::unique_ptr<DemoInstance> instance = load(name);

@@ -24,8 +24,8 @@
 namespace facet::apps {
 namespace {
 
-using test::ModelCase;
 using test::model_cases;
+using test::ModelCase;
 
 class GltfGolden : public ::testing::TestWithParam<ModelCase> {};
 

@@ -89,7 +89,7 @@ TEST(GltfRender, CamerasAreTheFilesPerspectiveAndOrthographicOnes) {
   const Scene& scene = cameras.scene;
   const Result<CameraDesc> perspective = choose_camera(scene, 0, 0u, 2.0f);
   ASSERT_TRUE(perspective.ok());
-  EXPECT_NEAR(perspective->projection[1][1], 1.0 / std::tan(0.35), 1e-5);  // yfov 0.7
+  EXPECT_NEAR(perspective->projection[1][1], 1.0 / std::tan(0.35), 1e-5);   // yfov 0.7
   EXPECT_EQ(perspective->projection[0][0], perspective->projection[1][1]);  // its own aspectRatio 1, not 2
   const Result<CameraDesc> orthographic = choose_camera(scene, 0, 1u, 2.0f);
   ASSERT_TRUE(orthographic.ok());

@@ -29,8 +29,8 @@
 namespace facet::apps {
 namespace {
 
-using test::SceneCase;
 using test::scene_cases;
+using test::SceneCase;
 
 struct Variant {
   const char* name;

@@ -12,18 +12,10 @@ bool swaps_sides(Rotation rotation) { return rotation == Rotation::cw90 || rotat
 void turned_place(Rotation rotation, std::int32_t width, std::int32_t height, std::int32_t x, std::int32_t y,
                   std::int32_t& out_x, std::int32_t& out_y) {
   switch (rotation) {
-    case Rotation::none:
-      out_x = x, out_y = y;
-      return;
-    case Rotation::cw90:
-      out_x = height - 1 - y, out_y = x;
-      return;
-    case Rotation::cw180:
-      out_x = width - 1 - x, out_y = height - 1 - y;
-      return;
-    case Rotation::cw270:
-      out_x = y, out_y = width - 1 - x;
-      return;
+    case Rotation::none: out_x = x, out_y = y; return;
+    case Rotation::cw90: out_x = height - 1 - y, out_y = x; return;
+    case Rotation::cw180: out_x = width - 1 - x, out_y = height - 1 - y; return;
+    case Rotation::cw270: out_x = y, out_y = width - 1 - x; return;
   }
 }
 
@@ -49,7 +41,6 @@ soft::SoftBackendDesc backend_desc(const OutputMode& mode, RotatedOutput* output
 
 }  // namespace
 
-
 ModeRender::ModeRender(const OutputMode& mode, std::int32_t width, std::int32_t height, PixelFormat format)
     : mode_(mode),
       output_(blank_output(mode.rotation, width, height, format)),
@@ -63,8 +54,7 @@ RenderTarget ModeRender::target() {
   RenderTarget target;
   if (mode_.visibility != soft::Visibility::full)  // bands go to flush_to_output
     target.color = {nullptr, 0, rotated_.width, rotated_.height, output_.format};
-  else
-    target.color = logical_ ? logical_->surface() : output_.surface();
+  else target.color = logical_ ? logical_->surface() : output_.surface();
   return target;
 }
 

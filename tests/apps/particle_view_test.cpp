@@ -68,7 +68,7 @@ TEST(ParticleView, PrepareMakesAndUploadsTheChosenScenesSystems) {
   ASSERT_EQ(view.particles().systems().size(), 1u);
   EXPECT_EQ(view.particles().systems()[0].node, 1u);
   EXPECT_STREQ(view.particles().systems()[0].system.desc().label, "riser");  // the node's name
-  EXPECT_EQ(backend.live_meshes(), 2u);  // the box and the particles' dynamic mesh
+  EXPECT_EQ(backend.live_meshes(), 2u);                                      // the box and the particles' dynamic mesh
   EXPECT_GT(view.front_end().particle_bytes(), 0u);
   EXPECT_EQ(view.particle_bytes(), view.particles().bytes() + view.front_end().particle_bytes());
 

@@ -83,7 +83,7 @@ TEST(Cube, FaceOrderNormalsAndCorners) {
     for (std::uint32_t v = 4 * face; v < 4 * face + 4; ++v) {
       EXPECT_EQ(vec3_at(mesh.normals, v), expected[face]);
       const glm::vec3 p = vec3_at(mesh.positions, v);
-      EXPECT_EQ(glm::dot(p, expected[face]), 0.5f);  // on its face plane
+      EXPECT_EQ(glm::dot(p, expected[face]), 0.5f);                    // on its face plane
       EXPECT_EQ(std::abs(p.x) + std::abs(p.y) + std::abs(p.z), 1.5f);  // a corner
     }
     for (std::uint32_t k = 6 * face; k < 6 * face + 6; ++k) EXPECT_EQ(mesh.index(k) / 4, face);

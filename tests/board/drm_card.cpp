@@ -109,8 +109,7 @@ std::unique_ptr<DrmCard> open_connected_card(const std::string& driver, std::str
   return nullptr;
 }
 
-std::unique_ptr<DumbBuffer> DumbBuffer::create(int fd, std::uint32_t width, std::uint32_t height,
-                                               std::string& error) {
+std::unique_ptr<DumbBuffer> DumbBuffer::create(int fd, std::uint32_t width, std::uint32_t height, std::string& error) {
   std::unique_ptr<DumbBuffer> buffer(new DumbBuffer(fd));
   drm_mode_create_dumb create{};
   create.width = width;

@@ -35,8 +35,7 @@ std::unique_ptr<DrmCard> open_connected_card(const std::string& driver, std::str
 class DumbBuffer {
  public:
   // nullptr and `error` set when a step fails (create, add framebuffer, map).
-  static std::unique_ptr<DumbBuffer> create(int fd, std::uint32_t width, std::uint32_t height,
-                                            std::string& error);
+  static std::unique_ptr<DumbBuffer> create(int fd, std::uint32_t width, std::uint32_t height, std::string& error);
   DumbBuffer(const DumbBuffer&) = delete;
   DumbBuffer& operator=(const DumbBuffer&) = delete;
   ~DumbBuffer();

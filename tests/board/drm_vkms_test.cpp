@@ -80,8 +80,8 @@ class DrmVkms : public ::testing::Test {
   }
 
   ::testing::AssertionResult set_crtc(const DumbBuffer& buffer, drmModeModeInfo mode) {
-    if (drmModeSetCrtc(card_->fd.get(), card_->crtc_id, buffer.framebuffer(), 0, 0, &card_->connector_id, 1,
-                       &mode) != 0) {
+    if (drmModeSetCrtc(card_->fd.get(), card_->crtc_id, buffer.framebuffer(), 0, 0, &card_->connector_id, 1, &mode) !=
+        0) {
       return ::testing::AssertionFailure() << errno_message(card_->path + ": drmModeSetCrtc " + mode.name);
     }
     return ::testing::AssertionSuccess();
@@ -96,8 +96,8 @@ class DrmVkms : public ::testing::Test {
     pollfd ready{card_->fd.get(), POLLIN, 0};
     while (events.count == before) {
       if (::poll(&ready, 1, kEventTimeoutMs) != 1) {
-        return ::testing::AssertionFailure() << card_->path << ": no page-flip event within " << kEventTimeoutMs
-                                             << " ms after flip " << before + 1;
+        return ::testing::AssertionFailure()
+               << card_->path << ": no page-flip event within " << kEventTimeoutMs << " ms after flip " << before + 1;
       }
       if (drmHandleEvent(card_->fd.get(), &context) != 0) {
         return ::testing::AssertionFailure() << errno_message(card_->path + ": drmHandleEvent");
@@ -170,7 +170,8 @@ TEST_F(DrmVkms, ScanoutCrcMatchesTheBytesDrawn) {
   for (int i = 0; i < 3; ++i) {
     const auto entry = capture.next(kEventTimeoutMs);
     ASSERT_TRUE(entry) << capture.error();
-    EXPECT_EQ(hex(entry->crc), hex(first_crc)) << "frame " << entry->frame << " of " << mode.name << " on " << card_->path;
+    EXPECT_EQ(hex(entry->crc), hex(first_crc))
+        << "frame " << entry->frame << " of " << mode.name << " on " << card_->path;
   }
   // After a flip the CRC turns to the second picture's within a few frames and stays.
   FlipEvents events;

@@ -29,7 +29,9 @@ GpioSimChip::GpioSimChip(const std::string& name, const std::string& label,
                          const std::vector<std::string>& line_names) {
   device_dir_ = kConfigfs + "/" + name;
   const std::string bank = device_dir_ + "/bank0";
-  if (!step(::access(kConfigfs.c_str(), F_OK) == 0 ? "" : errno_message(kConfigfs + " (gpio-sim loaded, configfs mounted?)"))) {
+  if (!step(::access(kConfigfs.c_str(), F_OK) == 0
+                ? ""
+                : errno_message(kConfigfs + " (gpio-sim loaded, configfs mounted?)"))) {
     return;
   }
   for (const std::string& dir : {device_dir_, bank}) {

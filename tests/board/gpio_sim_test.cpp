@@ -55,8 +55,8 @@ class GpioSim : public ::testing::Test {
     const std::int64_t before = monotonic_ns();
     ASSERT_EQ(sim_->pull(kButton, pull), "");
     const timespec timeout{1, 0};
-    ASSERT_EQ(gpiod_line_event_wait(button, &timeout), 1) << "no edge event on " << sim_->chip_name()
-                                                           << " line button after " << pull;
+    ASSERT_EQ(gpiod_line_event_wait(button, &timeout), 1)
+        << "no edge event on " << sim_->chip_name() << " line button after " << pull;
     gpiod_line_event event{};
     ASSERT_EQ(gpiod_line_event_read(button, &event), 0) << errno_message("gpiod_line_event_read");
     const std::int64_t after = monotonic_ns();

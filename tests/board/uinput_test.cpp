@@ -26,8 +26,12 @@ Evdev touchscreen_description() {
   const struct {
     unsigned int code;
     int maximum;
-  } axes[] = {{ABS_X, kWidth - 1},       {ABS_Y, kHeight - 1},          {ABS_MT_SLOT, kSlots - 1},
-              {ABS_MT_TRACKING_ID, 65535}, {ABS_MT_POSITION_X, kWidth - 1}, {ABS_MT_POSITION_Y, kHeight - 1}};
+  } axes[] = {{ABS_X, kWidth - 1},
+              {ABS_Y, kHeight - 1},
+              {ABS_MT_SLOT, kSlots - 1},
+              {ABS_MT_TRACKING_ID, 65535},
+              {ABS_MT_POSITION_X, kWidth - 1},
+              {ABS_MT_POSITION_Y, kHeight - 1}};
   for (const auto& axis : axes) {
     input_absinfo info{};
     info.maximum = axis.maximum;

@@ -85,9 +85,10 @@ TEST_F(Vivid, DefaultPatternHasTheSeventyFivePercentColourBars) {
   // Three quarters down: below the text vivid writes over the top of the frame.
   const std::uint32_t row = kHeight * 3 / 4;
   for (std::size_t i = 0; i < bars.size(); ++i) {
-    const Ycbcr8 want = to_ycbcr(bars[i].rgb, encoding == V4L2_YCBCR_ENC_709,
-                                 quantization == V4L2_QUANTIZATION_FULL_RANGE);
-    const Ycbcr8 got = block_mean(frame, format.bytesperline, bar_width * static_cast<std::uint32_t>(i) + bar_width / 2, row);
+    const Ycbcr8 want =
+        to_ycbcr(bars[i].rgb, encoding == V4L2_YCBCR_ENC_709, quantization == V4L2_QUANTIZATION_FULL_RANGE);
+    const Ycbcr8 got =
+        block_mean(frame, format.bytesperline, bar_width * static_cast<std::uint32_t>(i) + bar_width / 2, row);
     EXPECT_LE(std::abs(got.y - want.y), kTolerance) << bars[i].name << " bar: Y' " << got.y << ", want " << want.y;
     EXPECT_LE(std::abs(got.cb - want.cb), kTolerance) << bars[i].name << " bar: Cb " << got.cb << ", want " << want.cb;
     EXPECT_LE(std::abs(got.cr - want.cr), kTolerance) << bars[i].name << " bar: Cr " << got.cr << ", want " << want.cr;

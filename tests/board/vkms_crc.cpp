@@ -44,8 +44,8 @@ std::uint32_t crc32_le(std::uint32_t crc, std::span<const std::uint8_t> bytes) {
   return crc;
 }
 
-std::uint32_t vkms_frame_crc_xrgb8888(std::span<const std::uint32_t> pixels, std::size_t width,
-                                      std::size_t height, std::size_t pitch_pixels) {
+std::uint32_t vkms_frame_crc_xrgb8888(std::span<const std::uint32_t> pixels, std::size_t width, std::size_t height,
+                                      std::size_t pitch_pixels) {
   std::uint32_t crc = 0;
   std::vector<std::uint8_t> line;
   line.reserve(width * 8);

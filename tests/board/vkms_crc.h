@@ -20,7 +20,7 @@ std::uint32_t crc32_le(std::uint32_t crc, std::span<const std::uint8_t> bytes);
 
 // vkms's CRC of a frame whose only plane is an XRGB8888 buffer of exactly the
 // mode's size: `pixels` holds `height` rows of `pitch_pixels` pixels each.
-std::uint32_t vkms_frame_crc_xrgb8888(std::span<const std::uint32_t> pixels, std::size_t width,
-                                      std::size_t height, std::size_t pitch_pixels);
+std::uint32_t vkms_frame_crc_xrgb8888(std::span<const std::uint32_t> pixels, std::size_t width, std::size_t height,
+                                      std::size_t pitch_pixels);
 
 }  // namespace facet::board

@@ -38,8 +38,8 @@ int fail(const char* what, const std::string& why) {
 }  // namespace
 
 int main() {
-  auto loaded = facet::load_gltf_from_memory(reinterpret_cast<const std::uint8_t*>(gltf), sizeof gltf - 1,
-                                             "consumer.gltf", "");
+  auto loaded =
+      facet::load_gltf_from_memory(reinterpret_cast<const std::uint8_t*>(gltf), sizeof gltf - 1, "consumer.gltf", "");
   if (!loaded) return fail("load", loaded.error().message);
   facet::soft::SoftBackend backend;
   facet::RenderFrontEnd front_end(backend);

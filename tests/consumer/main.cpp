@@ -75,8 +75,7 @@ int main() {
   const facet::Rgba8 centre = pixel(surface_size / 2, surface_size / 2);
   const facet::Rgba8 corner = pixel(0, 0);
   std::printf("consumer: backend %s, real is %s, centre %02x%02x%02x, corner %02x%02x%02x\n", backend.name(),
-              facet::real_is_fixed ? "fixed" : "float", centre.r, centre.g, centre.b, corner.r, corner.g,
-              corner.b);
+              facet::real_is_fixed ? "fixed" : "float", centre.r, centre.g, centre.b, corner.r, corner.g, corner.b);
   if (!is_white(centre)) return fail("render", "the triangle did not reach the centre pixel");
   if (!(corner == frame.clear.color_value)) return fail("render", "the corner does not hold the clear colour");
   return 0;

@@ -155,7 +155,8 @@ std::optional<std::vector<std::uint8_t>> mutate_glb(const std::vector<std::uint8
   if (file.size() < 20 || read_u32(file, 16) != kGlbJsonChunk) return std::nullopt;
   const std::uint64_t json_end = 20 + std::uint64_t(read_u32(file, 12));
   if (json_end > file.size()) return std::nullopt;
-  std::optional<std::string> json = mutate_json(std::string(file.begin() + 20, file.begin() + std::ptrdiff_t(json_end)), rng);
+  std::optional<std::string> json =
+      mutate_json(std::string(file.begin() + 20, file.begin() + std::ptrdiff_t(json_end)), rng);
   if (!json) return std::nullopt;
   while (json->size() % 4 != 0) json->push_back(' ');
   std::vector<std::uint8_t> out;

@@ -61,7 +61,8 @@ Image diff_picture(const Image& a, const Image& b) {
 // <output dir>/<default|strict>/<name>.gles2.png and .diff.png, in the build directory.
 void keep_images(const std::string& name, const Image& actual, const Image& reference) {
   namespace fs = std::filesystem;
-  const fs::path base = fs::current_path() / "facet_gles2_agreement_test_images" / (strict_run() ? "strict" : "default") / name;
+  const fs::path base =
+      fs::current_path() / "facet_gles2_agreement_test_images" / (strict_run() ? "strict" : "default") / name;
   std::error_code ignored;
   fs::create_directories(base.parent_path(), ignored);
   Image copy = actual;
@@ -101,8 +102,8 @@ void expect_agreement(const std::string& name, const Image& actual) {
 
 // ---- the demo scenes, as tests/apps/golden_scenes_test.cpp draws them ----------
 
-using facet::test::SceneCase;
 using facet::test::scene_cases;
+using facet::test::SceneCase;
 
 struct Variant {
   const char* name;
@@ -169,8 +170,8 @@ INSTANTIATE_TEST_SUITE_P(Gles2Particles, SceneAgreement,
 // ---- the corpus models, as tests/apps/gltf_golden_test.cpp draws them ----------
 #ifdef FACET_HAVE_GLTF_CORPUS
 
-using facet::test::ModelCase;
 using facet::test::model_cases;
+using facet::test::ModelCase;
 
 class ModelAgreement : public ::testing::TestWithParam<ModelCase> {};
 

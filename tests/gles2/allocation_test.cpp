@@ -38,7 +38,8 @@ struct TubeDraws {
   explicit TubeDraws(Backend& backend) {
     for (int f = 0; f < frames; ++f) {
       test::tube_pose(tube, 0.3f * float(f), poses[f]);
-      for (std::uint32_t t = 0; t < test::tube_targets; ++t) weights[f][t] = test::tube_weights[t] * float(f % 4) / 3.0f;
+      for (std::uint32_t t = 0; t < test::tube_targets; ++t)
+        weights[f][t] = test::tube_weights[t] * float(f % 4) / 3.0f;
     }
     gouraud.mesh = *backend.create_mesh(tube.desc());
     gouraud.material = *backend.create_material(MaterialDesc{});
@@ -103,9 +104,7 @@ void frames_allocate_nothing(AntiAliasing aa) {
 }
 
 TEST(Gles2Allocation, FramesDrawnAgainAllocateNothing) { frames_allocate_nothing(AntiAliasing::none); }
-TEST(Gles2Allocation, AntiAliasedFramesDrawnAgainAllocateNothing) {
-  frames_allocate_nothing(AntiAliasing::grid2x2);
-}
+TEST(Gles2Allocation, AntiAliasedFramesDrawnAgainAllocateNothing) { frames_allocate_nothing(AntiAliasing::grid2x2); }
 
 // A particle system's frames: a dynamic mesh of quads, its live part's
 // positions, colours and texcoords rewritten by update_mesh before each frame,

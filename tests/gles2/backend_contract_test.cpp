@@ -134,181 +134,272 @@ std::vector<Case> bad_calls() {
     cases.push_back({name, std::move(call), std::move(expected)});
   };
   // create_mesh
-  add("MeshWithoutPositions", [](Bench& b) {
-    MeshDesc d = triangle_mesh();
-    d.positions = nullptr;
-    return b.backend.create_mesh(d).status();
-  }, refused(E::invalid_argument, "mesh 'bad': no positions"));
-  add("MeshIndexPastItsVertices", [](Bench& b) {
-    static const std::uint16_t indices[3] = {0, 1, 5};
-    MeshDesc d = triangle_mesh();
-    d.indices16 = indices;
-    d.index_count = 3;
-    return b.backend.create_mesh(d).status();
-  }, refused(E::out_of_range, "mesh 'bad': index 5 at position 2 is not below vertex_count 3"));
-  add("MeshOfUnknownTopology", [](Bench& b) {
-    MeshDesc d = triangle_mesh();
-    d.topology = PrimitiveTopology(9);
-    return b.backend.create_mesh(d).status();
-  }, refused(E::unsupported, "mesh 'bad': unknown topology 9"));
-  add("MeshOfPartTriangles", [](Bench& b) {
-    MeshDesc d = quad_mesh();
-    d.index_count = 4;
-    return b.backend.create_mesh(d).status();
-  }, refused(E::invalid_argument, "mesh 'quad': 4 indices is not a multiple of 3 (triangles)"));
-  add("DynamicMeshWithNormals", [](Bench& b) {
-    MeshDesc d = triangle_mesh();
-    d.normals = triangle;
-    d.dynamic = true;
-    return b.backend.create_mesh(d).status();
-  }, refused(E::invalid_argument, "mesh 'bad': a dynamic mesh has no normals"));
-  add("MeshWithJointsAndNoWeights", [](Bench& b) {
-    MeshDesc d = triangle_mesh();
-    d.joints = joints;
-    d.joint_count = 1;
-    return b.backend.create_mesh(d).status();
-  }, refused(E::invalid_argument, "mesh 'bad': joints and weights come together"));
+  add(
+      "MeshWithoutPositions",
+      [](Bench& b) {
+        MeshDesc d = triangle_mesh();
+        d.positions = nullptr;
+        return b.backend.create_mesh(d).status();
+      },
+      refused(E::invalid_argument, "mesh 'bad': no positions"));
+  add(
+      "MeshIndexPastItsVertices",
+      [](Bench& b) {
+        static const std::uint16_t indices[3] = {0, 1, 5};
+        MeshDesc d = triangle_mesh();
+        d.indices16 = indices;
+        d.index_count = 3;
+        return b.backend.create_mesh(d).status();
+      },
+      refused(E::out_of_range, "mesh 'bad': index 5 at position 2 is not below vertex_count 3"));
+  add(
+      "MeshOfUnknownTopology",
+      [](Bench& b) {
+        MeshDesc d = triangle_mesh();
+        d.topology = PrimitiveTopology(9);
+        return b.backend.create_mesh(d).status();
+      },
+      refused(E::unsupported, "mesh 'bad': unknown topology 9"));
+  add(
+      "MeshOfPartTriangles",
+      [](Bench& b) {
+        MeshDesc d = quad_mesh();
+        d.index_count = 4;
+        return b.backend.create_mesh(d).status();
+      },
+      refused(E::invalid_argument, "mesh 'quad': 4 indices is not a multiple of 3 (triangles)"));
+  add(
+      "DynamicMeshWithNormals",
+      [](Bench& b) {
+        MeshDesc d = triangle_mesh();
+        d.normals = triangle;
+        d.dynamic = true;
+        return b.backend.create_mesh(d).status();
+      },
+      refused(E::invalid_argument, "mesh 'bad': a dynamic mesh has no normals"));
+  add(
+      "MeshWithJointsAndNoWeights",
+      [](Bench& b) {
+        MeshDesc d = triangle_mesh();
+        d.joints = joints;
+        d.joint_count = 1;
+        return b.backend.create_mesh(d).status();
+      },
+      refused(E::invalid_argument, "mesh 'bad': joints and weights come together"));
   // create_texture
-  add("TextureWithoutPixels", [](Bench& b) {
-    TextureDesc d = texture_2x2();
-    d.pixels = nullptr;
-    return b.backend.create_texture(d).status();
-  }, refused(E::invalid_argument, "texture 'bad': no pixels"));
-  add("TextureTooLarge", [](Bench& b) {
-    TextureDesc d = texture_2x2();
-    d.width = 9000;
-    return b.backend.create_texture(d).status();
-  }, refused(E::out_of_range, "texture 'bad': larger than 8192 texels on a side"));
-  add("TextureOfUnknownFormat", [](Bench& b) {
-    TextureDesc d = texture_2x2();
-    d.format = TextureFormat(9);
-    return b.backend.create_texture(d).status();
-  }, refused(E::unsupported, "texture 'bad': unknown format 9"));
+  add(
+      "TextureWithoutPixels",
+      [](Bench& b) {
+        TextureDesc d = texture_2x2();
+        d.pixels = nullptr;
+        return b.backend.create_texture(d).status();
+      },
+      refused(E::invalid_argument, "texture 'bad': no pixels"));
+  add(
+      "TextureTooLarge",
+      [](Bench& b) {
+        TextureDesc d = texture_2x2();
+        d.width = 9000;
+        return b.backend.create_texture(d).status();
+      },
+      refused(E::out_of_range, "texture 'bad': larger than 8192 texels on a side"));
+  add(
+      "TextureOfUnknownFormat",
+      [](Bench& b) {
+        TextureDesc d = texture_2x2();
+        d.format = TextureFormat(9);
+        return b.backend.create_texture(d).status();
+      },
+      refused(E::unsupported, "texture 'bad': unknown format 9"));
   // create_material
-  add("MaterialWithNanCutoff", [](Bench& b) {
-    MaterialDesc m;
-    m.alpha_cutoff = std::nanf("");
-    return b.backend.create_material(m).status();
-  }, refused(E::invalid_argument, "material: alpha_cutoff must be 0 or more (and not NaN)"));
-  add("MaterialOfUnknownBlend", [](Bench& b) {
-    MaterialDesc m;
-    m.blend = BlendMode(7);
-    return b.backend.create_material(m).status();
-  }, refused(E::invalid_argument, "material: unknown blend mode"));
-  add("MaterialOfADestroyedTexture", [](Bench& b) {
-    const TextureHandle t = b.texture();
-    b.backend.destroy_texture(t);
-    MaterialDesc m;
-    m.base_color_texture = t;
-    return b.backend.create_material(m).status();
-  }, refused(E::invalid_handle, "material: base_color_texture is not a live texture"));
+  add(
+      "MaterialWithNanCutoff",
+      [](Bench& b) {
+        MaterialDesc m;
+        m.alpha_cutoff = std::nanf("");
+        return b.backend.create_material(m).status();
+      },
+      refused(E::invalid_argument, "material: alpha_cutoff must be 0 or more (and not NaN)"));
+  add(
+      "MaterialOfUnknownBlend",
+      [](Bench& b) {
+        MaterialDesc m;
+        m.blend = BlendMode(7);
+        return b.backend.create_material(m).status();
+      },
+      refused(E::invalid_argument, "material: unknown blend mode"));
+  add(
+      "MaterialOfADestroyedTexture",
+      [](Bench& b) {
+        const TextureHandle t = b.texture();
+        b.backend.destroy_texture(t);
+        MaterialDesc m;
+        m.base_color_texture = t;
+        return b.backend.create_material(m).status();
+      },
+      refused(E::invalid_handle, "material: base_color_texture is not a live texture"));
   // update_mesh
-  add("UpdateOfAMeshNotDynamic", [](Bench& b) {
-    MeshUpdateDesc u;
-    u.vertex_count = 3;
-    return b.backend.update_mesh(b.mesh(triangle_mesh("rock")), u);
-  }, refused(E::invalid_argument, "mesh 'rock': update_mesh of a mesh that is not dynamic"));
-  add("UpdateOverCapacity", [](Bench& b) {
-    MeshDesc d = triangle_mesh("sparks");
-    d.dynamic = true;
-    MeshUpdateDesc u;
-    u.vertex_count = 9;
-    return b.backend.update_mesh(b.mesh(d), u);
-  }, refused(E::invalid_argument, "mesh 'sparks': update of 9 vertices, over its capacity of 3"));
-  add("UpdateInsideAFrame", [](Bench& b) {
-    MeshDesc d = triangle_mesh("sparks");
-    d.dynamic = true;
-    const MeshHandle mesh = b.mesh(d);
-    if (Status s = b.begin(); !s) return s;
-    return b.backend.update_mesh(mesh, {});
-  }, checked("update_mesh: inside a frame (update between end_frame and begin_frame)"));
-  add("UpdateOfADestroyedMesh", [](Bench& b) {
-    const MeshHandle mesh = b.mesh(triangle_mesh());
-    b.backend.destroy_mesh(mesh);
-    return b.backend.update_mesh(mesh, {});
-  }, checked("update_mesh: not a live mesh handle"));
+  add(
+      "UpdateOfAMeshNotDynamic",
+      [](Bench& b) {
+        MeshUpdateDesc u;
+        u.vertex_count = 3;
+        return b.backend.update_mesh(b.mesh(triangle_mesh("rock")), u);
+      },
+      refused(E::invalid_argument, "mesh 'rock': update_mesh of a mesh that is not dynamic"));
+  add(
+      "UpdateOverCapacity",
+      [](Bench& b) {
+        MeshDesc d = triangle_mesh("sparks");
+        d.dynamic = true;
+        MeshUpdateDesc u;
+        u.vertex_count = 9;
+        return b.backend.update_mesh(b.mesh(d), u);
+      },
+      refused(E::invalid_argument, "mesh 'sparks': update of 9 vertices, over its capacity of 3"));
+  add(
+      "UpdateInsideAFrame",
+      [](Bench& b) {
+        MeshDesc d = triangle_mesh("sparks");
+        d.dynamic = true;
+        const MeshHandle mesh = b.mesh(d);
+        if (Status s = b.begin(); !s) return s;
+        return b.backend.update_mesh(mesh, {});
+      },
+      checked("update_mesh: inside a frame (update between end_frame and begin_frame)"));
+  add(
+      "UpdateOfADestroyedMesh",
+      [](Bench& b) {
+        const MeshHandle mesh = b.mesh(triangle_mesh());
+        b.backend.destroy_mesh(mesh);
+        return b.backend.update_mesh(mesh, {});
+      },
+      checked("update_mesh: not a live mesh handle"));
   // destroy_*
-  add("MeshDestroyedTwice", [](Bench& b) {
-    const MeshHandle mesh = b.mesh(triangle_mesh());
-    b.backend.destroy_mesh(mesh);
-    b.backend.destroy_mesh(mesh);
-    return Status{};
-  }, checked("destroy_mesh: not a live mesh handle"));
-  add("TextureDestroyedTwice", [](Bench& b) {
-    const TextureHandle texture = b.texture();
-    b.backend.destroy_texture(texture);
-    b.backend.destroy_texture(texture);
-    return Status{};
-  }, checked("destroy_texture: not a live texture handle"));
-  add("MaterialDestroyedTwice", [](Bench& b) {
-    const MaterialHandle material = b.material();
-    b.backend.destroy_material(material);
-    b.backend.destroy_material(material);
-    return Status{};
-  }, checked("destroy_material: not a live material handle"));
+  add(
+      "MeshDestroyedTwice",
+      [](Bench& b) {
+        const MeshHandle mesh = b.mesh(triangle_mesh());
+        b.backend.destroy_mesh(mesh);
+        b.backend.destroy_mesh(mesh);
+        return Status{};
+      },
+      checked("destroy_mesh: not a live mesh handle"));
+  add(
+      "TextureDestroyedTwice",
+      [](Bench& b) {
+        const TextureHandle texture = b.texture();
+        b.backend.destroy_texture(texture);
+        b.backend.destroy_texture(texture);
+        return Status{};
+      },
+      checked("destroy_texture: not a live texture handle"));
+  add(
+      "MaterialDestroyedTwice",
+      [](Bench& b) {
+        const MaterialHandle material = b.material();
+        b.backend.destroy_material(material);
+        b.backend.destroy_material(material);
+        return Status{};
+      },
+      checked("destroy_material: not a live material handle"));
   // begin_frame, end_frame
-  add("TargetWithoutPixels", [](Bench& b) {
-    RenderTarget t = b.target();
-    t.color.pixels = nullptr;
-    return b.backend.begin_frame(t, {});
-  }, refused(E::invalid_argument, "render target: colour surface has no pixels"));
-  add("TargetWithAShortStride", [](Bench& b) {
-    RenderTarget t = b.target();
-    t.color.stride_bytes = 4;
-    return b.backend.begin_frame(t, {});
-  }, refused(E::invalid_argument, "render target: stride 4 is shorter than a row"));
-  add("ViewportTooLarge", [](Bench& b) {
-    RenderTarget t = b.target();
-    t.viewport = {0, 0, 9000, 4};
-    return b.backend.begin_frame(t, {});
-  }, refused(E::out_of_range, "render target: viewport larger than 8192 pixels"));
-  add("FrameOfUnknownAntiAliasing", [](Bench& b) {
-    FrameDesc f;
-    f.anti_aliasing = AntiAliasing(9);
-    return b.backend.begin_frame(b.target(), f);
-  }, refused(E::invalid_argument, "frame: unknown anti_aliasing"));
-  add("FrameBegunTwice", [](Bench& b) {
-    if (Status s = b.begin(); !s) return s;
-    return b.begin();
-  }, checked("begin_frame: the previous frame was not ended"));
-  add("FrameEndedUnbegun", [](Bench& b) { return b.backend.end_frame(); }, checked("end_frame: no frame begun"));
+  add(
+      "TargetWithoutPixels",
+      [](Bench& b) {
+        RenderTarget t = b.target();
+        t.color.pixels = nullptr;
+        return b.backend.begin_frame(t, {});
+      },
+      refused(E::invalid_argument, "render target: colour surface has no pixels"));
+  add(
+      "TargetWithAShortStride",
+      [](Bench& b) {
+        RenderTarget t = b.target();
+        t.color.stride_bytes = 4;
+        return b.backend.begin_frame(t, {});
+      },
+      refused(E::invalid_argument, "render target: stride 4 is shorter than a row"));
+  add(
+      "ViewportTooLarge",
+      [](Bench& b) {
+        RenderTarget t = b.target();
+        t.viewport = {0, 0, 9000, 4};
+        return b.backend.begin_frame(t, {});
+      },
+      refused(E::out_of_range, "render target: viewport larger than 8192 pixels"));
+  add(
+      "FrameOfUnknownAntiAliasing",
+      [](Bench& b) {
+        FrameDesc f;
+        f.anti_aliasing = AntiAliasing(9);
+        return b.backend.begin_frame(b.target(), f);
+      },
+      refused(E::invalid_argument, "frame: unknown anti_aliasing"));
+  add(
+      "FrameBegunTwice",
+      [](Bench& b) {
+        if (Status s = b.begin(); !s) return s;
+        return b.begin();
+      },
+      checked("begin_frame: the previous frame was not ended"));
+  add(
+      "FrameEndedUnbegun", [](Bench& b) { return b.backend.end_frame(); }, checked("end_frame: no frame begun"));
   // draw
-  add("DrawOutsideAFrame", [](Bench& b) {
-    DrawDesc d;
-    d.mesh = b.mesh(triangle_mesh());
-    d.material = b.material();
-    b.backend.draw(d);
-    return Status{};
-  }, checked("draw: outside begin_frame/end_frame"));
-  add("DrawOfADestroyedMesh", [](Bench& b) {
-    const MeshHandle mesh = b.mesh(triangle_mesh());
-    b.backend.destroy_mesh(mesh);
-    return b.draw(mesh, b.material());
-  }, checked("draw: not a live mesh handle"));
-  add("DrawOfADestroyedMaterial", [](Bench& b) {
-    const MaterialHandle material = b.material();
-    b.backend.destroy_material(material);
-    return b.draw(b.mesh(triangle_mesh()), material);
-  }, checked("draw: not a live material handle"));
-  add("DrawPastItsMesh", [](Bench& b) { return b.draw(b.mesh(quad_mesh()), b.material(), 3, 6); },
+  add(
+      "DrawOutsideAFrame",
+      [](Bench& b) {
+        DrawDesc d;
+        d.mesh = b.mesh(triangle_mesh());
+        d.material = b.material();
+        b.backend.draw(d);
+        return Status{};
+      },
+      checked("draw: outside begin_frame/end_frame"));
+  add(
+      "DrawOfADestroyedMesh",
+      [](Bench& b) {
+        const MeshHandle mesh = b.mesh(triangle_mesh());
+        b.backend.destroy_mesh(mesh);
+        return b.draw(mesh, b.material());
+      },
+      checked("draw: not a live mesh handle"));
+  add(
+      "DrawOfADestroyedMaterial",
+      [](Bench& b) {
+        const MaterialHandle material = b.material();
+        b.backend.destroy_material(material);
+        return b.draw(b.mesh(triangle_mesh()), material);
+      },
+      checked("draw: not a live material handle"));
+  add(
+      "DrawPastItsMesh", [](Bench& b) { return b.draw(b.mesh(quad_mesh()), b.material(), 3, 6); },
       checked("draw: index range outside the mesh"));
-  add("DrawOfPartPrimitives", [](Bench& b) { return b.draw(b.mesh(quad_mesh()), b.material(), 0, 4); },
+  add(
+      "DrawOfPartPrimitives", [](Bench& b) { return b.draw(b.mesh(quad_mesh()), b.material(), 0, 4); },
       checked("draw: index range is not whole primitives"));
-  add("DrawStartingMidPrimitive", [](Bench& b) { return b.draw(b.mesh(quad_mesh()), b.material(), 1, 3); },
+  add(
+      "DrawStartingMidPrimitive", [](Bench& b) { return b.draw(b.mesh(quad_mesh()), b.material(), 1, 3); },
       checked("draw: index range is not whole primitives"));
-  add("DrawWithADestroyedTexture", [](Bench& b) {
-    const TextureHandle texture = b.texture();
-    const MaterialHandle material = b.material(texture);
-    b.backend.destroy_texture(texture);
-    return b.draw(b.mesh(triangle_mesh()), material);
-  }, checked("draw: the material's texture was destroyed"));
-  add("SkinnedDrawWithoutJointMatrices", [](Bench& b) {
-    MeshDesc d = triangle_mesh();
-    d.joints = joints;
-    d.weights = weights;
-    d.joint_count = 1;
-    return b.draw(b.mesh(d), b.material());
-  }, checked("draw: a skinned mesh needs joint matrices"));
+  add(
+      "DrawWithADestroyedTexture",
+      [](Bench& b) {
+        const TextureHandle texture = b.texture();
+        const MaterialHandle material = b.material(texture);
+        b.backend.destroy_texture(texture);
+        return b.draw(b.mesh(triangle_mesh()), material);
+      },
+      checked("draw: the material's texture was destroyed"));
+  add(
+      "SkinnedDrawWithoutJointMatrices",
+      [](Bench& b) {
+        MeshDesc d = triangle_mesh();
+        d.joints = joints;
+        d.weights = weights;
+        d.joint_count = 1;
+        return b.draw(b.mesh(d), b.material());
+      },
+      checked("draw: a skinned mesh needs joint matrices"));
   const auto morphed_draw = [](Bench& b, std::uint32_t weight_count, const float* draw_weights) {
     static const MorphTargetDesc target{no_displacement, nullptr};
     MeshDesc d = triangle_mesh();
@@ -323,11 +414,15 @@ std::vector<Case> bad_calls() {
     b.backend.draw(draw);
     return b.backend.end_frame();
   };
-  add("DrawWithMoreWeightsThanTargets", [=](Bench& b) {
-    static const float two[2] = {0.5f, 0.5f};
-    return morphed_draw(b, 2, two);
-  }, checked("draw: more morph weights than the mesh has targets"));
-  add("DrawWithAWeightCountAndNoWeights", [=](Bench& b) { return morphed_draw(b, 1, nullptr); },
+  add(
+      "DrawWithMoreWeightsThanTargets",
+      [=](Bench& b) {
+        static const float two[2] = {0.5f, 0.5f};
+        return morphed_draw(b, 2, two);
+      },
+      checked("draw: more morph weights than the mesh has targets"));
+  add(
+      "DrawWithAWeightCountAndNoWeights", [=](Bench& b) { return morphed_draw(b, 1, nullptr); },
       checked("draw: morph_weight_count without weights"));
   return cases;
 }

@@ -30,11 +30,8 @@
 #include "backends/gles2/gles2_backend.h"
 #include "bench/mesa_reference/image_diff.h"
 #include "runtime/backend/image.h"
-#include "runtime/backend/image.h"
 #include "runtime/backend/pixel_codec.h"
 #include "runtime/backend/pixel_format.h"
-#include "runtime/backend/pixel_format.h"
-#include "runtime/backend/validate.h"
 #include "runtime/backend/validate.h"
 #include "runtime/core/check.h"
 #include "tests/gles2/gles2_fixture.h"
@@ -214,8 +211,7 @@ Side side_of(const Triangle& t, int w, int h, int px, int py) {
   const int bpp = bytes_per_pixel(actual.format);
   for (std::int32_t y = 0; y < actual.height; ++y)
     for (std::int32_t x = 0; x < actual.width; ++x)
-      if (std::memcmp(actual.row(y) + x * bpp, expected.row(y) + x * bpp, std::size_t(bpp)) != 0 &&
-          differing++ == 0)
+      if (std::memcmp(actual.row(y) + x * bpp, expected.row(y) + x * bpp, std::size_t(bpp)) != 0 && differing++ == 0)
         first_x = x, first_y = y;
   if (differing == 0) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << differing << " pixels differ; first (" << first_x << ", " << first_y
@@ -261,8 +257,8 @@ Image crop(const Image& image, std::int32_t x, std::int32_t y, std::int32_t widt
 void fill_pattern(Image& image) {
   for (std::int32_t y = 0; y < image.height; ++y)
     for (std::int32_t x = 0; x < image.width; ++x)
-      image.set_pixel(x, y, {std::uint8_t(15 * x), std::uint8_t(20 * y), std::uint8_t(7 * (x + y)),
-                             std::uint8_t(0x80 + x)});
+      image.set_pixel(x, y,
+                      {std::uint8_t(15 * x), std::uint8_t(20 * y), std::uint8_t(7 * (x + y)), std::uint8_t(0x80 + x)});
 }
 
 // ---- coverage and culling ------------------------------------------------
@@ -350,8 +346,7 @@ TEST_P(Gles2Keep, WithoutAColourClearThePixelsNotDrawnKeepTheirBytes) {
   Image image = patterned(w, h);
   const Image before = image;
   const Triangle triangle = front_facing(test_triangle);
-  const DrawDesc draw =
-      draw_of(create_mesh(*backend, triangle), must(backend->create_material(flat_colour(rose))));
+  const DrawDesc draw = draw_of(create_mesh(*backend, triangle), must(backend->create_material(flat_colour(rose))));
   FrameDesc frame = cleared_to(clear_value);
   frame.clear.color = false;
   must(render(*backend, target(image), frame, {draw}));
@@ -385,8 +380,8 @@ TEST_P(Gles2Keep, PixelsOutsideTheScissorAreNeitherClearedNorDrawn) {
   t.scissor = scissor;
   must(render(*backend, t, cleared_to(odd_clear), {draw}));
   const auto expected_at = [&](int x, int y) {
-    const bool in_scissor = x >= scissor.x && x < scissor.x + scissor.width && y >= scissor.y &&
-                            y < scissor.y + scissor.height;
+    const bool in_scissor =
+        x >= scissor.x && x < scissor.x + scissor.width && y >= scissor.y && y < scissor.y + scissor.height;
     if (!in_scissor) return Expected{before.pixel(x, y)};
     return x < w / 2 ? Expected{rose, drawn_tolerance()} : Expected{cleared.pixel(0, 0)};
   };
@@ -449,10 +444,9 @@ TEST_P(Gles2BandOrigin, ABandIsThatPartOfTheWholeFrame) {
   EXPECT_TRUE(identical(band, crop(whole, band_x, band_y, band_w, band_h)));
 }
 
-INSTANTIATE_TEST_SUITE_P(Gles2, Gles2BandOrigin, ::testing::Bool(),
-                         [](const ::testing::TestParamInfo<bool>& info) {
-                           return std::string(info.param ? "rgb565_dither" : "xrgb8888");
-                         });
+INSTANTIATE_TEST_SUITE_P(Gles2, Gles2BandOrigin, ::testing::Bool(), [](const ::testing::TestParamInfo<bool>& info) {
+  return std::string(info.param ? "rgb565_dither" : "xrgb8888");
+});
 
 TEST(Gles2Frame, WithoutADepthClearTheLastFramesDepthStays) {
   std::unique_ptr<Gles2Backend> backend = create_backend_or_skip();
@@ -485,8 +479,8 @@ Geometry vertex_grid(std::uint32_t n) {
       const float u = float(column) / float(n - 1), v = float(row) / float(n - 1);
       g.positions.insert(g.positions.end(), {2 * u - 1, 1 - 2 * v, 0});
       const std::uint32_t hash = (row * n + column) * 2654435761u;  // a vertex's colour is its own
-      g.colors.insert(g.colors.end(), {float(hash >> 24) / 255, float((hash >> 16) & 0xFF) / 255,
-                                       float((hash >> 8) & 0xFF) / 255, 1});
+      g.colors.insert(g.colors.end(),
+                      {float(hash >> 24) / 255, float((hash >> 16) & 0xFF) / 255, float((hash >> 8) & 0xFF) / 255, 1});
     }
   for (std::uint32_t row = 0; row + 1 < n; ++row)
     for (std::uint32_t column = 0; column + 1 < n; ++column) {
@@ -542,8 +536,8 @@ std::vector<std::uint8_t> npot_texels() {
   std::vector<std::uint8_t> texels;
   for (int t = 0; t < 5; ++t)
     for (int s = 0; s < 3; ++s)
-      texels.insert(texels.end(), {std::uint8_t(40 + 60 * s), std::uint8_t(50 + 35 * t),
-                                   std::uint8_t(200 - 30 * s - 10 * t), 255});
+      texels.insert(texels.end(),
+                    {std::uint8_t(40 + 60 * s), std::uint8_t(50 + 35 * t), std::uint8_t(200 - 30 * s - 10 * t), 255});
   return texels;
 }
 
@@ -995,7 +989,9 @@ struct DynamicQuads {
   std::vector<std::uint32_t> indices;
 
   explicit DynamicQuads(std::uint32_t n)
-      : count(n), positions(12 * std::size_t(n), 0.0f), colors(16 * std::size_t(n), 1.0f),
+      : count(n),
+        positions(12 * std::size_t(n), 0.0f),
+        colors(16 * std::size_t(n), 1.0f),
         texcoords(8 * std::size_t(n), 0.0f) {
     for (std::uint32_t q = 0; q < n; ++q)
       for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(4 * q + i);
@@ -1172,7 +1168,7 @@ TEST(Gles2DynamicMesh, SplitIntoBatchesAnUpdateReachesEveryCopy) {
   desc.disabled_extensions = extension_element_index_uint;
   std::unique_ptr<Gles2Backend> backend = create_backend_or_skip(desc);
   if (!backend) return;
-  DynamicQuads quads(16385);  // 65540 vertices: the last quad is in a second batch,
+  DynamicQuads quads(16385);                                      // 65540 vertices: the last quad is in a second batch,
   quads.indices.insert(quads.indices.end(), {0, 1, 2, 0, 2, 3});  // and the first again, copied into it
   const std::uint32_t last = quads.count - 1;
   quads.place(0, 2, 3, 9, 7, dyn_w, dyn_h);
@@ -1217,8 +1213,8 @@ TEST(Gles2DynamicMesh, AnUpdateInsideAFrameIsACallersBug) {
   DynamicQuads quads(1);
   quads.place(0, 2, 3, 9, 7, dyn_w, dyn_h);
   quads.paint(0, rose);
-  const DrawDesc d =
-      draw_of(must(backend->create_mesh(quads.desc())), must(backend->create_material(flat_colour({255, 255, 255, 255}))));
+  const DrawDesc d = draw_of(must(backend->create_mesh(quads.desc())),
+                             must(backend->create_material(flat_colour({255, 255, 255, 255}))));
   Image image = new_image(dyn_w, dyn_h, PixelFormat::xrgb8888);
   must(backend->begin_frame(target_of(image), cleared_to(clear_value)));
   backend->draw(d);

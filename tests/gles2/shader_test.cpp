@@ -181,7 +181,8 @@ Image render_every_path(Backend& backend, PixelFormat format, ShadingOverride sh
   far_plane_past_the_scene(frame.camera.projection);
   for (int f = 0; f < 3; ++f) {  // frame 2: the last drawn, flat ground on odd frames
     EXPECT_TRUE(backend.begin_frame(target, frame).ok());
-    scene.draw(f, [](facet::test::EveryPathScene::Part) {}, opaque_first);
+    scene.draw(
+        f, [](facet::test::EveryPathScene::Part) {}, opaque_first);
     const Status ended = backend.end_frame();
     EXPECT_TRUE(ended.ok()) << ended.message();
   }
@@ -214,8 +215,8 @@ TEST(Gles2EveryPath, TheSceneOfEveryPathAgreesWithTheSoftwareBackend) {
       EXPECT_LE(diff->off_percent(), resized ? 2.0 : 1.0);
       EXPECT_GE(diff->psnr_db, resized ? 33.0 : 35.0);
       if (std::getenv("FACET_KEEP_AGREEMENT_IMAGES")) {
-        const std::string stem = std::string("every_path_") + pixel_format_name(format) + "_" +
-                                 std::to_string(static_cast<int>(shading));
+        const std::string stem =
+            std::string("every_path_") + pixel_format_name(format) + "_" + std::to_string(static_cast<int>(shading));
         (void)write_png(stem + ".gles2.png", actual.surface());
         (void)write_png(stem + ".soft.png", expected.surface());
       }

@@ -231,7 +231,8 @@ TEST(GltfAnimations, InterpolationDefaultsToLinear) {
 
 TEST(GltfAnimations, NormalizedShortRotationsConvertAndStayUnnormalized) {
   GltfBuilder b = triangle();
-  const int output = b.add_values(std::vector<std::int16_t>{0, 0, 0, 32767, 16384, 0, 0, -32768}, test::gl_short, "VEC4", true);
+  const int output =
+      b.add_values(std::vector<std::int16_t>{0, 0, 0, 32767, 16384, 0, 0, -32768}, test::gl_short, "VEC4", true);
   add_channel(b, add_sampler(b, {{0, 1}, output}), {{"node", 0}, {"path", "rotation"}});
   Result<LoadedScene> loaded = load(b, Validity::valid);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
@@ -249,7 +250,8 @@ TEST(GltfAnimations, ChannelsFacetDoesNotPlayAreSkippedWithAWarning) {
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   ASSERT_EQ(loaded->scene.animations[0].channels.size(), 1u);
   EXPECT_EQ(loaded->scene.animations[0].channels[0].path, AnimationPath::translation);
-  EXPECT_TRUE(any_contains(loaded->warnings, "test.gltf: /animations/0/channels/0/target: no node")) << joined(loaded->warnings);
+  EXPECT_TRUE(any_contains(loaded->warnings, "test.gltf: /animations/0/channels/0/target: no node"))
+      << joined(loaded->warnings);
   EXPECT_TRUE(any_contains(loaded->warnings, "test.gltf: /animations/0/channels/2/target/path: 'pointer'"))
       << joined(loaded->warnings);
 }
@@ -336,11 +338,11 @@ TEST(GltfMorphErrors, WeightsChannelsNeedOneValueATarget) {
 TEST(GltfMorphTargets, TargetsAndWeightsLoadAsGiven) {
   GltfBuilder b = morphed(2);
   json& target1 = b.doc()["meshes"][0]["primitives"][0]["targets"][1];
-  target1["NORMAL"] = b.add_values(std::vector<float>{0.5f, 0, 0, 0, 0.5f, 0, 0, 0, -0.5f}, test::gl_float, "VEC3", false,
-                                   test::gl_array_buffer);
+  target1["NORMAL"] = b.add_values(std::vector<float>{0.5f, 0, 0, 0, 0.5f, 0, 0, 0, -0.5f}, test::gl_float, "VEC3",
+                                   false, test::gl_array_buffer);
   target1["TANGENT"] = b.add_values(std::vector<float>(9, 0), test::gl_float, "VEC3", false, test::gl_array_buffer);
-  b.doc()["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] =
-      b.add_values(std::vector<float>{1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1}, test::gl_float, "VEC4", false, test::gl_array_buffer);
+  b.doc()["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] = b.add_values(
+      std::vector<float>{1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1}, test::gl_float, "VEC4", false, test::gl_array_buffer);
   b.doc()["meshes"][0]["weights"] = {0.25, 0.5};
   b.add_node({{"mesh", 0}, {"weights", {1, 0}}});
   b.doc()["scenes"][0]["nodes"].push_back(1);
@@ -486,7 +488,8 @@ TEST(GltfSkins, JointsWeightsAndIdentityInverseBindMatrices) {
   // 255 is 1; the third vertex's weights are all 0: weight 1 on its first joint (2).
   EXPECT_EQ(d.weights, (std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}));
   EXPECT_EQ(d.joint_count, 3u);
-  EXPECT_TRUE(any_contains(loaded->warnings, "/meshes/0/primitives/0/attributes/WEIGHTS_0: 1 vertices have all weights 0"))
+  EXPECT_TRUE(
+      any_contains(loaded->warnings, "/meshes/0/primitives/0/attributes/WEIGHTS_0: 1 vertices have all weights 0"))
       << joined(loaded->warnings);
   test::expect_scene_invariants(*loaded);
 }
@@ -501,16 +504,19 @@ TEST(GltfSkins, InverseBindMatricesAreColumnMajor) {
   b.doc()["skins"][0]["inverseBindMatrices"] = b.add_values(matrices, test::gl_float, "MAT4");
   Result<LoadedScene> loaded = load(b, Validity::valid);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  for (int m = 0; m < 3; ++m) EXPECT_EQ(loaded->scene.skins[0].inverse_bind_matrices[std::size_t(m)][3][0], float(m + 1));
+  for (int m = 0; m < 3; ++m)
+    EXPECT_EQ(loaded->scene.skins[0].inverse_bind_matrices[std::size_t(m)][3][0], float(m + 1));
 }
 
 TEST(GltfSkins, UnevenWeightsAreRenormalized) {
-  Result<LoadedScene> loaded = load(skinned(three_joints, {255, 0, 0, 0, 51, 51, 0, 0, 255, 0, 0, 0}), Validity::invalid);
+  Result<LoadedScene> loaded =
+      load(skinned(three_joints, {255, 0, 0, 0, 51, 51, 0, 0, 255, 0, 0, 0}), Validity::invalid);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   const MeshData& d = loaded->scene.meshes[0].primitives[0].data;
   EXPECT_EQ(d.weights[4], 0.5f);
   EXPECT_EQ(d.weights[5], 0.5f);
-  EXPECT_TRUE(any_contains(loaded->warnings, "1 vertices' weights do not sum to 1; renormalized")) << joined(loaded->warnings);
+  EXPECT_TRUE(any_contains(loaded->warnings, "1 vertices' weights do not sum to 1; renormalized"))
+      << joined(loaded->warnings);
 }
 
 // Two sets: each vertex keeps its four largest weights (ties: the earlier
@@ -518,21 +524,21 @@ TEST(GltfSkins, UnevenWeightsAreRenormalized) {
 TEST(GltfSkins, TwoJointSetsMergeIntoTheFourLargest) {
   GltfBuilder b = skinned(three_joints, full_weights, 8);
   json& attributes = b.doc()["meshes"][0]["primitives"][0]["attributes"];
-  attributes["JOINTS_0"] = b.add_attribute(std::vector<std::uint8_t>{0, 1, 2, 3, 0, 1, 2, 3, 7, 0, 0, 0},
-                                           test::gl_unsigned_byte, "VEC4");
-  attributes["WEIGHTS_0"] = b.add_attribute(std::vector<float>{0.5f, 0.125f, 0.0625f, 0.0625f, 0, 0, 0, 0, 0.5f, 0, 0, 0},
-                                            test::gl_float, "VEC4");
-  attributes["JOINTS_1"] = b.add_attribute(std::vector<std::uint16_t>{4, 5, 6, 7, 4, 5, 6, 7, 6, 0, 0, 0},
-                                           test::gl_unsigned_short, "VEC4");
-  attributes["WEIGHTS_1"] = b.add_attribute(std::vector<float>{0.25f, 0, 0, 0, 0, 0.75f, 0.25f, 0, 0.5f, 0, 0, 0},
-                                            test::gl_float, "VEC4");
+  attributes["JOINTS_0"] =
+      b.add_attribute(std::vector<std::uint8_t>{0, 1, 2, 3, 0, 1, 2, 3, 7, 0, 0, 0}, test::gl_unsigned_byte, "VEC4");
+  attributes["WEIGHTS_0"] = b.add_attribute(
+      std::vector<float>{0.5f, 0.125f, 0.0625f, 0.0625f, 0, 0, 0, 0, 0.5f, 0, 0, 0}, test::gl_float, "VEC4");
+  attributes["JOINTS_1"] =
+      b.add_attribute(std::vector<std::uint16_t>{4, 5, 6, 7, 4, 5, 6, 7, 6, 0, 0, 0}, test::gl_unsigned_short, "VEC4");
+  attributes["WEIGHTS_1"] =
+      b.add_attribute(std::vector<float>{0.25f, 0, 0, 0, 0, 0.75f, 0.25f, 0, 0.5f, 0, 0, 0}, test::gl_float, "VEC4");
   Result<LoadedScene> loaded = load(b, Validity::valid);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   const MeshData& d = loaded->scene.meshes[0].primitives[0].data;
   const float kept = 0.5f + 0.25f + 0.125f + 0.0625f;
   EXPECT_EQ(d.joints, (std::vector<std::uint16_t>{0, 4, 1, 2, 5, 6, 0, 0, 7, 6, 0, 0}));
-  const std::vector<float> expected = {0.5f / kept, 0.25f / kept, 0.125f / kept, 0.0625f / kept,
-                                       0.75f, 0.25f, 0, 0, 0.5f, 0.5f, 0, 0};
+  const std::vector<float> expected = {
+      0.5f / kept, 0.25f / kept, 0.125f / kept, 0.0625f / kept, 0.75f, 0.25f, 0, 0, 0.5f, 0.5f, 0, 0};
   ASSERT_EQ(d.weights.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_FLOAT_EQ(d.weights[i], expected[i]) << "weight " << i;
   EXPECT_EQ(d.joint_count, 8u);
@@ -547,7 +553,8 @@ TEST(GltfSkins, ASkinOnANodeWithoutAMeshIsIgnored) {
   Result<LoadedScene> loaded = load(b, Validity::invalid);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   EXPECT_EQ(loaded->scene.nodes[1].skin, scene_no_index);
-  EXPECT_TRUE(any_contains(loaded->warnings, "test.gltf: /nodes/1/skin: a skin on a node without a mesh")) << joined(loaded->warnings);
+  EXPECT_TRUE(any_contains(loaded->warnings, "test.gltf: /nodes/1/skin: a skin on a node without a mesh"))
+      << joined(loaded->warnings);
 }
 
 // Flat normals de-index the mesh: joints, weights and morph displacements go
@@ -557,8 +564,8 @@ TEST(GltfSkins, FlatMeshesKeepTheirJointsWeightsAndTargets) {
   json& primitive = b.doc()["meshes"][0]["primitives"][0];
   primitive["attributes"].erase("NORMAL");
   primitive["indices"] = b.add_indices({2, 0, 1}, test::gl_unsigned_short);
-  primitive["targets"] = {{{"POSITION", b.add_values(std::vector<float>{0, 0, 1, 0, 0, 2, 0, 0, 3}, test::gl_float, "VEC3",
-                                                     false, test::gl_array_buffer)}}};
+  primitive["targets"] = {{{"POSITION", b.add_values(std::vector<float>{0, 0, 1, 0, 0, 2, 0, 0, 3}, test::gl_float,
+                                                     "VEC3", false, test::gl_array_buffer)}}};
   Result<LoadedScene> loaded = load(b, Validity::valid);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   const MeshData& d = loaded->scene.meshes[0].primitives[0].data;

@@ -12,7 +12,8 @@ const std::string& corpus_dir() { return gltf_corpus_dir(); }
 
 bool corpus_available() { return std::filesystem::is_directory(corpus_dir() + "/sample-assets"); }
 
-std::vector<std::string> corpus_files(const std::vector<std::string>& subdirs, const std::vector<std::string>& extensions) {
+std::vector<std::string> corpus_files(const std::vector<std::string>& subdirs,
+                                      const std::vector<std::string>& extensions) {
   namespace fs = std::filesystem;
   if (!corpus_available()) return {kCorpusMissing};
   std::vector<std::string> out;

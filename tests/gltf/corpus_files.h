@@ -16,7 +16,8 @@ bool corpus_available();
 
 // Paths relative to corpus_dir() of every file under `subdirs` whose name ends in
 // one of `extensions`, sorted; {kCorpusMissing} without a corpus.
-std::vector<std::string> corpus_files(const std::vector<std::string>& subdirs, const std::vector<std::string>& extensions);
+std::vector<std::string> corpus_files(const std::vector<std::string>& subdirs,
+                                      const std::vector<std::string>& extensions);
 
 // A gtest name for a relative path: letters, digits and '_' ("Box/glTF/Box.gltf"
 // -> "Box_glTF_Box_gltf").

@@ -129,7 +129,7 @@ TEST_F(CorpusSpotCheck, SimpleSparseAccessorPositionsAreSubstituted) {
     base[8] = {1, 2, 0};
     base[10] = {3, 3, 0};
     base[12] = {5, 4, 0};
-    const std::uint32_t indices[36] = {0, 8, 7, 0, 1, 8,  1, 9,  8,  1, 2, 9,  2, 10, 9,  2, 3, 10,
+    const std::uint32_t indices[36] = {0, 8,  7,  0, 1, 8,  1, 9,  8,  1, 2, 9,  2, 10, 9,  2, 3, 10,
                                        3, 11, 10, 3, 4, 11, 4, 12, 11, 4, 5, 12, 5, 13, 12, 5, 6, 13};
     ASSERT_EQ(d.vertex_count(), 36u);
     EXPECT_EQ(d.element_count(), 36u);
@@ -156,11 +156,10 @@ TEST_F(CorpusSpotCheck, MeshPrimitiveModesAreExpandedToLists) {
     PrimitiveTopology topology;
     std::uint32_t index_count, elements;
   };
-  const Expected expected[7] = {
-      {0, PrimitiveTopology::points, 7, 7},      {1, PrimitiveTopology::lines, 12, 12},
-      {2, PrimitiveTopology::lines, 7, 2 * 7},   {3, PrimitiveTopology::lines, 7, 2 * 6},
-      {4, PrimitiveTopology::triangles, 18, 18}, {5, PrimitiveTopology::triangles, 6, 3 * 4},
-      {6, PrimitiveTopology::triangles, 8, 3 * 6}};
+  const Expected expected[7] = {{0, PrimitiveTopology::points, 7, 7},       {1, PrimitiveTopology::lines, 12, 12},
+                                {2, PrimitiveTopology::lines, 7, 2 * 7},    {3, PrimitiveTopology::lines, 7, 2 * 6},
+                                {4, PrimitiveTopology::triangles, 18, 18},  {5, PrimitiveTopology::triangles, 6, 3 * 4},
+                                {6, PrimitiveTopology::triangles, 8, 3 * 6}};
   for (int m = 0; m < 7; ++m) {
     SCOPED_TRACE("mesh " + std::to_string(m));
     const nlohmann::json& primitive = doc["meshes"][m]["primitives"][0];
@@ -211,7 +210,8 @@ TEST_F(CorpusSpotCheck, QuantizedDuckMatchesTheFloatDuckWithinHalfAStep) {
     float worst = 0;
     for (const glm::vec3& a : from) {
       float best = INFINITY;
-      for (const glm::vec3& b : to) best = std::min(best, std::max({std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)}));
+      for (const glm::vec3& b : to)
+        best = std::min(best, std::max({std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)}));
       worst = std::max(worst, best);
     }
     return worst;
@@ -331,9 +331,13 @@ TEST_F(CorpusSpotCheck, OrientationTestWorldMatricesAreTRS) {
     glm::mat4 expected;
   };
   const Case cases[] = {
-      {0, "ArrowX1", trs({5, 0, 0}, axis_turn(0, -0.30070576071739197f, 0.9537169933319092f), {1, 0.9999999403953552f, 0.9999999403953552f})},
+      {0, "ArrowX1",
+       trs({5, 0, 0}, axis_turn(0, -0.30070576071739197f, 0.9537169933319092f),
+           {1, 0.9999999403953552f, 0.9999999403953552f})},
       {2, "ArrowY1", trs({0, 5, 0}, axis_turn(1, -0.5735764503479004f, 0.8191520571708679f), {1, 1, 1})},
-      {4, "ArrowZ1", trs({0, 0, 5}, axis_turn(2, 0.13052621483802795f, 0.9914449453353882f), {0.9999999403953552f, 0.9999999403953552f, 1})},
+      {4, "ArrowZ1",
+       trs({0, 0, 5}, axis_turn(2, 0.13052621483802795f, 0.9914449453353882f),
+           {0.9999999403953552f, 0.9999999403953552f, 1})},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

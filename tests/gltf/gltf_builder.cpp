@@ -131,7 +131,8 @@ std::string GltfBuilder::write_external(const std::string& dir, const std::strin
   write_file(dir + "/" + bin_name, buffer_.data(), buffer_.size());
   for (const auto& [file, bytes] : side_files_) write_file(dir + "/" + file, bytes.data(), bytes.size());
   dump(name, t, validity);
-  if (const std::string to = dump_dir(validity); !to.empty()) write_file(to + "/" + bin_name, buffer_.data(), buffer_.size());
+  if (const std::string to = dump_dir(validity); !to.empty())
+    write_file(to + "/" + bin_name, buffer_.data(), buffer_.size());
   return dir + "/" + name;
 }
 

@@ -66,7 +66,8 @@ class GltfBuilder {
   // a byteStride where its size is not a multiple of 4 (the spec's alignment rule
   // for vertex attributes, e.g. BYTE VEC3 in a stride of 4).
   template <class T>
-  int add_attribute(const std::vector<T>& values, int component_type, const std::string& type, bool normalized = false) {
+  int add_attribute(const std::vector<T>& values, int component_type, const std::string& type,
+                    bool normalized = false) {
     const std::size_t n = components(type), element = n * sizeof(T);
     if (element % 4 == 0) return add_values(values, component_type, type, normalized, gl_array_buffer);
     const std::size_t stride = (element + 3) / 4 * 4;

@@ -24,8 +24,8 @@ namespace {
 
 using nlohmann::json;
 using test::contains;
-using test::joined;
 using test::GltfBuilder;
+using test::joined;
 using test::load_text;
 
 constexpr std::uint64_t near_2_64 = 0xFFFFFFFFFFFFFFF0u;  // a multiple of 4 that wraps any small sum
@@ -174,10 +174,12 @@ TEST(HostileOffsets, GlbChunkLengthsThatRunPastTheFileAreRefused) {
     for (int i = 0; i < 4; ++i) bytes[at + std::size_t(i)] = std::uint8_t(v >> (8 * i));
     return bytes;
   };
-  const std::uint32_t json_length = std::uint32_t(good[12]) | std::uint32_t(good[13]) << 8 | std::uint32_t(good[14]) << 16;
+  const std::uint32_t json_length =
+      std::uint32_t(good[12]) | std::uint32_t(good[13]) << 8 | std::uint32_t(good[14]) << 16;
   const std::size_t bin_header = 20 + json_length;
   for (std::uint32_t length : {0xFFFFFFFCu, 0xFFFFFFF8u, 0x80000000u})
-    expect_refused(load_glb(with_u32(12, length)), ErrorCode::bad_format, {"test.glb: GLB chunk 0", "runs past the end"});
+    expect_refused(load_glb(with_u32(12, length)), ErrorCode::bad_format,
+                   {"test.glb: GLB chunk 0", "runs past the end"});
   for (std::uint32_t length : {0xFFFFFFFCu, 40u})  // the BIN chunk holds 36 bytes
     expect_refused(load_glb(with_u32(bin_header, length)), ErrorCode::bad_format,
                    {"test.glb: GLB chunk 1", "runs past the end"});
@@ -236,8 +238,7 @@ GltfBuilder chain(std::size_t depth) {
   b.doc()["scenes"] = json::array({{{"nodes", {0}}}});
   b.doc()["scene"] = 0;
   json& nodes = b.doc()["nodes"];
-  for (std::size_t i = 0; i < depth; ++i)
-    nodes.push_back(i + 1 < depth ? json{{"children", {i + 1}}} : json::object());
+  for (std::size_t i = 0; i < depth; ++i) nodes.push_back(i + 1 < depth ? json{{"children", {i + 1}}} : json::object());
   return b;
 }
 
@@ -315,9 +316,10 @@ std::string strip_of(std::uint64_t count, int mode, bool normals) {
   json parsed = json::parse(triangle().text());
   parsed["buffers"].push_back({{"byteLength", count}});
   parsed["bufferViews"].push_back({{"buffer", 1}, {"byteLength", count}, {"target", test::gl_element_array_buffer}});
-  parsed["accessors"].push_back(
-      {{"bufferView", parsed["bufferViews"].size() - 1}, {"componentType", test::gl_unsigned_byte}, {"count", count},
-       {"type", "SCALAR"}});
+  parsed["accessors"].push_back({{"bufferView", parsed["bufferViews"].size() - 1},
+                                 {"componentType", test::gl_unsigned_byte},
+                                 {"count", count},
+                                 {"type", "SCALAR"}});
   json& primitive = parsed["meshes"][0]["primitives"][0];
   primitive["indices"] = parsed["accessors"].size() - 1;
   primitive["mode"] = mode;
@@ -355,7 +357,8 @@ TEST(HostileBudget, ASmallStripAndFanStillLoad) {
 std::string emitters(std::size_t count, std::uint32_t capacity) {
   GltfBuilder b;
   b.use_extension("FACET_particle_emitter", false);
-  for (std::size_t i = 0; i < count; ++i) b.add_node({{"extensions", {{"FACET_particle_emitter", {{"capacity", capacity}}}}}});
+  for (std::size_t i = 0; i < count; ++i)
+    b.add_node({{"extensions", {{"FACET_particle_emitter", {{"capacity", capacity}}}}}});
   b.doc()["scenes"][0]["nodes"] = json::array();
   for (std::size_t i = 0; i < count; ++i) b.doc()["scenes"][0]["nodes"].push_back(i);
   return b.text();
@@ -412,7 +415,8 @@ TEST(HostileTypes, EveryReadPropertyOfTheWrongTypeIsRefusedWithItsPointer) {
       {"/materials", json::array({{{"doubleSided", "yes"}}}), "not true or false"},
       {"/cameras", json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 1}, {"znear", "0.1"}}}}}),
        "not a number"},
-      {"/extensions", {{"KHR_lights_punctual", {{"lights", {{{"type", "point"}, {"color", {"a", "b", "c"}}}}}}}},
+      {"/extensions",
+       {{"KHR_lights_punctual", {{"lights", {{{"type", "point"}, {"color", {"a", "b", "c"}}}}}}}},
        "not a number"},
       {"/meshes/0/primitives", json::array({7}), "not an object"},
       {"/nodes", json::object(), "not an array"},
@@ -430,9 +434,9 @@ TEST(HostileTypes, EveryReadPropertyOfTheWrongTypeIsRefusedWithItsPointer) {
 // A property the schema requires, left out: refused naming its pointer, where
 // tinygltf's own message names no object.
 TEST(HostileTypes, ARequiredPropertyLeftOutIsRefusedWithItsPointer) {
-  for (const char* pointer : {"/accessors/0/count", "/accessors/0/componentType", "/accessors/0/type",
-                              "/bufferViews/0/buffer", "/bufferViews/0/byteLength", "/buffers/0/byteLength",
-                              "/meshes/0/primitives/0/attributes"}) {
+  for (const char* pointer :
+       {"/accessors/0/count", "/accessors/0/componentType", "/accessors/0/type", "/bufferViews/0/buffer",
+        "/bufferViews/0/byteLength", "/buffers/0/byteLength", "/meshes/0/primitives/0/attributes"}) {
     json doc = json::parse(triangle().text());
     const json::json_pointer p(pointer);
     doc.at(p.parent_pointer()).erase(p.back());
@@ -465,10 +469,14 @@ TEST(HostileMessages, ValuesTinygltfRefusesAreNamedByTheirPointer) {
       {"/cameras", json::array({{{"type", "perspective"}}}), "/cameras/0/perspective", "missing (required)"},
       {"/cameras", json::array({perspective_only}), "/cameras/0/orthographic", "missing (required)"},
       {"/extensions", spot_light, "/extensions/KHR_lights_punctual/lights/0/spot", "missing (required)"},
-      {"/accessors/0/sparse", {{"count", 1}, {"values", {{"bufferView", 0}}}}, "/accessors/0/sparse/indices",
+      {"/accessors/0/sparse",
+       {{"count", 1}, {"values", {{"bufferView", 0}}}},
+       "/accessors/0/sparse/indices",
        "missing (required)"},
-      {"/accessors/0/sparse", {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5123}}}},
-       "/accessors/0/sparse/values", "missing (required)"},
+      {"/accessors/0/sparse",
+       {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5123}}}},
+       "/accessors/0/sparse/values",
+       "missing (required)"},
       {"/meshes/0/primitives/0/attributes/COLOR_0", "x", "/meshes/0/primitives/0/attributes/COLOR_0", "not an index"},
       {"/meshes/0/primitives/0/targets", json::array({{{"POSITION", -1}}}), "/meshes/0/primitives/0/targets/0/POSITION",
        "not an index"},
@@ -512,7 +520,8 @@ TEST(HostileMessages, BufferBytesThatDoNotMatchTheirLengthAreNamedByPointer) {
   expect_refused(load_text(doc.dump()), ErrorCode::bad_format, {"test.gltf: /buffers/0/uri", "not base64"});
 
   // The BIN chunk holds 36 bytes; the buffer says 40.
-  expect_refused(load_glb(glb_of(triangle(), 40)), ErrorCode::bad_format, {"test.glb: /buffers/0/byteLength", "40", "36"});
+  expect_refused(load_glb(glb_of(triangle(), 40)), ErrorCode::bad_format,
+                 {"test.glb: /buffers/0/byteLength", "40", "36"});
   EXPECT_TRUE(load_glb(glb_of(triangle(), 36)).ok());
 }
 
@@ -520,7 +529,8 @@ TEST(HostileMessages, BufferBytesThatDoNotMatchTheirLengthAreNamedByPointer) {
 // the message says that, where the camera would otherwise give "no view".
 TEST(HostileMessages, AFarPlaneBeyondAFloatIsCalledThat) {
   json doc = json::parse(triangle().text());
-  doc["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 1}, {"znear", 0.1}, {"zfar", 1e300}}}}});
+  doc["cameras"] =
+      json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 1}, {"znear", 0.1}, {"zfar", 1e300}}}}});
   const Result<LoadedScene> loaded = load_text(doc.dump());
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.code(), ErrorCode::bad_format) << loaded.error().message;

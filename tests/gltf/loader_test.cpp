@@ -52,7 +52,8 @@ const MeshData& first_primitive(const LoadedScene& loaded) { return loaded.scene
 
 // PNG bytes of a width x height image, texel (x, y) = colour(x, y), through
 // facet's PNG writer.
-std::vector<std::uint8_t> png_bytes(std::int32_t width, std::int32_t height, const std::function<Rgba8(int, int)>& colour) {
+std::vector<std::uint8_t> png_bytes(std::int32_t width, std::int32_t height,
+                                    const std::function<Rgba8(int, int)>& colour) {
   Result<Image> image = Image::create(width, height, PixelFormat::abgr8888);
   EXPECT_TRUE(image.ok());
   for (int y = 0; y < height; ++y)
@@ -98,9 +99,10 @@ std::vector<std::uint8_t> png_header_only(std::uint32_t width, std::uint32_t hei
 GltfBuilder textured_triangle(const json& image, const json& texture_info = json::object()) {
   GltfBuilder b;
   const int positions = b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
-  const int normals = b.add_values(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, test::gl_float, "VEC3", false,
-                                   test::gl_array_buffer);
-  const int uvs = b.add_values(std::vector<float>{0, 0, 1, 0, 0, 1}, test::gl_float, "VEC2", false, test::gl_array_buffer);
+  const int normals =
+      b.add_values(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, test::gl_float, "VEC3", false, test::gl_array_buffer);
+  const int uvs =
+      b.add_values(std::vector<float>{0, 0, 1, 0, 0, 1}, test::gl_float, "VEC2", false, test::gl_array_buffer);
   b.doc()["images"].push_back(image);
   b.doc()["textures"].push_back({{"source", 0}});
   json base = {{"index", 0}};
@@ -208,13 +210,15 @@ void expect_prompt_refusal(const std::string& fifo, const std::function<Result<L
 TEST_F(UntrustedFiles, AFifoBufferIsRefusedPromptly) {
   const std::string fifo = model + "/pipe.bin";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  expect_prompt_refusal(fifo, [&] { return load_with_buffer_uri("pipe.bin"); }, "pipe.bin");
+  expect_prompt_refusal(
+      fifo, [&] { return load_with_buffer_uri("pipe.bin"); }, "pipe.bin");
 }
 
 TEST_F(UntrustedFiles, AFifoGltfIsRefusedPromptly) {
   const std::string fifo = model + "/pipe.gltf";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  expect_prompt_refusal(fifo, [&] { return load_gltf(fifo); }, "pipe.gltf");
+  expect_prompt_refusal(
+      fifo, [&] { return load_gltf(fifo); }, "pipe.gltf");
 }
 
 TEST_F(UntrustedFiles, ADirectoryIsRefused) {
@@ -501,7 +505,8 @@ std::vector<T> as(const std::vector<double>& v) {
 int add_component_accessor(GltfBuilder& b, const ComponentCase& c, const std::string& type) {
   switch (c.component_type) {
     case test::gl_byte: return b.add_attribute(as<std::int8_t>(c.stored), c.component_type, type, c.normalized);
-    case test::gl_unsigned_byte: return b.add_attribute(as<std::uint8_t>(c.stored), c.component_type, type, c.normalized);
+    case test::gl_unsigned_byte:
+      return b.add_attribute(as<std::uint8_t>(c.stored), c.component_type, type, c.normalized);
     case test::gl_short: return b.add_attribute(as<std::int16_t>(c.stored), c.component_type, type, c.normalized);
     case test::gl_unsigned_short:
       return b.add_attribute(as<std::uint16_t>(c.stored), c.component_type, type, c.normalized);
@@ -511,7 +516,8 @@ int add_component_accessor(GltfBuilder& b, const ComponentCase& c, const std::st
 
 std::vector<ComponentCase> component_cases() {
   const std::vector<double> bytes = {-128, -127, -1, 0, 64, 127}, ubytes = {0, 1, 51, 128, 254, 255},
-                            shorts = {-32768, -32767, -1, 0, 16384, 32767}, ushorts = {0, 1, 13107, 32768, 65534, 65535};
+                            shorts = {-32768, -32767, -1, 0, 16384, 32767},
+                            ushorts = {0, 1, 13107, 32768, 65534, 65535};
   auto scaled = [](const std::vector<double>& v, double max, bool is_signed) {
     std::vector<float> out;
     for (double c : v) out.push_back(float(is_signed ? std::max(c / max, -1.0) : c / max));
@@ -538,7 +544,8 @@ TEST_P(ComponentTypes, PositionsConvertAsTheSpecSays) {
   const ComponentCase& c = GetParam();
   GltfBuilder b;
   b.use_extension("KHR_mesh_quantization", true);
-  b.add_node({{"mesh", b.add_mesh({{"attributes", {{"POSITION", add_component_accessor(b, c, "VEC3")}}}, {"mode", 0}})}});
+  b.add_node(
+      {{"mesh", b.add_mesh({{"attributes", {{"POSITION", add_component_accessor(b, c, "VEC3")}}}, {"mode", 0}})}});
   const std::string text = b.text();
   b.dump("positions.gltf", text, Validity::valid);
   Result<LoadedScene> loaded = load_text(text);
@@ -567,17 +574,19 @@ TEST_P(ComponentTypes, TexcoordsConvertAsTheSpecSays) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Gltf, ComponentTypes, ::testing::ValuesIn(component_cases()),
-                         [](const ::testing::TestParamInfo<ComponentCase>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<ComponentCase>& info) {
+                           return std::string(info.param.name);
+                         });
 
 TEST(GltfAccessors, NormalizedExtremesAreExact) {
   const std::vector<ComponentCase> cases = component_cases();
-  EXPECT_EQ(cases[0].expected[0], -1.0f);  // BYTE -128
-  EXPECT_EQ(cases[0].expected[1], -1.0f);  // BYTE -127
-  EXPECT_EQ(cases[0].expected[5], 1.0f);   // BYTE 127
-  EXPECT_EQ(cases[2].expected[5], 1.0f);   // UBYTE 255
-  EXPECT_EQ(cases[4].expected[0], -1.0f);  // SHORT -32768
-  EXPECT_EQ(cases[4].expected[5], 1.0f);   // SHORT 32767
-  EXPECT_EQ(cases[6].expected[5], 1.0f);   // USHORT 65535
+  EXPECT_EQ(cases[0].expected[0], -1.0f);       // BYTE -128
+  EXPECT_EQ(cases[0].expected[1], -1.0f);       // BYTE -127
+  EXPECT_EQ(cases[0].expected[5], 1.0f);        // BYTE 127
+  EXPECT_EQ(cases[2].expected[5], 1.0f);        // UBYTE 255
+  EXPECT_EQ(cases[4].expected[0], -1.0f);       // SHORT -32768
+  EXPECT_EQ(cases[4].expected[5], 1.0f);        // SHORT 32767
+  EXPECT_EQ(cases[6].expected[5], 1.0f);        // USHORT 65535
   EXPECT_FLOAT_EQ(cases[2].expected[2], 0.2f);  // UBYTE 51
   EXPECT_FLOAT_EQ(cases[6].expected[2], 0.2f);  // USHORT 13107
 }
@@ -586,23 +595,26 @@ TEST(GltfAccessors, NormalizedExtremesAreExact) {
 TEST(GltfAccessors, ColorsConvertAndGainAlpha) {
   GltfBuilder b;
   const int positions = b.add_positions({0, 0, 0, 1, 0, 0});
-  const int c8 = b.add_attribute(std::vector<std::uint8_t>{255, 0, 51, 128, 0, 255, 255, 255}, test::gl_unsigned_byte, "VEC4", true);
-  const int c16 = b.add_attribute(std::vector<std::uint16_t>{65535, 0, 13107, 0, 65535, 65535}, test::gl_unsigned_short, "VEC3", true);
+  const int c8 = b.add_attribute(std::vector<std::uint8_t>{255, 0, 51, 128, 0, 255, 255, 255}, test::gl_unsigned_byte,
+                                 "VEC4", true);
+  const int c16 = b.add_attribute(std::vector<std::uint16_t>{65535, 0, 13107, 0, 65535, 65535}, test::gl_unsigned_short,
+                                  "VEC3", true);
   const int cf = b.add_attribute(std::vector<float>{0.5f, 0.25f, 1, 0.75f, 0, 1, 0, 0}, test::gl_float, "VEC4");
-  for (int color : {c8, c16, cf}) b.add_mesh({{"attributes", {{"POSITION", positions}, {"COLOR_0", color}}}, {"mode", 0}});
+  for (int color : {c8, c16, cf})
+    b.add_mesh({{"attributes", {{"POSITION", positions}, {"COLOR_0", color}}}, {"mode", 0}});
   for (int m = 0; m < 3; ++m) b.add_node({{"mesh", m}});
   b.doc()["scenes"][0]["nodes"] = {0, 1, 2};
   const std::string text = b.text();
   b.dump("colors.gltf", text, Validity::valid);
   Result<LoadedScene> loaded = load_text(text);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  const std::vector<float> expected[3] = {{1, 0, 0.2f, 128 / 255.0f, 0, 1, 1, 1},
-                                          {1, 0, 0.2f, 1, 0, 1, 1, 1},
-                                          {0.5f, 0.25f, 1, 0.75f, 0, 1, 0, 0}};
+  const std::vector<float> expected[3] = {
+      {1, 0, 0.2f, 128 / 255.0f, 0, 1, 1, 1}, {1, 0, 0.2f, 1, 0, 1, 1, 1}, {0.5f, 0.25f, 1, 0.75f, 0, 1, 0, 0}};
   for (int m = 0; m < 3; ++m) {
     const std::vector<float>& colors = loaded->scene.meshes.at(std::size_t(m)).primitives.at(0).data.colors;
     ASSERT_EQ(colors.size(), 8u) << "mesh " << m;
-    for (std::size_t i = 0; i < 8; ++i) EXPECT_FLOAT_EQ(colors[i], expected[m][i]) << "mesh " << m << " component " << i;
+    for (std::size_t i = 0; i < 8; ++i)
+      EXPECT_FLOAT_EQ(colors[i], expected[m][i]) << "mesh " << m << " component " << i;
   }
 }
 
@@ -611,8 +623,10 @@ TEST(GltfAccessors, QuantizedNormals) {
   GltfBuilder b;
   b.use_extension("KHR_mesh_quantization", true);
   const int positions = b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
-  const int n8 = b.add_attribute(std::vector<std::int8_t>{0, 0, 127, 0, -127, 0, -128, 0, 0}, test::gl_byte, "VEC3", true);
-  const int n16 = b.add_attribute(std::vector<std::int16_t>{0, 0, 32767, 0, -32768, 0, 32767, 0, 0}, test::gl_short, "VEC3", true);
+  const int n8 =
+      b.add_attribute(std::vector<std::int8_t>{0, 0, 127, 0, -127, 0, -128, 0, 0}, test::gl_byte, "VEC3", true);
+  const int n16 =
+      b.add_attribute(std::vector<std::int16_t>{0, 0, 32767, 0, -32768, 0, 32767, 0, 0}, test::gl_short, "VEC3", true);
   for (int normals : {n8, n16}) b.add_mesh({{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}}});
   b.add_node({{"mesh", 0}});
   b.add_node({{"mesh", 1}});
@@ -643,7 +657,8 @@ TEST(GltfAccessors, InterleavedViewWithStride) {
   GltfBuilder::Accessor p{view, 0, test::gl_float, 3, "VEC3", false, {0, 0, 0}, {2, 3, 0}, nullptr};
   GltfBuilder::Accessor t{view, 12, test::gl_unsigned_short, 3, "VEC2", true, nullptr, nullptr, nullptr};
   GltfBuilder::Accessor c{view, 16, test::gl_unsigned_byte, 3, "VEC4", true, nullptr, nullptr, nullptr};
-  const json attributes = {{"POSITION", b.add_accessor(p)}, {"TEXCOORD_0", b.add_accessor(t)}, {"COLOR_0", b.add_accessor(c)}};
+  const json attributes = {
+      {"POSITION", b.add_accessor(p)}, {"TEXCOORD_0", b.add_accessor(t)}, {"COLOR_0", b.add_accessor(c)}};
   b.add_node({{"mesh", b.add_mesh({{"attributes", attributes}, {"mode", 0}})}});
   const std::string text = b.text();
   b.dump("interleaved.gltf", text, Validity::valid);
@@ -664,7 +679,8 @@ TEST(GltfAccessors, IndexTypesGiveTheSameList) {
     const int positions = b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});
     const int normals = b.add_attribute(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, test::gl_float, "VEC3");
     const int indices = b.add_indices({0, 1, 2, 2, 1, 3}, type);
-    b.add_node({{"mesh", b.add_mesh({{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}}, {"indices", indices}})}});
+    b.add_node(
+        {{"mesh", b.add_mesh({{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}}, {"indices", indices}})}});
     const std::string text = b.text();
     b.dump("indices" + std::to_string(type) + ".gltf", text, Validity::valid);
     Result<LoadedScene> loaded = load_text(text);
@@ -764,7 +780,8 @@ TEST(GltfHierarchy, ANodeWithTwoParentsIsRefusedNamingIt) {
 TEST(GltfHierarchy, AnIndexPastTheVertexCountIsRefused) {
   GltfBuilder b;
   const int positions = b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
-  b.add_node({{"mesh", b.add_mesh({{"attributes", {{"POSITION", positions}}}, {"indices", b.add_indices({0, 1, 3}, test::gl_unsigned_short)}})}});
+  b.add_node({{"mesh", b.add_mesh({{"attributes", {{"POSITION", positions}}},
+                                   {"indices", b.add_indices({0, 1, 3}, test::gl_unsigned_short)}})}});
   Result<LoadedScene> loaded = load_invalid(b, "index_oob.gltf");
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.code(), ErrorCode::bad_format) << loaded.error().message;
@@ -779,8 +796,9 @@ TEST(GltfHierarchy, AnIndexPastTheVertexCountIsRefused) {
 GltfBuilder shared_vertex_mesh(bool unlit) {
   GltfBuilder b;
   const int positions = b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 1, 1});
-  const int colors = b.add_attribute(
-      std::vector<float>{0, 0, 0, 1, 0.25f, 0, 0, 1, 0.5f, 0, 0, 1, 0.75f, 0, 0, 1, 1, 0, 0, 1}, test::gl_float, "VEC4");
+  const int colors =
+      b.add_attribute(std::vector<float>{0, 0, 0, 1, 0.25f, 0, 0, 1, 0.5f, 0, 0, 1, 0.75f, 0, 0, 1, 1, 0, 0, 1},
+                      test::gl_float, "VEC4");
   json primitive = {{"attributes", {{"POSITION", positions}, {"COLOR_0", colors}}},
                     {"indices", b.add_indices({0, 1, 2, 1, 2, 3, 0, 1, 4}, test::gl_unsigned_short)}};
   if (unlit) {
@@ -832,7 +850,8 @@ TEST(GltfNormals, AnUnlitMaterialKeepsNoNormals) {
 // ---- metallic-roughness ------------------------------------------------------------
 
 std::size_t count_containing(const std::vector<std::string>& lines, const std::string& part) {
-  return std::size_t(std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return contains(l, part); }));
+  return std::size_t(
+      std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return contains(l, part); }));
 }
 
 TEST(GltfMaterials, MetallicRoughnessFactorsLoadAndUnsampledMapsAreWarnedOfOnce) {
@@ -883,7 +902,9 @@ TEST(GltfMaterials, FactorsDefaultToOneAndAreClampedIntoRange) {
 
 std::vector<float> transformed_uvs(const json& transform) {
   GltfBuilder b = textured_triangle(json::object(), {{"extensions", {{"KHR_texture_transform", transform}}}});
-  b.doc()["images"][0] = embedded_image(b, png_bytes(2, 2, [](int x, int y) { return Rgba8{std::uint8_t(x * 255), std::uint8_t(y * 255), 0, 255}; }));
+  b.doc()["images"][0] = embedded_image(b, png_bytes(2, 2, [](int x, int y) {
+                                          return Rgba8{std::uint8_t(x * 255), std::uint8_t(y * 255), 0, 255};
+                                        }));
   b.use_extension("KHR_texture_transform", false);
   const std::string text = b.text();
   b.dump("transform.gltf", text, Validity::valid);
@@ -898,7 +919,9 @@ void expect_uvs(const std::vector<float>& got, const std::vector<float>& expecte
 }
 
 // The triangle's texcoords are (0,0) (1,0) (0,1).
-TEST(GltfTextureTransform, OffsetOnly) { expect_uvs(transformed_uvs({{"offset", {0.5, 0.25}}}), {0.5f, 0.25f, 1.5f, 0.25f, 0.5f, 1.25f}); }
+TEST(GltfTextureTransform, OffsetOnly) {
+  expect_uvs(transformed_uvs({{"offset", {0.5, 0.25}}}), {0.5f, 0.25f, 1.5f, 0.25f, 0.5f, 1.25f});
+}
 
 TEST(GltfTextureTransform, ScaleOnly) { expect_uvs(transformed_uvs({{"scale", {2, 3}}}), {0, 0, 2, 0, 0, 3}); }
 
@@ -942,7 +965,9 @@ TEST(GltfImages, AMissingImageFileBecomesAPlaceholderWithAWarning) {
 TEST(GltfImages, AnImageFileBesideTheGltfLoads) {
   test::TempDir dir;
   GltfBuilder b = textured_triangle({{"uri", "tex.png"}});
-  b.add_side_file("tex.png", png_bytes(4, 2, [](int x, int y) { return Rgba8{std::uint8_t(x * 60), std::uint8_t(y * 200), 7, 255}; }));
+  b.add_side_file("tex.png", png_bytes(4, 2, [](int x, int y) {
+                    return Rgba8{std::uint8_t(x * 60), std::uint8_t(y * 200), 7, 255};
+                  }));
   Result<LoadedScene> loaded = load_gltf(b.write(dir.path(), "image_file.gltf", Validity::valid));
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   const SceneImage& image = loaded->scene.images.at(0);
@@ -953,7 +978,8 @@ TEST(GltfImages, AnImageFileBesideTheGltfLoads) {
   EXPECT_EQ(image.pixels.at((1 * 4 + 3) * 4 + 1), 200);
 }
 
-Result<LoadedScene> load_image(const std::vector<std::uint8_t>& png, const TexturePolicy& policy, const std::string& name) {
+Result<LoadedScene> load_image(const std::vector<std::uint8_t>& png, const TexturePolicy& policy,
+                               const std::string& name) {
   GltfBuilder b = textured_triangle(json::object());
   b.doc()["images"][0] = embedded_image(b, png);
   const std::string text = b.text();
@@ -1083,8 +1109,8 @@ TEST(GltfImages, TheDecodersScratchIsGivenBackImageByImage) {
 // (v * 31 + 127) / 255 and (v * 63 + 127) / 255 (gltf_images.cpp).
 TEST(GltfImages, Rgb565StorageRoundsToTheNearestLevel) {
   const Rgba8 texels[4] = {{255, 128, 8, 255}, {4, 5, 132, 255}, {0, 255, 255, 0}, {5, 2, 3, 255}};
-  Result<LoadedScene> loaded =
-      load_image(png_bytes(2, 2, [&](int x, int y) { return texels[y * 2 + x]; }), {2048, TextureFormat::rgb565}, "rgb565.gltf");
+  Result<LoadedScene> loaded = load_image(png_bytes(2, 2, [&](int x, int y) { return texels[y * 2 + x]; }),
+                                          {2048, TextureFormat::rgb565}, "rgb565.gltf");
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   const SceneImage& image = loaded->scene.images.at(0);
   EXPECT_EQ(image.format, TextureFormat::rgb565);

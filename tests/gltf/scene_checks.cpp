@@ -44,7 +44,9 @@ void expect_primitive_invariants(const Scene& scene, const ScenePrimitive& p) {
   EXPECT_TRUE(d.indices16.empty() || d.indices32.empty()) << "at most one index array";
   for (std::size_t i = 0; i < d.indices16.size(); ++i) ASSERT_LT(d.indices16[i], vertices) << "indices16[" << i << "]";
   for (std::size_t i = 0; i < d.indices32.size(); ++i) ASSERT_LT(d.indices32[i], vertices) << "indices32[" << i << "]";
-  const std::uint32_t per_element = d.topology == PrimitiveTopology::triangles ? 3 : d.topology == PrimitiveTopology::lines ? 2 : 1;
+  const std::uint32_t per_element = d.topology == PrimitiveTopology::triangles ? 3
+                                    : d.topology == PrimitiveTopology::lines   ? 2
+                                                                               : 1;
   EXPECT_EQ(d.element_count() % per_element, 0u);
   EXPECT_GT(d.element_count(), 0u);
   EXPECT_TRUE(d.normals.empty() || d.normals.size() == d.positions.size()) << d.normals.size();
@@ -72,7 +74,8 @@ SceneMemory counted_memory(const Scene& scene) {
       m.vertex_bytes += sizeof(float) * (d.positions.size() + d.normals.size() + d.colors.size() + d.texcoords.size() +
                                          d.weights.size());
       m.vertex_bytes += sizeof(std::uint16_t) * d.joints.size();
-      for (const MorphTargetData& t : d.morph_targets) m.vertex_bytes += sizeof(float) * (t.positions.size() + t.normals.size());
+      for (const MorphTargetData& t : d.morph_targets)
+        m.vertex_bytes += sizeof(float) * (t.positions.size() + t.normals.size());
       m.index_bytes += sizeof(std::uint16_t) * d.indices16.size() + sizeof(std::uint32_t) * d.indices32.size();
     }
   for (const SceneImage& image : scene.images) m.texture_bytes += image.pixels.size();
@@ -82,7 +85,6 @@ SceneMemory counted_memory(const Scene& scene) {
   for (const SceneSkin& skin : scene.skins) m.animation_bytes += sizeof(glm::mat4) * skin.inverse_bind_matrices.size();
   return m;
 }
-
 
 }  // namespace
 
@@ -97,7 +99,8 @@ void expect_scene_invariants(const LoadedScene& loaded) {
     }
   for (std::size_t i = 0; i < scene.images.size(); ++i) {
     const SceneImage& image = scene.images[i];
-    EXPECT_EQ(image.pixels.size(), std::size_t(image.width) * image.height * texel_bytes(image.format)) << "image " << i;
+    EXPECT_EQ(image.pixels.size(), std::size_t(image.width) * image.height * texel_bytes(image.format))
+        << "image " << i;
   }
   for (std::size_t n = 0; n < scene.nodes.size(); ++n)
     for (int c = 0; c < 4; ++c)

@@ -35,7 +35,8 @@ inline std::string joined(const std::vector<std::string>& lines) {
 }
 // `text` loaded as "test.gltf" from memory, external files refused.
 inline Result<LoadedScene> load_text(const std::string& text, const GltfLoadOptions& options = {}) {
-  return load_gltf_from_memory(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), "test.gltf", "", options);
+  return load_gltf_from_memory(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), "test.gltf", "",
+                               options);
 }
 
 }  // namespace facet::test

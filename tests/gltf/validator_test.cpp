@@ -120,26 +120,27 @@ TEST_P(ValidatorFile, FollowsTheValidatorsVerdict) {
     case Expect::refuse_naming_pointer: {
       EXPECT_EQ(loaded.code(), ErrorCode::bad_format) << message;
       bool named = false;
-      for (const std::string& pointer : verdict.error_pointers) named = named || message.find(pointer) != std::string::npos;
+      for (const std::string& pointer : verdict.error_pointers)
+        named = named || message.find(pointer) != std::string::npos;
       EXPECT_TRUE(named) << "the message names none of the report's error pointers: " << message;
       break;
     }
-    default:
-      break;
+    default: break;
   }
 }
 
 std::vector<std::string> validator_files() {
   std::vector<std::string> out;
   for (const std::string& file : test::corpus_files({validator_data}, {".gltf"}))
-    if (file == test::kCorpusMissing || std::ifstream(corpus_dir() + "/" + file + ".report.json").good()) out.push_back(file);
+    if (file == test::kCorpusMissing || std::ifstream(corpus_dir() + "/" + file + ".report.json").good())
+      out.push_back(file);
   return out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Validator, ValidatorFile, ::testing::ValuesIn(validator_files()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
-                           return test::test_name_for(info.param.substr(
-                               info.param.rfind(validator_data, 0) == 0 ? validator_data.size() : 0));
+                           return test::test_name_for(
+                               info.param.substr(info.param.rfind(validator_data, 0) == 0 ? validator_data.size() : 0));
                          });
 
 // ctest runs each file's case on its own, so the totals come from one more pass.
@@ -158,9 +159,10 @@ TEST(ValidatorSummary, LoadedAndRefusedCounts) {
       refused_unsafe += verdict.safety_errors.empty() ? 0 : 1;
     }
   }
-  std::printf("validator corpus: %d files, %d loaded, %d refused (%d without errors, %d with data-safety errors, "
-              "%d of those refused)\n",
-              loaded + refused, loaded, refused, clean, unsafe, refused_unsafe);
+  std::printf(
+      "validator corpus: %d files, %d loaded, %d refused (%d without errors, %d with data-safety errors, "
+      "%d of those refused)\n",
+      loaded + refused, loaded, refused, clean, unsafe, refused_unsafe);
   EXPECT_EQ(refused_unsafe, unsafe);
   EXPECT_GT(loaded + refused, 0);
 }

@@ -153,8 +153,8 @@ int golden_comparisons_run() { return g_comparisons.load(); }
   const GoldenFiles files = files_for(reference_dir, name);
   if (update_requested()) return update_reference(files, actual);
 
-  const std::string what = "golden '" + name + "' (" + pixel_format_name(actual.format) + " " +
-                           size_text(actual.width, actual.height) + ")";
+  const std::string what =
+      "golden '" + name + "' (" + pixel_format_name(actual.format) + " " + size_text(actual.width, actual.height) + ")";
   Result<Image> reference = read_png(files.reference.string());
   if (reference.code() == ErrorCode::file_not_found)
     return ::testing::AssertionFailure()
@@ -180,13 +180,15 @@ int golden_comparisons_run() { return g_comparisons.load(); }
   const int bpp = bytes_per_pixel(actual.format);
   const std::int32_t x = comparison.first_x, y = comparison.first_y;
   const std::string diff_failure = write_with_directories(files.diff, comparison.diff.surface());
-  return ::testing::AssertionFailure()
-         << what << ": " << comparison.differing << " of " << std::int64_t(actual.width) * actual.height
-         << " pixels differ by more than " << tolerance << " (largest channel difference "
-         << comparison.largest_difference << "); first at (" << x << ", " << y << "): actual "
-         << describe_pixel(actual.format, surface_row(actual, y) + x * bpp) << ", reference "
-         << describe_pixel(actual.format, expected.row(y) + x * bpp) << "; " << keep_actual(files, actual)
-         << (diff_failure.empty() ? " and " + files.diff.string() : "; could not write the diff: " + diff_failure);
+  return ::testing::AssertionFailure() << what << ": " << comparison.differing << " of "
+                                       << std::int64_t(actual.width) * actual.height << " pixels differ by more than "
+                                       << tolerance << " (largest channel difference " << comparison.largest_difference
+                                       << "); first at (" << x << ", " << y << "): actual "
+                                       << describe_pixel(actual.format, surface_row(actual, y) + x * bpp)
+                                       << ", reference " << describe_pixel(actual.format, expected.row(y) + x * bpp)
+                                       << "; " << keep_actual(files, actual)
+                                       << (diff_failure.empty() ? " and " + files.diff.string()
+                                                                : "; could not write the diff: " + diff_failure);
 }
 
 }  // namespace facet

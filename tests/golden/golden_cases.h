@@ -24,12 +24,8 @@ struct SceneCase {
 inline void PrintTo(const SceneCase& c, std::ostream* out) { *out << c.scene << " " << c.width << "x" << c.height; }
 
 inline constexpr SceneCase scene_cases[] = {
-    {"fixture_f", 61, 37, 0},
-    {"cube", 161, 121, 2},
-    {"icosphere", 201, 113, 11},
-    {"triangles", 177, 99, 13},
-    {"procedural", 163, 119, 9},
-    {"tentacle", 121, 161, 30},  // skinned and morphed (the breath at its fullest)
+    {"fixture_f", 61, 37, 0},    {"cube", 161, 121, 2},      {"icosphere", 201, 113, 11}, {"triangles", 177, 99, 13},
+    {"procedural", 163, 119, 9}, {"tentacle", 121, 161, 30},  // skinned and morphed (the breath at its fullest)
 };
 
 // The particle scenes (apps/common/scene_particles.cpp), drawn as scene_cases
@@ -44,12 +40,8 @@ inline constexpr SceneCase scene_cases[] = {
 // step is lost to truncation (darker, greener smoke) or, dithered, pushed
 // unevenly per channel (magenta smoke): a wrong picture, not a reference.
 inline constexpr SceneCase particle_scene_cases[] = {
-    {"particles", 241, 181, 0, false},
-    {"particles_fireworks", 201, 151, 0},
-    {"particles_flame", 121, 161, 0},
-    {"particles_fountain", 161, 121, 0},
-    {"particles_smoke", 161, 121, 0, false},
-    {"particles_snow", 201, 151, 0},
+    {"particles", 241, 181, 0, false},   {"particles_fireworks", 201, 151, 0},    {"particles_flame", 121, 161, 0},
+    {"particles_fountain", 161, 121, 0}, {"particles_smoke", 161, 121, 0, false}, {"particles_snow", 201, 151, 0},
     {"particles_sparks", 241, 181, 3},  // 0.6 s after a burst, thrown from the moving emitter
 };
 

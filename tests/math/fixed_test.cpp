@@ -26,7 +26,7 @@ Fixed16 raw16(std::int32_t r) { return Fixed16::from_raw(r); }
 
 // Values at and around every boundary, for the exhaustive pair tests.
 std::vector<std::int32_t> edge_raws() {
-  return {raw_min, raw_min + 1, -(1 << 24), -65537, -65536, -65535, -32768, -2, -1, 0,
+  return {raw_min, raw_min + 1, -(1 << 24), -65537, -65536, -65535, -32768,  -2,          -1,     0,
           1,       2,           32768,      65535,  65536,  65537,  1 << 24, raw_max - 1, raw_max};
 }
 
@@ -90,9 +90,9 @@ TEST(FixedConversion, FloatOutsideTheRangeSaturates) {
   EXPECT_EQ(Fixed16(std::numeric_limits<float>::max()), Fixed16::max_value());
   EXPECT_EQ(Fixed16(std::numeric_limits<float>::infinity()), Fixed16::max_value());
   EXPECT_EQ(Fixed16(-std::numeric_limits<float>::infinity()), Fixed16::min_value());
-  EXPECT_EQ(Fixed16(-32768.0f).raw(), raw_min);                  // exactly representable
-  EXPECT_EQ(Fixed16(32767.998046875f).raw(), 2147483520);        // the largest float below 32768
-  EXPECT_EQ(Fixed30(1.9999999f).raw(), 2147483520);              // 2 - 2^-23 in Q2.30
+  EXPECT_EQ(Fixed16(-32768.0f).raw(), raw_min);            // exactly representable
+  EXPECT_EQ(Fixed16(32767.998046875f).raw(), 2147483520);  // the largest float below 32768
+  EXPECT_EQ(Fixed30(1.9999999f).raw(), 2147483520);        // 2 - 2^-23 in Q2.30
   EXPECT_EQ(Fixed30(2.0f), Fixed30::max_value());
 }
 
@@ -267,8 +267,8 @@ TEST(FixedFunctions, MixIsExactAtTheEndsAndDoesNotSaturateMidway) {
   EXPECT_EQ(mix(a, b, Fixed16(1)), b);
   EXPECT_EQ(mix(a, b, Fixed16(0.5f)), Fixed16(0));  // b - a = 60000 is out of range
   EXPECT_EQ(mix(a, b, Fixed16(0.25f)), Fixed16(-15000));
-  EXPECT_EQ(mix(Fixed16(1), Fixed16(3), Fixed16(4)), Fixed16(9));       // extrapolation
-  EXPECT_EQ(mix(a, b, Fixed16(-1000)), Fixed16::min_value());           // ... saturates
+  EXPECT_EQ(mix(Fixed16(1), Fixed16(3), Fixed16(4)), Fixed16(9));  // extrapolation
+  EXPECT_EQ(mix(a, b, Fixed16(-1000)), Fixed16::min_value());      // ... saturates
   EXPECT_EQ(mix(b, a, Fixed16(-1000)), Fixed16::max_value());
   // One rounding: 0 + 1 step * 0.5 is a tie, away from zero.
   EXPECT_EQ(mix(Fixed16(0), raw16(1), Fixed16(0.5f)).raw(), 1);

@@ -27,9 +27,7 @@ float uniform(Random& rng, float lo, float hi) { return lo + (hi - lo) * rng.nex
 FixedVec3 random_vec3(Random& rng, float range) {
   return {f16(uniform(rng, -range, range)), f16(uniform(rng, -range, range)), f16(uniform(rng, -range, range))};
 }
-FixedVec4 random_vec4(Random& rng, float range) {
-  return {random_vec3(rng, range), f16(uniform(rng, -range, range))};
-}
+FixedVec4 random_vec4(Random& rng, float range) { return {random_vec3(rng, range), f16(uniform(rng, -range, range))}; }
 FixedMat4 random_mat4(Random& rng, float range) {
   return {random_vec4(rng, range), random_vec4(rng, range), random_vec4(rng, range), random_vec4(rng, range)};
 }

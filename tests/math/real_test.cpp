@@ -99,8 +99,8 @@ TEST(Real, GenericClippingAndNormals) {
   EXPECT_NEAR(crossing.x, crossing.w, tolerance);
   EXPECT_NEAR(crossing.x, 7.0f / 3.0f, tolerance);
   EXPECT_NEAR(crossing.z, -10.0f / 3.0f, tolerance);
-  const glm::vec3 n = to_float(face_normal(to_real(glm::vec3(0, 0, 0)), to_real(glm::vec3(2, 0, 0)),
-                                            to_real(glm::vec3(0, 3, 0))));
+  const glm::vec3 n =
+      to_float(face_normal(to_real(glm::vec3(0, 0, 0)), to_real(glm::vec3(2, 0, 0)), to_real(glm::vec3(0, 3, 0))));
   EXPECT_NEAR(n.x, 0.0f, tolerance);
   EXPECT_NEAR(n.y, 0.0f, tolerance);
   EXPECT_NEAR(n.z, 1.0f, tolerance);

@@ -121,17 +121,15 @@ TEST(Transform, LookAtDefinedAnswersAsTheCheckWould) {
   test::ScopedThrowingChecks checks;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const glm::vec3 up(0, 1, 0);
-  const glm::vec3 cases[][2] = {{{1, 2, 3}, {1, 2, 3}},        {{0, 0, 0}, {0, 5, 0}},  {{1e8f, 0, 0}, {1e8f + 2, 0, 0}},
-                                {{0, 0, 0}, {0, 0, -1}},        {{3, 4, 5}, {1, 1, 1}},  {{nan, 0, 0}, {0, 0, 0}},
-                                {{0, 0, 0}, {1e-30f, 0, 0}},    {{0, 0, 0}, {0, 1, 1e-30f}}};
+  const glm::vec3 cases[][2] = {
+      {{1, 2, 3}, {1, 2, 3}}, {{0, 0, 0}, {0, 5, 0}},   {{1e8f, 0, 0}, {1e8f + 2, 0, 0}}, {{0, 0, 0}, {0, 0, -1}},
+      {{3, 4, 5}, {1, 1, 1}}, {{nan, 0, 0}, {0, 0, 0}}, {{0, 0, 0}, {1e-30f, 0, 0}},      {{0, 0, 0}, {0, 1, 1e-30f}}};
   int defined = 0;
   for (const auto& c : cases) {
     const bool ok = look_at_defined(c[0], c[1], up);
     defined += ok;
-    if (ok)
-      EXPECT_NO_THROW(look_at(c[0], c[1], up));
-    else
-      EXPECT_THROW(look_at(c[0], c[1], up), test::CheckFailure);
+    if (ok) EXPECT_NO_THROW(look_at(c[0], c[1], up));
+    else EXPECT_THROW(look_at(c[0], c[1], up), test::CheckFailure);
   }
   EXPECT_EQ(defined, 2);  // the squares of 1e-30 underflow to 0 in float
 }

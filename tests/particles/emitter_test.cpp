@@ -444,8 +444,10 @@ TEST(EmitterSpawn, OneColourBlendForAllChannels) {
 // the colour): the order the goldens below rely on.
 TEST(EmitterSpawn, FixedDrawCounts) {
   const std::pair<EmitterShape, int> cases[] = {
-      {PointShape{}, 0},          {BoxShape{}, 3},           {SphereShape{1, true}, 2}, {SphereShape{1, false}, 3},
-      {ConeShape{0.5f, 0.0f}, 2}, {ConeShape{0.5f, 1.0f}, 2}, {RingShape{1, 0.1f}, 2},   {two_triangles(), 3},
+      {PointShape{}, 0},          {BoxShape{}, 3},
+      {SphereShape{1, true}, 2},  {SphereShape{1, false}, 3},
+      {ConeShape{0.5f, 0.0f}, 2}, {ConeShape{0.5f, 1.0f}, 2},
+      {RingShape{1, 0.1f}, 2},    {two_triangles(), 3},
   };
   for (const auto& [shape, draws] : cases) {
     const Emitter e = make_emitter(with_shape(shape));
@@ -576,33 +578,82 @@ TEST(EmitterCreate, EachBadFieldIsNamed) {
   const float nan = std::nanf("");
   const float inf = INFINITY;
   const BadCase cases[] = {
-      {"emitter.shape.box.half_extents.y", [](EmitterDesc& d) { d.shape = BoxShape{{1.0f, -0.5f, 1.0f}}; }},
-      {"emitter.shape.box.half_extents.z", [=](EmitterDesc& d) { d.shape = BoxShape{{1.0f, 1.0f, inf}}; }},
-      {"emitter.shape.sphere.radius is nan", [=](EmitterDesc& d) { d.shape = SphereShape{nan, true}; }},
-      {"emitter.shape.cone.angle is 4", [](EmitterDesc& d) { d.shape = ConeShape{4.0f, 0.0f}; }},
-      {"emitter.shape.cone.angle is -0.1", [](EmitterDesc& d) { d.shape = ConeShape{-0.1f, 0.0f}; }},
-      {"emitter.shape.cone.radius", [](EmitterDesc& d) { d.shape = ConeShape{0.5f, -1.0f}; }},
-      {"emitter.shape.ring.radius", [](EmitterDesc& d) { d.shape = RingShape{-1.0f, 0.0f}; }},
-      {"emitter.shape.ring.thickness", [](EmitterDesc& d) { d.shape = RingShape{1.0f, -0.1f}; }},
+      {"emitter.shape.box.half_extents.y",
+       [](EmitterDesc& d) {
+         d.shape = BoxShape{{1.0f, -0.5f, 1.0f}};
+       }},
+      {"emitter.shape.box.half_extents.z",
+       [=](EmitterDesc& d) {
+         d.shape = BoxShape{{1.0f, 1.0f, inf}};
+       }},
+      {"emitter.shape.sphere.radius is nan",
+       [=](EmitterDesc& d) {
+         d.shape = SphereShape{nan, true};
+       }},
+      {"emitter.shape.cone.angle is 4",
+       [](EmitterDesc& d) {
+         d.shape = ConeShape{4.0f, 0.0f};
+       }},
+      {"emitter.shape.cone.angle is -0.1",
+       [](EmitterDesc& d) {
+         d.shape = ConeShape{-0.1f, 0.0f};
+       }},
+      {"emitter.shape.cone.radius",
+       [](EmitterDesc& d) {
+         d.shape = ConeShape{0.5f, -1.0f};
+       }},
+      {"emitter.shape.ring.radius",
+       [](EmitterDesc& d) {
+         d.shape = RingShape{-1.0f, 0.0f};
+       }},
+      {"emitter.shape.ring.thickness",
+       [](EmitterDesc& d) {
+         d.shape = RingShape{1.0f, -0.1f};
+       }},
       {"emitter.shape.mesh_surface.positions is empty", [](EmitterDesc& d) { d.shape = MeshSurfaceShape{}; }},
       {"emitter.shape.mesh_surface.positions (no indices: a triangle list) has 4 entries",
-       [](EmitterDesc& d) { d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {}}; }},
+       [](EmitterDesc& d) {
+         d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {}};
+       }},
       {"emitter.shape.mesh_surface.indices has 4 entries",
-       [](EmitterDesc& d) { d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2, 0}}; }},
+       [](EmitterDesc& d) {
+         d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2, 0}};
+       }},
       {"emitter.shape.mesh_surface.indices[2] is 3; it must be < 3",
-       [](EmitterDesc& d) { d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 3}}; }},
+       [](EmitterDesc& d) {
+         d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 3}};
+       }},
       {"emitter.shape.mesh_surface.positions[1].y",
-       [=](EmitterDesc& d) { d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, nan, 0}, {0, 1, 0}}, {}}; }},
+       [=](EmitterDesc& d) {
+         d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, nan, 0}, {0, 1, 0}}, {}};
+       }},
       {"emitter.shape.mesh_surface has a total area of 0",
-       [](EmitterDesc& d) { d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {}}; }},
+       [](EmitterDesc& d) {
+         d.shape = MeshSurfaceShape{{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {}};
+       }},
       {"emitter.spread is -0.5", [](EmitterDesc& d) { d.spread = -0.5f; }},
       {"emitter.spread is nan", [=](EmitterDesc& d) { d.spread = nan; }},
       {"emitter.axis_blend is 1.5; it must be in [0, 1]", [](EmitterDesc& d) { d.axis_blend = 1.5f; }},
-      {"emitter.speed.min is 3 and emitter.speed.max 1", [](EmitterDesc& d) { d.speed = {3.0f, 1.0f}; }},
-      {"emitter.life.min is -1", [](EmitterDesc& d) { d.life = {-1.0f, 1.0f}; }},
-      {"emitter.size.min is -0.1", [](EmitterDesc& d) { d.size = {-0.1f, 1.0f}; }},
-      {"emitter.rotation.max is inf", [=](EmitterDesc& d) { d.rotation = {0.0f, inf}; }},
-      {"emitter.spin.min is nan", [=](EmitterDesc& d) { d.spin = {nan, 1.0f}; }},
+      {"emitter.speed.min is 3 and emitter.speed.max 1",
+       [](EmitterDesc& d) {
+         d.speed = {3.0f, 1.0f};
+       }},
+      {"emitter.life.min is -1",
+       [](EmitterDesc& d) {
+         d.life = {-1.0f, 1.0f};
+       }},
+      {"emitter.size.min is -0.1",
+       [](EmitterDesc& d) {
+         d.size = {-0.1f, 1.0f};
+       }},
+      {"emitter.rotation.max is inf",
+       [=](EmitterDesc& d) {
+         d.rotation = {0.0f, inf};
+       }},
+      {"emitter.spin.min is nan",
+       [=](EmitterDesc& d) {
+         d.spin = {nan, 1.0f};
+       }},
       {"emitter.color.max.w is nan", [=](EmitterDesc& d) { d.color.max.w = nan; }},
   };
   for (const BadCase& c : cases) {
@@ -622,7 +673,7 @@ TEST(EmitterCreate, EdgesThatAreFine) {
         EmitterShape{ConeShape{0.0f, 0.0f}}, EmitterShape{RingShape{0.0f, 0.0f}}}) {
     EmitterDesc d = with_shape(shape);
     d.axis_blend = 1.0f;
-    d.spread = 10.0f;  // beyond pi: the whole sphere
+    d.spread = 10.0f;                        // beyond pi: the whole sphere
     d.color = {{1, 0, 0, 1}, {0, 1, 0, 0}};  // colour ends in any order
     EXPECT_TRUE(Emitter::create(d, "fine").ok()) << shape.index();
   }

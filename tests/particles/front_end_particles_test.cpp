@@ -128,8 +128,8 @@ TEST_F(FrontEndParticles, PosedStepsIgnoreTheFrameRate) {
 TEST_F(FrontEndParticles, ReleaseDestroysTheParticleResources) {
   const std::uint32_t meshes = backend.live_meshes();
   const std::uint32_t materials = backend.live_materials();
-  EXPECT_EQ(meshes, 3u);     // the cube and two particle meshes
-  EXPECT_EQ(materials, 3u);  // the default material and two particle materials
+  EXPECT_EQ(meshes, 3u);                   // the cube and two particle meshes
+  EXPECT_EQ(materials, 3u);                // the default material and two particle materials
   EXPECT_EQ(backend.live_textures(), 1u);  // the soft dot sprite, shared
   front.release();
   EXPECT_EQ(backend.live_meshes(), 0u);

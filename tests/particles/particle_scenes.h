@@ -51,8 +51,6 @@ inline ParticleSystemDesc busy_system(std::uint64_t seed = 7) {
   return d;
 }
 
-inline glm::mat4 turned_about_z(float radians) {
-  return glm::rotate(glm::mat4(1.0f), radians, glm::vec3(0, 0, 1));
-}
+inline glm::mat4 turned_about_z(float radians) { return glm::rotate(glm::mat4(1.0f), radians, glm::vec3(0, 0, 1)); }
 
 }  // namespace facet::test

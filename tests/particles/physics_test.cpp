@@ -105,8 +105,8 @@ TEST(ParticlePhysics, BounceHeightsFollowRestitution) {
 
 TEST(ParticlePhysics, FrictionSlowsTheTangentialVelocity) {
   ParticleSystemDesc desc = test::one_particle(3.0f);
-  desc.affectors = {PlaneCollisionAffector{.normal = {1, 0, 0}, .offset = 0.05f, .restitution = 0.5f,
-                                           .friction = 0.25f}};
+  desc.affectors = {
+      PlaneCollisionAffector{.normal = {1, 0, 0}, .offset = 0.05f, .restitution = 0.5f, .friction = 0.25f}};
   ParticleSystem s = *ParticleSystem::create(desc);
   // Fired from x = 0.2 along (-sin 2, cos 2, 0) = (-0.91, -0.42, 0): towards the
   // wall x = 0.05, which it meets after about 7 steps.
@@ -116,8 +116,8 @@ TEST(ParticlePhysics, FrictionSlowsTheTangentialVelocity) {
   ASSERT_LT(v0.x, 0.0f);
   for (int i = 0; i < 30; ++i) s.step(world);
   const glm::vec3 v = velocity_of(s);
-  EXPECT_NEAR(v.x, -v0.x * 0.5f, 0.01f);    // reversed, times the restitution
-  EXPECT_NEAR(v.y, v0.y * 0.75f, 0.01f);    // tangential, times 1 - friction
+  EXPECT_NEAR(v.x, -v0.x * 0.5f, 0.01f);  // reversed, times the restitution
+  EXPECT_NEAR(v.y, v0.y * 0.75f, 0.01f);  // tangential, times 1 - friction
   EXPECT_GE(position_of(s).x, 0.05f - 1e-3f);
 }
 
@@ -156,17 +156,18 @@ TEST(ParticlePhysics, OverLifeCurvesAtKnownAges) {
   desc.emitter.life = {1.0f, 1.0f};
   desc.emitter.size = {0.2f, 0.2f};
   desc.emitter.color = {{0.5f, 1, 1, 1}, {0.5f, 1, 1, 1}};
-  desc.affectors = {ColorOverLifeAffector{.stops = {{0.0f, {1, 1, 1, 1}}, {0.5f, {1, 0, 0, 0.5f}}, {1.0f, {0, 0, 0, 0}}}},
-                    SizeOverLifeAffector{.stops = {{0.0f, 1.0f}, {1.0f, 3.0f}}},
-                    FlipbookAffector{.columns = 2, .rows = 2, .cycles = 2.0f}};
+  desc.affectors = {
+      ColorOverLifeAffector{.stops = {{0.0f, {1, 1, 1, 1}}, {0.5f, {1, 0, 0, 0.5f}}, {1.0f, {0, 0, 0, 0}}}},
+      SizeOverLifeAffector{.stops = {{0.0f, 1.0f}, {1.0f, 3.0f}}},
+      FlipbookAffector{.columns = 2, .rows = 2, .cycles = 2.0f}};
   ParticleSystem s = *ParticleSystem::create(desc);
   for (int i = 0; i < 30; ++i) s.step(glm::mat4(1.0f));
   // Over-life affectors act after the step's integration, before it ages the
   // particle: they saw 29 steps of age.
   const double f = 29.0 / 120.0;
   const glm::vec4 c = to_float(s.pool().color[0]);
-  EXPECT_NEAR(c.r, 0.5, 1e-3);               // the initial colour times a stop colour of red 1
-  EXPECT_NEAR(c.g, 1.0 - f / 0.5, 1e-3);     // green from 1 to 0 over the first half
+  EXPECT_NEAR(c.r, 0.5, 1e-3);            // the initial colour times a stop colour of red 1
+  EXPECT_NEAR(c.g, 1.0 - f / 0.5, 1e-3);  // green from 1 to 0 over the first half
   EXPECT_NEAR(c.a, 1.0 - 0.5 * f / 0.5, 1e-3);
   EXPECT_NEAR(to_float(s.pool().size[0]), 0.2 * (1 + 2 * f), 1e-3);
   EXPECT_EQ(s.pool().frame[0], 1u);  // 4 frames twice a life: frame floor(29 / 120 * 8) = 1

@@ -123,7 +123,7 @@ Image render(Scene scene, Ticks t, const CameraDesc& camera, const Mode& mode = 
   update_world_transforms(scene);
   RenderTarget target;
   target.color = mode.visibility == soft::Visibility::full ? image.surface()
-                                                          : ColorSurface{nullptr, 0, width, height, image.format};
+                                                           : ColorSurface{nullptr, 0, width, height, image.format};
   FrameDesc frame;
   frame.camera = camera;
   frame.clear.color_value = {0, 0, 0, 0xFF};

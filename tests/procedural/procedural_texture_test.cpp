@@ -166,8 +166,9 @@ TEST(ProceduralTexture, NoisePatternIsTheRemappedNoise) {
   const PerlinNoise noise(3);
   for (std::uint32_t y = 0; y < 16; ++y)
     for (std::uint32_t x = 0; x < 16; ++x) {
-      const double n = noise.noise({(2 * (2 * x + 1) * noise_one) / 32, (2 * (2 * y + 1) * noise_one) / 32,
-                                    noise_one / 2}) / double(noise_one);
+      const double n =
+          noise.noise({(2 * (2 * x + 1) * noise_one) / 32, (2 * (2 * y + 1) * noise_one) / 32, noise_one / 2}) /
+          double(noise_one);
       ASSERT_NEAR(texel(image, x, y)[2], 255 * std::clamp(0.5 * (n + 1), 0.0, 1.0), 1.0);
     }
 }

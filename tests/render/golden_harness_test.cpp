@@ -41,16 +41,12 @@ class ScopedEnvironment {
  public:
   ScopedEnvironment(const char* name, const char* value) : name_(name) {
     if (const char* old = std::getenv(name)) old_ = old;
-    if (value)
-      ::setenv(name, value, 1);
-    else
-      ::unsetenv(name);
+    if (value) ::setenv(name, value, 1);
+    else ::unsetenv(name);
   }
   ~ScopedEnvironment() {
-    if (old_)
-      ::setenv(name_, old_->c_str(), 1);
-    else
-      ::unsetenv(name_);
+    if (old_) ::setenv(name_, old_->c_str(), 1);
+    else ::unsetenv(name_);
   }
   ScopedEnvironment(const ScopedEnvironment&) = delete;
   ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
@@ -63,9 +59,8 @@ class ScopedEnvironment {
 class GoldenHarness : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("facet-golden-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("facet-golden-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -82,8 +77,8 @@ class GoldenHarness : public ::testing::Test {
 
 TEST_F(GoldenHarness, IdenticalImagesPassInEveryFormat) {
   write_reference();
-  for (PixelFormat format : {PixelFormat::abgr8888, PixelFormat::argb8888, PixelFormat::xrgb8888,
-                             PixelFormat::rgb565, PixelFormat::bgr565, PixelFormat::rgb565_be}) {
+  for (PixelFormat format : {PixelFormat::abgr8888, PixelFormat::argb8888, PixelFormat::xrgb8888, PixelFormat::rgb565,
+                             PixelFormat::bgr565, PixelFormat::rgb565_be}) {
     // The reference is re-encoded into the surface's format, so one PNG serves them all.
     Image actual = pattern_image(format);
     EXPECT_TRUE(matches_golden(dir_.string(), actual.surface(), "pattern")) << pixel_format_name(format);

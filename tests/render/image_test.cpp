@@ -63,7 +63,7 @@ TEST(Image, ConvertDecodesAndReencodesEachPixelOfAPaddedSurface) {
   EXPECT_EQ(rgb565.format, PixelFormat::rgb565);
   EXPECT_EQ(rgb565.stride_bytes, 6);
   EXPECT_EQ(rgb565.pixels, (std::vector<std::uint8_t>{0x00, 0xF8, 0xE0, 0x07, 0x3F, 0x08,  //
-                                                       0x10, 0x84, 0x00, 0x00, 0xFF, 0xFF}));
+                                                      0x10, 0x84, 0x00, 0x00, 0xFF, 0xFF}));
   const Image argb = convert(source, PixelFormat::argb8888).value();
   EXPECT_EQ(argb.pixel(0, 0), (Rgba8{0xFF, 0x00, 0x00, 0x80}));
   EXPECT_EQ(argb.pixel(2, 0), (Rgba8{0x08, 0x04, 0xF8, 0x00}));

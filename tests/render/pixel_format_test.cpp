@@ -21,8 +21,7 @@ constexpr std::array<PixelFormat, 6> all_formats = {PixelFormat::argb8888, Pixel
                                                     PixelFormat::bgr565,   PixelFormat::rgb565_be};
 constexpr std::array<PixelFormat, 3> formats_8888 = {PixelFormat::argb8888, PixelFormat::xrgb8888,
                                                      PixelFormat::abgr8888};
-constexpr std::array<PixelFormat, 3> formats_565 = {PixelFormat::rgb565, PixelFormat::bgr565,
-                                                    PixelFormat::rgb565_be};
+constexpr std::array<PixelFormat, 3> formats_565 = {PixelFormat::rgb565, PixelFormat::bgr565, PixelFormat::rgb565_be};
 
 Bytes encoded(PixelFormat format, Rgba8 color) {
   Bytes bytes(std::size_t(bytes_per_pixel(format)), 0xAA);
@@ -111,8 +110,8 @@ TEST(PixelFormat, Formats8888RoundTripEveryValueOfEveryChannel) {
     for (int v = 0; v < 256; ++v) {
       const auto u = std::uint8_t(v);
       // Each channel takes every value while the others hold distinct ones.
-      const std::array<Rgba8, 4> colors = {
-          Rgba8{u, 0x5A, 0xA5, 0x3C}, Rgba8{0x5A, u, 0xA5, 0x3C}, Rgba8{0x5A, 0xA5, u, 0x3C}, Rgba8{0x5A, 0xA5, 0x3C, u}};
+      const std::array<Rgba8, 4> colors = {Rgba8{u, 0x5A, 0xA5, 0x3C}, Rgba8{0x5A, u, 0xA5, 0x3C},
+                                           Rgba8{0x5A, 0xA5, u, 0x3C}, Rgba8{0x5A, 0xA5, 0x3C, u}};
       for (Rgba8 c : colors) {
         Rgba8 expected = c;
         if (!alpha) expected.a = 0xFF;
@@ -226,7 +225,8 @@ TEST(PixelSpans, FillRowWritesTheUnditheredValueAndStopsAtCount) {
     fill_row(format, row.data(), 5, color);
     const Bytes one = encoded(format, color);
     for (int i = 0; i < 5; ++i)
-      EXPECT_EQ(Bytes(row.begin() + i * bpp, row.begin() + (i + 1) * bpp), one) << pixel_format_name(format) << " " << i;
+      EXPECT_EQ(Bytes(row.begin() + i * bpp, row.begin() + (i + 1) * bpp), one)
+          << pixel_format_name(format) << " " << i;
     EXPECT_EQ(Bytes(row.begin() + 5 * bpp, row.end()), Bytes(std::size_t(bpp), 0xAA)) << pixel_format_name(format);
   }
 }

@@ -93,9 +93,8 @@ bool write_raw_png(const fs::path& path, const RawPng& raw, std::vector<png_byte
 class PngIo : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("facet-png-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("facet-png-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -166,7 +165,8 @@ TEST_F(PngIo, ReadsGrayGrayAlphaAndPalette) {
   EXPECT_EQ(image.pixel(1, 0), (Rgba8{0x80, 0x80, 0x80, 0xFF}));
   EXPECT_EQ(image.pixel(2, 0), (Rgba8{0xFF, 0xFF, 0xFF, 0xFF}));
 
-  RawPng gray_alpha{.width = 2, .height = 1, .color_type = PNG_COLOR_TYPE_GRAY_ALPHA, .rows = {{0x40, 0x10, 0xC0, 0xF0}}};
+  RawPng gray_alpha{
+      .width = 2, .height = 1, .color_type = PNG_COLOR_TYPE_GRAY_ALPHA, .rows = {{0x40, 0x10, 0xC0, 0xF0}}};
   image = read_png(write_raw("gray_alpha.png", gray_alpha)).value();
   EXPECT_EQ(image.pixel(0, 0), (Rgba8{0x40, 0x40, 0x40, 0x10}));
   EXPECT_EQ(image.pixel(1, 0), (Rgba8{0xC0, 0xC0, 0xC0, 0xF0}));

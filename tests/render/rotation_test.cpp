@@ -40,14 +40,10 @@ bool swaps_sides(Rotation rotation) { return rotation == Rotation::cw90 || rotat
 // Where logical pixel (x, y) of a width x height image lies in the output.
 Point turned_place(Rotation rotation, std::int32_t width, std::int32_t height, std::int32_t x, std::int32_t y) {
   switch (rotation) {
-    case Rotation::none:
-      return {x, y};
-    case Rotation::cw90:
-      return {height - 1 - y, x};
-    case Rotation::cw180:
-      return {width - 1 - x, height - 1 - y};
-    case Rotation::cw270:
-      return {y, width - 1 - x};
+    case Rotation::none: return {x, y};
+    case Rotation::cw90: return {height - 1 - y, x};
+    case Rotation::cw180: return {width - 1 - x, height - 1 - y};
+    case Rotation::cw270: return {y, width - 1 - x};
   }
   return {-1, -1};
 }

@@ -22,7 +22,8 @@ TEST(FrontEndAllocation, FramesAfterTheFirstAllocateNothing) {
   const std::uint32_t root = test::add_node(scene, {0, 0, -10});
   for (int i = 0; i < 12; ++i) {
     // Added first: add_node grows scene.nodes, which would leave a reference to the root dangling.
-    const std::uint32_t child = test::add_node(scene, {float(i % 5) * 3.0f - 6.0f, 0, float(i) - 6.0f}, i % 3 ? opaque : blend);
+    const std::uint32_t child =
+        test::add_node(scene, {float(i % 5) * 3.0f - 6.0f, 0, float(i) - 6.0f}, i % 3 ? opaque : blend);
     scene.nodes[root].children.push_back(child);
   }
   scene.scenes.push_back({"", {root}});

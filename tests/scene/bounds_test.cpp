@@ -27,13 +27,13 @@ TEST(Bounds, TransformedBoxHoldsTheTransformedCorners) {
 TEST(Bounds, FrustumKeepsInsideAndStraddlingBoxesAndRejectsOutsideOnes) {
   // 90 degrees, square: at distance d the view is [-d, d] in x and y.
   const Frustum f = frustum_from_matrix(math::perspective(1.5707963f, 1.0f, 1.0f, 10.0f));
-  EXPECT_FALSE(outside_frustum(f, {{-1, -1, -6}, {1, 1, -4}}));     // inside
-  EXPECT_FALSE(outside_frustum(f, {{4, -1, -6}, {6, 1, -4}}));      // across the right plane
-  EXPECT_FALSE(outside_frustum(f, {{-1, -1, -1.5f}, {1, 1, 0}}));   // across the near plane
-  EXPECT_TRUE(outside_frustum(f, {{7, -1, -6}, {9, 1, -4}}));       // right of it
-  EXPECT_TRUE(outside_frustum(f, {{-1, 7, -6}, {1, 9, -4}}));       // above it
-  EXPECT_TRUE(outside_frustum(f, {{-1, -1, 4}, {1, 1, 6}}));        // behind the eye
-  EXPECT_TRUE(outside_frustum(f, {{-1, -1, -13}, {1, 1, -11}}));    // beyond the far plane
+  EXPECT_FALSE(outside_frustum(f, {{-1, -1, -6}, {1, 1, -4}}));    // inside
+  EXPECT_FALSE(outside_frustum(f, {{4, -1, -6}, {6, 1, -4}}));     // across the right plane
+  EXPECT_FALSE(outside_frustum(f, {{-1, -1, -1.5f}, {1, 1, 0}}));  // across the near plane
+  EXPECT_TRUE(outside_frustum(f, {{7, -1, -6}, {9, 1, -4}}));      // right of it
+  EXPECT_TRUE(outside_frustum(f, {{-1, 7, -6}, {1, 9, -4}}));      // above it
+  EXPECT_TRUE(outside_frustum(f, {{-1, -1, 4}, {1, 1, 6}}));       // behind the eye
+  EXPECT_TRUE(outside_frustum(f, {{-1, -1, -13}, {1, 1, -11}}));   // beyond the far plane
 }
 
 TEST(IndexNarrowing, IndicesUpTo0xFFFFBecome16Bit) {

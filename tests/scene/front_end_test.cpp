@@ -72,7 +72,7 @@ TEST_F(FrontEndTest, ChildrenAreDrawnWithTheirWorldMatrix) {
   Scene scene;
   const std::uint32_t mesh = add_mesh(scene, {scene_no_index});
   const std::uint32_t parent = add_node(scene, {0, 0, -5});
-  scene.nodes[parent].rotation = glm::quat(0, 0, 0, 1);  // half a turn about Z
+  scene.nodes[parent].rotation = glm::quat(0, 0, 0, 1);          // half a turn about Z
   const std::uint32_t child = add_node(scene, {2, 1, 0}, mesh);  // grows scene.nodes: before indexing it
   scene.nodes[parent].children = {child};
   scene.scenes.push_back({"", {parent}});
@@ -105,7 +105,7 @@ TEST_F(FrontEndTest, CullingUsesWorldBoundsAfterTheParentsTransform) {
   Scene scene;
   const std::uint32_t mesh = add_mesh(scene, {scene_no_index});
   const std::uint32_t parent = add_node(scene, {0, 0, 0});
-  scene.nodes[parent].rotation = glm::quat(0, 0, 1, 0);  // half a turn about Y: local +Z is world -Z
+  scene.nodes[parent].rotation = glm::quat(0, 0, 1, 0);           // half a turn about Y: local +Z is world -Z
   const std::uint32_t behind = add_node(scene, {0, 0, 5}, mesh);  // grows scene.nodes: before indexing it
   const std::uint32_t ahead = add_node(scene, {0, 0, -5}, mesh);
   scene.nodes[parent].children = {behind, ahead};
@@ -130,8 +130,12 @@ TEST_F(FrontEndTest, OpaqueAndMaskNearToFarThenBlendFarToNear) {
                           }});
   render(scene);
   EXPECT_EQ(drawn_positions(), (std::vector<glm::vec3>{
-                                   {0, 0, -3}, {0, 0, -6}, {0, 0, -9},  // opaque and mask, near to far
-                                   {0, 0, -8}, {0, 0, -4}, {0, 0, -2},  // blend, far to near
+                                   {0, 0, -3},
+                                   {0, 0, -6},
+                                   {0, 0, -9},  // opaque and mask, near to far
+                                   {0, 0, -8},
+                                   {0, 0, -4},
+                                   {0, 0, -2},  // blend, far to near
                                }));
   const std::vector<DrawDesc>& draws = backend.recorded_draws();
   EXPECT_EQ(draws[1].material, front.material(1));
@@ -157,11 +161,11 @@ TEST_F(FrontEndTest, EqualDepthsKeepDepthFirstNodeOrderThenPrimitiveOrder) {
   render(scene);
 
   std::vector<std::pair<float, MeshHandle>> expected = {
-      {0.0f, front.primitive_mesh(single, 0)},  {1.0f, front.primitive_mesh(pair, 0)},
-      {1.0f, front.primitive_mesh(pair, 1)},    {1.5f, front.primitive_mesh(single, 0)},
-      {2.0f, front.primitive_mesh(mixed, 1)},   {-1.0f, front.primitive_mesh(mixed, 1)},  // opaque
-      {2.0f, front.primitive_mesh(mixed, 0)},   {2.0f, front.primitive_mesh(mixed, 2)},
-      {-1.0f, front.primitive_mesh(mixed, 0)},  {-1.0f, front.primitive_mesh(mixed, 2)},  // blend
+      {0.0f, front.primitive_mesh(single, 0)}, {1.0f, front.primitive_mesh(pair, 0)},
+      {1.0f, front.primitive_mesh(pair, 1)},   {1.5f, front.primitive_mesh(single, 0)},
+      {2.0f, front.primitive_mesh(mixed, 1)},  {-1.0f, front.primitive_mesh(mixed, 1)},  // opaque
+      {2.0f, front.primitive_mesh(mixed, 0)},  {2.0f, front.primitive_mesh(mixed, 2)},
+      {-1.0f, front.primitive_mesh(mixed, 0)}, {-1.0f, front.primitive_mesh(mixed, 2)},  // blend
   };
   std::vector<std::pair<float, MeshHandle>> drawn;
   for (const DrawDesc& d : backend.recorded_draws()) drawn.push_back({d.model[3].x, d.mesh});

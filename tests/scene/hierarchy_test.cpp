@@ -50,7 +50,7 @@ TEST(Hierarchy, ParentRotationAndTranslationApplyToChildren) {
 TEST(Hierarchy, QuarterTurnMatchesTheHandComputedMatrix) {
   Scene scene;
   add_node(scene, {0, 0, 0});
-  const float s = 0.70710678f;  // sin and cos of 45 degrees
+  const float s = 0.70710678f;                      // sin and cos of 45 degrees
   scene.nodes[0].rotation = glm::quat(s, 0, s, 0);  // a quarter turn about +Y
   ASSERT_TRUE(link_node_hierarchy(scene).ok());
   update_world_transforms(scene);

@@ -26,8 +26,8 @@ using soft::Visibility;
 int samples(AntiAliasing aa) { return aa == AntiAliasing::grid2x2 ? 2 : 4; }
 
 // Frame f of the scene, triangles only, into a new image of w x h pixels.
-std::vector<std::uint8_t> render_full(std::int32_t w, std::int32_t h, PixelFormat format, bool dither,
-                                      AntiAliasing aa, int f, bool lines_and_points) {
+std::vector<std::uint8_t> render_full(std::int32_t w, std::int32_t h, PixelFormat format, bool dither, AntiAliasing aa,
+                                      int f, bool lines_and_points) {
   SoftBackend backend;
   test::EveryPathScene scene(backend);
   if (!lines_and_points) scene.leave_out_lines_and_points();
@@ -123,8 +123,8 @@ TEST(AntiAliasing, IsTheSameInEveryVisibilityMode) {
     for (const PixelFormat format : {PixelFormat::xrgb8888, PixelFormat::rgb565})
       for (int f = 0; f < 2; ++f) {
         const std::vector<std::uint8_t> full = render_full(w, h, format, true, aa, f, true);
-        for (const Mode m : {Mode{Visibility::band, 7, 1}, Mode{Visibility::band, 1, 3}, Mode{Visibility::scanline, 1, 2},
-                             Mode{Visibility::scanline, 16, 1}}) {
+        for (const Mode m : {Mode{Visibility::band, 7, 1}, Mode{Visibility::band, 1, 3},
+                             Mode{Visibility::scanline, 1, 2}, Mode{Visibility::scanline, 16, 1}}) {
           Sink sink{w, bytes_per_pixel(format), std::vector<std::uint8_t>(full.size())};
           SoftBackendDesc desc;
           desc.visibility = m.visibility;
@@ -182,8 +182,8 @@ TEST(AntiAliasing, LinesAndPointsStayAPixelWide) {
   // NDC of pixel centres: x = (2 px + 1) / 20 - 1, y = 1 - (2 py + 1) / 20.
   auto ndc_x = [](int px) { return (2.0f * float(px) + 1.0f) / 20.0f - 1.0f; };
   auto ndc_y = [](int py) { return 1.0f - (2.0f * float(py) + 1.0f) / 20.0f; };
-  const std::vector<float> lines = {ndc_x(2), ndc_y(5), 0, ndc_x(17), ndc_y(5), 0,
-                                    ndc_x(9), ndc_y(8), 0, ndc_x(9), ndc_y(18), 0};
+  const std::vector<float> lines = {ndc_x(2), ndc_y(5), 0, ndc_x(17), ndc_y(5),  0,
+                                    ndc_x(9), ndc_y(8), 0, ndc_x(9),  ndc_y(18), 0};
   const std::vector<float> points = {ndc_x(3), ndc_y(3), 0, ndc_x(15), ndc_y(12), 0};
   // What each pixel holds: blue channel, 0..255.
   auto expected_lines = [](int x, int y, bool aa) {

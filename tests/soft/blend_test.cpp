@@ -92,8 +92,7 @@ std::uint32_t xrgb_after(std::uint32_t background, const std::vector<Layer>& lay
 // A red fragment of alpha a over an opaque green one drawn later behind it:
 // true when the red one was kept (and its depth hid the green).
 bool kept(std::uint8_t a, float cutoff) {
-  const std::uint32_t c =
-      xrgb_after(0, {{{255, 0, 0, a}, 0.0f, BlendMode::opaque, cutoff}, {{0, 255, 0, 255}, 0.5f}});
+  const std::uint32_t c = xrgb_after(0, {{{255, 0, 0, a}, 0.0f, BlendMode::opaque, cutoff}, {{0, 255, 0, 255}, 0.5f}});
   EXPECT_TRUE(c == 0xFF0000 || c == 0x00FF00) << std::hex << c;
   return c == 0xFF0000;
 }
@@ -204,9 +203,9 @@ TEST(Blend, TargetAlphaInArgb8888CoversAsOver) {
     BlendMode mode;
     std::uint8_t dst_a, expected_a;
   };
-  for (const Case& k : {Case{BlendMode::alpha, 64, 160}, Case{BlendMode::alpha, 0, 128},
-                        Case{BlendMode::alpha, 255, 255}, Case{BlendMode::additive, 64, 160},
-                        Case{BlendMode::opaque, 64, 128}}) {
+  for (const Case& k :
+       {Case{BlendMode::alpha, 64, 160}, Case{BlendMode::alpha, 0, 128}, Case{BlendMode::alpha, 255, 255},
+        Case{BlendMode::additive, 64, 160}, Case{BlendMode::opaque, 64, 128}}) {
     Canvas32 c(std::uint32_t(k.dst_a) << 24);
     draw_layers(c.pixels.data(), PixelFormat::argb8888, 4, {{{0, 0, 0, 128}, 0, k.mode, 0, false}});
     EXPECT_EQ(c.at(1, 1) >> 24, k.expected_a) << "mode " << int(k.mode) << " dst_a " << int(k.dst_a);
@@ -218,8 +217,7 @@ TEST(Blend, LinesAndPointsBlendAndTestAlpha) {
   // along row 1 and of a point.
   for (PrimitiveTopology topology : {PrimitiveTopology::lines, PrimitiveTopology::points}) {
     EXPECT_EQ(xrgb_after(0xFF204080, {{src, 0, BlendMode::alpha, 0, false}}, topology), 0x5F4E63u);
-    EXPECT_EQ(xrgb_after(0xFFC864FA, {{{100, 100, 100, 128}, 0, BlendMode::additive, 0, false}}, topology),
-              0xFA96FFu);
+    EXPECT_EQ(xrgb_after(0xFFC864FA, {{{100, 100, 100, 128}, 0, BlendMode::additive, 0, false}}, topology), 0xFA96FFu);
     // Alpha test: 96 < ceil(0.5 * 255), so the fragment and its depth are gone.
     EXPECT_EQ(xrgb_after(0, {{src, 0, BlendMode::opaque, 0.5f}, {{0, 255, 0, 255}, 0.5f}}, topology), 0x00FF00u);
   }

@@ -75,10 +75,12 @@ TEST(Coverage, SliversAndSubPixelTriangles) {
   Random rng(17);
   for (int i = 0; i < 300; ++i) {
     const SubPixel a{rng.next_in(0, kSize * 16), rng.next_in(0, kSize * 16)};
-    FlatTriangle sliver{{a, {a.x + rng.next_in(-300, 300), a.y + rng.next_in(-300, 300)},
+    FlatTriangle sliver{{a,
+                         {a.x + rng.next_in(-300, 300), a.y + rng.next_in(-300, 300)},
                          {a.x + rng.next_in(-2, 2), a.y + rng.next_in(-2, 2)}}};
     expect_coverage_matches(sliver, "sliver");
-    FlatTriangle tiny{{a, {a.x + rng.next_in(-16, 16), a.y + rng.next_in(-16, 16)},
+    FlatTriangle tiny{{a,
+                       {a.x + rng.next_in(-16, 16), a.y + rng.next_in(-16, 16)},
                        {a.x + rng.next_in(-16, 16), a.y + rng.next_in(-16, 16)}}};
     expect_coverage_matches(tiny, "sub-pixel");
   }
@@ -89,7 +91,8 @@ TEST(Watertight, FanCoversEachPixelOnce) {
   const SubPixel centre{16 * 16 + 3, 16 * 16 + 5};
   const SubPixel rim[] = {{20, 30}, {260, 2}, {500, 40}, {510, 260}, {490, 500}, {250, 509}, {7, 480}, {3, 250}};
   std::vector<FlatTriangle> fan;
-  for (int i = 0; i < 8; ++i) fan.push_back({{centre, rim[i], rim[(i + 1) % 8]}, 0x010101u * std::uint32_t(20 + 25 * i)});
+  for (int i = 0; i < 8; ++i)
+    fan.push_back({{centre, rim[i], rim[(i + 1) % 8]}, 0x010101u * std::uint32_t(20 + 25 * i)});
   BackendStats stats;
   const Canvas canvas = draw_flat(fan, kSize, kSize, &stats);
   std::uint64_t covered = 0, expected = 0;

@@ -107,7 +107,8 @@ MaterialHandle material(soft::SoftBackend& backend, MaterialDesc d) {
 
 std::uint64_t covered(const Frame& f) {
   std::uint64_t n = 0;
-  for (std::size_t i = 0; i < f.pixels.size(); i += 4) n += f.pixels[i] != 40 || f.pixels[i + 1] != 30 || f.pixels[i + 2] != 20;
+  for (std::size_t i = 0; i < f.pixels.size(); i += 4)
+    n += f.pixels[i] != 40 || f.pixels[i + 1] != 30 || f.pixels[i + 2] != 20;
   return n;
 }
 

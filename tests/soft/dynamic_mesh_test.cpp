@@ -53,8 +53,7 @@ struct Quads {
   std::vector<float> positions, colors, texcoords;
   std::vector<std::uint16_t> indices;
 
-  explicit Quads(std::uint32_t n)
-      : count(n), positions(12 * n, 0.0f), colors(16 * n, 1.0f), texcoords(8 * n, 0.0f) {
+  explicit Quads(std::uint32_t n) : count(n), positions(12 * n, 0.0f), colors(16 * n, 1.0f), texcoords(8 * n, 0.0f) {
     for (std::uint16_t q = 0; q < n; ++q)
       for (std::uint16_t i : {0, 1, 2, 0, 2, 3}) indices.push_back(std::uint16_t(4 * q + i));
   }

@@ -131,7 +131,6 @@ EveryPathScene::EveryPathScene(Backend& backend) : backend_(backend) {
   two_sided.two_sided_lighting = true;
   ball_material = *backend.create_material(two_sided);
 
-
   frame_.camera.projection = frustum(0.1f, 30.0f);
   frame_.lights.count = 4;
   frame_.lights.lights[0] = {LightType::ambient, {0.2f, 0.2f, 0.2f}, {}};
@@ -148,7 +147,6 @@ EveryPathScene::EveryPathScene(Backend& backend) : backend_(backend) {
   spot.direction = {0, -1, -0.5f};
   spot.inner_cone_cos = 0.95f;
   spot.outer_cone_cos = 0.8f;
-
 }
 
 }  // namespace facet::test

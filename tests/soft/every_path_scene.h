@@ -70,7 +70,8 @@ class EveryPathScene {
   void leave_out_lines_and_points() { lines_and_points_ = false; }
 
   void draw(int f, bool opaque_first = false) {
-    draw(f, [](Part) {}, opaque_first);
+    draw(
+        f, [](Part) {}, opaque_first);
   }
 
  private:

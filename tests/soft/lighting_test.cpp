@@ -67,12 +67,10 @@ TEST(Lighting, RangeWindowAndCutOff) {
   expect_rgb(lit(set_of({point_light({0, 0, 2}, c, 1.5f)}), {0, 0, 0}, {0, 0, 1}), {0, 0, 0});
   // Just inside: d = 1.9, range 2 gives (1 - 0.95^4) / 1.9^2.
   const double window = 1.0 - std::pow(0.95, 4.0);
-  expect_rgb(lit(set_of({point_light({0, 0, 1.9f}, c, 2.0f)}), {0, 0, 0}, {0, 0, 1}),
-             c * float(window / (1.9 * 1.9)));
+  expect_rgb(lit(set_of({point_light({0, 0, 1.9f}, c, 2.0f)}), {0, 0, 0}, {0, 0, 1}), c * float(window / (1.9 * 1.9)));
   // Range 0 (and a negative one) is infinite: plain inverse square far away.
   expect_rgb(lit(set_of({point_light({0, 0, 50}, glm::vec3(2500.0f), 0.0f)}), {0, 0, 0}, {0, 0, 1}), glm::vec3(1));
-  expect_rgb(lit(set_of({point_light({0, 0, 50}, glm::vec3(1250.0f), -1.0f)}), {0, 0, 0}, {0, 0, 1}),
-             glm::vec3(0.5f));
+  expect_rgb(lit(set_of({point_light({0, 0, 50}, glm::vec3(1250.0f), -1.0f)}), {0, 0, 0}, {0, 0, 1}), glm::vec3(0.5f));
 }
 
 TEST(Lighting, SpotConeInsideOutsideAndHalfway) {
@@ -118,7 +116,7 @@ TEST(Lighting, SpotWithEqualConesHasAnEdgeOneThousandthWide) {
 TEST(Lighting, LightsAddUpAndClamp) {
   const LightDesc ambient{LightType::ambient, {0.1f, 0.2f, 0.05f}, {}};
   const LightDesc sun{LightType::directional, {0.3f, 0.1f, 0.2f}, {0, 0, -1}};
-  const LightDesc bulb = point_light({0, 0, 2}, {0.4f, 0.8f, 1.2f});             // a quarter: .1 .2 .3
+  const LightDesc bulb = point_light({0, 0, 2}, {0.4f, 0.8f, 1.2f});                          // a quarter: .1 .2 .3
   const LightDesc spot = spot_light({0, 0, 4}, {0, 0, -1}, {1.6f, 0.8f, 3.2f}, 0.95f, 0.9f);  // 1/16: .1 .05 .2
   expect_rgb(lit(set_of({ambient, sun, bulb, spot}), {0, 0, 0}, {0, 0, 1}), {0.6f, 0.55f, 0.75f});
   // Eight point lights at once, each 1/8 of full strength at d = 2: white.
@@ -210,8 +208,8 @@ TEST(Lighting, TwoSidedLightsEachSideAsOnItsOwn) {
   const DrawTransform t = prepare_draw(camera, model, m);
   const FrameLights frame = prepare_lights(lights, camera.view);
   const float big = 32768.0f;  // saturates to Q16.16's largest value; its negation is the smallest
-  const glm::vec3 normals[] = {{0, 0, 1}, {0.3f, -0.9f, 0.1f}, {-1, -1, -1}, {2e-5f, 0, 0}, {0, 0, 0},
-                               {big, 0, 0}, {-big, 1, 0}, {0, -big, -big}, {1000, -3000, 2}};
+  const glm::vec3 normals[] = {{0, 0, 1},   {0.3f, -0.9f, 0.1f}, {-1, -1, -1},    {2e-5f, 0, 0},   {0, 0, 0},
+                               {big, 0, 0}, {-big, 1, 0},        {0, -big, -big}, {1000, -3000, 2}};
   const rvec4 color(real(1), real(0.5f), real(0.25f), real(1));
   for (const glm::vec3& n : normals) {
     const rvec3 normal = to_real(n);

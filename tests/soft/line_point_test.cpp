@@ -373,10 +373,8 @@ TEST(Lines, DepthTestAgainstATriangle) {
     MaterialDesc m = unlit(true);
     m.cull = CullMode::none;
     const MaterialHandle mat = l.material(m);
-    if (line_first)
-      l.render({{line, mat}, {tri, mat}});
-    else
-      l.render({{tri, mat}, {line, mat}});
+    if (line_first) l.render({{line, mat}, {tri, mat}});
+    else l.render({{tri, mat}, {line, mat}});
     for (int k = 0; k < 32; ++k) {
       const bool line_visible = line_first ? k <= 16 : k < 16;
       EXPECT_EQ(l.at(k, 8), line_visible ? 0xFF0000u : 0x0000FFu) << "pixel " << k;

@@ -5,9 +5,9 @@
 // scissor, stride, origin), and the fixed-point build's coordinate range.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <algorithm>
 #include <vector>
 
 #include "backends/soft/soft_backend.h"
@@ -122,15 +122,15 @@ TEST(Depth, CompareFunctionsAndWriteMask) {
   // A near quad drawn first, a far quad second, with the second's compare func.
   auto quad = [](float z, float r, float g, float b) {
     return std::vector<Vertex>{{-1, -1, z, r, g, b}, {1, -1, z, r, g, b}, {1, 1, z, r, g, b},
-                               {-1, -1, z, r, g, b}, {1, 1, z, r, g, b}, {-1, 1, z, r, g, b}};
+                               {-1, -1, z, r, g, b}, {1, 1, z, r, g, b},  {-1, 1, z, r, g, b}};
   };
   struct Case {
     CompareFunc func;
     bool second_visible;
   };
-  const Case cases[] = {{CompareFunc::less, false},    {CompareFunc::lequal, false}, {CompareFunc::equal, false},
-                        {CompareFunc::greater, true},  {CompareFunc::gequal, true},  {CompareFunc::notequal, true},
-                        {CompareFunc::always, true},   {CompareFunc::never, false}};
+  const Case cases[] = {{CompareFunc::less, false},   {CompareFunc::lequal, false}, {CompareFunc::equal, false},
+                        {CompareFunc::greater, true}, {CompareFunc::gequal, true},  {CompareFunc::notequal, true},
+                        {CompareFunc::always, true},  {CompareFunc::never, false}};
   for (const Case& c : cases) {
     Scene s(8, 8);
     const MeshHandle near = s.mesh(quad(-0.5f, 1, 0, 0));  // identity camera: smaller z is nearer
@@ -167,8 +167,12 @@ TEST(Clipping, GroundPlaneThroughNearAndFarPlanes) {
   Scene s(64, 48);
   s.frame.camera.projection = frustum(-0.1f, 0.1f, -0.075f, 0.075f, n, f);
   const float e = 100.0f;
-  const MeshHandle ground =
-      s.mesh({{-e, -1, e, 0, 1, 0}, {e, -1, e, 0, 1, 0}, {e, -1, -e, 0, 1, 0}, {-e, -1, e, 0, 1, 0}, {e, -1, -e, 0, 1, 0}, {-e, -1, -e, 0, 1, 0}});
+  const MeshHandle ground = s.mesh({{-e, -1, e, 0, 1, 0},
+                                    {e, -1, e, 0, 1, 0},
+                                    {e, -1, -e, 0, 1, 0},
+                                    {-e, -1, e, 0, 1, 0},
+                                    {e, -1, -e, 0, 1, 0},
+                                    {-e, -1, -e, 0, 1, 0}});
   MaterialDesc m;
   m.cull = CullMode::none;
   s.render({{ground, s.material(m)}});
@@ -178,8 +182,7 @@ TEST(Clipping, GroundPlaneThroughNearAndFarPlanes) {
   for (int y = 0; y < s.height; ++y) {
     const float centre = y + 0.5f;
     if (std::fabs(centre - row_far) < 1.0f) continue;
-    for (int x = 0; x < s.width; ++x)
-      EXPECT_EQ(s.at(x, y).g, centre > row_far ? 255 : 0) << "pixel " << x << "," << y;
+    for (int x = 0; x < s.width; ++x) EXPECT_EQ(s.at(x, y).g, centre > row_far ? 255 : 0) << "pixel " << x << "," << y;
   }
 }
 
@@ -209,8 +212,12 @@ TEST(Interpolation, PerspectiveCorrectAlongAGrazingPlane) {
   Scene s(64, 64);
   s.frame.camera.projection = frustum(-0.1f, 0.1f, -0.1f, 0.1f, n, f);
   const float z0 = -1.0f, z1 = -40.0f;  // near and far edge of the plane y = -1
-  const MeshHandle plane = s.mesh({{-50, -1, z0, 0, 0, 0}, {50, -1, z0, 0, 0, 0}, {50, -1, z1, 1, 0, 0},
-                                   {-50, -1, z0, 0, 0, 0}, {50, -1, z1, 1, 0, 0}, {-50, -1, z1, 1, 0, 0}});
+  const MeshHandle plane = s.mesh({{-50, -1, z0, 0, 0, 0},
+                                   {50, -1, z0, 0, 0, 0},
+                                   {50, -1, z1, 1, 0, 0},
+                                   {-50, -1, z0, 0, 0, 0},
+                                   {50, -1, z1, 1, 0, 0},
+                                   {-50, -1, z1, 1, 0, 0}});
   s.render({{plane, s.material({})}});
   int checked = 0;
   for (int y = 0; y < s.height; ++y) {

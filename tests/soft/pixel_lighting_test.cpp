@@ -65,8 +65,7 @@ TEST(SpecularPower, MatchesThePowerFunction) {
   for (const double s : {1.0, 2.5, 10.0, 30.0, 99.0, 256.0, 2048.0})
     for (const double x : {0.1, 0.5, 0.9, 0.99, 0.999}) {
       const double want = std::pow(double(fixed16(x)) / q16, double(shininess_8_8(float(s))) / 256.0);
-      EXPECT_NEAR(specular_power(std::int32_t(fixed16(x)), shininess_8_8(float(s))) / q16, want, 2e-5)
-          << x << "^" << s;
+      EXPECT_NEAR(specular_power(std::int32_t(fixed16(x)), shininess_8_8(float(s))) / q16, want, 2e-5) << x << "^" << s;
     }
 }
 
@@ -91,8 +90,8 @@ TEST(PixelLighting, UnitVectorsAtEveryScale) {
 }
 
 TEST(PixelLighting, DirectionalIsAmbientPlusNDotL) {
-  const LightSet lights = set_of({directional({0.6f, 0, 0.8f}, {1, 0.5f, 0.25f}),
-                                  {LightType::ambient, {0.1f, 0.1f, 0.1f}, {}}});
+  const LightSet lights =
+      set_of({directional({0.6f, 0, 0.8f}, {1, 0.5f, 0.25f}), {LightType::ambient, {0.1f, 0.1f, 0.1f}, {}}});
   expect_rgb(pixel(lights, {0, 0, -1}, {0, 0, 1}), {0.9f, 0.5f, 0.3f});
   // The interpolated normal is renormalised: half length lights the same.
   expect_rgb(pixel(lights, {0, 0, -1}, {0, 0, 0.5f}), {0.9f, 0.5f, 0.3f});
@@ -186,7 +185,8 @@ TEST(PixelLighting, AgreesWithTheVertexStageWithinOneLevel) {
   spot.outer_cone_cos = 0.7f;
   const LightSet lights = set_of({{LightType::ambient, {0.1f, 0.05f, 0.1f}, {}},
                                   directional(glm::normalize(glm::vec3(0.3f, 0.5f, 1)), {0.6f, 0.5f, 0.4f}),
-                                  point_light({-1, 0.5f, 0.5f}, {1, 1.5f, 2}), spot});
+                                  point_light({-1, 0.5f, 0.5f}, {1, 1.5f, 2}),
+                                  spot});
   MaterialDesc m = shiny(24);
   m.base_color = {0.9f, 0.7f, 0.5f, 1};
   m.emissive = {0.02f, 0, 0.05f};

@@ -63,10 +63,9 @@ class Triangles {
     v.screen.z = c.near_plane ? std::uint32_t(below(1u << 20)) : 0x1000'0000u + std::uint32_t(below(0xC000'0000u));
     const std::int32_t one = 255 << 16;
     for (int i = 0; i < 3; ++i) {
-      v.screen.varyings[soft::varying_r + i] =
-          c.constant_color ? color[i]
-          : c.out_of_range ? std::int32_t(below(2 * std::uint32_t(one))) - one / 2
-                           : std::int32_t(below(std::uint32_t(one) + 1));
+      v.screen.varyings[soft::varying_r + i] = c.constant_color ? color[i]
+                                               : c.out_of_range ? std::int32_t(below(2 * std::uint32_t(one))) - one / 2
+                                                                : std::int32_t(below(std::uint32_t(one) + 1));
     }
     v.screen.varyings[soft::varying_a] = c.varying_alpha ? std::int32_t(below(std::uint32_t(one) + 1)) : one;
     v.screen.varyings[soft::varying_u] = std::int32_t(below(4u << 16)) - (2 << 16);

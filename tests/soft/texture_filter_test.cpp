@@ -63,7 +63,8 @@ double reference_bilinear(const std::vector<Rgba8>& texels, std::int64_t w, std:
   double fx = su - x0, fy = sv - y0;
   if (quantized) fx = std::floor(fx * 256) / 256, fy = std::floor(fy * 256) / 256;
   auto at = [&](double x, double y) {
-    const Rgba8 c = texels[std::size_t(reference_wrap(wt, std::int64_t(y), h) * w + reference_wrap(ws, std::int64_t(x), w))];
+    const Rgba8 c =
+        texels[std::size_t(reference_wrap(wt, std::int64_t(y), h) * w + reference_wrap(ws, std::int64_t(x), w))];
     const std::uint8_t ch[4] = {c.r, c.g, c.b, c.a};
     return double(ch[channel]);
   };
@@ -77,7 +78,8 @@ std::uint8_t channel(Rgba8 c, int i) { return i == 0 ? c.r : i == 1 ? c.g : i ==
 std::vector<Rgba8> test_texels() {
   std::vector<Rgba8> t;
   for (int i = 0; i < 15; ++i)
-    t.push_back({std::uint8_t(17 * i), std::uint8_t(255 - 13 * i), std::uint8_t((i * 97) % 256), std::uint8_t(40 + 11 * i)});
+    t.push_back(
+        {std::uint8_t(17 * i), std::uint8_t(255 - 13 * i), std::uint8_t((i * 97) % 256), std::uint8_t(40 + 11 * i)});
   return t;
 }
 
@@ -92,8 +94,8 @@ TEST(TextureFilter, BilinearMatchesTheReferenceForEveryWrapMode) {
   int worst = 0;
   for (TextureWrapMode ws : wrap_modes)
     for (TextureWrapMode wt : wrap_modes) {
-      const soft::SoftTexture t = texture(texels.data(), 5, 3, TextureFormat::rgba8, TextureFilter::linear,
-                                          MipmapFilter::none, ws, wt);
+      const soft::SoftTexture t =
+          texture(texels.data(), 5, 3, TextureFormat::rgba8, TextureFilter::linear, MipmapFilter::none, ws, wt);
       for (double u : uvs)
         for (double v : uvs) {
           const std::int64_t fu = fixed(u), fv = fixed(v);
@@ -151,7 +153,8 @@ TEST(TextureFilter, DefaultFiltersAreTheNearestSampler) {
   EXPECT_EQ(t.level_count, 1u);
   for (double u : {-0.3, 0.0, 0.21, 0.5, 0.99, 1.7})
     for (std::int32_t lambda : {-512, 0, 300, 5000})
-      EXPECT_EQ(soft::sample_texture(t, lambda, fixed(u), fixed(1 - u)), soft::sample_nearest(t, fixed(u), fixed(1 - u)));
+      EXPECT_EQ(soft::sample_texture(t, lambda, fixed(u), fixed(1 - u)),
+                soft::sample_nearest(t, fixed(u), fixed(1 - u)));
 }
 
 TEST(TextureFilter, L8AndLa88AreStoredCompactlyAndWidened) {
@@ -176,8 +179,8 @@ TEST(TextureFilter, MipChainOfANonPowerOfTwoTexture) {
   std::vector<Rgba8> texels(15);
   const std::uint8_t g[15] = {1, 2, 9, 9, 200, 2, 2, 9, 10, 200, 7, 7, 7, 7, 7};
   for (std::uint8_t i = 0; i < 15; ++i) texels[i] = {std::uint8_t(10 * (i % 5) + 60 * (i / 5)), g[i], 0, 255};
-  const soft::SoftTexture t = texture(texels.data(), 5, 3, TextureFormat::rgba8, TextureFilter::nearest,
-                                      MipmapFilter::nearest);
+  const soft::SoftTexture t =
+      texture(texels.data(), 5, 3, TextureFormat::rgba8, TextureFilter::nearest, MipmapFilter::nearest);
   ASSERT_EQ(t.level_count, 3u);
   EXPECT_EQ(t.levels[0].width, 5u);
   EXPECT_EQ(t.levels[0].height, 3u);
@@ -216,8 +219,8 @@ TEST(TextureFilter, MipChainOf565AndLa88AveragesStoredFields) {
 // An 8192 x 1 texture has 14 levels, the last 1 x 1.
 TEST(TextureFilter, MipChainOfTheLargestTexture) {
   const std::vector<std::uint8_t> texels(8192, 77);
-  const soft::SoftTexture t = texture(texels.data(), 8192, 1, TextureFormat::l8, TextureFilter::nearest,
-                                      MipmapFilter::nearest);
+  const soft::SoftTexture t =
+      texture(texels.data(), 8192, 1, TextureFormat::l8, TextureFilter::nearest, MipmapFilter::nearest);
   ASSERT_EQ(t.level_count, soft::max_mip_levels);
   EXPECT_EQ(t.levels[13].width, 1u);
   EXPECT_EQ(t.bytes(), 16383u);
@@ -237,7 +240,8 @@ TEST(TextureFilter, Log2IsExactOnPowersOfTwoAndTruncatedElsewhere) {
 
 // A 16x16 texture whose four levels (16, 8, 4, 2, 1) are overwritten with one
 // solid colour each, so the colour drawn names the level sampled.
-const Rgba8 level_colors[5] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {200, 100, 0, 255}, {0, 100, 200, 255}};
+const Rgba8 level_colors[5] = {
+    {255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {200, 100, 0, 255}, {0, 100, 200, 255}};
 
 soft::SoftTexture levels_texture(MipmapFilter mip, TextureFilter min) {
   const std::vector<Rgba8> base(16 * 16);
@@ -293,9 +297,7 @@ std::vector<Rgba8> draw_square(const soft::SoftTexture& t, std::int32_t side, st
 // magnify (level 0), the others pick levels 1 and 2.
 TEST(TextureFilter, SquareAtOneToOneHalfAndQuarterPicksLevelsZeroOneTwo) {
   const soft::SoftTexture t = levels_texture(MipmapFilter::nearest, TextureFilter::nearest);
-  const struct {
-    std::int32_t pixels, lambda, level;
-  } cases[] = {{32, -256, 0}, {16, 0, 0}, {8, 256, 1}, {4, 512, 2}};
+  const struct { std::int32_t pixels, lambda, level; } cases[] = {{32, -256, 0}, {16, 0, 0}, {8, 256, 1}, {4, 512, 2}};
   for (const auto& c : cases) {
     std::int32_t lod = 0;
     const std::vector<Rgba8> drawn = draw_square(t, c.pixels * 16, &lod);

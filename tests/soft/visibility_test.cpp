@@ -230,7 +230,8 @@ TEST(BandMode, MemoryIsItsFormula) {
     EXPECT_EQ(m.vertices, p * 5 * per_vertex_bytes(two_sided));
     EXPECT_EQ(m.triangles, p * 3 * sizeof(std::uint32_t));
     EXPECT_EQ(m.tiles, p * tile_bytes(w, std::int32_t(n)));
-    EXPECT_EQ(m.draws, 4 * (sizeof(DrawDesc) + 12)) << "a draw, the rows it may reach and its run of the deformed vertices";
+    EXPECT_EQ(m.draws, 4 * (sizeof(DrawDesc) + 12))
+        << "a draw, the rows it may reach and its run of the deformed vertices";
     EXPECT_EQ(m.pipeline, sizeof(soft::FrameSettings) + p * sizeof(soft::RasterContext));
     EXPECT_EQ(m.deform, 0u) << "no mesh deforms";
     EXPECT_EQ(m.total(), m.color + m.depth + m.vertices + m.triangles + m.tiles + m.draws + m.pipeline);
@@ -302,9 +303,10 @@ TEST(BandMode, HandheldSceneFitsSixteenKilobytes) {
   ASSERT_TRUE(backend.end_frame().ok());
   EXPECT_GT(backend.stats().pixels_written, 3000u) << "the cubes were drawn";
   const soft::SoftMemory m = backend.memory();
-  std::printf("handheld scene, band:8: %zu bytes: colour %zu, depth %zu, vertices %zu, triangles %zu, tiles %zu, "
-              "draws %zu, pipeline %zu\n",
-              m.total(), m.color, m.depth, m.vertices, m.triangles, m.tiles, m.draws, m.pipeline);
+  std::printf(
+      "handheld scene, band:8: %zu bytes: colour %zu, depth %zu, vertices %zu, triangles %zu, tiles %zu, "
+      "draws %zu, pipeline %zu\n",
+      m.total(), m.color, m.depth, m.vertices, m.triangles, m.tiles, m.draws, m.pipeline);
   EXPECT_LE(m.total(), 16u * 1024) << "colour " << m.color << ", depth " << m.depth << ", vertices " << m.vertices
                                    << ", triangles " << m.triangles << ", tiles " << m.tiles << ", draws " << m.draws
                                    << ", pipeline " << m.pipeline;
@@ -355,7 +357,8 @@ TEST(ScanlineMode, EqualDepthsResolveAsInFullMode) {
     EXPECT_EQ(images[0], images[1]) << (compare == CompareFunc::less ? "less" : "lequal");
     // The centre pixel: red (the first) with less, green (the last) with lequal.
     const std::uint8_t* centre = &images[1][(10 * 20 + 10) * 4];
-    const std::uint32_t xrgb = std::uint32_t(centre[0]) | std::uint32_t(centre[1]) << 8 | std::uint32_t(centre[2]) << 16;
+    const std::uint32_t xrgb =
+        std::uint32_t(centre[0]) | std::uint32_t(centre[1]) << 8 | std::uint32_t(centre[2]) << 16;
     EXPECT_EQ(xrgb, compare == CompareFunc::less ? 0xFF0000u : 0x00FF00u);
   }
 }
@@ -381,7 +384,7 @@ TEST(BandMode, DrawsOutsideABandAreSkippedExactly) {
       target.color = {banded ? nullptr : pixels.data(), 0, 64, 96, PixelFormat::xrgb8888};
       FrameDesc frame;
       frame.camera.projection = glm::mat4(1.0f);
-      frame.camera.projection[2][3] = -1.0f, frame.camera.projection[3][3] = 0.0f;  // w = -z
+      frame.camera.projection[2][3] = -1.0f, frame.camera.projection[3][3] = 0.0f;   // w = -z
       frame.camera.projection[2][2] = -1.0f, frame.camera.projection[3][2] = -0.2f;  // near plane at z = -0.1
       frame.lights.count = 1;
       frame.lights.lights[0] = {LightType::directional, {0.9f, 0.8f, 0.7f}, {0.3f, -0.5f, -1.0f}};

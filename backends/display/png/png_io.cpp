@@ -43,8 +43,8 @@ bool write_rows(png_structp png, png_infop info, const ColorSurface& surface, Rg
   if (setjmp(png_jmpbuf(png))) return false;
   const bool alpha = has_alpha(surface.format);
   png_set_IHDR(png, info, png_uint_32(surface.width), png_uint_32(surface.height), 8,
-               alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   // Rows are always handed over as RGBA; for an RGB file libpng drops the A byte.
   if (!alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);
@@ -77,8 +77,8 @@ HeaderRead read_header(png_structp png, png_infop info, PngHeader* header) {
   header->height = png_get_image_height(png, info);
   if (header->width > png_uint_32(max_image_size) || header->height > png_uint_32(max_image_size))
     return HeaderRead::too_large;
-  png_set_expand(png);     // palette -> RGB, gray below 8 bits -> 8 bits, tRNS -> alpha
-  png_set_strip_16(png);   // 16-bit channels keep their high byte
+  png_set_expand(png);    // palette -> RGB, gray below 8 bits -> 8 bits, tRNS -> alpha
+  png_set_strip_16(png);  // 16-bit channels keep their high byte
   png_set_gray_to_rgb(png);
   png_set_add_alpha(png, 0xFF, PNG_FILLER_AFTER);  // only where there is no alpha yet
   png_set_interlace_handling(png);
@@ -129,7 +129,8 @@ Error read_failure(std::FILE* file, const std::string& path, const PngErrorSink&
 Result<Image> decode_png(std::FILE* file, const std::string& path, std::uint64_t max_pixels) {
   PngErrorSink sink;
   PngReader reader(&sink);
-  if (!reader.created()) return make_error(ErrorCode::out_of_memory, "cannot read " + quoted(path) + ": no memory for libpng");
+  if (!reader.created())
+    return make_error(ErrorCode::out_of_memory, "cannot read " + quoted(path) + ": no memory for libpng");
   png_init_io(reader.png(), file);
   png_set_sig_bytes(reader.png(), 8);
   PngHeader header;
@@ -156,9 +157,9 @@ Result<Image> decode_png(std::FILE* file, const std::string& path, std::uint64_t
 }  // namespace
 
 Status write_png(const std::string& path, const ColorSurface& surface) {
-  FACET_CHECK(surface.pixels != nullptr && bytes_per_pixel(surface.format) != 0 && surface.width > 0 &&
-                  surface.height > 0,
-              "write_png: the surface needs pixels, a known format and a size");
+  FACET_CHECK(
+      surface.pixels != nullptr && bytes_per_pixel(surface.format) != 0 && surface.width > 0 && surface.height > 0,
+      "write_png: the surface needs pixels, a known format and a size");
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (!file)
     return make_error(ErrorCode::file_unwritable,

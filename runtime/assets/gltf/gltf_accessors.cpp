@@ -59,8 +59,7 @@ double read_component(const std::uint8_t* p, int type, bool normalized) {
       std::memcpy(&v, p, 1);
       return normalized ? std::max(v / 127.0, -1.0) : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-      return normalized ? *p / 255.0 : *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
       std::int16_t v;
       std::memcpy(&v, p, 2);
@@ -100,8 +99,8 @@ Status check_sparse(const ImportContext& ctx, const tinygltf::Accessor& a, const
   const tinygltf::Model& m = ctx.model;
   const auto& s = a.sparse;
   if (s.count < 1 || std::uint64_t(s.count) > a.count)
-    return ctx.fail(at + "/sparse/count", "sparse count " + std::to_string(s.count) + " is not in 1.." +
-                                              std::to_string(a.count));
+    return ctx.fail(at + "/sparse/count",
+                    "sparse count " + std::to_string(s.count) + " is not in 1.." + std::to_string(a.count));
   const int index_type = s.indices.componentType;
   if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
       index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
@@ -124,8 +123,8 @@ Status check_sparse(const ImportContext& ctx, const tinygltf::Accessor& a, const
       return ctx.fail(where + "/bufferView", "buffer view " + std::to_string(part.view) + " of sparse " + part.name +
                                                  " must not have a byteStride");
     if (!elements_fit(std::uint64_t(part.offset), part.bytes, std::uint64_t(s.count), part.last, view.byteLength))
-      return ctx.fail(where, std::to_string(s.count) + " elements run past the end of buffer view " +
-                                 std::to_string(part.view));
+      return ctx.fail(
+          where, std::to_string(s.count) + " elements run past the end of buffer view " + std::to_string(part.view));
   }
   // Indices strictly increasing and inside the accessor: the substitution never
   // writes outside the array it fills. Zeros stand in for a buffer the file does
@@ -136,10 +135,9 @@ Status check_sparse(const ImportContext& ctx, const tinygltf::Accessor& a, const
   for (int i = 0; i < s.count; ++i) {
     const std::uint32_t index = read_index(p + std::uint64_t(i) * parts[0].bytes, index_type);
     if (index >= a.count)
-      return ctx.fail(at + "/sparse/indices", "index " + std::to_string(index) + " is not below count " +
-                                                  std::to_string(a.count));
-    if (std::int64_t(index) <= previous)
-      return ctx.fail(at + "/sparse/indices", "indices are not strictly increasing");
+      return ctx.fail(at + "/sparse/indices",
+                      "index " + std::to_string(index) + " is not below count " + std::to_string(a.count));
+    if (std::int64_t(index) <= previous) return ctx.fail(at + "/sparse/indices", "indices are not strictly increasing");
     previous = index;
   }
   return {};
@@ -170,8 +168,8 @@ Status check_accessor(const ImportContext& ctx, std::size_t i) {
   if (component_bytes(a.componentType) == 0)
     return ctx.fail(at + "/componentType", "unknown component type " + std::to_string(a.componentType));
   if (a.count < 1 || a.count > max_accessor_count)
-    return ctx.fail(at + "/count", "count " + std::to_string(a.count) + " is not in 1.." +
-                                       std::to_string(max_accessor_count));
+    return ctx.fail(at + "/count",
+                    "count " + std::to_string(a.count) + " is not in 1.." + std::to_string(max_accessor_count));
   if (a.normalized && !is_integer_component(a.componentType))
     return ctx.fail(at + "/normalized", "only integer components can be normalized");
   if (a.bufferView >= 0) {
@@ -217,7 +215,8 @@ void for_each_component(const tinygltf::Model& m, const tinygltf::Accessor& a, P
   const std::uint64_t value_bytes = element_bytes(a);
   for (int i = 0; i < s.count; ++i) {
     const std::uint32_t e = read_index(indices + std::uint64_t(i) * std::uint64_t(ib), s.indices.componentType);
-    for (int c = 0; c < n; ++c) put(e, c, values + std::uint64_t(i) * value_bytes + std::uint64_t(c) * std::uint64_t(cb));
+    for (int c = 0; c < n; ++c)
+      put(e, c, values + std::uint64_t(i) * value_bytes + std::uint64_t(c) * std::uint64_t(cb));
   }
 }
 
@@ -275,8 +274,8 @@ Status check_buffer_views(const ImportContext& ctx) {
     if (v.byteStride != 0 && v.target == TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER)
       return ctx.fail(at + "/byteStride", "indices must be tightly packed: no byteStride on an index buffer view");
     if (v.byteStride != 0 && (v.byteStride < 4 || v.byteStride > 252 || v.byteStride % 4 != 0))
-      return ctx.fail(at + "/byteStride", "byteStride " + std::to_string(v.byteStride) +
-                                              " is not a multiple of 4 in 4..252");
+      return ctx.fail(at + "/byteStride",
+                      "byteStride " + std::to_string(v.byteStride) + " is not a multiple of 4 in 4..252");
   }
   return {};
 }

@@ -35,7 +35,8 @@ const char* path_name(AnimationPath path) {
 
 // "pointer" (KHR_animation_pointer) and unknown paths: nullopt.
 std::optional<AnimationPath> path_of(const std::string& name) {
-  for (AnimationPath p : {AnimationPath::translation, AnimationPath::rotation, AnimationPath::scale, AnimationPath::weights})
+  for (AnimationPath p :
+       {AnimationPath::translation, AnimationPath::rotation, AnimationPath::scale, AnimationPath::weights})
     if (name == path_name(p)) return p;
   return std::nullopt;
 }
@@ -87,9 +88,9 @@ Status read_values(ImportContext& ctx, const tinygltf::AnimationSampler& s, cons
   if (values->size() != out.times.size() * per_key) {
     const char* how = out.interpolation == Interpolation::cubic_spline ? "CUBICSPLINE" : "";
     return ctx.fail(where, "accessor " + std::to_string(s.output) + " holds " + std::to_string(values->size()) +
-                               " numbers; " + std::to_string(out.times.size()) + " keys of " + how +
-                               (*how ? " " : "") + path_name(path) + " need " +
-                               std::to_string(out.times.size() * per_key) + " (" + std::to_string(per_key) + " a key)");
+                               " numbers; " + std::to_string(out.times.size()) + " keys of " + how + (*how ? " " : "") +
+                               path_name(path) + " need " + std::to_string(out.times.size() * per_key) + " (" +
+                               std::to_string(per_key) + " a key)");
   }
   out.values = std::move(*values);
   return {};
@@ -114,8 +115,9 @@ Result<bool> target(ImportContext& ctx, const tinygltf::AnimationChannel& ch, st
   out.sampler = std::uint32_t(ch.sampler);
   const SceneNode& node = scene.nodes[out.node];
   if (node.use_matrix && out.path != AnimationPath::weights)
-    return ctx.fail(at + "/target/node", "node " + std::to_string(out.node) +
-                                             " has a matrix; an animated node must use translation, rotation and scale");
+    return ctx.fail(at + "/target/node",
+                    "node " + std::to_string(out.node) +
+                        " has a matrix; an animated node must use translation, rotation and scale");
   if (out.path == AnimationPath::weights) {
     components = node.mesh == scene_no_index ? 0 : std::uint32_t(scene.meshes[node.mesh].weights.size());
     if (components == 0)
@@ -145,9 +147,9 @@ Result<std::uint32_t> use_sampler(ImportContext& ctx, ClipBuilder& b, std::size_
   if (b.slot[s] != scene_no_index) {
     const AnimationSampler& used = b.clip.samplers[b.slot[s]];
     if (used.components != components)
-      return ctx.fail(channel_at + "/sampler", "sampler " + std::to_string(s) + " is shared with a channel that needs " +
-                                                   std::to_string(used.components) + " values a key, this one " +
-                                                   std::to_string(components));
+      return ctx.fail(channel_at + "/sampler",
+                      "sampler " + std::to_string(s) + " is shared with a channel that needs " +
+                          std::to_string(used.components) + " values a key, this one " + std::to_string(components));
     return b.slot[s];
   }
   AnimationSampler out;
@@ -190,8 +192,10 @@ Status add_channels(ImportContext& ctx, ClipBuilder& b, std::size_t animation) {
 
 Result<AnimationClip> clip(ImportContext& ctx, std::size_t a) {
   const tinygltf::Animation& animation = ctx.model.animations[a];
-  ClipBuilder b{animation, ptr("animations", a), {}, {}, {},
-                std::vector<std::uint32_t>(animation.samplers.size(), scene_no_index), {}};
+  ClipBuilder b{animation, ptr("animations", a),
+                {},        {},
+                {},        std::vector<std::uint32_t>(animation.samplers.size(), scene_no_index),
+                {}};
   b.clip.name = animation.name;
   // Every sampler's key times and interpolation are checked, used or not: a file
   // facet accepts has no malformed sampler anywhere.
@@ -206,7 +210,8 @@ Result<AnimationClip> clip(ImportContext& ctx, std::size_t a) {
       return ctx.fail(at + "/input", "accessor " + std::to_string(sampler.input) + " does not exist");
     // Zeros are no key times (they do not increase): nothing to play.
     const bool no_data = !carries_data(ctx, sampler.input);
-    if (no_data) ctx.warn(at + "/input", "the key times are not in the file (no buffer data): its channels are skipped");
+    if (no_data)
+      ctx.warn(at + "/input", "the key times are not in the file (no buffer data): its channels are skipped");
     Result<std::vector<Ticks>> t = no_data ? std::vector<Ticks>{} : key_times(ctx, sampler.input, at + "/input");
     if (!t) return t.error();
     b.interpolations.push_back(*how);

@@ -10,9 +10,13 @@ using json = nlohmann::json;
 
 // The data URI headers tinygltf decodes (IsDataURI); any other "data:" URI it
 // reads as a file name, which the file checks refuse.
-constexpr std::array<std::string_view, 7> kDataHeaders = {
-    "data:application/octet-stream;base64,", "data:application/gltf-buffer;base64,", "data:image/jpeg;base64,",
-    "data:image/png;base64,", "data:image/bmp;base64,", "data:image/gif;base64,", "data:text/plain;base64,"};
+constexpr std::array<std::string_view, 7> kDataHeaders = {"data:application/octet-stream;base64,",
+                                                          "data:application/gltf-buffer;base64,",
+                                                          "data:image/jpeg;base64,",
+                                                          "data:image/png;base64,",
+                                                          "data:image/bmp;base64,",
+                                                          "data:image/gif;base64,",
+                                                          "data:text/plain;base64,"};
 
 bool is_base64_char(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
@@ -35,8 +39,9 @@ Status check_base64(std::string_view text, std::uint64_t byte_length, const std:
   // Four characters carry three bytes; a last group of k > 1 characters, k - 1.
   const std::uint64_t bytes = std::uint64_t(chars / 4) * 3 + (chars % 4 > 1 ? chars % 4 - 1 : 0);
   if (bytes == byte_length) return {};
-  return wrong(file, pointer,
-               "the data URI holds " + std::to_string(bytes) + " bytes, byteLength says " + std::to_string(byte_length));
+  return wrong(
+      file, pointer,
+      "the data URI holds " + std::to_string(bytes) + " bytes, byteLength says " + std::to_string(byte_length));
 }
 
 Status check_data_uri(const std::string& uri, std::uint64_t byte_length, const std::string& file,
@@ -53,12 +58,15 @@ Status check_buffer(const json& buffer, std::size_t index, const BinChunk& bin, 
   if (length == buffer.end() || !length->is_number_unsigned()) return {};  // check_json_types reports it
   const std::uint64_t byte_length = length->get<std::uint64_t>();
   const auto uri = buffer.find("uri");
-  if (uri != buffer.end() && uri->is_string()) return check_data_uri(uri->get<std::string>(), byte_length, file, pointer + "/uri");
+  if (uri != buffer.end() && uri->is_string())
+    return check_data_uri(uri->get<std::string>(), byte_length, file, pointer + "/uri");
   if (bin.glb && index == 0 && bin.size == 0 && byte_length > 0)
-    return wrong(file, pointer, "no uri, and the GLB has no BIN chunk for its " + std::to_string(byte_length) + " bytes");
+    return wrong(file, pointer,
+                 "no uri, and the GLB has no BIN chunk for its " + std::to_string(byte_length) + " bytes");
   if (bin.glb && index == 0 && byte_length > bin.size)
     return wrong(file, pointer + "/byteLength",
-                 std::to_string(byte_length) + " is more than the " + std::to_string(bin.size) + " bytes of the GLB's BIN chunk");
+                 std::to_string(byte_length) + " is more than the " + std::to_string(bin.size) +
+                     " bytes of the GLB's BIN chunk");
   return {};
 }
 

@@ -71,7 +71,8 @@ Status check_asset(const json& doc, const JsonReader& r) {
   const auto glTF = [](const Version& version) {
     return "glTF " + std::to_string(version.major) + "." + std::to_string(version.minor);
   };
-  if (v->major != 2) return r.fail("/asset/version", glTF(*v) + " is not glTF 2 (facet reads 2.x)", ErrorCode::unsupported);
+  if (v->major != 2)
+    return r.fail("/asset/version", glTF(*v) + " is not glTF 2 (facet reads 2.x)", ErrorCode::unsupported);
   if (!asset->contains("minVersion")) return {};
   const Result<Version> m = version_at(*asset, "minVersion", r);
   if (!m) return m.error();
@@ -96,8 +97,9 @@ Status check_extensions(const json& doc, const JsonReader& r, std::vector<std::s
   const std::vector<std::string> used = names("extensionsUsed");
   for (std::size_t i = 0; i < used.size(); ++i)
     if (!supported(used[i]))
-      warnings.push_back(r.fail("/extensionsUsed/" + std::to_string(i), "extension " + used[i] + " is not supported; ignored")
-                             .message);
+      warnings.push_back(
+          r.fail("/extensionsUsed/" + std::to_string(i), "extension " + used[i] + " is not supported; ignored")
+              .message);
   return {};
 }
 
@@ -175,8 +177,9 @@ void keep_channel_numbers(const json& doc, const std::string& file, DocumentFixu
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const std::string at = "/animations/" + std::to_string(a) + "/channels/" + std::to_string(c);
       if (!channels[c]["target"].contains("node")) {
-        warnings.push_back(file + ": " + at + "/target: no node (the target of an extension, such as "
-                                          "KHR_animation_pointer): skipped");
+        warnings.push_back(file + ": " + at +
+                           "/target: no node (the target of an extension, such as "
+                           "KHR_animation_pointer): skipped");
         continue;
       }
       kept.push_back(c);
@@ -210,9 +213,10 @@ Result<DocumentFixups> check_document(const std::uint8_t* text, std::size_t size
   fixups.sampled_images = sampled_images(doc);
   if (changed) {
     if (glb)
-      return make_error(ErrorCode::unsupported, file + ": this GLB needs a work-around facet applies to .gltf files only "
-                                                       "(a buffer without uri after the first, an indices accessor "
-                                                       "without bufferView, or an accessor of an unknown type)");
+      return make_error(ErrorCode::unsupported, file +
+                                                    ": this GLB needs a work-around facet applies to .gltf files only "
+                                                    "(a buffer without uri after the first, an indices accessor "
+                                                    "without bufferView, or an accessor of an unknown type)");
     const std::string dumped = doc.dump();
     fixups.rewritten_json.assign(dumped.begin(), dumped.end());
   }

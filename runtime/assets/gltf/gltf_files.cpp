@@ -54,12 +54,12 @@ Status check_external(const FileAccess& access, const std::string& path) {
   const std::string rel = path.substr(prefix.size());
   if (rel.empty()) return refused(access, path, "an empty URI");
   if (rel[0] == '/') return refused(access, path, "an absolute path");
-  if (rel.find("://") != std::string::npos)
-    return refused(access, path, "only relative paths and data URIs are read");
+  if (rel.find("://") != std::string::npos) return refused(access, path, "only relative paths and data URIs are read");
   if (has_dot_dot_segment(rel)) return refused(access, path, "'..' leads out of the glTF's directory");
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
-    return refused(access, path, std::strerror(errno), errno == ENOENT ? ErrorCode::file_not_found : ErrorCode::file_unreadable);
+    return refused(access, path, std::strerror(errno),
+                   errno == ENOENT ? ErrorCode::file_not_found : ErrorCode::file_unreadable);
   if (!S_ISREG(st.st_mode)) return refused(access, path, "not a regular file");
   const std::string base = canonical(access.base_dir), real = canonical(path);
   if (base.empty() || real.compare(0, as_directory_prefix(base).size(), as_directory_prefix(base)) != 0)
@@ -133,8 +133,9 @@ Result<std::vector<std::uint8_t>> read_regular_file(const std::string& path, Mem
   while (done < bytes.size()) {
     const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return make_error(ErrorCode::file_unreadable, "'" + path + "': read failed after " +
-                                                                  std::to_string(done) + " bytes");
+    if (n <= 0)
+      return make_error(ErrorCode::file_unreadable,
+                        "'" + path + "': read failed after " + std::to_string(done) + " bytes");
     done += static_cast<std::size_t>(n);
   }
   return bytes;
@@ -142,9 +143,9 @@ Result<std::vector<std::uint8_t>> read_regular_file(const std::string& path, Mem
 
 Status MemoryBudget::charge(std::uint64_t bytes, const std::string& what) {
   if (bytes > limit_ - used_)
-    return make_error(ErrorCode::budget_exceeded, what + " needs " + std::to_string(bytes) + " bytes, over the memory budget of " +
-                                                      std::to_string(limit_) + " bytes (" + std::to_string(used_) +
-                                                      " already used)");
+    return make_error(ErrorCode::budget_exceeded, what + " needs " + std::to_string(bytes) +
+                                                      " bytes, over the memory budget of " + std::to_string(limit_) +
+                                                      " bytes (" + std::to_string(used_) + " already used)");
   used_ += bytes;
   if (used_ > peak_) peak_ = used_;
   return {};

@@ -23,7 +23,8 @@ Status check_glb_container(const std::uint8_t* data, std::size_t size, const std
   if (size < 12) return bad("header: the file is shorter than the 12-byte header");
   if (u32(data + 4) != 2) return bad("header: version " + std::to_string(u32(data + 4)) + " is not 2");
   if (u32(data + 8) != size)
-    return bad("header: length " + std::to_string(u32(data + 8)) + " differs from the file's " + std::to_string(size) + " bytes");
+    return bad("header: length " + std::to_string(u32(data + 8)) + " differs from the file's " + std::to_string(size) +
+               " bytes");
   std::size_t offset = 12;
   int chunks = 0;
   bool has_bin = false;
@@ -34,7 +35,8 @@ Status check_glb_container(const std::uint8_t* data, std::size_t size, const std
     if (length % 4 != 0) return bad(at + ": length " + std::to_string(length) + " is not a multiple of 4");
     if (!range_fits(offset + 8, length, size))
       return bad(at + ": length " + std::to_string(length) + " runs past the end of the file");
-    if (chunks == 0 && (type != chunk_json || length == 0)) return bad(at + ": the first chunk must be a non-empty JSON chunk");
+    if (chunks == 0 && (type != chunk_json || length == 0))
+      return bad(at + ": the first chunk must be a non-empty JSON chunk");
     if (chunks > 0 && type == chunk_json) return bad(at + ": a second JSON chunk");
     if (type == chunk_bin) {
       if (has_bin) return bad(at + ": a second BIN chunk");

@@ -82,12 +82,9 @@ SceneImage stored(const std::uint8_t* texels, std::uint32_t width, std::uint32_t
   const std::size_t count = std::size_t(image.width) * image.height;
   out.width = image.width;
   out.height = image.height;
-  if (policy.storage == TextureFormat::rgb565)
-    out.pixels = to_rgb565(fitted, count);
-  else if (image.texels.empty())
-    out.pixels.assign(texels, texels + count * 4);
-  else
-    out.pixels = std::move(image.texels);
+  if (policy.storage == TextureFormat::rgb565) out.pixels = to_rgb565(fitted, count);
+  else if (image.texels.empty()) out.pixels.assign(texels, texels + count * 4);
+  else out.pixels = std::move(image.texels);
   return out;
 }
 
@@ -159,8 +156,8 @@ SceneImage placeholder_image(const std::string& name, TextureFormat storage) {
   return out;
 }
 
-bool decode_image(tinygltf::Image* image, int index, std::string*, std::string*, int, int,
-                  const unsigned char* bytes, int size, void* user) {
+bool decode_image(tinygltf::Image* image, int index, std::string*, std::string*, int, int, const unsigned char* bytes,
+                  int size, void* user) {
   ImageDecoder& d = *static_cast<ImageDecoder*>(user);
   if (index < 0) return true;
   const std::size_t slot = std::size_t(index);
@@ -182,7 +179,8 @@ bool decode_image(tinygltf::Image* image, int index, std::string*, std::string*,
     std::uint32_t pw = 0, ph = 0;
     if (png_header_size(bytes, size, pw, ph) && (pw > max_image_side || ph > max_image_side))
       return give_up("a PNG of " + too_large(pw, ph));
-    return give_up(std::string("not a PNG or JPEG image (") + (stbi_failure_reason() ? stbi_failure_reason() : "empty") + ")");
+    return give_up(std::string("not a PNG or JPEG image (") +
+                   (stbi_failure_reason() ? stbi_failure_reason() : "empty") + ")");
   }
   if (w <= 0 || h <= 0 || std::uint32_t(w) > max_image_side || std::uint32_t(h) > max_image_side)
     return give_up(too_large(std::uint32_t(w), std::uint32_t(h)));

@@ -18,7 +18,7 @@
 namespace tinygltf {
 class Model;
 struct Image;
-}
+}  // namespace tinygltf
 
 namespace facet::gltf {
 
@@ -32,7 +32,7 @@ struct ImageDecoder {
   // Per glTF image, whether anything samples it (gltf_sampled_images.h); the
   // others are sized from their headers but not decoded. Empty: decode every one.
   std::vector<bool> sampled;
-  std::vector<SceneImage> images;           // by glTF image index; absent ones are made placeholders
+  std::vector<SceneImage> images;  // by glTF image index; absent ones are made placeholders
   std::vector<bool> decoded;
   std::vector<bool> reached;  // the callback saw it (and warned if it gave up)
   std::vector<std::string> warnings;

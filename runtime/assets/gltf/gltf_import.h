@@ -101,15 +101,15 @@ inline std::string ptr(const char* array, std::size_t index) {
 inline bool names_one_of(int index, std::size_t count) { return index >= 0 && static_cast<std::size_t>(index) < count; }
 
 // Each step of the import, in the order gltf_loader.cpp runs them.
-Status check_buffer_views(const ImportContext& ctx);    // gltf_accessors.cpp
-Status check_accessors(const ImportContext& ctx);       // gltf_accessors.cpp
-Status import_samplers_textures(ImportContext& ctx);    // gltf_materials.cpp (images decoded already)
-Status import_materials(ImportContext& ctx);            // gltf_materials.cpp
-Status import_meshes(ImportContext& ctx);               // gltf_meshes.cpp
-Status import_cameras_lights(ImportContext& ctx);       // gltf_nodes.cpp
-Status import_nodes_scenes(ImportContext& ctx);         // gltf_nodes.cpp
-Status import_skins(ImportContext& ctx);                // gltf_skins.cpp: skins, joints against them
-Status import_animations(ImportContext& ctx);           // gltf_animations.cpp: clips
-Status import_particle_emitters(ImportContext& ctx);    // gltf_particles.cpp: FACET_particle_emitter on nodes
+Status check_buffer_views(const ImportContext& ctx);  // gltf_accessors.cpp
+Status check_accessors(const ImportContext& ctx);     // gltf_accessors.cpp
+Status import_samplers_textures(ImportContext& ctx);  // gltf_materials.cpp (images decoded already)
+Status import_materials(ImportContext& ctx);          // gltf_materials.cpp
+Status import_meshes(ImportContext& ctx);             // gltf_meshes.cpp
+Status import_cameras_lights(ImportContext& ctx);     // gltf_nodes.cpp
+Status import_nodes_scenes(ImportContext& ctx);       // gltf_nodes.cpp
+Status import_skins(ImportContext& ctx);              // gltf_skins.cpp: skins, joints against them
+Status import_animations(ImportContext& ctx);         // gltf_animations.cpp: clips
+Status import_particle_emitters(ImportContext& ctx);  // gltf_particles.cpp: FACET_particle_emitter on nodes
 
 }  // namespace facet::gltf

@@ -15,8 +15,23 @@ using json = nlohmann::json;
 // 4 from 4 to 252), a component type, a colour of 3 or 4 numbers, a camera type.
 // An index map is an object whose members are indices (a primitive's attributes,
 // a morph target); index maps, an array of them.
-enum class Kind { index, indices, index_map, index_maps, whole, stride, component_type, number, numbers, numbers3,
-                  numbers4, boolean, string, camera_type, object };
+enum class Kind {
+  index,
+  indices,
+  index_map,
+  index_maps,
+  whole,
+  stride,
+  component_type,
+  number,
+  numbers,
+  numbers3,
+  numbers4,
+  boolean,
+  string,
+  camera_type,
+  object
+};
 
 // One property: where its objects are (a path of member names from the root,
 // "*" for every element of an array, ending at an array of objects), its path
@@ -125,9 +140,13 @@ constexpr Rule kRules[] = {
 
 // The document's arrays of objects: an element that is not an object is refused
 // here, where tinygltf would say "`animations' does not contain an JSON object".
-constexpr const char* kObjectArrays[] = {"accessors", "animations", "buffers",  "bufferViews", "cameras",
-                                         "images",    "materials",  "meshes",   "nodes",       "samplers",
-                                         "scenes",    "skins",      "textures", "extensions/KHR_lights_punctual/lights"};
+constexpr const char* kObjectArrays[] = {"accessors", "animations",
+                                         "buffers",   "bufferViews",
+                                         "cameras",   "images",
+                                         "materials", "meshes",
+                                         "nodes",     "samplers",
+                                         "scenes",    "skins",
+                                         "textures",  "extensions/KHR_lights_punctual/lights"};
 
 // An index into another array that tinygltf itself follows while it parses
 // ("accessor[1] invalid bufferView"): checked against the array's size first,
@@ -183,7 +202,8 @@ std::vector<Located> values_at(const json& doc, std::string_view path) {
     std::vector<Located> next;
     for (const auto& [pointer, value] : at) {
       if (segment == "*" && value->is_array()) {
-        for (std::size_t k = 0; k < value->size(); ++k) next.emplace_back(pointer + "/" + std::to_string(k), &(*value)[k]);
+        for (std::size_t k = 0; k < value->size(); ++k)
+          next.emplace_back(pointer + "/" + std::to_string(k), &(*value)[k]);
       } else if (segment != "*" && value->is_object()) {
         if (const auto member = value->find(segment); member != value->end())
           next.emplace_back(pointer + "/" + segment, &*member);
@@ -286,7 +306,8 @@ Status check_kind(const json& v, Kind kind, const std::string& file, const std::
       return is_component_type(v) ? Status{}
                                   : wrong_value(file, pointer, v, "a component type (5120-5123, 5125 or 5126)");
     case Kind::camera_type:
-      return is_camera_type(v) ? Status{} : wrong_value(file, pointer, v, "a camera type (perspective or orthographic)");
+      return is_camera_type(v) ? Status{}
+                               : wrong_value(file, pointer, v, "a camera type (perspective or orthographic)");
     case Kind::number: return v.is_number() ? Status{} : wrong(file, pointer, "not a number");
     case Kind::boolean: return v.is_boolean() ? Status{} : wrong(file, pointer, "not true or false");
     case Kind::string: return v.is_string() ? Status{} : wrong(file, pointer, "not a string");

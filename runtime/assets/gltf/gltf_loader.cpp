@@ -5,9 +5,9 @@
 #include "runtime/assets/gltf/gltf_loader.h"
 
 #include <new>
+#include <sstream>
 #include <string>
 #include <string_view>
-#include <sstream>
 
 #include "runtime/assets/gltf/gltf_document.h"
 #include "runtime/assets/gltf/gltf_files.h"
@@ -47,7 +47,8 @@ std::string with_pointers(const std::string& text) {
     while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
     const bool index = end > found + named.size() && end < text.size() && text[end] == ']';
     out += text.substr(at, found - at);
-    out += index ? "/images/" + text.substr(found + named.size(), end - found - named.size()) : text.substr(found, end - found);
+    out += index ? "/images/" + text.substr(found + named.size(), end - found - named.size())
+                 : text.substr(found, end - found);
     at = index ? end + 1 : end;
   }
   return out + text.substr(at);
@@ -72,8 +73,8 @@ void add_lines(std::vector<std::string>& to, const std::string& file, const std:
 // made sure it is there).
 std::pair<const std::uint8_t*, std::size_t> json_text(const std::uint8_t* data, std::size_t size) {
   if (!is_glb(data, size)) return {data, size};
-  const std::size_t length = std::size_t(data[12]) | std::size_t(data[13]) << 8 | std::size_t(data[14]) << 16 |
-                             std::size_t(data[15]) << 24;
+  const std::size_t length =
+      std::size_t(data[12]) | std::size_t(data[13]) << 8 | std::size_t(data[14]) << 16 | std::size_t(data[15]) << 24;
   return {data + 20, length};
 }
 
@@ -129,7 +130,8 @@ Status convert(ImportContext& ctx) {
 }
 
 std::uint64_t vertex_bytes_of(const MeshData& d) {
-  std::uint64_t floats = d.positions.size() + d.normals.size() + d.colors.size() + d.texcoords.size() + d.weights.size();
+  std::uint64_t floats =
+      d.positions.size() + d.normals.size() + d.colors.size() + d.texcoords.size() + d.weights.size();
   for (const MorphTargetData& t : d.morph_targets) floats += t.positions.size() + t.normals.size();
   return floats * sizeof(float) + d.joints.size() * sizeof(std::uint16_t);
 }
@@ -137,7 +139,8 @@ std::uint64_t vertex_bytes_of(const MeshData& d) {
 std::uint64_t animation_bytes_of(const Scene& scene) {
   std::uint64_t bytes = 0;
   for (const AnimationClip& clip : scene.animations)
-    for (const AnimationSampler& s : clip.samplers) bytes += s.times.size() * sizeof(Ticks) + s.values.size() * sizeof(float);
+    for (const AnimationSampler& s : clip.samplers)
+      bytes += s.times.size() * sizeof(Ticks) + s.values.size() * sizeof(float);
   for (const SceneSkin& skin : scene.skins) bytes += skin.inverse_bind_matrices.size() * sizeof(glm::mat4);
   return bytes;
 }
@@ -171,8 +174,8 @@ Status check_options(const GltfLoadOptions& options) {
   return {};
 }
 
-Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::string& file, const std::string& base_dir,
-                         const GltfLoadOptions& options, MemoryBudget& budget) {
+Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::string& file,
+                         const std::string& base_dir, const GltfLoadOptions& options, MemoryBudget& budget) {
   if (Status s = check_options(options); !s) return s.error();
   if (size > 0xFFFFFFFFu) return make_error(ErrorCode::budget_exceeded, file + ": larger than 4 GiB");
   if (is_glb(data, size))
@@ -204,8 +207,16 @@ Result<LoadedScene> load(const std::uint8_t* data, std::size_t size, const std::
       return s.error();
   restore_fixups(*fixups, model);
 
-  ImportContext ctx{model, file, options, budget, out, {}, std::vector<bool>(model.buffers.size(), false),
-                    std::move(fixups->kept_channels), json, json_size};
+  ImportContext ctx{model,
+                    file,
+                    options,
+                    budget,
+                    out,
+                    {},
+                    std::vector<bool>(model.buffers.size(), false),
+                    std::move(fixups->kept_channels),
+                    json,
+                    json_size};
   for (const auto& zeros : fixups->zero_buffers) ctx.zero_filled[zeros.buffer] = true;
   if (Status s = check_buffer_views(ctx); !s) return s.error();  // before the images' buffer views are trusted
   out.scene.images = finish_images(images, model.images.size());

@@ -65,7 +65,7 @@ struct GltfLoadOptions {
 struct SceneMemory {
   std::uint64_t vertex_bytes = 0;  // positions, normals, colours, texcoords, joints, weights, morph targets
   std::uint64_t index_bytes = 0;
-  std::uint64_t texture_bytes = 0;  // decoded images, as stored
+  std::uint64_t texture_bytes = 0;    // decoded images, as stored
   std::uint64_t animation_bytes = 0;  // key times and values of the clips, inverse bind matrices of the skins
   std::uint64_t total() const { return vertex_bytes + index_bytes + texture_bytes + animation_bytes; }
 };

@@ -132,8 +132,7 @@ Result<SceneMaterial> material(ImportContext& ctx, const tinygltf::Material& m, 
   const std::vector<double>& f = m.pbrMetallicRoughness.baseColorFactor;
   if (f.size() != 4) return ctx.fail(at + "/pbrMetallicRoughness/baseColorFactor", "needs 4 numbers");
   for (int i = 0; i < 4; ++i) {
-    if (!std::isfinite(f[std::size_t(i)]))
-      return ctx.fail(at + "/pbrMetallicRoughness/baseColorFactor", "not finite");
+    if (!std::isfinite(f[std::size_t(i)])) return ctx.fail(at + "/pbrMetallicRoughness/baseColorFactor", "not finite");
     out.base_color[i] = float(f[std::size_t(i)]);
   }
   if (Status s = read_emissive(ctx, m, at, out.emissive); !s) return s.error();
@@ -188,7 +187,8 @@ bool read_numbers(const tinygltf::Value& object, const char* key, std::size_t co
 Status import_samplers_textures(ImportContext& ctx) {
   const tinygltf::Model& m = ctx.model;
   Scene& scene = ctx.out.scene;
-  for (std::size_t i = 0; i < m.samplers.size(); ++i) scene.samplers.push_back(sampler(ctx, m.samplers[i], ptr("samplers", i)));
+  for (std::size_t i = 0; i < m.samplers.size(); ++i)
+    scene.samplers.push_back(sampler(ctx, m.samplers[i], ptr("samplers", i)));
   for (std::size_t i = 0; i < m.textures.size(); ++i) {
     const tinygltf::Texture& t = m.textures[i];
     const std::string at = ptr("textures", i);

@@ -95,9 +95,7 @@ std::vector<std::uint32_t> as_list(int mode, const std::vector<std::uint32_t>& v
   std::vector<std::uint32_t> out;
   const std::size_t n = v.size();
   switch (mode) {
-    case TINYGLTF_MODE_POINTS:
-      topology = PrimitiveTopology::points;
-      return v;
+    case TINYGLTF_MODE_POINTS: topology = PrimitiveTopology::points; return v;
     case TINYGLTF_MODE_LINE:
       topology = PrimitiveTopology::lines;
       out.assign(v.begin(), v.begin() + std::ptrdiff_t(n - n % 2));
@@ -110,8 +108,7 @@ std::vector<std::uint32_t> as_list(int mode, const std::vector<std::uint32_t>& v
       return out;
     case TINYGLTF_MODE_TRIANGLE_STRIP:
       topology = PrimitiveTopology::triangles;
-      for (std::size_t i = 0; i + 2 < n; ++i)
-        out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
+      for (std::size_t i = 0; i + 2 < n; ++i) out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
       return out;
     case TINYGLTF_MODE_TRIANGLE_FAN:
       topology = PrimitiveTopology::triangles;
@@ -133,7 +130,8 @@ void make_flat(MeshData& mesh, const std::vector<std::uint32_t>& list) {
   auto copy = [&](const auto& from, auto& to, std::size_t n) {
     if (from.empty()) return;
     to.reserve(list.size() * n);
-    for (std::uint32_t i : list) to.insert(to.end(), from.begin() + std::ptrdiff_t(i * n), from.begin() + std::ptrdiff_t(i * n + n));
+    for (std::uint32_t i : list)
+      to.insert(to.end(), from.begin() + std::ptrdiff_t(i * n), from.begin() + std::ptrdiff_t(i * n + n));
   };
   copy(mesh.positions, flat.positions, 3);
   copy(mesh.colors, flat.colors, 4);
@@ -176,9 +174,13 @@ void apply_uv(std::vector<float>& uv, const glm::mat3& m) {
 
 Status read_vertex_attributes(const ImportContext& ctx, const tinygltf::Primitive& p, const std::string& at,
                               const UvMapping& uv, MeshData& mesh) {
-  auto attribute = [&](const char* name) { const auto it = p.attributes.find(name); return it == p.attributes.end() ? -1 : it->second; };
+  auto attribute = [&](const char* name) {
+    const auto it = p.attributes.find(name);
+    return it == p.attributes.end() ? -1 : it->second;
+  };
   const std::string attrs = at + "/attributes/";
-  Result<std::vector<float>> positions = read_floats(ctx, attribute("POSITION"), attrs + "POSITION", 3, {FLOAT, BYTE, UBYTE, SHORT, USHORT});
+  Result<std::vector<float>> positions =
+      read_floats(ctx, attribute("POSITION"), attrs + "POSITION", 3, {FLOAT, BYTE, UBYTE, SHORT, USHORT});
   if (!positions) return positions.error();
   mesh.positions = std::move(*positions);
   if (const int normal = attribute("NORMAL"); normal >= 0) {
@@ -200,7 +202,8 @@ Status read_vertex_attributes(const ImportContext& ctx, const tinygltf::Primitiv
   }
   const std::string texcoord = "TEXCOORD_" + std::to_string(uv.set);
   if (const int t = attribute(texcoord.c_str()); t >= 0) {
-    Result<std::vector<float>> texcoords = read_floats(ctx, t, attrs + texcoord, 2, {FLOAT, BYTE, UBYTE, SHORT, USHORT});
+    Result<std::vector<float>> texcoords =
+        read_floats(ctx, t, attrs + texcoord, 2, {FLOAT, BYTE, UBYTE, SHORT, USHORT});
     if (!texcoords) return texcoords.error();
     mesh.texcoords = std::move(*texcoords);
     apply_uv(mesh.texcoords, uv.transform);
@@ -279,8 +282,8 @@ Result<ScenePrimitive> primitive(ImportContext& ctx, const tinygltf::Primitive& 
   if (Status s = charge_expansion(ctx, mesh, mode, given->size(), vertices, flat, at); !s) return s.error();
   const std::vector<std::uint32_t> list = as_list(mode, *given, mesh.topology);
   if (list.empty()) {
-    ctx.warn(at, "too few indices to make one " + std::string(mesh.topology == PrimitiveTopology::lines ? "line" : "triangle") +
-                     ": not drawn");
+    ctx.warn(at, "too few indices to make one " +
+                     std::string(mesh.topology == PrimitiveTopology::lines ? "line" : "triangle") + ": not drawn");
     return out;
   }
   if (flat) {
@@ -306,7 +309,8 @@ Status import_meshes(ImportContext& ctx) {
     out.weights = std::move(*weights);
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       bool drawn = false;
-      Result<ScenePrimitive> prim = primitive(ctx, mesh.primitives[p], ptr("meshes", m) + "/primitives/" + std::to_string(p), drawn);
+      Result<ScenePrimitive> prim =
+          primitive(ctx, mesh.primitives[p], ptr("meshes", m) + "/primitives/" + std::to_string(p), drawn);
       if (!prim) return prim.error();
       if (drawn) out.primitives.push_back(std::move(*prim));
     }

@@ -56,13 +56,14 @@ Result<std::vector<float>> read_mesh_weights(const ImportContext& ctx, const tin
                       std::to_string(mesh.primitives[p].targets.size()) + " morph targets, primitive 0 has " +
                           std::to_string(targets) + " (every primitive of a mesh has the same number)");
   if (targets > max_morph_targets)
-    return ctx.fail(at + "/primitives/0/targets", std::to_string(targets) + " morph targets" + named +
-                                                      "; facet morphs at most " + std::to_string(max_morph_targets),
+    return ctx.fail(at + "/primitives/0/targets",
+                    std::to_string(targets) + " morph targets" + named + "; facet morphs at most " +
+                        std::to_string(max_morph_targets),
                     ErrorCode::unsupported);
   if (mesh.weights.empty()) return std::vector<float>(targets, 0.0f);
   if (mesh.weights.size() != targets)
-    return ctx.fail(at + "/weights", std::to_string(mesh.weights.size()) + " weights for " + std::to_string(targets) +
-                                         " morph targets");
+    return ctx.fail(at + "/weights",
+                    std::to_string(mesh.weights.size()) + " weights for " + std::to_string(targets) + " morph targets");
   std::vector<float> out;
   for (double w : mesh.weights) {
     if (!std::isfinite(w)) return ctx.fail(at + "/weights", "a weight that is not finite");

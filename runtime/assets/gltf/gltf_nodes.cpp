@@ -3,9 +3,9 @@
 // the hierarchy's shape (two parents, cycles) is checked by link_node_hierarchy
 // afterwards, before anything walks it.
 #include <cmath>
-#include <limits>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <limits>
 
 #include "runtime/assets/gltf/gltf_import.h"
 
@@ -73,7 +73,8 @@ Result<SceneLight> light(const ImportContext& ctx, const tinygltf::Light& l, con
   if (!l.color.empty()) {
     if (l.color.size() != 3) return ctx.fail(at + "/color", "needs 3 numbers");
     for (int i = 0; i < 3; ++i) {
-      if (!finite(l.color[std::size_t(i)]) || l.color[std::size_t(i)] < 0) return ctx.fail(at + "/color", "must be finite and >= 0");
+      if (!finite(l.color[std::size_t(i)]) || l.color[std::size_t(i)] < 0)
+        return ctx.fail(at + "/color", "must be finite and >= 0");
       out.color[i] = float(l.color[std::size_t(i)]);
     }
   }
@@ -98,7 +99,8 @@ Result<int> node_light(const ImportContext& ctx, const tinygltf::Node& n, const 
   if (!ext->second.IsObject() || !ext->second.Has("light") || !ext->second.Get("light").IsInt())
     return ctx.fail(where, "needs a light index");
   const int index = ext->second.Get("light").GetNumberAsInt();
-  if (!names_one_of(index, ctx.model.lights.size())) return ctx.fail(where, "light " + std::to_string(index) + " does not exist");
+  if (!names_one_of(index, ctx.model.lights.size()))
+    return ctx.fail(where, "light " + std::to_string(index) + " does not exist");
   return index;
 }
 
@@ -239,8 +241,8 @@ Status check_parents(const ImportContext& ctx) {
       n = parent[std::size_t(n)];
     }
     if (n != -1 && state[std::size_t(n)] == on_walk)
-      return ctx.fail(ptr("nodes", std::size_t(n)), "node " + std::to_string(n) +
-                                                       " is its own ancestor (a cycle in the node hierarchy)");
+      return ctx.fail(ptr("nodes", std::size_t(n)),
+                      "node " + std::to_string(n) + " is its own ancestor (a cycle in the node hierarchy)");
     for (n = int(start); n != -1 && state[std::size_t(n)] == on_walk; n = parent[std::size_t(n)])
       state[std::size_t(n)] = cleared;
   }
@@ -256,7 +258,8 @@ Status import_scenes(ImportContext& ctx) {
     for (std::size_t k = 0; k < m.scenes[s].nodes.size(); ++k) {
       const int n = m.scenes[s].nodes[k];
       if (!names_one_of(n, m.nodes.size()))
-        return ctx.fail(ptr("scenes", s) + "/nodes/" + std::to_string(k), "node " + std::to_string(n) + " does not exist");
+        return ctx.fail(ptr("scenes", s) + "/nodes/" + std::to_string(k),
+                        "node " + std::to_string(n) + " does not exist");
       roots.nodes.push_back(std::uint32_t(n));
     }
     scene.scenes.push_back(std::move(roots));
@@ -287,7 +290,8 @@ Status import_cameras_lights(ImportContext& ctx) {
     ctx.out.scene.cameras.push_back(std::move(*c));
   }
   for (std::size_t i = 0; i < ctx.model.lights.size(); ++i) {
-    Result<SceneLight> l = light(ctx, ctx.model.lights[i], "/extensions/KHR_lights_punctual/lights/" + std::to_string(i));
+    Result<SceneLight> l =
+        light(ctx, ctx.model.lights[i], "/extensions/KHR_lights_punctual/lights/" + std::to_string(i));
     if (!l) return l.error();
     ctx.out.scene.lights.push_back(std::move(*l));
   }

@@ -81,7 +81,8 @@ Status read_rgba(const JsonReader& r, const json& v, const std::string& at, glm:
   if (Status s = r.array(v, at, 4, "an array of 4 numbers (linear r, g, b, a)"); !s) return s;
   glm::vec4 read;
   for (int i = 0; i < 4; ++i)
-    if (Status s = r.number(v[std::size_t(i)], at + "/" + std::to_string(i), i < 3 ? at_least_0 : unit_interval, read[i]);
+    if (Status s =
+            r.number(v[std::size_t(i)], at + "/" + std::to_string(i), i < 3 ? at_least_0 : unit_interval, read[i]);
         !s)
       return s;
   out = read;
@@ -181,8 +182,8 @@ Status mesh_shape(const ExtensionReader& r, std::size_t m, const std::string& at
     vertices += p.data.vertex_count();
   }
   if (indices == 0)
-    return r.fail(at,
-                  "mesh " + std::to_string(m) + " has no triangles (an emitter's mesh shape needs a triangle primitive)");
+    return r.fail(
+        at, "mesh " + std::to_string(m) + " has no triangles (an emitter's mesh shape needs a triangle primitive)");
   if (vertices > uint32_max) return r.fail(at, "mesh " + std::to_string(m) + " has too many vertices for a mesh shape");
   if (Status s = r.ctx.charge(vertices * sizeof(glm::vec3) + indices * sizeof(std::uint32_t), at); !s) return s;
   shape.positions.reserve(std::size_t(vertices));
@@ -232,10 +233,10 @@ Status read_point_shape(const ExtensionReader& r, const json& v, const std::stri
   return {};
 }
 
-constexpr Field<BoxShape> box_fields[] = {{.key = "half_extents", .vector = &BoxShape::half_extents, .range = at_least_0}};
-constexpr Field<SphereShape> sphere_fields[] = {
-    {.key = "radius", .number = &SphereShape::radius, .range = at_least_0},
-    {.key = "surface_only", .flag = &SphereShape::surface_only}};
+constexpr Field<BoxShape> box_fields[] = {
+    {.key = "half_extents", .vector = &BoxShape::half_extents, .range = at_least_0}};
+constexpr Field<SphereShape> sphere_fields[] = {{.key = "radius", .number = &SphereShape::radius, .range = at_least_0},
+                                                {.key = "surface_only", .flag = &SphereShape::surface_only}};
 constexpr Field<ConeShape> cone_fields[] = {{.key = "angle", .number = &ConeShape::angle, .range = {0.0, pi}},
                                             {.key = "radius", .number = &ConeShape::radius, .range = at_least_0}};
 constexpr Field<RingShape> ring_fields[] = {{.key = "radius", .number = &RingShape::radius, .range = at_least_0},
@@ -334,8 +335,8 @@ Status read_stops(const ExtensionReader& r, const json& v, const std::string& at
                   ReadValue read_value, std::vector<Stop>& out) {
   if (!v.is_array()) return r.wrong_type(v, at, "an array of stops");
   if (v.empty() || v.size() > max_gradient_stops)
-    return r.fail(at,
-                  "has " + std::to_string(v.size()) + " stops; it must have 1 to " + std::to_string(max_gradient_stops));
+    return r.fail(
+        at, "has " + std::to_string(v.size()) + " stops; it must have 1 to " + std::to_string(max_gradient_stops));
   std::vector<Stop> read(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     const std::string where = at + "/" + std::to_string(i);
@@ -355,8 +356,8 @@ Status read_stops(const ExtensionReader& r, const json& v, const std::string& at
 
 Status read_color_stops(const ExtensionReader& r, const json& v, const std::string& at, ColorOverLifeAffector& a) {
   return read_stops(
-      r, v, at, "color", [&](const json& c, const std::string& where, ColorStop& s) { return read_rgba(r, c, where, s.color); },
-      a.stops);
+      r, v, at, "color",
+      [&](const json& c, const std::string& where, ColorStop& s) { return read_rgba(r, c, where, s.color); }, a.stops);
 }
 
 Status read_size_stops(const ExtensionReader& r, const json& v, const std::string& at, SizeOverLifeAffector& a) {
@@ -369,7 +370,8 @@ Status read_size_stops(const ExtensionReader& r, const json& v, const std::strin
 template <class A>
 Status needs_stops(const ExtensionReader& r, const std::string& at, const A& a) {
   if (!a.stops.empty()) return {};
-  return r.fail(at, std::string("a ") + (std::is_same_v<A, ColorOverLifeAffector> ? "color_over_life" : "size_over_life") +
+  return r.fail(at, std::string("a ") +
+                        (std::is_same_v<A, ColorOverLifeAffector> ? "color_over_life" : "size_over_life") +
                         " affector needs stops");
 }
 
@@ -472,15 +474,14 @@ constexpr std::string_view integrators[] = {"euler", "verlet"};
 constexpr std::string_view spaces[] = {"world", "local"};
 constexpr std::string_view overflows[] = {"replace_oldest", "cap"};
 
-
 Status read_render_texture(const ExtensionReader& r, const json& v, const std::string& at, ParticleRenderDesc& out) {
   // glTF texture i is scene texture i (gltf_materials.cpp).
   std::uint64_t index = 0;
   if (Status s = r.integer(v, at, 0, uint32_max - 1, index); !s) return s;
   const std::size_t textures = r.ctx.model.textures.size();
   if (index >= textures)
-    return r.fail(at, "texture " + std::to_string(index) + " does not exist (the file has " +
-                          std::to_string(textures) + ")");
+    return r.fail(
+        at, "texture " + std::to_string(index) + " does not exist (the file has " + std::to_string(textures) + ")");
   out.texture = std::uint32_t(index);
   return {};
 }
@@ -541,29 +542,26 @@ constexpr Field<ParticleSystemDesc> desc_fields[] = {
     {.key = "preset", .custom = &read_preset},
     {.key = "capacity", .whole = &ParticleSystemDesc::capacity, .lo = 1, .hi = max_particle_capacity},
     {.key = "seed",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleSystemDesc& d) {
-       return r.integer(v, at, 0, ~std::uint64_t(0), d.seed);
-     }},
+     .custom = [](const ExtensionReader& r, const json& v, const std::string& at,
+                  ParticleSystemDesc& d) { return r.integer(v, at, 0, ~std::uint64_t(0), d.seed); }},
     {.key = "step", .custom = &read_step},
     {.key = "integrator", .custom = &read_choice<ParticleSystemDesc, &ParticleSystemDesc::integrator, integrators>},
     {.key = "space", .custom = &read_choice<ParticleSystemDesc, &ParticleSystemDesc::space, spaces>},
     {.key = "overflow", .custom = &read_choice<ParticleSystemDesc, &ParticleSystemDesc::overflow, overflows>},
     {.key = "emitter",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleSystemDesc& d) {
-       return read_fields(r, v, at, "emitter", emitter_fields, false, d.emitter);
-     }},
+     .custom =
+         [](const ExtensionReader& r, const json& v, const std::string& at, ParticleSystemDesc& d) {
+           return read_fields(r, v, at, "emitter", emitter_fields, false, d.emitter);
+         }},
     {.key = "affectors", .custom = &read_affectors},
     {.key = "render",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleSystemDesc& d) {
-       return read_fields(r, v, at, "render", render_fields, false, d.render);
-     }},
+     .custom = [](const ExtensionReader& r, const json& v, const std::string& at,
+                  ParticleSystemDesc& d) { return read_fields(r, v, at, "render", render_fields, false, d.render); }},
     {.key = "extensions",
-     .custom = [](const ExtensionReader& r, const json& v, const std::string& at, ParticleSystemDesc&) {
-       return v.is_object() ? Status{} : Status{r.wrong_type(v, at, "an object")};
-     }},
-    {.key = "extras", .custom = [](const ExtensionReader&, const json&, const std::string&, ParticleSystemDesc&) {
-       return Status{};
-     }},
+     .custom = [](const ExtensionReader& r, const json& v, const std::string& at,
+                  ParticleSystemDesc&) { return v.is_object() ? Status{} : Status{r.wrong_type(v, at, "an object")}; }},
+    {.key = "extras",
+     .custom = [](const ExtensionReader&, const json&, const std::string&, ParticleSystemDesc&) { return Status{}; }},
 };
 
 Result<ParticleSystemDesc> read_desc(const ExtensionReader& r, const json& v, const std::string& at) {

@@ -66,7 +66,8 @@ Result<std::vector<float>> read_weights(const ImportContext& ctx, int accessor, 
   if (!w) return w;
   for (std::size_t i = 0; i < w->size(); ++i)
     if ((*w)[i] < 0.0f)
-      return ctx.fail(at, "the weight of vertex " + std::to_string(i / 4) + " is negative (" + std::to_string((*w)[i]) + ")");
+      return ctx.fail(
+          at, "the weight of vertex " + std::to_string(i / 4) + " is negative (" + std::to_string((*w)[i]) + ")");
   return w;
 }
 
@@ -121,8 +122,7 @@ void normalize(Influence in[4], float file_sum, std::uint32_t first_joint, Merge
 Status merge(ImportContext& ctx, const std::vector<std::vector<std::uint32_t>>& joints,
              const std::vector<std::vector<float>>& weights, const std::string& at, std::uint32_t vertices,
              MeshData& mesh) {
-  if (Status s = ctx.charge(std::uint64_t(vertices) * 4 * (sizeof(std::uint16_t) + sizeof(float)), at); !s)
-    return s;
+  if (Status s = ctx.charge(std::uint64_t(vertices) * 4 * (sizeof(std::uint16_t) + sizeof(float)), at); !s) return s;
   mesh.joints.resize(std::size_t(vertices) * 4);
   mesh.weights.resize(std::size_t(vertices) * 4);
   MergeNotes notes;
@@ -131,12 +131,14 @@ Status merge(ImportContext& ctx, const std::vector<std::vector<std::uint32_t>>& 
     Influence in[4];
     pick_influences(joints, weights, v, in);
     float file_sum = 0.0f;
-    for (const std::vector<float>& set : weights) file_sum += set[4 * v] + set[4 * v + 1] + set[4 * v + 2] + set[4 * v + 3];
+    for (const std::vector<float>& set : weights)
+      file_sum += set[4 * v] + set[4 * v + 1] + set[4 * v + 2] + set[4 * v + 3];
     normalize(in, file_sum, joints[0][4 * v], notes);
     for (std::size_t k = 0; k < 4; ++k) {
       if (in[k].joint >= max_mesh_joints)
-        return ctx.fail(at + "/attributes", "joint " + std::to_string(in[k].joint) + " of vertex " + std::to_string(v) +
-                                                "; facet skins with at most " + std::to_string(max_mesh_joints) + " joints",
+        return ctx.fail(at + "/attributes",
+                        "joint " + std::to_string(in[k].joint) + " of vertex " + std::to_string(v) +
+                            "; facet skins with at most " + std::to_string(max_mesh_joints) + " joints",
                         ErrorCode::unsupported);
       largest = std::max(largest, in[k].joint);
       mesh.joints[4 * v + k] = std::uint16_t(in[k].joint);
@@ -145,13 +147,16 @@ Status merge(ImportContext& ctx, const std::vector<std::vector<std::uint32_t>>& 
   }
   mesh.joint_count = largest + 1;
   if (joints.size() > 1)
-    ctx.warn(at + "/attributes", std::to_string(joints.size()) + " sets of JOINTS_n/WEIGHTS_n; each vertex keeps its "
-                                 "4 largest weights, renormalized");
+    ctx.warn(at + "/attributes", std::to_string(joints.size()) +
+                                     " sets of JOINTS_n/WEIGHTS_n; each vertex keeps its "
+                                     "4 largest weights, renormalized");
   if (notes.off_sum)
-    ctx.warn(at + "/attributes/WEIGHTS_0", std::to_string(notes.off_sum) + " vertices' weights do not sum to 1; renormalized");
+    ctx.warn(at + "/attributes/WEIGHTS_0",
+             std::to_string(notes.off_sum) + " vertices' weights do not sum to 1; renormalized");
   if (notes.all_zero)
-    ctx.warn(at + "/attributes/WEIGHTS_0", std::to_string(notes.all_zero) +
-                                               " vertices have all weights 0; each bound to its first joint with weight 1");
+    ctx.warn(
+        at + "/attributes/WEIGHTS_0",
+        std::to_string(notes.all_zero) + " vertices have all weights 0; each bound to its first joint with weight 1");
   return {};
 }
 

@@ -15,12 +15,14 @@ Status check_references(const ImportContext& ctx, const tinygltf::Skin& skin, co
   const tinygltf::Model& m = ctx.model;
   if (skin.joints.empty()) return ctx.fail(at + "/joints", "a skin needs joints");
   if (skin.joints.size() > max_mesh_joints)
-    return ctx.fail(at + "/joints", std::to_string(skin.joints.size()) + " joints; facet skins with at most " +
-                                        std::to_string(max_mesh_joints),
-                    ErrorCode::unsupported);
+    return ctx.fail(
+        at + "/joints",
+        std::to_string(skin.joints.size()) + " joints; facet skins with at most " + std::to_string(max_mesh_joints),
+        ErrorCode::unsupported);
   for (std::size_t j = 0; j < skin.joints.size(); ++j)
     if (!names_one_of(skin.joints[j], m.nodes.size()))
-      return ctx.fail(at + "/joints/" + std::to_string(j), "node " + std::to_string(skin.joints[j]) + " does not exist");
+      return ctx.fail(at + "/joints/" + std::to_string(j),
+                      "node " + std::to_string(skin.joints[j]) + " does not exist");
   if (skin.skeleton != -1 && !names_one_of(skin.skeleton, m.nodes.size()))
     return ctx.fail(at + "/skeleton", "node " + std::to_string(skin.skeleton) + " does not exist");
   return {};
@@ -46,7 +48,8 @@ Result<std::vector<glm::mat4>> inverse_bind_matrices(ImportContext& ctx, const t
     ctx.warn(where, "the matrices are not in the file (no buffer data): identity matrices stand in");
     return out;
   }
-  Result<std::vector<float>> values = read_floats(ctx, skin.inverseBindMatrices, where, 16, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+  Result<std::vector<float>> values =
+      read_floats(ctx, skin.inverseBindMatrices, where, 16, {TINYGLTF_COMPONENT_TYPE_FLOAT});
   if (!values) return values.error();
   bool affine = true;
   for (std::size_t j = 0; j < out.size(); ++j) {
@@ -79,12 +82,14 @@ Status check_joint_indices(const ImportContext& ctx, const tinygltf::Node& node)
   for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
     for (const auto& [name, index] : mesh.primitives[p].attributes) {
       if (name.rfind("JOINTS_", 0) != 0) continue;
-      const std::string at = ptr("meshes", std::size_t(node.mesh)) + "/primitives/" + std::to_string(p) + "/attributes/" + name;
+      const std::string at =
+          ptr("meshes", std::size_t(node.mesh)) + "/primitives/" + std::to_string(p) + "/attributes/" + name;
       Result<std::vector<std::uint32_t>> values = read_unsigned(ctx, index, at, 4);
       if (!values) return values.error();
       for (std::uint32_t v : *values)
         if (v >= joints)
-          return ctx.fail(at, "joint " + std::to_string(v) + " is not one of the skin's " + std::to_string(joints) + " joints");
+          return ctx.fail(
+              at, "joint " + std::to_string(v) + " is not one of the skin's " + std::to_string(joints) + " joints");
     }
   }
   return {};
@@ -110,7 +115,8 @@ Status import_skins(ImportContext& ctx) {
     if (Status s = check_joint_indices(ctx, node); !s) return s;
     SceneNode& out = ctx.out.scene.nodes[i];
     if (!has_joints(ctx.out.scene.meshes[out.mesh])) {
-      ctx.warn(ptr("nodes", i) + "/skin", "mesh " + std::to_string(node.mesh) + " has no JOINTS_0 and WEIGHTS_0: drawn unskinned");
+      ctx.warn(ptr("nodes", i) + "/skin",
+               "mesh " + std::to_string(node.mesh) + " has no JOINTS_0 and WEIGHTS_0: drawn unskinned");
       out.skin = scene_no_index;
     }
   }

@@ -21,7 +21,9 @@ struct Params {
 
 std::int64_t to_q16(float value) { return math::Fixed16(value).raw(); }
 
-Error invalid(const std::string& what) { return make_error(ErrorCode::invalid_argument, "procedural texture: " + what); }
+Error invalid(const std::string& what) {
+  return make_error(ErrorCode::invalid_argument, "procedural texture: " + what);
+}
 
 Status check_ranges(const ProceduralTextureDesc& d) {
   if (d.width == 0 || d.height == 0 || d.width > max_procedural_size || d.height > max_procedural_size)
