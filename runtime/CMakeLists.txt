@@ -62,6 +62,7 @@ add_subdirectory(animation)
 add_subdirectory(particles)
 add_subdirectory(assets)
 add_subdirectory(render)
+add_subdirectory(picking)
 
 # Dependents before what they depend on: FacetInstall.cmake writes facet.pc's
 # Libs in this order.
@@ -69,4 +70,4 @@ add_library(facet_runtime INTERFACE)
 add_library(facet::runtime ALIAS facet_runtime)
 set_target_properties(facet_runtime PROPERTIES EXPORT_NAME runtime)
 target_link_libraries(facet_runtime INTERFACE
-  facet_render facet_assets facet_particles facet_animation facet_scene facet_backend_api facet_math facet_core)
+  facet_picking facet_render facet_assets facet_particles facet_animation facet_scene facet_backend_api facet_math facet_core)

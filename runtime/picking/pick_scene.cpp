@@ -1,0 +1,236 @@
+#include "runtime/picking/pick_scene.h"
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <span>
+#include <string>
+
+#include "runtime/animation/skinning.h"
+#include "runtime/picking/intersect.h"
+#include "runtime/scene/scene_query.h"
+
+namespace facet {
+
+struct PickScene::Best {
+  PickHit hit;
+  std::uint32_t instance = 0;
+  float t = 0.0f;
+};
+
+namespace {
+
+// The morph weights the front end draws with: the node's own, else the mesh's
+// defaults, no more than the primitive has targets.
+std::span<const float> morph_weights(const Scene& scene, std::uint32_t node, std::uint32_t mesh, std::size_t targets) {
+  const std::vector<float>& own = scene.nodes[node].weights;
+  const std::vector<float>& w = own.empty() ? scene.meshes[mesh].weights : own;
+  return {w.data(), std::min(w.size(), targets)};
+}
+
+// glTF "Morph Targets": p + sum_t w_t dp_t, in target order (as the soft backend).
+void morph_positions(const MeshData& data, std::span<const float> weights, float* out) {
+  std::copy(data.positions.begin(), data.positions.end(), out);
+  for (std::size_t t = 0; t < weights.size(); ++t) {
+    const std::vector<float>& dp = data.morph_targets[t].positions;
+    if (dp.empty() || weights[t] == 0.0f) continue;
+    for (std::size_t i = 0; i < dp.size(); ++i) out[i] += weights[t] * dp[i];
+  }
+}
+
+// glTF "Skins" (book 6.3): M = sum_i w_i J_i over the non-zero weights, then M p,
+// the blend the backends apply (deform_math.h).
+void skin_positions(const MeshData& data, const glm::mat4* joints, float* xyz) {
+  const std::uint32_t n = data.vertex_count();
+  for (std::uint32_t v = 0; v < n; ++v) {
+    glm::mat4 m(0.0f);
+    for (int i = 0; i < 4; ++i) {
+      const float w = data.weights[4 * std::size_t(v) + i];
+      if (w != 0.0f) m += w * joints[data.joints[4 * std::size_t(v) + i]];
+    }
+    float* p = xyz + 3 * std::size_t(v);
+    const glm::vec4 q = m * glm::vec4(p[0], p[1], p[2], 1.0f);
+    p[0] = q.x, p[1] = q.y, p[2] = q.z;
+  }
+}
+
+bool has_morph_positions(const MeshData& data) {
+  for (const MorphTargetData& target : data.morph_targets)
+    if (!target.positions.empty()) return true;
+  return false;
+}
+
+}  // namespace
+
+const float* PickScene::Instance::positions(const Scene& scene) const {
+  if (!posed.empty()) return posed.data();
+  return scene.meshes[mesh].primitives[primitive].data.positions.data();
+}
+
+TriangleSoup PickScene::Instance::soup(const Scene& scene) const {
+  return {positions(scene), indices.data(), static_cast<std::uint32_t>(indices.size() / 3)};
+}
+
+Result<PickScene> PickScene::create(const Scene& scene, std::uint32_t scene_index) {
+  if (scene_index >= scene.scenes.size())
+    return Error{ErrorCode::invalid_argument, "PickScene: scene " + std::to_string(scene_index) +
+                                                  " is not one of the " + std::to_string(scene.scenes.size()) +
+                                                  " scenes"};
+  PickScene picks;
+  picks.scene_ = &scene;
+  for (std::uint32_t node : scene_node_order(scene, scene_index)) {
+    const std::uint32_t mesh = scene.nodes[node].mesh;
+    if (mesh == scene_no_index) continue;
+    for (std::uint32_t p = 0; p < scene.meshes[mesh].primitives.size(); ++p)
+      if (scene.meshes[mesh].primitives[p].data.triangle_count() > 0)
+        picks.instances_.push_back(picks.make_instance(node, p));
+  }
+  for (Instance& instance : picks.instances_) instance.bvh = TriangleBvh(instance.soup(scene));
+  picks.update();
+  return picks;
+}
+
+// Everything a pick needs of one drawn primitive that does not change with the
+// pose: its indices, the deformation's buffers.
+PickScene::Instance PickScene::make_instance(std::uint32_t node, std::uint32_t primitive) const {
+  const Scene& scene = *scene_;
+  Instance in;
+  in.node = node;
+  in.mesh = scene.nodes[node].mesh;
+  in.primitive = primitive;
+  const ScenePrimitive& prim = scene.meshes[in.mesh].primitives[primitive];
+  in.double_sided = prim.material != scene_no_index && scene.materials[prim.material].double_sided;
+  const std::uint32_t count = prim.data.triangle_count() * 3;
+  in.indices.resize(count);
+  for (std::uint32_t k = 0; k < count; ++k) in.indices[k] = prim.data.index(k);
+  in.skinned = prim.data.joint_count > 0;
+  in.morphed = has_morph_positions(prim.data);
+  if (in.skinned || in.morphed) in.posed = prim.data.positions;
+  if (in.skinned) {
+    const std::uint32_t skin = scene.nodes[node].skin;
+    in.joints.resize(skin != scene_no_index ? scene.skins[skin].joints.size() : prim.data.joint_count);
+  }
+  return in;
+}
+
+void PickScene::update() {
+  for (Instance& instance : instances_) pose(instance);
+}
+
+// The instance as the front end draws it now: deformed vertices (the BVH refitted
+// over them), the matrix to world and the box around it there.
+void PickScene::pose(Instance& in) const {
+  const Scene& scene = *scene_;
+  const SceneNode& node = scene.nodes[in.node];
+  const MeshData& data = scene.meshes[in.mesh].primitives[in.primitive].data;
+  if (in.morphed)
+    morph_positions(data, morph_weights(scene, in.node, in.mesh, data.morph_targets.size()), in.posed.data());
+  else if (in.skinned) std::copy(data.positions.begin(), data.positions.end(), in.posed.begin());
+  if (in.skinned) {
+    // The skinned node's own transform is ignored (glTF "Skins"); a primitive with
+    // joints but no skin has every joint at its node, as the front end gives it.
+    if (node.skin != scene_no_index) compute_joint_matrices(scene, scene.skins[node.skin], in.joints.data());
+    else std::fill(in.joints.begin(), in.joints.end(), node.world);
+    skin_positions(data, in.joints.data(), in.posed.data());
+    in.mirrored = !in.joints.empty() && glm::determinant(glm::mat3(in.joints[0])) < 0.0f;
+    in.to_world = in.to_object = glm::mat4(1.0f);
+  } else {
+    in.to_world = node.world;
+    const float det = glm::determinant(glm::mat3(node.world));
+    in.invertible = det != 0.0f && std::isfinite(det);
+    in.to_object = in.invertible ? glm::inverse(node.world) : glm::mat4(1.0f);
+  }
+  if (in.skinned || in.morphed) in.bvh.refit(in.soup(scene));
+  if (in.bvh.empty()) return;
+  in.world_box = in.skinned ? in.bvh.nodes()[0].box : transform_aabb(in.bvh.nodes()[0].box, in.to_world);
+}
+
+std::uint64_t PickScene::triangle_count() const {
+  std::uint64_t n = 0;
+  for (const Instance& instance : instances_) n += instance.indices.size() / 3;
+  return n;
+}
+
+// One instance's triangles against the ray, in the instance's own space: the
+// world ray's origin and direction through to_object, direction not normalized,
+// so that t stays the world distance. A triangle is a hit when it is nearer than
+// the best so far, or as near and first in the tie order (pick_scene.h).
+void PickScene::test_instance(std::uint32_t index, const Ray& ray, PickMethod method, Best& best) const {
+  const Instance& in = instances_[index];
+  const glm::vec3 origin = glm::vec3(in.to_object * glm::vec4(ray.origin, 1.0f));
+  const glm::vec3 direction = glm::vec3(in.to_object * glm::vec4(ray.direction, 0.0f));
+  const TriangleSoup soup = in.soup(*scene_);
+  auto test = [&](std::uint32_t k) {
+    TriangleHit h;
+    const float t_max = best.hit.hit ? best.t : ray.t_far;
+    if (!ray_hits_triangle(origin, direction, soup.vertex(k, 0), soup.vertex(k, 1), soup.vertex(k, 2), ray.t_near,
+                           t_max, &h))
+      return;
+    if (h.front == in.mirrored && !in.double_sided) return;  // a single-sided material's back face
+    if (best.hit.hit && h.t == best.t && (best.instance < index || (best.instance == index && best.hit.triangle < k)))
+      return;
+    best.t = h.t;
+    best.instance = index;
+    best.hit.hit = true;
+    best.hit.triangle = k;
+    best.hit.barycentrics = {1.0f - h.u - h.v, h.u, h.v};
+  };
+  if (method == PickMethod::every_triangle) {
+    for (std::uint32_t k = 0; k < soup.triangle_count; ++k) test(k);
+    return;
+  }
+  // Nearer child last on the stack, so that it is opened first and the best
+  // distance shrinks early (book 5.3).
+  const BoxRay box = box_ray(origin, direction);
+  const std::vector<TriangleBvh::Node>& nodes = in.bvh.nodes();
+  std::uint32_t stack[TriangleBvh::max_depth + 1];
+  std::uint32_t top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const TriangleBvh::Node& node = nodes[stack[--top]];
+    float entry;
+    if (!ray_hits_box(box, node.box, ray.t_near, best.hit.hit ? best.t : ray.t_far, &entry)) continue;
+    if (node.count > 0) {
+      for (std::uint32_t i = 0; i < node.count; ++i) test(in.bvh.order()[node.first + i]);
+      continue;
+    }
+    float t0 = 0, t1 = 0;
+    const float t_max = best.hit.hit ? best.t : ray.t_far;
+    const bool hit0 = ray_hits_box(box, nodes[node.first].box, ray.t_near, t_max, &t0);
+    const bool hit1 = ray_hits_box(box, nodes[node.first + 1].box, ray.t_near, t_max, &t1);
+    const bool first_nearer = !hit1 || (hit0 && t0 <= t1);
+    if (hit0 && hit1) stack[top++] = first_nearer ? node.first + 1 : node.first;
+    if (hit0 || hit1) stack[top++] = first_nearer ? node.first : node.first + 1;
+  }
+}
+
+PickHit PickScene::pick(const Ray& ray, PickMethod method) const {
+  Best best;
+  const BoxRay world_ray = box_ray(ray.origin, ray.direction);
+  for (std::uint32_t i = 0; i < instances_.size(); ++i) {
+    const Instance& in = instances_[i];
+    float entry;
+    if (!in.invertible || in.bvh.empty()) continue;
+    if (!ray_hits_box(world_ray, in.world_box, ray.t_near, best.hit.hit ? best.t : ray.t_far, &entry)) continue;
+    test_instance(i, ray, method, best);
+  }
+  if (!best.hit.hit) return {};
+  const Instance& in = instances_[best.instance];
+  PickHit hit = best.hit;
+  hit.node = in.node;
+  hit.name = scene_->nodes[in.node].name;
+  hit.mesh = in.mesh;
+  hit.primitive = in.primitive;
+  hit.distance = best.t;
+  hit.world_point = ray.origin + best.t * ray.direction;
+  return hit;
+}
+
+Result<PickHit> pick_pixel(const PickScene& scene, const CameraDesc& camera, std::uint32_t width, std::uint32_t height,
+                           std::uint32_t x, std::uint32_t y) {
+  Result<Ray> ray = pixel_ray(camera, width, height, x, y);
+  if (!ray) return ray.error();
+  return scene.pick(*ray);
+}
+
+}  // namespace facet

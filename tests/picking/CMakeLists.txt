@@ -1,0 +1,7 @@
+# Picking (runtime/picking/): rays from pixels, ray tests, the hierarchy, hits on
+# posed scenes with analytic answers.
+facet_add_test(picking_tests SOURCES pick_ray_test.cpp pick_scene_test.cpp LIBS facet::runtime LABELS picking)
+
+# Its own binary: it replaces the global operator new.
+facet_add_test(picking_allocation_tests SOURCES allocation_test.cpp LIBS facet::runtime facet_counting_allocator
+  LABELS picking)
