@@ -3,7 +3,7 @@
 // people and for scripts:
 //
 //   facet-info SCENE.gltf|SCENE.glb [--max-texture N] [--texture-storage rgba8888|rgb565]
-//              [--budget-mb N]
+//              [--budget-mb N] [--pick X,Y --size WxH [--camera N] [--time T]]
 //
 //   file: Duck.glb
 //   texture budget: max_texture=1024 texture_storage=rgba8888 budget_bytes=268435456
@@ -60,21 +60,42 @@
 // affectors), render mode and blend, and the bytes its ParticleSystem holds
 // once created (the pool at full capacity and the emitter's tables).
 //
+// --pick X,Y prints, instead of the summary, what pixel (X, Y) of a WxH image
+// shows (runtime/picking/pick_scene.h, docs/PICKING.md), as one line of JSON:
+//
+//   {"hit": true, "node": 2, "name": "helmet", "mesh": 0, "primitive": 0, "triangle": 4711,
+//    "barycentrics": [0.2, 0.3, 0.5], "world_point": [x, y, z], "distance": d}
+//
+// or {"hit": false}. The scene and camera are facet-render's for the same file,
+// --size, --camera and --time (apps/common/gltf_view.h: the default scene, camera
+// N, else the scene's first camera, else the framing camera around the scene as
+// posed at --time; every animation sampled at --time seconds). Pixel (0, 0) is
+// the top-left one. --size, --camera and --time without --pick, --pick without
+// --size, a pixel outside the image or a camera the file does not have exit 2.
+//
 // Exit statuses as for every facet-* tool (apps/common/exit_status.h): 2 for a bad
 // command line, 3 for a file that cannot be loaded (the message says why).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <iterator>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
 #include "apps/common/exit_status.h"
+#include "apps/common/frame_sequence.h"
+#include "apps/common/gltf_view.h"
 #include "apps/common/texture_budget.h"
 #include "apps/common/tool_main.h"
+#include "apps/common/tool_options.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/particles/particle_system.h"
+#include "runtime/picking/pick_scene.h"
 
 namespace facet::apps {
 namespace {
@@ -84,6 +105,21 @@ struct Options {
   std::uint32_t max_texture = tool_max_texture;
   std::string texture_storage = tool_texture_storage;
   std::uint32_t budget_mb = static_cast<std::uint32_t>(GltfLoadOptions{}.memory_budget_bytes >> 20);
+  std::string pick, size;
+  std::uint32_t camera = 0;
+  double time = 0.0;
+  CLI::Option* pick_option = nullptr;
+  CLI::Option* size_option = nullptr;
+  CLI::Option* camera_option = nullptr;
+  CLI::Option* time_option = nullptr;
+};
+
+// What --pick asks, checked before the file is loaded.
+struct PickRequest {
+  std::uint32_t x = 0, y = 0;
+  Size size;
+  std::optional<std::uint32_t> camera;
+  std::optional<double> time;
 };
 
 int fail(ExitStatus status, const std::string& message) {
@@ -274,13 +310,114 @@ void print_summary(const std::string& path, const GltfLoadOptions& options, cons
   for (const std::string& warning : loaded.warnings) std::printf("warning: %s\n", one_line(warning).c_str());
 }
 
+// "X,Y": two decimal numbers of at most 5 digits, nothing else.
+std::optional<std::pair<std::uint32_t, std::uint32_t>> parse_pixel(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos) return std::nullopt;
+  auto number_of = [](const std::string& digits) -> std::optional<std::uint32_t> {
+    if (digits.empty() || digits.size() > 5) return std::nullopt;
+    for (char c : digits)
+      if (c < '0' || c > '9') return std::nullopt;
+    return static_cast<std::uint32_t>(std::stoul(digits));
+  };
+  const auto x = number_of(text.substr(0, comma)), y = number_of(text.substr(comma + 1));
+  if (!x || !y) return std::nullopt;
+  return std::pair{*x, *y};
+}
+
+Result<std::optional<PickRequest>> pick_request(const Options& o) {
+  if (!o.pick_option->count()) {
+    for (const CLI::Option* needs_pick : {o.size_option, o.camera_option, o.time_option})
+      if (needs_pick->count()) return bad_option(needs_pick->get_name() + " is only for --pick");
+    return std::optional<PickRequest>{};
+  }
+  PickRequest request;
+  if (!o.size_option->count()) return bad_option("--pick needs --size WIDTHxHEIGHT");
+  const std::optional<Size> size = parse_size(o.size);
+  if (!size) return bad_option("--size '" + o.size + "' is not WIDTHxHEIGHT with each in 1..8192");
+  request.size = *size;
+  const auto pixel = parse_pixel(o.pick);
+  if (!pixel) return bad_option("--pick '" + o.pick + "' is not X,Y (two pixel numbers)");
+  if (pixel->first >= std::uint32_t(size->width) || pixel->second >= std::uint32_t(size->height))
+    return bad_option("--pick " + o.pick + " is outside the " + o.size + " image (pixels 0..width-1, 0..height-1)");
+  request.x = pixel->first;
+  request.y = pixel->second;
+  if (o.camera_option->count()) request.camera = o.camera;
+  if (o.time_option->count()) {
+    if (!(std::fabs(o.time) <= max_sequence_seconds))  // false for NaN too
+      return bad_option("--time must be a number of seconds within +-" + std::to_string(int(max_sequence_seconds)));
+    request.time = o.time;
+  }
+  return std::optional<PickRequest>{request};
+}
+
+std::string json_string(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') out += {'\\', c};
+    else if (u < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", u);
+      out += escaped;
+    } else out += c;
+  }
+  return out + "\"";
+}
+
+std::string json_number(float value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", static_cast<double>(value));
+  return text;
+}
+
+void print_hit(const PickHit& hit) {
+  if (!hit.hit) {
+    std::printf("{\"hit\": false}\n");
+    return;
+  }
+  const glm::vec3 b = hit.barycentrics, p = hit.world_point;
+  std::printf(
+      "{\"hit\": true, \"node\": %u, \"name\": %s, \"mesh\": %u, \"primitive\": %u, \"triangle\": %u, "
+      "\"barycentrics\": [%s, %s, %s], \"world_point\": [%s, %s, %s], \"distance\": %s}\n",
+      hit.node, json_string(hit.name).c_str(), hit.mesh, hit.primitive, hit.triangle, json_number(b.x).c_str(),
+      json_number(b.y).c_str(), json_number(b.z).c_str(), json_number(p.x).c_str(), json_number(p.y).c_str(),
+      json_number(p.z).c_str(), json_number(hit.distance).c_str());
+}
+
+// The scene posed and seen as facet-render would draw it (gltf_view.h), then the pick.
+int pick(const std::string& path, Scene& scene, const PickRequest& request) {
+  const Result<std::uint32_t> index = choose_scene(scene, std::nullopt);
+  if (!index) return fail(exit_status_for(index.code()), path + ": " + index.error().message);
+  std::optional<Aabb> framed;
+  if (request.time) framed = bounds_over_frames(scene, *index, *request.time, 30.0, 1);
+  const float aspect = float(request.size.width) / float(request.size.height);
+  const Result<CameraDesc> camera = choose_camera(scene, *index, request.camera, aspect, framed);
+  // A --camera the file does not have is a bad command line; a camera that gives
+  // no view is the file's fault (exit_status_for).
+  if (!camera)
+    return fail(
+        camera.code() == ErrorCode::invalid_argument ? ExitStatus::bad_command_line : exit_status_for(camera.code()),
+        path + ": " + camera.error().message);
+  const Result<PickScene> picks = PickScene::create(scene, *index);
+  if (!picks) return fail(exit_status_for(picks.code()), path + ": " + picks.error().message);
+  const Result<PickHit> hit = pick_pixel(*picks, *camera, std::uint32_t(request.size.width),
+                                         std::uint32_t(request.size.height), request.x, request.y);
+  if (!hit) return fail(exit_status_for(hit.code()), path + ": " + hit.error().message);
+  print_hit(*hit);
+  return exit_code(ExitStatus::success);
+}
+
 int info(const Options& o) {
   GltfLoadOptions options;
   options.textures.max_size = o.max_texture;
   options.textures.storage = o.texture_storage == "rgb565" ? TextureFormat::rgb565 : TextureFormat::rgba8;
   options.memory_budget_bytes = std::uint64_t(o.budget_mb) << 20;
-  const Result<LoadedScene> loaded = load_gltf(o.path, options);
+  const Result<std::optional<PickRequest>> request = pick_request(o);
+  if (!request) return fail(ExitStatus::bad_command_line, request.error().message);
+  Result<LoadedScene> loaded = load_gltf(o.path, options);
   if (!loaded) return fail(exit_status_for(loaded.code()), loaded.error().message);
+  if (*request) return pick(o.path, loaded->scene, **request);
   print_summary(o.path, options, *loaded);
   return exit_code(ExitStatus::success);
 }
@@ -299,6 +436,10 @@ int run(int argc, char** argv) {
   app.add_option("--budget-mb", o.budget_mb, "memory budget of the load, in MiB")
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
+  o.pick_option = app.add_option("--pick", o.pick, "print what pixel X,Y shows (0,0: top left), as JSON");
+  o.size_option = app.add_option("--size", o.size, "--pick: the image size WIDTHxHEIGHT, each 1..8192");
+  o.camera_option = app.add_option("--camera", o.camera, "--pick: glTF camera index (cameras/N) to look from");
+  o.time_option = app.add_option("--time", o.time, "--pick: seconds at which every animation is sampled");
   app.footer("Exit status: 0 success, 2 bad command line, 3 a file that cannot be loaded.");
   try {
     app.parse(argc, argv);
