@@ -44,3 +44,12 @@ if(TARGET facet_tool_backend)
     target_compile_definitions(facet-particle-frame-bench PRIVATE FACET_PARTICLE_FRAME_PNG=0)
   endif()
 endif()
+
+# facet-picking-bench: picks a second on DamagedHelmet with and without each
+# primitive's hierarchy (runtime/picking/), and building the PickScene. It finds
+# the glTF corpus as the tests do (tests/support/test_paths.h).
+if(TARGET facet_gltf AND TARGET facet_test_paths)
+  add_executable(facet-picking-bench picking_bench.cpp)
+  facet_target_options(facet-picking-bench)
+  target_link_libraries(facet-picking-bench PRIVATE facet::runtime facet::gltf facet_test_paths benchmark::benchmark)
+endif()
