@@ -5,3 +5,6 @@ facet_add_test(picking_tests SOURCES pick_ray_test.cpp pick_scene_test.cpp LIBS 
 # Its own binary: it replaces the global operator new.
 facet_add_test(picking_allocation_tests SOURCES allocation_test.cpp LIBS facet::runtime facet_counting_allocator
   LABELS picking)
+
+# Picking against what the software backend draws, pixel by pixel.
+facet_add_test(picking_render_tests SOURCES render_agreement_test.cpp LIBS facet::runtime facet::soft LABELS picking)

@@ -1,0 +1,124 @@
+// Picking agrees with what the software backend draws: three spheres in flat
+// unlit colours, one static, one morphed and one skinned, animated, rendered
+// through the render front end at several times; at every pixel the colour
+// names the node the rasterizer shows and the pick names the node the ray
+// meets first. They may differ only where a pixel centre lies within the
+// rasterizer's 1/16-pixel vertex snapping of a silhouette, so the differences
+// are counted and bounded, and the spheres must cover much of the image for the
+// comparison to mean something. This checks the pixel convention, the camera,
+// the faces and the deformation (backends/soft/deform.h against
+// runtime/picking's own) together.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "backends/soft/soft_backend.h"
+#include "runtime/animation/clip_builder.h"
+#include "runtime/animation/pose.h"
+#include "runtime/assets/primitives.h"
+#include "runtime/backend/image.h"
+#include "runtime/picking/pick_scene.h"
+#include "runtime/render/front_end.h"
+#include "tests/picking/pick_scenes.h"
+
+namespace facet {
+namespace {
+
+constexpr std::int32_t width = 96, height = 64;
+
+std::uint32_t add_unlit(Scene& scene, glm::vec4 color) {
+  SceneMaterial m;
+  m.unlit = true;
+  m.base_color = color;
+  scene.materials.push_back(m);
+  return static_cast<std::uint32_t>(scene.materials.size() - 1);
+}
+
+ScenePrimitive sphere(std::uint32_t material) {
+  ScenePrimitive p;
+  p.data = icosphere(3);
+  p.data.normals.clear();
+  p.material = material;
+  p.bounds = aabb_of_points(p.data.positions.data(), p.data.vertex_count());
+  return p;
+}
+
+// Node 0 static (red), node 1 morphed (green: its target stretches it in x),
+// node 2 skinned (blue: its upper half follows joint 4, which the clip lifts and
+// turns); node 3 is joint 0 of the skin, node 4 joint 1.
+Scene agreement_scene() {
+  Scene scene;
+  test::add_mesh_node(scene, sphere(add_unlit(scene, {1, 0, 0, 1})), {-2.2f, 0.3f, -7});
+  ScenePrimitive morphed = sphere(add_unlit(scene, {0, 1, 0, 1}));
+  MorphTargetData wide;
+  for (std::uint32_t v = 0; v < morphed.data.vertex_count(); ++v)
+    wide.positions.insert(wide.positions.end(), {0.6f * morphed.data.positions[3 * v], 0, 0});
+  morphed.data.morph_targets.push_back(wide);
+  test::add_mesh_node(scene, morphed, {0.2f, -0.4f, -8});
+  scene.meshes[1].weights = {0.0f};
+  ScenePrimitive skinned = sphere(add_unlit(scene, {0, 0, 1, 1}));
+  skinned.data.joint_count = 2;
+  for (std::uint32_t v = 0; v < skinned.data.vertex_count(); ++v) {
+    const bool upper = skinned.data.positions[3 * v + 1] > 0.0f;
+    skinned.data.joints.insert(skinned.data.joints.end(), {std::uint16_t(upper ? 1 : 0), 0, 0, 0});
+    skinned.data.weights.insert(skinned.data.weights.end(), {1, 0, 0, 0});
+  }
+  test::add_mesh_node(scene, skinned, {50, 50, 50});  // ignored: skinned
+  SceneNode j0, j1;
+  j0.translation = j1.translation = {2.4f, 0, -6.5f};
+  scene.nodes.push_back(j0);
+  scene.nodes.push_back(j1);
+  scene.scenes[0].nodes.insert(scene.scenes[0].nodes.end(), {3, 4});
+  scene.skins.push_back({"skin", {3, 4}, {glm::mat4(1.0f), glm::mat4(1.0f)}, scene_no_index});
+  scene.nodes[2].skin = 0;
+  const Vec3Key lift[] = {{0.0, {2.4f, 0, -6.5f}}, {1.0, {2.4f, 0.8f, -6.0f}}};
+  const RotationKey turn[] = {{0.0, glm::quat(1, 0, 0, 0)}, {1.0, glm::angleAxis(0.7f, glm::vec3(0, 0, 1))}};
+  const WeightsKey stretch[] = {{0.0, {0.0f}}, {1.0, {1.0f}}};
+  scene.animations.push_back(*ClipBuilder("move").translation(4, lift).rotation(4, turn).weights(1, stretch).build());
+  test::finish(scene);
+  return scene;
+}
+
+// The node a pixel's colour names (scene_no_index: the black background).
+std::uint32_t node_of_colour(Rgba8 c) {
+  if (c.r > 128 && c.g < 64 && c.b < 64) return 0;
+  if (c.g > 128 && c.r < 64 && c.b < 64) return 1;
+  if (c.b > 128 && c.r < 64 && c.g < 64) return 2;
+  return scene_no_index;
+}
+
+TEST(PickRenderAgreement, EveryPixelNamesTheSameNodeButForSilhouetteEdges) {
+  Scene scene = agreement_scene();
+  soft::SoftBackend backend;
+  RenderFrontEnd front(backend);
+  ASSERT_TRUE(front.upload(scene, 0).ok());
+  PickScene picks = *PickScene::create(scene, 0);
+  Result<Image> image = Image::create(width, height, PixelFormat::xrgb8888);
+  ASSERT_TRUE(image.ok());
+  RenderTarget target;
+  target.color = image->surface();
+  FrameDesc frame;
+  frame.camera = test::perspective_camera({0, 0, 0}, {0, 0, -1}, 0.8f, float(width) / float(height));
+  for (double seconds : {0.0, 0.4, 1.0}) {
+    apply_all_clips(scene, ticks_from_seconds(seconds));
+    update_world_transforms(scene);
+    picks.update();
+    ASSERT_TRUE(front.render(target, frame).ok());
+    int covered = 0, differ = 0, seen[3] = {0, 0, 0};
+    for (std::int32_t y = 0; y < height; ++y)
+      for (std::int32_t x = 0; x < width; ++x) {
+        const std::uint32_t drawn = node_of_colour(image->pixel(x, y));
+        const PickHit hit = picks.pick(*pixel_ray(frame.camera, width, height, std::uint32_t(x), std::uint32_t(y)));
+        const std::uint32_t picked = hit.hit ? hit.node : scene_no_index;
+        if (drawn != scene_no_index) ++covered, ++seen[drawn];
+        differ += drawn != picked;
+      }
+    std::printf("t=%.1f s: %d pixels drawn, %d differ\n", seconds, covered, differ);
+    for (int n = 0; n < 3; ++n) EXPECT_GT(seen[n], 200) << "node " << n << " at " << seconds << " s";
+    // A silhouette crosses about 2 pi r pixels a sphere; far fewer differ.
+    EXPECT_LE(differ, covered / 100) << seconds << " s";
+  }
+}
+
+}  // namespace
+}  // namespace facet
