@@ -108,6 +108,9 @@ class RasterContext {
 
   const BackendStats& stats() const { return stats_; }
   ContextMemory memory() const;
+  // Scanline mode: the current band's polygon ids, a row of the target's width
+  // a line (null when begin gave none).
+  const std::uint32_t* polygon_ids() const { return target_.ids ? ids_.data() : nullptr; }
 
  private:
   struct Sides;  // a draw's two-sided lighting

@@ -94,6 +94,13 @@ struct SoftBackend::State {
   std::uint32_t next_band = 0;
   std::mutex flush_mutex;            // one flush at a time
   std::uint32_t resolved_draws = 0;  // scanline: the leading draws resolved by polygon id
+  // keep_polygon_ids: the last scanline frame's ids over the whole image, and
+  // the first id of each resolved draw (one more: the end of the last).
+  bool keep_polygon_ids = false;
+  std::vector<std::uint32_t> frame_ids;
+  std::int32_t frame_ids_width = 0, frame_ids_height = 0;
+  std::vector<std::uint32_t> id_bases;
+  std::vector<std::uint32_t> id_first_triangles;  // each resolved draw's first triangle (its first index / 3)
 
   explicit State(const SoftBackendDesc& d)
       : res{HandlePool<SoftMesh>(or_default(d.max_meshes, 256)),
@@ -106,6 +113,7 @@ struct SoftBackend::State {
         flush_user(d.flush_user),
         workers(d.visibility != Visibility::full ? std::min(or_default(d.threads, 1), max_threads) : 1),
         deform(d.max_deformed_vertices, d.visibility != Visibility::full) {
+    keep_polygon_ids = d.keep_polygon_ids && d.visibility == Visibility::scanline;
     for (std::uint32_t i = 0; i < workers.threads(); ++i)
       contexts.push_back(std::make_unique<RasterContext>(res, frame, d.visibility != Visibility::full));
     if (visibility != Visibility::full)
@@ -139,6 +147,8 @@ struct SoftBackend::State {
   void record(const SoftMesh& mesh, const DrawDesc& draw, const DrawDeformation& deformation);
   DeformedVertices deformed_of(std::size_t i) const;
   std::uint32_t order_free_prefix() const;
+  void prepare_frame_ids();
+  void keep_band_ids(const RasterContext& context, const Rect& band_rows);
   static void render_bands(std::uint32_t thread, void* user);
 };
 
@@ -357,6 +367,37 @@ void SoftBackend::State::draw_band(RasterContext& context, const RenderTarget& r
   }
   for (std::size_t i = resolved_draws; i < draws.size(); ++i)
     if (reaches(i)) context.draw(draws[i], VisibilityPass::draw, 0, deformed_of(i));
+  if (frame_ids_width > 0) keep_band_ids(context, band_rows);
+}
+
+// keep_polygon_ids: the frame's id image, cleared (grown only for a larger
+// image), and where each resolved draw's ids start, as draw_band counts them.
+void SoftBackend::State::prepare_frame_ids() {
+  frame_ids_width = frame_ids_height = 0;
+  id_bases.clear();
+  id_first_triangles.clear();
+  if (samples != 1) return;  // the ids are a sample's, not a pixel's
+  const std::size_t pixels = std::size_t(target.color.width) * std::size_t(target.color.height);
+  if (frame_ids.size() < pixels) frame_ids.resize(pixels);
+  std::fill(frame_ids.begin(), frame_ids.begin() + std::ptrdiff_t(pixels), 0u);
+  frame_ids_width = target.color.width;
+  frame_ids_height = target.color.height;
+  std::uint32_t id = 1;
+  for (std::uint32_t i = 0; i < resolved_draws; ++i) {
+    id_bases.push_back(id);
+    id_first_triangles.push_back(draws[i].first_index / 3);
+    id += draw_triangles(draws[i]) * ids_per_triangle;
+  }
+  id_bases.push_back(id);
+}
+
+// A band's rows of ids into the frame's: bands on other threads write other rows.
+void SoftBackend::State::keep_band_ids(const RasterContext& context, const Rect& band_rows) {
+  const std::uint32_t* ids = context.polygon_ids();
+  if (ids == nullptr) return;
+  const std::size_t first = std::size_t(band_rows.y - target.origin_y) * std::size_t(frame_ids_width);
+  const std::size_t count = std::size_t(band_rows.height) * std::size_t(frame_ids_width);
+  std::copy(ids, ids + count, frame_ids.begin() + std::ptrdiff_t(first));
 }
 
 // Band b: its rows of the logical image, cleared, the recorded draws, and its
@@ -514,6 +555,7 @@ Status SoftBackend::do_end_frame() {
   size.polygon_ids = scanline;
   for (const std::unique_ptr<RasterContext>& context : st.contexts) context->reserve_band(size);
   st.resolved_draws = scanline ? st.order_free_prefix() : 0;
+  if (st.keep_polygon_ids) st.prepare_frame_ids();
   st.next_band = 0;
   st.workers.run(&State::render_bands, &st);
   return {};
@@ -551,6 +593,21 @@ void flush_to_output(const Band& band, void* user) {
 }
 
 Visibility SoftBackend::visibility() const { return state_->visibility; }
+
+std::uint32_t SoftBackend::polygon_id_at(std::int32_t x, std::int32_t y) const {
+  const State& st = *state_;
+  if (x < 0 || y < 0 || x >= st.frame_ids_width || y >= st.frame_ids_height) return 0;
+  return st.frame_ids[std::size_t(y) * std::size_t(st.frame_ids_width) + std::size_t(x)];
+}
+
+// The draw whose ids hold `id`: the last base at or below it (id_bases ascend).
+SoftBackend::PolygonTriangle SoftBackend::polygon_triangle(std::uint32_t id) const {
+  const State& st = *state_;
+  if (id == 0 || st.id_bases.size() < 2 || id >= st.id_bases.back()) return {};
+  const auto after = std::upper_bound(st.id_bases.begin(), st.id_bases.end(), id);
+  const std::uint32_t draw = static_cast<std::uint32_t>(after - st.id_bases.begin() - 1);
+  return {true, draw, st.id_first_triangles[draw] + (id - st.id_bases[draw]) / ids_per_triangle};
+}
 std::uint32_t SoftBackend::threads() const { return state_->workers.threads(); }
 
 }  // namespace facet::soft

@@ -93,6 +93,10 @@ struct SoftBackendDesc {
   std::uint32_t max_deformed_vertices = 0;
   BandFlush flush = nullptr;  // band: required
   void* flush_user = nullptr;
+  // scanline: keep each frame's polygon ids, a uint32 a pixel of the whole
+  // image (polygon_id_at), for picking by id; not kept for anti-aliased frames.
+  // The buffer grows on the first frame of a larger size, never per frame.
+  bool keep_polygon_ids = false;
 };
 
 // The bytes the backend holds for rendering, beyond the resources themselves:
@@ -128,6 +132,23 @@ class SoftBackend final : public Backend {
   Visibility visibility() const;
   // Threads that render bands: the desc's, fewer where the system refused one.
   std::uint32_t threads() const;
+
+  // Picking by polygon id (scanline mode with keep_polygon_ids, docs/PICKING.md):
+  // the id of the triangle the last frame's resolve found nearest at pixel
+  // (x, y) of its target, (0, 0) the top-left pixel; 0 where none is (the
+  // background, a pixel only draws after the resolved ones cover, or outside
+  // the target), and always 0 without keep_polygon_ids or after an
+  // anti-aliased frame. The top-left fill rule decides a pixel centre on a
+  // shared edge, as for the colours.
+  std::uint32_t polygon_id_at(std::int32_t x, std::int32_t y) const;
+  struct PolygonTriangle {
+    bool found = false;
+    std::uint32_t draw = 0;      // the frame's draw calls, counted from 0 in the order they came
+    std::uint32_t triangle = 0;  // triangle k of the draw's mesh: indices 3k, 3k + 1, 3k + 2
+  };
+  // The draw and triangle a polygon id of the last frame belongs to (a clipped
+  // triangle's pieces all name it); found false for 0 or an id it did not give.
+  PolygonTriangle polygon_triangle(std::uint32_t id) const;
 
  private:
   const MeshFacts* find_mesh(MeshHandle mesh) const override;

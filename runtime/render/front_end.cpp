@@ -169,6 +169,8 @@ void RenderFrontEnd::collect_draw_items(const Scene& scene, std::uint32_t scene_
         const bool has_material = primitive.material != scene_no_index;
         DrawItem item;
         item.node = n;
+        item.scene_mesh = node.mesh;
+        item.scene_primitive = static_cast<std::uint32_t>(p);
         item.mesh = primitives_[first_primitive_[node.mesh] + p];
         item.material = material(primitive.material);
         item.blend = has_material && scene.materials[primitive.material].alpha_mode == AlphaMode::blend;
@@ -320,6 +322,12 @@ Status RenderFrontEnd::render(const RenderTarget& target, const FrameDesc& frame
   }
   stats_.drawn = static_cast<std::uint32_t>(queue_.size());
   return backend_.end_frame();
+}
+
+RenderFrontEnd::DrawSource RenderFrontEnd::draw_source(std::uint32_t k) const {
+  if (k >= queue_.size() || queue_[k].item >= items_.size()) return {};
+  const DrawItem& item = items_[queue_[k].item];
+  return {item.node, item.scene_mesh, item.scene_primitive};
 }
 
 MeshHandle RenderFrontEnd::primitive_mesh(std::uint32_t mesh, std::uint32_t primitive) const {

@@ -93,10 +93,22 @@ class RenderFrontEnd {
   MeshHandle primitive_mesh(std::uint32_t mesh, std::uint32_t primitive) const;
   MaterialHandle material(std::uint32_t material) const;  // scene_no_index: the default material
 
+  // What draw call k of the last frame drew (in the order render() made them,
+  // which the backend records): the node and the mesh primitive; all three
+  // scene_no_index for a particle system's draw or k past the frame's draws.
+  // The soft backend's polygon ids name draws this way (docs/PICKING.md).
+  struct DrawSource {
+    std::uint32_t node = scene_no_index;
+    std::uint32_t mesh = scene_no_index;
+    std::uint32_t primitive = scene_no_index;
+  };
+  DrawSource draw_source(std::uint32_t k) const;
+
  private:
   // One (node, primitive) of the chosen scene, in scene order.
   struct DrawItem {
     std::uint32_t node = 0;
+    std::uint32_t scene_mesh = 0, scene_primitive = 0;  // the scene's indices
     MeshHandle mesh;
     MaterialHandle material;
     bool blend = false;

@@ -120,5 +120,61 @@ TEST(PickRenderAgreement, EveryPixelNamesTheSameNodeButForSilhouetteEdges) {
   }
 }
 
+void ignore_band(const soft::Band&, void*) {}
+
+// Scanline mode's polygon ids, mapped back through the backend (draw, triangle)
+// and the front end (node, primitive), against the pick at every pixel. A pixel
+// centre within the rasterizer's vertex snapping of any edge may go to the
+// neighbouring triangle, so triangles differ on more pixels than nodes do;
+// both are counted and bounded.
+TEST(PickPolygonIds, IdsAndRaysNameTheSameTriangleButNearEdges) {
+  Scene scene = agreement_scene();
+  soft::SoftBackendDesc desc;
+  desc.visibility = soft::Visibility::scanline;
+  desc.keep_polygon_ids = true;
+  desc.flush = ignore_band;
+  soft::SoftBackend backend(desc);
+  RenderFrontEnd front(backend);
+  ASSERT_TRUE(front.upload(scene, 0).ok());
+  PickScene picks = *PickScene::create(scene, 0);
+  RenderTarget target;
+  target.color.width = width;
+  target.color.height = height;
+  target.color.format = PixelFormat::xrgb8888;
+  FrameDesc frame;
+  frame.camera = test::perspective_camera({0, 0, 0}, {0, 0, -1}, 0.8f, float(width) / float(height));
+  for (double seconds : {0.0, 0.4, 1.0}) {
+    apply_all_clips(scene, ticks_from_seconds(seconds));
+    update_world_transforms(scene);
+    picks.update();
+    ASSERT_TRUE(front.render(target, frame).ok());
+    int covered = 0, node_differs = 0, triangle_differs = 0;
+    for (std::int32_t y = 0; y < height; ++y)
+      for (std::int32_t x = 0; x < width; ++x) {
+        const soft::SoftBackend::PolygonTriangle by_id = backend.polygon_triangle(backend.polygon_id_at(x, y));
+        const RenderFrontEnd::DrawSource source =
+            by_id.found ? front.draw_source(by_id.draw) : RenderFrontEnd::DrawSource{};
+        const PickHit hit = picks.pick(*pixel_ray(frame.camera, width, height, std::uint32_t(x), std::uint32_t(y)));
+        covered += by_id.found;
+        const std::uint32_t picked = hit.hit ? hit.node : scene_no_index;
+        if (source.node != picked) {
+          ++node_differs;
+          continue;
+        }
+        if (hit.hit && (source.primitive != hit.primitive || by_id.triangle != hit.triangle)) ++triangle_differs;
+      }
+    std::printf("t=%.1f s: %d pixels by id, nodes differ at %d, triangles at %d more\n", seconds, covered, node_differs,
+                triangle_differs);
+    EXPECT_GT(covered, 1000) << seconds << " s";
+    EXPECT_LE(node_differs, covered / 100) << seconds << " s";
+    EXPECT_LE(triangle_differs, covered / 20) << seconds << " s";
+  }
+  // Outside the image, and an id no triangle has, name nothing.
+  EXPECT_EQ(backend.polygon_id_at(-1, 0), 0u);
+  EXPECT_EQ(backend.polygon_id_at(width, 0), 0u);
+  EXPECT_FALSE(backend.polygon_triangle(0).found);
+  EXPECT_FALSE(backend.polygon_triangle(0xFFFFFFF0u).found);
+}
+
 }  // namespace
 }  // namespace facet
