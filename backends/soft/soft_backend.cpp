@@ -583,6 +583,9 @@ SoftMemory SoftBackend::memory() const {
   m.draws = st.draws.capacity() * sizeof(DrawDesc) + st.draw_rows.capacity() * sizeof(DrawRows) +
             st.draw_deformed.capacity() * sizeof(std::uint32_t);
   m.deform = st.deform.bytes();
+  // keep_polygon_ids: the whole image's ids and the resolved draws' id ranges.
+  m.ids +=
+      (st.frame_ids.capacity() + st.id_bases.capacity() + st.id_first_triangles.capacity()) * sizeof(std::uint32_t);
   m.pipeline += sizeof(FrameSettings);
   return m;
 }

@@ -107,7 +107,7 @@ struct SoftMemory {
   std::size_t vertices = 0;   // per-vertex scratch, sized by the largest mesh (more with a two-sided material)
   std::size_t triangles = 0;  // per-triangle scratch (faces drawn last), the largest mesh
   std::size_t tiles = 0;      // coarse depth tiles
-  std::size_t ids = 0;        // scanline: the bands' polygon ids
+  std::size_t ids = 0;        // scanline: the bands' polygon ids (and the image's, keep_polygon_ids)
   std::size_t samples = 0;    // anti-aliasing: the samples of a band (full mode: of the image)
   std::size_t draws = 0;      // band, scanline: the recorded draw list
   std::size_t pipeline = 0;   // the frame's settings and each thread's state (set-up triangle, lighting)
