@@ -69,6 +69,11 @@ Result<Ray> pixel_ray(const CameraDesc& camera, std::uint32_t width, std::uint32
   Ray ray = in_view;
   ray.origin = glm::vec3(view_to_world * glm::vec4(in_view.origin, 1.0f));
   ray.direction = glm::normalize(glm::vec3(view_to_world * glm::vec4(in_view.direction, 0.0f)));
+  ray.screen = true;
+  ray.perspective = kind == Projection::perspective;
+  ray.right = glm::vec3(view_to_world[0]);
+  ray.down = -glm::vec3(view_to_world[1]);
+  ray.forward = -glm::vec3(view_to_world[2]);
   return ray;
 }
 

@@ -21,6 +21,16 @@ struct Ray {
   glm::vec3 direction = {0, 0, -1};
   float t_near = 0.0f;
   float t_far = 0.0f;  // +infinity for glTF's infinite perspective
+  // A pixel's ray (pixel_ray) also carries its image's axes, so that a hit
+  // exactly on an edge can be given by the rasterizer's top-left rule
+  // (docs/PICKING.md): the world directions of the image's +x (right) and +y
+  // (down: row 0 is the top), the camera's forward, and whether it divides by
+  // depth. A ray made by hand leaves screen false: edges are then inclusive.
+  bool screen = false;
+  bool perspective = true;
+  glm::vec3 right = {1, 0, 0};
+  glm::vec3 down = {0, -1, 0};
+  glm::vec3 forward = {0, 0, -1};
 };
 
 // The ray through the centre of pixel (x, y) of a width x height target seen by

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vec2.hpp>
 #include <span>
 #include <string>
 
@@ -60,7 +61,43 @@ bool has_morph_positions(const MeshData& data) {
   return false;
 }
 
+// Where a world point lands on the ray's image, x right and y down (up to the
+// scale of the viewport, which no sign below depends on).
+glm::vec2 on_screen(const Ray& ray, const glm::vec3& p) {
+  const glm::vec3 v = p - ray.origin;
+  const float depth = ray.perspective ? glm::dot(v, ray.forward) : 1.0f;
+  return glm::vec2(glm::dot(v, ray.right), glm::dot(v, ray.down)) / depth;
+}
+
+// The top-left rule (CONTRIBUTING.md, RASTERIZER.md) for edge a-b of a
+// triangle whose third vertex is c: the edge owns the pixel centres on it when
+// the triangle's inside lies to its right (a left edge) or, for a horizontal
+// edge, below it (a top edge).
+bool owns_edge(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c) {
+  const glm::vec2 e = b - a;
+  glm::vec2 inward = {-e.y, e.x};
+  if (glm::dot(inward, c - a) < 0.0f) inward = -inward;
+  return inward.x > 0.0f || (inward.x == 0.0f && inward.y > 0.0f);
+}
+
 }  // namespace
+
+// A hit exactly on an edge or vertex (a barycentric exactly 0) counts only
+// where the rasterizer would give that pixel centre to this triangle: every
+// edge through the point must own it. Vertices behind the eye leave the rule
+// out (the rasterizer clips them; the hit is kept).
+bool PickScene::owns_hit(const Instance& in, const Ray& ray, const glm::vec3 corners[3], const glm::vec3& w) const {
+  if (!ray.screen || (w.x != 0.0f && w.y != 0.0f && w.z != 0.0f)) return true;
+  glm::vec2 s[3];
+  for (int i = 0; i < 3; ++i) {
+    const glm::vec3 p = glm::vec3(in.to_world * glm::vec4(corners[i], 1.0f));
+    if (ray.perspective && !(glm::dot(p - ray.origin, ray.forward) > 0.0f)) return true;
+    s[i] = on_screen(ray, p);
+  }
+  for (int k = 0; k < 3; ++k)  // w[k] == 0: the point is on the edge opposite vertex k
+    if (w[k] == 0.0f && !owns_edge(s[(k + 1) % 3], s[(k + 2) % 3], s[k])) return false;
+  return true;
+}
 
 const float* PickScene::Instance::positions(const Scene& scene) const {
   if (!posed.empty()) return posed.data();
@@ -163,10 +200,10 @@ void PickScene::test_instance(std::uint32_t index, const Ray& ray, PickMethod me
   auto test = [&](std::uint32_t k) {
     TriangleHit h;
     const float t_max = best.hit.hit ? best.t : ray.t_far;
-    if (!ray_hits_triangle(origin, direction, soup.vertex(k, 0), soup.vertex(k, 1), soup.vertex(k, 2), ray.t_near,
-                           t_max, &h))
-      return;
+    const glm::vec3 corners[3] = {soup.vertex(k, 0), soup.vertex(k, 1), soup.vertex(k, 2)};
+    if (!ray_hits_triangle(origin, direction, corners[0], corners[1], corners[2], ray.t_near, t_max, &h)) return;
     if (h.front == in.mirrored && !in.double_sided) return;  // a single-sided material's back face
+    if (!owns_hit(in, ray, corners, {1.0f - h.u - h.v, h.u, h.v})) return;
     if (best.hit.hit && h.t == best.t && (best.instance < index || (best.instance == index && best.hit.triangle < k)))
       return;
     best.t = h.t;

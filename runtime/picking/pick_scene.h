@@ -53,8 +53,11 @@ class PickScene {
   void update();
 
   // The nearest front face, or double-sided back face, the ray meets for t in
-  // [ray.t_near, ray.t_far]. Equal distances go to the first primitive instance in
-  // scene order (scene_node_order), then the lowest triangle index. Allocates nothing.
+  // [ray.t_near, ray.t_far]. Edges and vertices are inclusive for a ray made by
+  // hand; for a pixel's ray (Ray::screen) the top-left rule gives a point exactly
+  // on an edge to the one triangle the rasterizer gives it to. Equal distances
+  // otherwise go to the first primitive instance in scene order
+  // (scene_node_order), then the lowest triangle index. Allocates nothing.
   PickHit pick(const Ray& ray, PickMethod method = PickMethod::hierarchy) const;
 
   std::uint32_t instance_count() const { return static_cast<std::uint32_t>(instances_.size()); }
@@ -85,6 +88,7 @@ class PickScene {
   Instance make_instance(std::uint32_t node, std::uint32_t primitive) const;
   void pose(Instance& instance) const;
   void test_instance(std::uint32_t index, const Ray& ray, PickMethod method, Best& best) const;
+  bool owns_hit(const Instance& in, const Ray& ray, const glm::vec3 corners[3], const glm::vec3& w) const;
 
   const Scene* scene_ = nullptr;
   std::vector<Instance> instances_;

@@ -201,12 +201,13 @@ endif()
 facet_tool_test(facet_info.missing_file TOOL facet-info STATUS 3 ARGS ${out}/no-such-model.glb STDERR "no-such-model.glb")
 facet_tool_test(facet_info.bad_storage TOOL facet-info STATUS 2 ARGS x.glb --texture-storage rgb888 STDERR "rgb888")
 # --pick on a square of two triangles at z = 0 (tests/apps/data/pick_square.gltf):
-# camera 0 at z = 2 looks at its middle, on the shared diagonal (the lower
-# triangle index wins a tie); pixel (0, 0) is the top left, so the hit has y > 0;
+# camera 0 at z = 2 looks at its middle, on the shared diagonal, which the
+# top-left rule gives to triangle 1 (the diagonal is its left edge, as the
+# rasterizer decides); pixel (0, 0) is the top left, so the hit has y > 0;
 # the orthographic camera 1 at z = 5 sees straight down.
 set(square ${CMAKE_CURRENT_SOURCE_DIR}/data/pick_square.gltf)
 facet_tool_test(facet_info.pick_centre TOOL facet-info STATUS 0 ARGS ${square} --pick 1,1 --size 3x3
-  STDOUT "^{\"hit\": true, \"node\": 0, \"name\": \"square\", \"mesh\": 0, \"primitive\": 0, \"triangle\": 0, .*\"world_point\": .0, 0, 0., \"distance\": 2}\n$")
+  STDOUT "^{\"hit\": true, \"node\": 0, \"name\": \"square\", \"mesh\": 0, \"primitive\": 0, \"triangle\": 1, .*\"world_point\": .0, 0, 0., \"distance\": 2}\n$")
 facet_tool_test(facet_info.pick_row_zero_is_the_top TOOL facet-info STATUS 0 ARGS ${square} --pick 0,0 --size 3x3
   STDOUT "\"world_point\": .-0[.]56372[0-9]*, 0[.]56372[0-9]*, 0.")
 facet_tool_test(facet_info.pick_orthographic TOOL facet-info STATUS 0 ARGS ${square} --pick 2,1 --size 4x4 --camera 1

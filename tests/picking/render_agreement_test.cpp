@@ -176,5 +176,52 @@ TEST(PickPolygonIds, IdsAndRaysNameTheSameTriangleButNearEdges) {
   EXPECT_FALSE(backend.polygon_triangle(0xFFFFFFF0u).found);
 }
 
+// A square from (-1.5, -1.5) to (0.5, 0.5) seen orthographically on a 4x4
+// image whose pixel centres sit at +-0.5 and +-1.5: some centres lie exactly on
+// its diagonals, its left, right, top and bottom edges and its corners, and the
+// vertices land on the rasterizer's grid exactly. The top-left rule decides
+// every one of them, the same by ray as by polygon id, for both ways of
+// cutting the square.
+TEST(PickPolygonIds, TheTopLeftRuleDecidesPixelCentresOnEdgesForBoth) {
+  const glm::vec3 a = {-1.5f, -1.5f, 0}, b = {0.5f, -1.5f, 0}, c = {0.5f, 0.5f, 0}, d = {-1.5f, 0.5f, 0};
+  for (bool other_diagonal : {false, true}) {
+    Scene scene;
+    const std::uint32_t unlit = add_unlit(scene, {1, 1, 1, 1});
+    test::add_mesh_node(scene, other_diagonal ? test::triangles({a, b, d, b, c, d}, unlit)
+                                              : test::triangles({a, b, c, a, c, d}, unlit));
+    test::finish(scene);
+    soft::SoftBackendDesc desc;
+    desc.visibility = soft::Visibility::scanline;
+    desc.keep_polygon_ids = true;
+    desc.flush = ignore_band;
+    soft::SoftBackend backend(desc);
+    RenderFrontEnd front(backend);
+    ASSERT_TRUE(front.upload(scene, 0).ok());
+    const PickScene picks = *PickScene::create(scene, 0);
+    RenderTarget target;
+    target.color.width = target.color.height = 4;
+    target.color.format = PixelFormat::xrgb8888;
+    FrameDesc frame;
+    frame.camera = test::orthographic_camera({0, 0, 10}, {0, 0, 0}, 2.0f, 2.0f, 0.5f, 20.0f);
+    ASSERT_TRUE(front.render(target, frame).ok());
+    int drawn = 0;
+    for (std::int32_t y = 0; y < 4; ++y)
+      for (std::int32_t x = 0; x < 4; ++x) {
+        const soft::SoftBackend::PolygonTriangle by_id = backend.polygon_triangle(backend.polygon_id_at(x, y));
+        const PickHit hit = picks.pick(*pixel_ray(frame.camera, 4, 4, std::uint32_t(x), std::uint32_t(y)));
+        drawn += by_id.found;
+        ASSERT_EQ(hit.hit, by_id.found) << x << "," << y << (other_diagonal ? " other diagonal" : "");
+        if (hit.hit) {
+          EXPECT_EQ(hit.triangle, by_id.triangle) << x << "," << y;
+        }
+      }
+    // Of the 3 x 3 centres in or on the square, its right (x = 0.5) and bottom
+    // (y = -1.5) edges are not its own: the interior centre (-0.5, -0.5), the left
+    // edge's (-1.5, -0.5), the top edge's (-0.5, 0.5) and the top-left corner.
+    // Inclusive edges would give 9.
+    EXPECT_EQ(drawn, 4);
+  }
+}
+
 }  // namespace
 }  // namespace facet
