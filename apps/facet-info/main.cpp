@@ -95,6 +95,8 @@
 #include "apps/common/tool_options.h"
 #include "runtime/assets/gltf/gltf_loader.h"
 #include "runtime/particles/particle_system.h"
+#include "runtime/particles/scene_particles.h"
+#include "runtime/particles/simulation_cost.h"
 #include "runtime/picking/pick_scene.h"
 
 namespace facet::apps {
@@ -389,8 +391,17 @@ void print_hit(const PickHit& hit) {
 int pick(const std::string& path, Scene& scene, const PickRequest& request) {
   const Result<std::uint32_t> index = choose_scene(scene, std::nullopt);
   if (!index) return fail(exit_status_for(index.code()), path + ": " + index.error().message);
+  // As facet-render frames a scene at --time: the pose there, and the particles
+  // living then (they are not picked, but the framing camera frames them).
   std::optional<Aabb> framed;
-  if (request.time) framed = bounds_over_frames(scene, *index, *request.time, 30.0, 1);
+  if (request.time) {
+    Result<SceneParticles> particles = SceneParticles::create(scene, *index);
+    if (!particles) return fail(exit_status_for(particles.code()), path + ": " + particles.error().message);
+    if (Status s = check_simulation_budget(*particles, ticks_from_seconds(*request.time)); !s)
+      return fail(exit_status_for(s.code()), path + ": " + s.message());
+    SceneParticles* with_particles = particles->systems().empty() ? nullptr : &*particles;
+    framed = bounds_over_frames(scene, *index, *request.time, 30.0, 1, std::nullopt, with_particles);
+  }
   const float aspect = float(request.size.width) / float(request.size.height);
   const Result<CameraDesc> camera = choose_camera(scene, *index, request.camera, aspect, framed);
   // A --camera the file does not have is a bad command line; a camera that gives

@@ -221,6 +221,12 @@ facet_tool_test(facet_info.pick_bad_pixel TOOL facet-info STATUS 2 ARGS ${square
   STDERR "--pick '1x1' is not X,Y")
 facet_tool_test(facet_info.size_without_pick TOOL facet-info STATUS 2 ARGS ${square} --size 3x3
   STDERR "--size is only for --pick")
+facet_tool_test(facet_info.pick_time_out_of_range TOOL facet-info STATUS 2
+  ARGS ${square} --pick 1,1 --size 3x3 --time 4000 STDERR "--time must be a number of seconds within")
+# At a time, on a scene with particles (framed as facet-render frames it, particles not picked).
+facet_tool_test(facet_info.pick_at_a_time TOOL facet-info STATUS 0
+  ARGS ${PROJECT_SOURCE_DIR}/apps/samples/particles/fountain.gltf --pick 160,200 --size 320x240 --time 2
+  STDOUT "^{\"hit\": true, \"node\": 0, \"name\": \"ground\", ")
 facet_tool_test(facet_info.pick_unknown_camera TOOL facet-info STATUS 2 ARGS ${square} --pick 1,1 --size 3x3 --camera 7
   STDERR "camera 7")
 facet_tool_test(facet_bench.missing_gltf TOOL facet-bench STATUS 3 ARGS ${out}/no-such-model.glb
