@@ -8,3 +8,9 @@ facet_add_test(picking_allocation_tests SOURCES allocation_test.cpp LIBS facet::
 
 # Picking against what the software backend draws, pixel by pixel.
 facet_add_test(picking_render_tests SOURCES render_agreement_test.cpp LIBS facet::runtime facet::soft LABELS picking)
+
+# The same on DamagedHelmet, where the glTF corpus is (tests/CMakeLists.txt).
+if(FACET_HAVE_GLTF_CORPUS AND TARGET facet_gltf)
+  facet_add_test(picking_helmet_tests SOURCES helmet_agreement_test.cpp LIBS facet::runtime facet::soft facet::gltf
+    LABELS picking gltf)
+endif()
