@@ -6,6 +6,7 @@
 #include <glm/vec2.hpp>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "runtime/animation/skinning.h"
 #include "runtime/picking/intersect.h"
@@ -104,8 +105,9 @@ const float* PickScene::Instance::positions(const Scene& scene) const {
   return scene.meshes[mesh].primitives[primitive].data.positions.data();
 }
 
-TriangleSoup PickScene::Instance::soup(const Scene& scene) const {
-  return {positions(scene), indices.data(), static_cast<std::uint32_t>(indices.size() / 3)};
+TriangleSoup PickScene::soup(const Instance& in) const {
+  const std::vector<std::uint32_t>& indices = geometry_[in.geometry].indices;
+  return {in.positions(*scene_), indices.data(), static_cast<std::uint32_t>(indices.size() / 3)};
 }
 
 Result<PickScene> PickScene::create(const Scene& scene, std::uint32_t scene_index) {
@@ -122,13 +124,13 @@ Result<PickScene> PickScene::create(const Scene& scene, std::uint32_t scene_inde
       if (scene.meshes[mesh].primitives[p].data.triangle_count() > 0)
         picks.instances_.push_back(picks.make_instance(node, p));
   }
-  for (Instance& instance : picks.instances_) instance.bvh = TriangleBvh(instance.soup(scene));
+  picks.share_geometry();
   picks.update();
   return picks;
 }
 
 // Everything a pick needs of one drawn primitive that does not change with the
-// pose: its indices, the deformation's buffers.
+// pose but its geometry (share_geometry): the deformation's buffers.
 PickScene::Instance PickScene::make_instance(std::uint32_t node, std::uint32_t primitive) const {
   const Scene& scene = *scene_;
   Instance in;
@@ -137,9 +139,6 @@ PickScene::Instance PickScene::make_instance(std::uint32_t node, std::uint32_t p
   in.primitive = primitive;
   const ScenePrimitive& prim = scene.meshes[in.mesh].primitives[primitive];
   in.double_sided = prim.material != scene_no_index && scene.materials[prim.material].double_sided;
-  const std::uint32_t count = prim.data.triangle_count() * 3;
-  in.indices.resize(count);
-  for (std::uint32_t k = 0; k < count; ++k) in.indices[k] = prim.data.index(k);
   in.skinned = prim.data.joint_count > 0;
   in.morphed = has_morph_positions(prim.data);
   if (in.skinned || in.morphed) in.posed = prim.data.positions;
@@ -150,13 +149,38 @@ PickScene::Instance PickScene::make_instance(std::uint32_t node, std::uint32_t p
   return in;
 }
 
+// Each instance's indices and hierarchy (book 5.3), built here once: shared by
+// the instances of one primitive drawn as it is, an own one for each deformed
+// instance, built over its rest pose and refitted by pose().
+void PickScene::share_geometry() {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> keys;  // (mesh, primitive) of shared[i]: creation only
+  std::vector<std::uint32_t> shared;
+  for (Instance& in : instances_) {
+    const bool deformed = in.skinned || in.morphed;
+    const std::pair<std::uint32_t, std::uint32_t> key{in.mesh, in.primitive};
+    const auto found = std::find(keys.begin(), keys.end(), key);
+    if (!deformed && found != keys.end()) {
+      in.geometry = shared[std::size_t(found - keys.begin())];
+      continue;
+    }
+    const MeshData& data = scene_->meshes[in.mesh].primitives[in.primitive].data;
+    in.geometry = static_cast<std::uint32_t>(geometry_.size());
+    geometry_.emplace_back();
+    std::vector<std::uint32_t>& indices = geometry_.back().indices;
+    indices.resize(std::size_t(data.triangle_count()) * 3);
+    for (std::uint32_t k = 0; k < indices.size(); ++k) indices[k] = data.index(k);
+    geometry_.back().bvh = TriangleBvh(soup(in));
+    if (!deformed) keys.push_back(key), shared.push_back(in.geometry);
+  }
+}
+
 void PickScene::update() {
   for (Instance& instance : instances_) pose(instance);
 }
 
 // The instance as the front end draws it now: deformed vertices (the BVH refitted
 // over them), the matrix to world and the box around it there.
-void PickScene::pose(Instance& in) const {
+void PickScene::pose(Instance& in) {
   const Scene& scene = *scene_;
   const SceneNode& node = scene.nodes[in.node];
   const MeshData& data = scene.meshes[in.mesh].primitives[in.primitive].data;
@@ -177,14 +201,15 @@ void PickScene::pose(Instance& in) const {
     in.invertible = det != 0.0f && std::isfinite(det);
     in.to_object = in.invertible ? glm::inverse(node.world) : glm::mat4(1.0f);
   }
-  if (in.skinned || in.morphed) in.bvh.refit(in.soup(scene));
-  if (in.bvh.empty()) return;
-  in.world_box = in.skinned ? in.bvh.nodes()[0].box : transform_aabb(in.bvh.nodes()[0].box, in.to_world);
+  TriangleBvh& bvh = geometry_[in.geometry].bvh;
+  if (in.skinned || in.morphed) bvh.refit(soup(in));
+  if (bvh.empty()) return;
+  in.world_box = in.skinned ? bvh.nodes()[0].box : transform_aabb(bvh.nodes()[0].box, in.to_world);
 }
 
 std::uint64_t PickScene::triangle_count() const {
   std::uint64_t n = 0;
-  for (const Instance& instance : instances_) n += instance.indices.size() / 3;
+  for (const Instance& instance : instances_) n += geometry_[instance.geometry].indices.size() / 3;
   return n;
 }
 
@@ -196,11 +221,12 @@ void PickScene::test_instance(std::uint32_t index, const Ray& ray, PickMethod me
   const Instance& in = instances_[index];
   const glm::vec3 origin = glm::vec3(in.to_object * glm::vec4(ray.origin, 1.0f));
   const glm::vec3 direction = glm::vec3(in.to_object * glm::vec4(ray.direction, 0.0f));
-  const TriangleSoup soup = in.soup(*scene_);
+  const TriangleSoup triangles = soup(in);
+  const TriangleBvh& bvh = geometry_[in.geometry].bvh;
   auto test = [&](std::uint32_t k) {
     TriangleHit h;
     const float t_max = best.hit.hit ? best.t : ray.t_far;
-    const glm::vec3 corners[3] = {soup.vertex(k, 0), soup.vertex(k, 1), soup.vertex(k, 2)};
+    const glm::vec3 corners[3] = {triangles.vertex(k, 0), triangles.vertex(k, 1), triangles.vertex(k, 2)};
     if (!ray_hits_triangle(origin, direction, corners[0], corners[1], corners[2], ray.t_near, t_max, &h)) return;
     if (h.front == in.mirrored && !in.double_sided) return;  // a single-sided material's back face
     if (!owns_hit(in, ray, corners, {1.0f - h.u - h.v, h.u, h.v})) return;
@@ -213,13 +239,13 @@ void PickScene::test_instance(std::uint32_t index, const Ray& ray, PickMethod me
     best.hit.barycentrics = {1.0f - h.u - h.v, h.u, h.v};
   };
   if (method == PickMethod::every_triangle) {
-    for (std::uint32_t k = 0; k < soup.triangle_count; ++k) test(k);
+    for (std::uint32_t k = 0; k < triangles.triangle_count; ++k) test(k);
     return;
   }
   // Nearer child last on the stack, so that it is opened first and the best
   // distance shrinks early (book 5.3).
   const BoxRay box = box_ray(origin, direction);
-  const std::vector<TriangleBvh::Node>& nodes = in.bvh.nodes();
+  const std::vector<TriangleBvh::Node>& nodes = bvh.nodes();
   std::uint32_t stack[TriangleBvh::max_depth + 1];
   std::uint32_t top = 0;
   stack[top++] = 0;
@@ -228,7 +254,7 @@ void PickScene::test_instance(std::uint32_t index, const Ray& ray, PickMethod me
     float entry;
     if (!ray_hits_box(box, node.box, ray.t_near, best.hit.hit ? best.t : ray.t_far, &entry)) continue;
     if (node.count > 0) {
-      for (std::uint32_t i = 0; i < node.count; ++i) test(in.bvh.order()[node.first + i]);
+      for (std::uint32_t i = 0; i < node.count; ++i) test(bvh.order()[node.first + i]);
       continue;
     }
     float t0 = 0, t1 = 0;
@@ -247,7 +273,7 @@ PickHit PickScene::pick(const Ray& ray, PickMethod method) const {
   for (std::uint32_t i = 0; i < instances_.size(); ++i) {
     const Instance& in = instances_[i];
     float entry;
-    if (!in.invertible || in.bvh.empty()) continue;
+    if (!in.invertible || geometry_[in.geometry].bvh.empty()) continue;
     if (!ray_hits_box(world_ray, in.world_box, ray.t_near, best.hit.hit ? best.t : ray.t_far, &entry)) continue;
     test_instance(i, ray, method, best);
   }

@@ -2,7 +2,8 @@
 // picking, with the ray tests of 2.8 and 2.9 and the hierarchy of 5.3). A
 // PickScene is made once for one of a Scene's scenes: it copies each drawn
 // primitive's triangle indices, keeps buffers for the vertices of the skinned and
-// morphed ones, and builds a bounding-volume hierarchy per primitive instance.
+// morphed ones, and builds a bounding-volume hierarchy per primitive (shared by
+// the nodes that draw it unchanged; one per skinned or morphed instance).
 // update() re-reads the pose (world transforms, joint matrices, morph weights:
 // what the render front end hands the backends), deforming and refitting in
 // place; pick() then walks the boxes and tests the triangles exactly. Neither
@@ -67,31 +68,39 @@ class PickScene {
   struct Instance {
     std::uint32_t node = 0, mesh = 0, primitive = 0;
     bool double_sided = false;
-    bool skinned = false;    // vertices land in world space through the joints
-    bool morphed = false;    // has morph targets with positions
-    bool mirrored = false;   // skinned with a mirroring first joint: faces turn (as the front end draws)
-    bool invertible = true;  // not skinned: the node's world matrix can be inverted
-    std::vector<std::uint32_t> indices;
-    std::vector<float> posed;       // skinned or morphed: the deformed positions
-    std::vector<glm::mat4> joints;  // skinned: the palette
-    TriangleBvh bvh;
+    bool skinned = false;                   // vertices land in world space through the joints
+    bool morphed = false;                   // has morph targets with positions
+    bool mirrored = false;                  // skinned with a mirroring first joint: faces turn (as the front end draws)
+    bool invertible = true;                 // not skinned: the node's world matrix can be inverted
+    std::uint32_t geometry = 0;             // into geometry_
+    std::vector<float> posed;               // skinned or morphed: the deformed positions
+    std::vector<glm::mat4> joints;          // skinned: the palette
     glm::mat4 to_world = glm::mat4(1.0f);   // where the positions are -> world
     glm::mat4 to_object = glm::mat4(1.0f);  // its inverse
     Aabb world_box;
 
     const float* positions(const Scene& scene) const;
-    TriangleSoup soup(const Scene& scene) const;
+  };
+  // A primitive's triangle indices and hierarchy: one for all the nodes that
+  // draw it unchanged, one of its own for each skinned or morphed instance
+  // (its boxes are refitted to its pose).
+  struct Geometry {
+    std::vector<std::uint32_t> indices;
+    TriangleBvh bvh;
   };
   struct Best;
 
   PickScene() = default;
   Instance make_instance(std::uint32_t node, std::uint32_t primitive) const;
-  void pose(Instance& instance) const;
+  void share_geometry();
+  TriangleSoup soup(const Instance& instance) const;
+  void pose(Instance& instance);
   void test_instance(std::uint32_t index, const Ray& ray, PickMethod method, Best& best) const;
   bool owns_hit(const Instance& in, const Ray& ray, const glm::vec3 corners[3], const glm::vec3& w) const;
 
   const Scene* scene_ = nullptr;
   std::vector<Instance> instances_;
+  std::vector<Geometry> geometry_;
 };
 
 // pixel_ray then pick: what pixel (x, y) of a width x height target shows.

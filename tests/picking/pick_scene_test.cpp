@@ -256,6 +256,34 @@ TEST(PickScene, TheHierarchyAgreesWithEveryTriangleOnARandomSoup) {
   EXPECT_GT(hits, 48 * 48 / 4);  // the soup covers much of the view: the comparison means something
 }
 
+TEST(PickScene, NodesSharingAMeshAreToldApartWhereverTheyStand) {
+  Scene scene;
+  test::add_mesh_node(scene, front_triangle(), {-3, 0, -5});
+  SceneNode twin;
+  twin.name = "twin";
+  twin.mesh = 0;  // the same mesh: one hierarchy for both
+  twin.translation = {3, 0, -6};
+  scene.nodes.push_back(twin);
+  scene.scenes[0].nodes.push_back(1);
+  test::finish(scene);
+  PickScene picks = make_picks(scene);
+  const PickHit left = picks.pick(ray_towards({-3, 0, 0}, {-3, 0, -5}));
+  const PickHit right = picks.pick(ray_towards({3, 0, 0}, {3, 0, -6}));
+  EXPECT_EQ(left.node, 0u);
+  EXPECT_EQ(right.node, 1u);
+  EXPECT_EQ(right.name, "twin");
+  expect_point(right, {3, 0, -6}, 6.0f);
+  // Moved, the twin is found where it went, the first one where it stayed.
+  scene.nodes[1].translation = {3, 2, -6};
+  scene.world_transforms_dirty = true;
+  update_world_transforms(scene);
+  picks.update();
+  expect_point(picks.pick(ray_towards({3, 2, 0}, {3, 2, -6})), {3, 2, -6}, 6.0f);
+  EXPECT_FALSE(picks.pick(ray_towards({3, 0, 0}, {3, 0, -6})).hit);
+  EXPECT_EQ(picks.pick(ray_towards({-3, 0, 0}, {-3, 0, -5})).node, 0u);
+  EXPECT_EQ(picks.triangle_count(), 2u);
+}
+
 TEST(PickScene, RefusesASceneIndexThatIsNotAScene) {
   Scene scene;
   test::add_mesh_node(scene, front_triangle());
