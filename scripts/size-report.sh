@@ -122,7 +122,6 @@ report_variant() {
 }
 
 echo "facet size report: Release builds staged by scripts/stage-install.sh; sizes in bytes."
-echo "No GLES2 or JPEG code exists yet, so there is nothing of them to size."
 for variant in "${variants[@]}"; do
   report_variant "$variant"
 done
