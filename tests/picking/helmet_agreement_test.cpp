@@ -13,12 +13,11 @@
 #include "runtime/picking/pick_scene.h"
 #include "runtime/render/front_end.h"
 #include "runtime/scene/scene_query.h"
+#include "tests/picking/scanline_ids.h"
 #include "tests/support/test_paths.h"
 
 namespace facet {
 namespace {
-
-void ignore_band(const soft::Band&, void*) {}
 
 TEST(PickHelmet, RaysAndPolygonIdsAgreeButNearEdges) {
   const std::string path = test::gltf_corpus_dir() + "/sample-assets/DamagedHelmet/glTF-Binary/DamagedHelmet.glb";
@@ -26,20 +25,13 @@ TEST(PickHelmet, RaysAndPolygonIdsAgreeButNearEdges) {
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   const Scene& scene = loaded->scene;
   constexpr std::int32_t width = 160, height = 120;
-  soft::SoftBackendDesc desc;
-  desc.visibility = soft::Visibility::scanline;
-  desc.keep_polygon_ids = true;
-  desc.flush = ignore_band;
-  soft::SoftBackend backend(desc);
+  soft::SoftBackend backend(test::scanline_with_polygon_ids());
   RenderFrontEnd front(backend);
   ASSERT_TRUE(front.upload(scene, scene.default_scene).ok());
   const PickScene picks = *PickScene::create(scene, scene.default_scene);
   FrameDesc frame;
   frame.camera = *framing_camera(*scene_world_bounds(scene, scene.default_scene), float(width) / float(height));
-  RenderTarget target;
-  target.color.width = width;
-  target.color.height = height;
-  target.color.format = PixelFormat::xrgb8888;
+  const RenderTarget target = test::pixelless_target(width, height);
   ASSERT_TRUE(front.render(target, frame).ok());
   int covered = 0, hit_differs = 0, triangle_differs = 0;
   for (std::int32_t y = 0; y < height; ++y)

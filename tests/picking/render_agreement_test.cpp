@@ -20,6 +20,7 @@
 #include "runtime/picking/pick_scene.h"
 #include "runtime/render/front_end.h"
 #include "tests/picking/pick_scenes.h"
+#include "tests/picking/scanline_ids.h"
 
 namespace facet {
 namespace {
@@ -120,8 +121,6 @@ TEST(PickRenderAgreement, EveryPixelNamesTheSameNodeButForSilhouetteEdges) {
   }
 }
 
-void ignore_band(const soft::Band&, void*) {}
-
 // Scanline mode's polygon ids, mapped back through the backend (draw, triangle)
 // and the front end (node, primitive), against the pick at every pixel. A pixel
 // centre within the rasterizer's vertex snapping of any edge may go to the
@@ -129,18 +128,11 @@ void ignore_band(const soft::Band&, void*) {}
 // both are counted and bounded.
 TEST(PickPolygonIds, IdsAndRaysNameTheSameTriangleButNearEdges) {
   Scene scene = agreement_scene();
-  soft::SoftBackendDesc desc;
-  desc.visibility = soft::Visibility::scanline;
-  desc.keep_polygon_ids = true;
-  desc.flush = ignore_band;
-  soft::SoftBackend backend(desc);
+  soft::SoftBackend backend(test::scanline_with_polygon_ids());
   RenderFrontEnd front(backend);
   ASSERT_TRUE(front.upload(scene, 0).ok());
   PickScene picks = *PickScene::create(scene, 0);
-  RenderTarget target;
-  target.color.width = width;
-  target.color.height = height;
-  target.color.format = PixelFormat::xrgb8888;
+  const RenderTarget target = test::pixelless_target(width, height);
   FrameDesc frame;
   frame.camera = test::perspective_camera({0, 0, 0}, {0, 0, -1}, 0.8f, float(width) / float(height));
   for (double seconds : {0.0, 0.4, 1.0}) {
@@ -190,17 +182,11 @@ TEST(PickPolygonIds, TheTopLeftRuleDecidesPixelCentresOnEdgesForBoth) {
     test::add_mesh_node(scene, other_diagonal ? test::triangles({a, b, d, b, c, d}, unlit)
                                               : test::triangles({a, b, c, a, c, d}, unlit));
     test::finish(scene);
-    soft::SoftBackendDesc desc;
-    desc.visibility = soft::Visibility::scanline;
-    desc.keep_polygon_ids = true;
-    desc.flush = ignore_band;
-    soft::SoftBackend backend(desc);
+    soft::SoftBackend backend(test::scanline_with_polygon_ids());
     RenderFrontEnd front(backend);
     ASSERT_TRUE(front.upload(scene, 0).ok());
     const PickScene picks = *PickScene::create(scene, 0);
-    RenderTarget target;
-    target.color.width = target.color.height = 4;
-    target.color.format = PixelFormat::xrgb8888;
+    const RenderTarget target = test::pixelless_target(4, 4);
     FrameDesc frame;
     frame.camera = test::orthographic_camera({0, 0, 10}, {0, 0, 0}, 2.0f, 2.0f, 0.5f, 20.0f);
     ASSERT_TRUE(front.render(target, frame).ok());
