@@ -14,6 +14,7 @@
 #   facet::gltf         runtime/assets/gltf  the glTF 2.0 loader (FACET_WITH_GLTF)
 #   facet::render       runtime/render     the render front end
 #   facet::picking      runtime/picking    picking by ray
+#   facet::input        runtime/input      input events and their fixed-capacity queue
 #   facet::loop         runtime/loop       the frame loop's clocks, pacing and statistics
 # facet::runtime links them all: what backends/, the apps and an installed
 # package's consumers link.
@@ -70,6 +71,7 @@ add_subdirectory(particles)
 add_subdirectory(assets)
 add_subdirectory(render)
 add_subdirectory(picking)
+add_subdirectory(input)
 add_subdirectory(loop)
 
 # Dependents before what they depend on: FacetInstall.cmake writes facet.pc's
@@ -78,4 +80,4 @@ add_library(facet_runtime INTERFACE)
 add_library(facet::runtime ALIAS facet_runtime)
 set_target_properties(facet_runtime PROPERTIES EXPORT_NAME runtime)
 target_link_libraries(facet_runtime INTERFACE
-  facet_loop facet_picking facet_render facet_assets facet_particles facet_animation facet_scene facet_backend_api facet_math facet_core)
+  facet_loop facet_input facet_picking facet_render facet_assets facet_particles facet_animation facet_scene facet_backend_api facet_math facet_core)

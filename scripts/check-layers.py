@@ -46,6 +46,7 @@ LAYERS = [
     ["runtime/assets/gltf"], # the glTF 2.0 loader, facet::gltf
     ["runtime/render"],      # the render front end: a scene's draws to a backend
     ["runtime/picking"],     # picking: what a pixel shows, by ray through the posed scene
+    ["runtime/input"],       # input events from every source, and their queue
     ["runtime/loop"],        # the frame loop, platform-free: time, input, draw, present
     # Platform code behind the runtime's interfaces: renderers and device
     # drivers, each using runtime/ only, none another.

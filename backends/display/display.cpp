@@ -78,4 +78,8 @@ Status validate_display_desc(const DisplayDesc& desc) {
   return {};
 }
 
+Status Display::set_power(bool) {
+  return Error{ErrorCode::unsupported, "display '" + info().driver + "' cannot turn its output off"};
+}
+
 }  // namespace facet::display

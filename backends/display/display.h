@@ -184,6 +184,13 @@ class Display {
   // Handles the events that are there (never blocks). device_lost when the
   // output is gone.
   virtual Status dispatch_events() = 0;
+
+  // Turns the output off (on = false: DPMS off, a blanked panel) or back on.
+  // While it is off, acquire and present go on working and nothing reaches
+  // the screen, so the loop treats an off display as a live one. unsupported
+  // where the driver has no way to do it (the caller may draw black instead).
+  virtual Status set_power(bool on);
+  virtual bool powered() const { return true; }
 };
 
 // The names of the enums, as the config keys and the --display flag spell them.
