@@ -1,2 +1,2 @@
 # The input queue (order, coalescing, refusal when full) and the touch transform (runtime/input).
-facet_add_test(input_tests SOURCES input_queue_test.cpp touch_transform_test.cpp LIBS facet::input LABELS input)
+facet_add_test(input_tests SOURCES input_queue_test.cpp touch_transform_test.cpp action_map_test.cpp LIBS facet::input LABELS input)
