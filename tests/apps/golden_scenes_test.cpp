@@ -3,18 +3,16 @@
 // dither. The undithered RGB565 render is checked against the XRGB8888
 // reference: encoding a colour to 565 truncates it, so the two must agree once
 // the reference is re-encoded, as the harness does (not for the particle
-// scenes, which blend: see blended_variants). XRGB8888 and both dithered
-// RGB565 variants also run in every other output mode of
-// tests/apps/output_modes.h (band mode, rotated outputs) against the same
-// reference: band mode must give full mode's bytes, and dither stays keyed to
-// logical pixels whatever the rotation. The other variants run in full mode
-// only, to keep the suite quick under qemu; tests/soft/visibility_test.cpp
-// holds band mode to full mode in every format.
+// scenes, which blend: see blended_8888_variants). Every variant runs in every
+// output mode of tests/apps/output_modes.h (band mode, rotated outputs)
+// against the same reference: band mode must give full mode's bytes, and
+// dither stays keyed to logical pixels whatever the rotation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <iterator>
 #include <ostream>
+#include <span>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -38,8 +36,6 @@ struct Variant {
   bool dither;
   const char* reference_suffix;  // which reference it compares with
 };
-
-void PrintTo(const Variant& v, std::ostream* out) { *out << v.name; }
 
 // Every target format, each compared in its own bytes with the one reference.
 constexpr Variant variants[] = {
@@ -86,46 +82,67 @@ std::string reference_name(const SceneCase& c, const Variant& v) {
          "x" + std::to_string(c.height) + v.reference_suffix;
 }
 
-class GoldenScenes : public ::testing::TestWithParam<std::tuple<SceneCase, Variant>> {};
+// A group of variants, drawn one after the other by one loaded scene.
+struct VariantGroup {
+  const char* name;
+  const Variant* first;
+  std::size_t count;
+};
 
-// Each case is drawn in every output mode (tests/apps/output_modes.h), each
-// compared with the one reference: one process for all of them, which keeps
-// the suite quick under qemu.
+void PrintTo(const VariantGroup& g, std::ostream* out) { *out << g.name; }
+
+template <std::size_t N>
+constexpr VariantGroup group(const char* name, const Variant (&list)[N]) {
+  return {name, list, N};
+}
+
+class GoldenScenes : public ::testing::TestWithParam<std::tuple<SceneCase, VariantGroup>> {};
+
+// Each case is drawn in every output mode (tests/apps/output_modes.h) and every
+// variant of its group, each compared with its reference: one process for all
+// of them, and one load of the scene a mode (a particle scene simulates its
+// seconds of warm-up once, not once a variant), which keeps the suite quick
+// under qemu.
 TEST_P(GoldenScenes, MatchesReferenceInEveryOutputMode) {
-  const auto& [scene_case, variant] = GetParam();
+  const auto& [scene_case, variants] = GetParam();
   const DemoScene* scene = find_demo_scene(scene_case.scene);
   ASSERT_NE(scene, nullptr);
   for (const test::OutputMode& mode : test::output_modes) {
     SCOPED_TRACE(std::string("output mode ") + mode.name);
-    test::ModeRender render(mode, scene_case.width, scene_case.height, variant.format);
+    test::ModeRender render(mode, scene_case.width, scene_case.height, variants.first->format);
     Result<std::unique_ptr<DemoInstance>> instance = scene->load(render.backend());
     ASSERT_TRUE(instance.ok()) << instance.error().message;
-    RenderTarget target = render.target();
-    target.dither = variant.dither;
-    const Status rendered = (*instance)->render(target, scene_case.frame);
-    ASSERT_TRUE(rendered.ok()) << rendered.message();
-    EXPECT_TRUE(matches_golden(render.logical_image().surface(), reference_name(scene_case, variant)));
+    for (const Variant& variant : std::span(variants.first, variants.count)) {
+      SCOPED_TRACE(std::string("variant ") + variant.name);
+      render.use_format(variant.format);
+      RenderTarget target = render.target();
+      target.dither = variant.dither;
+      const Status rendered = (*instance)->render(target, scene_case.frame);
+      ASSERT_TRUE(rendered.ok()) << rendered.message();
+      EXPECT_TRUE(matches_golden(render.logical_image().surface(), reference_name(scene_case, variant)));
+    }
   }
 }
 
 std::string case_name(const ::testing::TestParamInfo<GoldenScenes::ParamType>& info) {
-  const auto& [scene_case, variant] = info.param;
-  return std::string(scene_case.scene) + "_" + variant.name;
+  const auto& [scene_case, variants] = info.param;
+  return std::string(scene_case.scene) + "_" + variants.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Soft, GoldenScenes,
-                         ::testing::Combine(::testing::ValuesIn(scene_cases), ::testing::ValuesIn(variants)),
+                         ::testing::Combine(::testing::ValuesIn(scene_cases),
+                                            ::testing::Values(group("all_formats", variants))),
                          case_name);
 
 // The particle scenes (runtime/particles/ through the front end), the same
 // way, with the blended scenes' variants.
 INSTANTIATE_TEST_SUITE_P(Particles, GoldenScenes,
                          ::testing::Combine(::testing::ValuesIn(test::particle_scene_cases),
-                                            ::testing::ValuesIn(blended_8888_variants)),
+                                            ::testing::Values(group("8888", blended_8888_variants))),
                          case_name);
 INSTANTIATE_TEST_SUITE_P(Particles565, GoldenScenes,
                          ::testing::Combine(::testing::ValuesIn(particle_cases_in_565()),
-                                            ::testing::ValuesIn(blended_565_variants)),
+                                            ::testing::Values(group("565", blended_565_variants))),
                          case_name);
 
 }  // namespace

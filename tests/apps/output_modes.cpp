@@ -50,6 +50,12 @@ ModeRender::ModeRender(const OutputMode& mode, std::int32_t width, std::int32_t 
       rotated_{output_.surface(), mode.rotation, width, height},
       backend_(backend_desc(mode, &rotated_)) {}
 
+void ModeRender::use_format(PixelFormat format) {
+  output_ = blank_output(mode_.rotation, rotated_.width, rotated_.height, format);
+  if (logical_) logical_ = Image::create(rotated_.width, rotated_.height, format).value();
+  rotated_.surface = output_.surface();
+}
+
 RenderTarget ModeRender::target() {
   RenderTarget target;
   if (mode_.visibility != soft::Visibility::full)  // bands go to flush_to_output

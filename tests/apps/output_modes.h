@@ -51,6 +51,8 @@ inline void PrintTo(const OutputMode& mode, std::ostream* out) { *out << mode.na
 // bands go (soft::flush_to_output) to an output image of the turned size; full
 // mode renders into that image, or, turned, into a logical image that
 // logical_image() copies to it with copy_rotated. The scene must not outlive it.
+// One scene loaded once may draw its frame in several formats (use_format), so
+// a scene whose particles take long to simulate simulates once a mode.
 class ModeRender {
  public:
   ModeRender(const OutputMode& mode, std::int32_t width, std::int32_t height, PixelFormat format);
@@ -58,6 +60,9 @@ class ModeRender {
   ModeRender& operator=(const ModeRender&) = delete;
 
   soft::SoftBackend& backend() { return backend_; }
+  // The next frame in another format, on the same backend (and so the same
+  // loaded scene): the output starts blank again.
+  void use_format(PixelFormat format);
   // Full mode: the output, or the logical image when turned. The modes that
   // flush bands: the image's size and format only, with no pixels.
   RenderTarget target();
