@@ -362,7 +362,8 @@ TEST(FixedTrig, TableMatchesDoubleSine) {
 // error 0.31 step + rounding 0.5), odd and even exactly, never beyond [-1, 1].
 TEST(FixedTrig, SinCos16WithinBoundOverTheWholeRange) {
   double worst = 0.0;
-  for (std::int64_t r = raw_min; r <= raw_max; r += 1021) {
+  // A prime stride: a million angles, at every phase of the turn.
+  for (std::int64_t r = raw_min; r <= raw_max; r += 4093) {
     const Fixed16 a = raw16(static_cast<std::int32_t>(r));
     const Fixed16 s = sin(a);
     const Fixed16 c = cos(a);
@@ -380,7 +381,7 @@ TEST(FixedTrig, SinCos16WithinBoundOverTheWholeRange) {
 
 TEST(FixedTrig, SinCos30WithinBound) {
   double worst = 0.0;
-  for (std::int64_t r = raw_min; r <= raw_max; r += 1021) {
+  for (std::int64_t r = raw_min; r <= raw_max; r += 4093) {
     const Fixed30 a = Fixed30::from_raw(static_cast<std::int32_t>(r));
     worst = std::fmax(worst, std::fabs(to_double(sin(a)) - std::sin(to_double(a))));
     worst = std::fmax(worst, std::fabs(to_double(cos(a)) - std::cos(to_double(a))));

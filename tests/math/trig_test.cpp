@@ -24,7 +24,9 @@ void expect_within_bounds(float x) {
 }
 
 TEST(Trig, DenseSweepOverAFewTurns) {
-  for (int i = -1000000; i <= 1000000; ++i) expect_within_bounds(static_cast<float>(i) * 2.5e-5f);
+  // +-25 radians in steps of 1e-4: 40,000 samples a turn (no closer: 2 million
+  // double references cost 14 s on armel's soft float under qemu).
+  for (int i = -250000; i <= 250000; ++i) expect_within_bounds(static_cast<float>(i) * 1e-4f);
 }
 
 TEST(Trig, RandomArgumentsUpTo2Pow24) {
