@@ -40,6 +40,12 @@ if(FACET_HAVE_GLES2 OR FACET_HAVE_OSMESA)
   add_subdirectory(gles2)
 endif()
 
+# backends/input: facet::input_devices everywhere; facet::evdev_input where
+# libevdev is (FACET_WITH_EVDEV; armel's cross setup has none).
+facet_optional_gl(FACET_WITH_EVDEV "libevdev" FACET_LIBEVDEV)
+set(FACET_HAVE_EVDEV ${FACET_HAVE_FACET_WITH_EVDEV} CACHE INTERNAL "facet::evdev_input is built")
+add_subdirectory(input)
+
 # facet_probe (probe/): libdrm, libevdev and libgpiod for the target; armel's
 # cross setup installs none of them, so AUTO leaves the probe out there. It
 # writes facet::config's DeviceConfig, so it needs FACET_WITH_CONFIG too.

@@ -51,8 +51,10 @@ LAYERS = [
     # Platform code behind the runtime's interfaces: renderers and device
     # drivers, each using runtime/ only, none another.
     ["backends/null", "backends/soft", "backends/gles2",
-     "backends/display", "backends/input", "backends/gpio", "backends/camera",
-     "backends/probe"],      # the device probe: what a machine has, for facet-probe
+     "backends/display", "backends/input", "backends/gpio", "backends/camera"],
+    # The device probe: what a machine has, for facet-probe; it classifies
+    # input devices with backends/input's rules.
+    ["backends/probe"],
     # The frame loop on Linux: the poll() set and the loop that drives a
     # display, over the drivers' interfaces.
     ["backends/loop"],

@@ -21,4 +21,4 @@ facet_target_options(facet_probe)
 target_include_directories(facet_probe PUBLIC ${PROJECT_SOURCE_DIR} ${FACET_NLOHMANN_JSON_INCLUDE_DIR})
 # 64-bit file offsets on 32-bit ARM too, as the board's tests build.
 target_compile_definitions(facet_probe PRIVATE _FILE_OFFSET_BITS=64)
-target_link_libraries(facet_probe PUBLIC facet::config facet::runtime PRIVATE PkgConfig::FACET_PROBE_DEVICES)
+target_link_libraries(facet_probe PUBLIC facet::config facet::runtime PRIVATE facet::input_devices PkgConfig::FACET_PROBE_DEVICES)

@@ -6,12 +6,12 @@
 #include <libevdev/libevdev.h>
 #include <linux/input.h>
 
-#include <cstdlib>
-#include <functional>
+#include <cstdio>
 #include <memory>
-#include <sstream>
 #include <string>
 
+#include "backends/input/device_class.h"
+#include "backends/input/udev_calibration.h"
 #include "backends/probe/probe_files.h"
 #include "backends/probe/sysfs_bitmap.h"
 
@@ -23,56 +23,28 @@ struct EvdevDeleter {
   void operator()(libevdev* device) const { libevdev_free(device); }
 };
 
-// What a device has, asked the same way of libevdev and of sysfs.
-struct Capabilities {
-  std::function<bool(unsigned int property)> has_property;
-  std::function<bool(unsigned int type, unsigned int code)> has_code;
-};
+using evdev::DeviceCapabilities;
 
 std::string code_name(unsigned int type, unsigned int code) {
   const char* name = libevdev_event_code_get_name(type, code);
   return name != nullptr ? name : std::to_string(code);
 }
 
-// An absolute device's kind, as udev's input_id classifies one for libinput
-// (systemd: src/udev/udev-builtin-input_id.c): INPUT_PROP_DIRECT is a touch
-// screen; INPUT_PROP_POINTER, or a finger tool without a pen, a touchpad;
-// a mouse button makes an absolute mouse (QEMU's USB tablet); without either
-// property, BTN_TOUCH is a touch screen too (resistive panels such as ads7846
-// set no property).
-std::string absolute_kind(const InputDevice& device, const Capabilities& has) {
-  if (device.direct) return "touchscreen";
-  const bool finger_without_pen = has.has_code(EV_KEY, BTN_TOOL_FINGER) && !has.has_code(EV_KEY, BTN_TOOL_PEN);
-  if (device.pointer || finger_without_pen) return "touchpad";
-  if (has.has_code(EV_KEY, BTN_LEFT)) return "mouse";
-  if (has.has_code(EV_KEY, BTN_TOUCH)) return "touchscreen";
-  return "";
-}
-
-std::string kind_of(const InputDevice& device, const Capabilities& has) {
-  if (device.absolute_xy) {
-    std::string kind = absolute_kind(device, has);
-    if (!kind.empty()) return kind;
-  }
-  if (has.has_code(EV_REL, REL_X)) return "mouse";
-  if (has.has_code(EV_REL, REL_WHEEL) || has.has_code(EV_REL, REL_DIAL)) return "rotary";
-  if (!device.keys.empty()) return "keys";
-  return "other";
-}
-
-void fill_capabilities(InputDevice& device, const Capabilities& has) {
-  device.direct = has.has_property(INPUT_PROP_DIRECT);
-  device.pointer = has.has_property(INPUT_PROP_POINTER);
-  device.absolute_xy = (has.has_code(EV_ABS, ABS_X) && has.has_code(EV_ABS, ABS_Y)) ||
-                       (has.has_code(EV_ABS, ABS_MT_POSITION_X) && has.has_code(EV_ABS, ABS_MT_POSITION_Y));
-  device.multitouch = has.has_code(EV_ABS, ABS_MT_SLOT);
+// The kind by backends/input's rules (device_class.h), the ones the evdev
+// input driver picks its devices by; the codes listed by name.
+void fill_capabilities(InputDevice& device, const DeviceCapabilities& has) {
+  const evdev::DeviceClass found = evdev::classify_device(has);
+  device.direct = found.direct;
+  device.pointer = found.pointer;
+  device.absolute_xy = found.absolute_xy;
+  device.multitouch = found.multitouch;
+  device.kind = evdev::device_kind_name(found.kind);
   for (unsigned int code = 0; code <= KEY_MAX; ++code) {
     if (has.has_code(EV_KEY, code)) device.keys.push_back(code_name(EV_KEY, code));
   }
   for (unsigned int code = 0; code <= REL_MAX; ++code) {
     if (has.has_code(EV_REL, code)) device.rel_axes.push_back(code_name(EV_REL, code));
   }
-  device.kind = kind_of(device, has);
 }
 
 bool probe_by_evdev(InputDevice& device) {
@@ -123,31 +95,16 @@ void probe_by_sysfs(const std::string& folder, InputDevice& device) {
                              }});
 }
 
-// libinput's LIBINPUT_CALIBRATION_MATRIX udev property: six numbers, the top
-// two rows of a 3x3 matrix in normalised coordinates. Anything else is ignored.
-std::vector<double> parse_matrix(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<double> matrix;
-  for (std::string word; in >> word && matrix.size() <= 6;) {
-    char* end = nullptr;
-    const double value = std::strtod(word.c_str(), &end);
-    if (end != word.c_str() + word.size()) return {};
-    matrix.push_back(value);
-  }
-  return matrix.size() == 6 ? matrix : std::vector<double>{};
-}
-
-// udev's database entry for a character device is c<major>:<minor>, its
-// properties lines "E:NAME=value" (systemd: src/libudev/libudev-device.c).
+// udev's LIBINPUT_CALIBRATION_MATRIX (udev_calibration.h) for the node whose
+// "major:minor" the class folder's dev attribute gives.
 std::vector<double> udev_calibration(const ProbeRoots& roots, const std::string& class_folder) {
   const auto numbers = read_attribute(class_folder + "/dev", 64);
-  if (!numbers) return {};
-  std::istringstream database(read_attribute(roots.run + "/udev/data/c" + *numbers, 65536).value_or(""));
-  const std::string key = "E:LIBINPUT_CALIBRATION_MATRIX=";
-  for (std::string line; std::getline(database, line);) {
-    if (line.compare(0, key.size(), key) == 0) return parse_matrix(line.substr(key.size()));
-  }
-  return {};
+  unsigned int major = 0, minor = 0;
+  char end = 0;
+  if (!numbers || std::sscanf(numbers->c_str(), "%u:%u%c", &major, &minor, &end) != 2) return {};
+  const auto matrix = evdev::udev_calibration(evdev::udev_database_path(roots.run + "/udev/data", major, minor));
+  if (!matrix) return {};
+  return std::vector<double>(matrix->begin(), matrix->end());
 }
 
 }  // namespace

@@ -115,3 +115,12 @@ if(TARGET facet_config)
     ${PROJECT_SOURCE_DIR}/tests/config/refused ${CMAKE_CURRENT_SOURCE_DIR}/corpus/config)
   set_tests_properties(fuzz.config_replay PROPERTIES LABELS "fuzz;config")
 endif()
+
+# The evdev event pipeline (evdev_fuzz.cpp): raw event streams through the
+# seam's read loop and a device's translator. Seeds: the host tests' recorded
+# streams, written by corpus/make_evdev_seeds.py.
+if(TARGET facet_evdev_events)
+  facet_add_fuzz_target(evdev_fuzz SOURCES evdev_fuzz.cpp LIBS facet::evdev_events)
+  add_test(NAME fuzz.evdev_replay COMMAND evdev_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/evdev)
+  set_tests_properties(fuzz.evdev_replay PROPERTIES LABELS "fuzz;evdev")
+endif()
