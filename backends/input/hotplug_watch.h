@@ -47,7 +47,7 @@ class HotplugWatch {
 };
 
 // Nodes to try again, each at its own time: 20 ms after the first refusal,
-// doubling, max_attempts in all (about 2.5 s), in a fixed table.
+// doubling, max_attempts in all (about 5 s), in a fixed table.
 class RetryBackoff {
  public:
   static constexpr std::size_t capacity = 16;
