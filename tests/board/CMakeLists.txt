@@ -37,6 +37,12 @@ target_compile_definitions(facet_board_tests PRIVATE _FILE_OFFSET_BITS=64)
 # facet_probe (backends/probe): built wherever these libraries are found, so here too.
 target_link_libraries(facet_board_tests PRIVATE facet_probe facet::drm_display facet::display facet_demo
   PkgConfig::FACET_BOARD_DEVICES GTest::gtest GTest::gtest_main)
+# facet's evdev input on the uinput devices (FACET_WITH_EVDEV: libevdev is here for the board).
+if(NOT FACET_HAVE_EVDEV)
+  message(FATAL_ERROR "FACET_BOARD_TESTS: the evdev input's board tests need facet::evdev_input (FACET_WITH_EVDEV)")
+endif()
+target_sources(facet_board_tests PRIVATE evdev_input_board_test.cpp)
+target_link_libraries(facet_board_tests PRIVATE facet::evdev_input facet::event_loop)
 set_target_properties(facet_board_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 if(CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")

@@ -44,6 +44,25 @@ Evdev keys_description() {
   return device;
 }
 
+Evdev rotary_description() {
+  Evdev device(libevdev_new());
+  libevdev_set_name(device.get(), "facet board knob");
+  libevdev_set_id_bustype(device.get(), BUS_VIRTUAL);
+  libevdev_enable_event_code(device.get(), EV_REL, REL_DIAL, nullptr);
+  libevdev_enable_event_code(device.get(), EV_KEY, KEY_ENTER, nullptr);
+  return device;
+}
+
+bool write_touch(libevdev_uinput& device, int slot, int tracking_id, int x, int y) {
+  bool written = libevdev_uinput_write_event(&device, EV_ABS, ABS_MT_SLOT, slot) == 0 &&
+                 libevdev_uinput_write_event(&device, EV_ABS, ABS_MT_TRACKING_ID, tracking_id) == 0;
+  if (tracking_id >= 0) {
+    written = written && libevdev_uinput_write_event(&device, EV_ABS, ABS_MT_POSITION_X, x) == 0 &&
+              libevdev_uinput_write_event(&device, EV_ABS, ABS_MT_POSITION_Y, y) == 0;
+  }
+  return written;
+}
+
 Uinput create_uinput(const libevdev& description, std::string& error) {
   if (::access("/dev/uinput", W_OK) != 0) {
     error = errno_message("/dev/uinput");

@@ -38,6 +38,13 @@ Evdev touchscreen_description();
 // KEY_VOLUMEDOWN and KEY_ENTER.
 Evdev keys_description();
 
+// A rotary knob: "facet board knob" with REL_DIAL and a push button (KEY_ENTER).
+Evdev rotary_description();
+
+// One finger in a slot, MT protocol B: the slot, its tracking id (-1 lifts
+// it) and, for a contact, its position; no SYN_REPORT. False when a write fails.
+bool write_touch(libevdev_uinput& device, int slot, int tracking_id, int x, int y);
+
 // Creates the device `description` describes; nullptr and `error` when
 // /dev/uinput is missing or refuses it.
 Uinput create_uinput(const libevdev& description, std::string& error);

@@ -23,12 +23,7 @@ void write_event(libevdev_uinput& device, unsigned int type, unsigned int code, 
 
 // One finger in a slot: the slot, its tracking id and position.
 void touch(libevdev_uinput& device, int slot, int tracking_id, int x, int y) {
-  write_event(device, EV_ABS, ABS_MT_SLOT, slot);
-  write_event(device, EV_ABS, ABS_MT_TRACKING_ID, tracking_id);
-  if (tracking_id >= 0) {
-    write_event(device, EV_ABS, ABS_MT_POSITION_X, x);
-    write_event(device, EV_ABS, ABS_MT_POSITION_Y, y);
-  }
+  ASSERT_TRUE(write_touch(device, slot, tracking_id, x, y)) << "write to " << libevdev_uinput_get_devnode(&device);
 }
 
 // Reads events up to and including the next SYN_REPORT.

@@ -16,24 +16,12 @@
 
 #include "backends/loop/event_loop.h"
 #include "runtime/input/input_queue.h"
+#include "tests/evdev/log_lines.h"
 
 namespace facet::evdev {
 namespace {
 
-struct Log {
-  std::vector<std::string> lines;
-  static void write(void* user, std::string_view line) { static_cast<Log*>(user)->lines.emplace_back(line); }
-  bool has(const std::string& text) const {
-    for (const std::string& line : lines)
-      if (line.find(text) != std::string::npos) return true;
-    return false;
-  }
-  std::string all() const {
-    std::string text;
-    for (const std::string& line : lines) text += line + "\n";
-    return text;
-  }
-};
+using test::LogLines;
 
 class EvdevInputTest : public ::testing::Test {
  protected:
@@ -51,13 +39,13 @@ class EvdevInputTest : public ::testing::Test {
     desc.input_dir = folder_.string();
     desc.touch.logical_width = 800;
     desc.touch.logical_height = 480;
-    desc.log = {Log::write, &log_};
+    desc.log = log_.sink();
     return desc;
   }
   std::filesystem::path folder_;
   std::unique_ptr<loop::EventLoop> loop_;
   input::InputQueue queue_{64};
-  Log log_;
+  LogLines log_;
 };
 
 TEST_F(EvdevInputTest, NodesThatAreNoInputDeviceAreNamedAndSkipped) {
