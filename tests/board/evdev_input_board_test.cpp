@@ -96,9 +96,14 @@ TEST_F(EvdevBoard, TouchesArriveInLogicalPixelsAndFollowTheRotation) {
   const Evdev description = touchscreen_description();
   Made screen = make(*description);
   FACET_REQUIRE_DEVICE(screen.device != nullptr, "/dev/uinput: no multitouch device");
-  evdev::EvdevInputDesc wanted = desc({screen.node});
+  // Listed twice, by its node and by a link to it (as by-path names are): opened once.
+  const std::string link = (std::filesystem::temp_directory_path() / "facet-touchscreen-event").string();
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(screen.node, link);
+  evdev::EvdevInputDesc wanted = desc({screen.node, link});
   wanted.hotplug = false;
   auto input = evdev::EvdevInput::create(wanted, *loop_, queue_);
+  std::filesystem::remove(link);
   ASSERT_TRUE(input);
   ASSERT_EQ((*input)->open_count(), 1u) << log_.all();
   EXPECT_TRUE(log_.has("'facet board touchscreen', touchscreen, MT protocol B, 10 slots")) << log_.all();
@@ -160,9 +165,11 @@ TEST_F(EvdevBoard, ARotaryKnobGivesDetentsAndItsButtonAKey) {
   const Evdev description = rotary_description();
   Made knob = make(*description);
   FACET_REQUIRE_DEVICE(knob.device != nullptr, "/dev/uinput: no rotary device");
-  auto input = evdev::EvdevInput::create(desc({knob.node}), *loop_, queue_);
+  evdev::EvdevInputDesc wanted = desc({knob.node});
+  wanted.grab = true;  // input.grab: EVIOCGRAB
+  auto input = evdev::EvdevInput::create(wanted, *loop_, queue_);
   ASSERT_TRUE(input);
-  EXPECT_TRUE(log_.has("'facet board knob', rotary")) << log_.all();
+  EXPECT_TRUE(log_.has("'facet board knob', rotary, grabbed")) << log_.all();
   for (const int detents : {1, 1, -3}) {
     send(*knob.device, EV_REL, REL_DIAL, detents);
     send(*knob.device, EV_SYN, SYN_REPORT, 0);
