@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 
 #include "backends/input/node_access.h"
 
@@ -105,6 +106,8 @@ Result<input::TouchTransform> EvdevDevice::make_transform(const TouchTarget& tar
   transform.logical_width = target.logical_width;
   transform.logical_height = target.logical_height;
   calibration_source = "none";
+  if (!std::filesystem::is_directory(desc_.udev_data_dir))
+    calibration_source = "none (no udev database in " + desc_.udev_data_dir + "; input.calibration gives one)";
   if (target.calibration) {
     transform.calibration = *target.calibration;
     calibration_source = "the configuration's";

@@ -218,7 +218,7 @@ void EvdevInput::on_node_change(NodeChange change, const char* name, void* user)
 // eventN named.
 void EvdevInput::node_changed(NodeChange change, const std::string& name) {
   if (!desc_.devices.empty()) {
-    if (change != NodeChange::removed) try_listed_devices(Attempt::first);
+    if (change != NodeChange::removed) try_listed_devices(Attempt::retry);
     return;
   }
   if (name.empty()) {  // the inotify queue overflowed: look at every node

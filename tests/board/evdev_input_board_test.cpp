@@ -107,7 +107,7 @@ TEST_F(EvdevBoard, TouchesArriveInLogicalPixelsAndFollowTheRotation) {
   ASSERT_TRUE(input);
   ASSERT_EQ((*input)->open_count(), 1u) << log_.all();
   EXPECT_TRUE(log_.has("'facet board touchscreen', touchscreen, MT protocol B, 10 slots")) << log_.all();
-  EXPECT_TRUE(log_.has("calibration none")) << log_.all();  // no udev on the board
+  EXPECT_TRUE(log_.has("calibration none (no udev database in /run/udev/data")) << log_.all();  // no udev here
 
   finger(*screen.device, 0, 10, 120, 200);
   finger(*screen.device, 1, 11, 300, 400);

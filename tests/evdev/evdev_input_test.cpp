@@ -78,6 +78,20 @@ TEST_F(EvdevInputTest, HotplugSeesANewNodeWhileTheLoopRuns) {
   EXPECT_EQ((*input)->open_count(), 0u);
 }
 
+// A listed node that is not there yet is tried again when the folder changes.
+TEST_F(EvdevInputTest, AListedNodeIsTriedAgainWhenItAppears) {
+  EvdevInputDesc wanted = desc();
+  const std::string node = (folder_ / "event5").string();
+  wanted.devices = {node};
+  auto input = EvdevInput::create(wanted, *loop_, queue_);
+  ASSERT_TRUE(input);
+  EXPECT_TRUE(log_.has(node + ": no such node")) << log_.all();
+  std::ofstream(node) << "not a device";
+  for (int i = 0; i < 20 && !log_.has("not a character device"); ++i)
+    ASSERT_TRUE(loop_->wait_until(monotonic_now_ns() + 50'000'000));
+  EXPECT_TRUE(log_.has(node + " is not a character device")) << log_.all();
+}
+
 TEST_F(EvdevInputTest, NoHotplugWithoutTheFolderAndItSaysSo) {
   EvdevInputDesc wanted = desc();
   wanted.input_dir = (folder_ / "missing").string();
