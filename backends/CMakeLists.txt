@@ -1,6 +1,7 @@
 add_subdirectory(null)
 add_subdirectory(soft)
 add_subdirectory(display)
+add_subdirectory(gpio)
 add_subdirectory(loop)
 
 # facet_optional_gl(<option> <pkg-config modules> <target name>): ON insists, OFF

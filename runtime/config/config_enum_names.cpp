@@ -23,6 +23,7 @@ const EnumName<GpioBias> gpio_biases[] = {{GpioBias::as_is, "as-is"},
                                           {GpioBias::disable, "disable"},
                                           {GpioBias::pull_up, "pull-up"},
                                           {GpioBias::pull_down, "pull-down"}};
+const EnumName<GpioStep> gpio_steps[] = {{GpioStep::full, "full"}, {GpioStep::half, "half"}};
 
 }  // namespace
 
@@ -32,5 +33,6 @@ std::span<const EnumName<RendererBackend>> enum_names(RendererBackend) { return 
 std::span<const EnumName<LogLevel>> enum_names(LogLevel) { return log_levels; }
 std::span<const EnumName<GpioRole>> enum_names(GpioRole) { return gpio_roles; }
 std::span<const EnumName<GpioBias>> enum_names(GpioBias) { return gpio_biases; }
+std::span<const EnumName<GpioStep>> enum_names(GpioStep) { return gpio_steps; }
 
 }  // namespace facet::config

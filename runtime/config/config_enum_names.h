@@ -23,6 +23,7 @@ std::span<const EnumName<RendererBackend>> enum_names(RendererBackend);
 std::span<const EnumName<LogLevel>> enum_names(LogLevel);
 std::span<const EnumName<GpioRole>> enum_names(GpioRole);
 std::span<const EnumName<GpioBias>> enum_names(GpioBias);
+std::span<const EnumName<GpioStep>> enum_names(GpioStep);
 
 template <class E>
 std::string_view name_of(E value) {

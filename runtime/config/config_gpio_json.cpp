@@ -11,8 +11,8 @@
 namespace facet::config {
 namespace {
 
-constexpr std::array<std::string_view, 9> line_keys = {"role", "chip",       "line", "lines",      "action",
-                                                       "name", "active_low", "bias", "debounce_ms"};
+constexpr std::array<std::string_view, 10> line_keys = {"role", "chip",       "line", "lines",       "action",
+                                                        "name", "active_low", "bias", "debounce_ms", "step"};
 constexpr std::size_t max_name_length = 4095;
 constexpr std::int32_t max_offset = 65535;
 constexpr std::int32_t max_debounce_ms = 1000;
@@ -49,6 +49,7 @@ ValueCheck read_member(std::string_view name, const Json& value, GpioLine& line)
     return {};
   }
   if (name == "bias") return read_enum(value, line.bias);
+  if (name == "step") return read_enum(value, line.step);
   return read_integer(value, line.debounce_ms, 0, max_debounce_ms);
 }
 
@@ -94,6 +95,7 @@ Json write_line(const GpioLine& line) {
   entry["active_low"] = line.active_low;
   entry["bias"] = name_of(line.bias);
   entry["debounce_ms"] = line.debounce_ms;
+  if (line.role == GpioRole::encoder) entry["step"] = name_of(line.step);
   return entry;
 }
 

@@ -75,6 +75,8 @@ struct InputConfig {
 enum class GpioRole : std::uint8_t { key, encoder, led };
 // The line bias of the kernel's GPIO character device (GPIO_V2_LINE_FLAG_BIAS_*).
 enum class GpioBias : std::uint8_t { as_is, disable, pull_up, pull_down };
+// An encoder's detents: one a full quadrature cycle, or one a half cycle.
+enum class GpioStep : std::uint8_t { full, half };
 
 // A GPIO line by its name (non-empty) or its offset on the chip.
 struct GpioLineRef {
@@ -91,7 +93,8 @@ struct GpioLine {
   std::string name;                // led: the name the application drives it by
   bool active_low = false;
   GpioBias bias = GpioBias::as_is;
-  std::int32_t debounce_ms = 0;  // 0..1000
+  std::int32_t debounce_ms = 0;    // 0..1000
+  GpioStep step = GpioStep::full;  // encoder only
   friend bool operator==(const GpioLine&, const GpioLine&) = default;
 };
 
