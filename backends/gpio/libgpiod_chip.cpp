@@ -15,8 +15,11 @@
 namespace facet::gpio {
 namespace {
 
+// shared_ptr calls its deleter for a null pointer too, which gpiod_chip_close does not take.
 struct ChipCloser {
-  void operator()(gpiod_chip* chip) const { gpiod_chip_close(chip); }
+  void operator()(gpiod_chip* chip) const {
+    if (chip != nullptr) gpiod_chip_close(chip);
+  }
 };
 using SharedChip = std::shared_ptr<gpiod_chip>;
 

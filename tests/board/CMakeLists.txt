@@ -30,6 +30,12 @@ if(NOT FACET_HAVE_DRM)
 endif()
 target_sources(facet_board_tests PRIVATE soft_scene_frames.cpp drm_display_board.cpp drm_display_test.cpp
   drm_display_options_test.cpp drm_display_figures_test.cpp)
+# facet's GPIO input on gpio-sim, both implementations in one program.
+if(NOT FACET_HAVE_GPIO)
+  message(FATAL_ERROR "FACET_BOARD_TESTS: the GPIO input's board tests need facet::gpio (FACET_GPIO)")
+endif()
+target_sources(facet_board_tests PRIVATE gpio_input_test.cpp)
+target_link_libraries(facet_board_tests PRIVATE facet::gpio facet::event_loop)
 facet_target_options(facet_board_tests)
 target_include_directories(facet_board_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # 64-bit file offsets on 32-bit ARM too: a dumb buffer's mmap offset needs them.

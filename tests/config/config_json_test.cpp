@@ -31,7 +31,7 @@ TEST(ConfigJson, SetsEveryKindOfValue) {
               "touch_follows_rotation": false, "grab": true, "keys": {"KEY_ENTER": "select"}},
     "gpio": {"lines": [{"role": "key", "chip": "gpiochip0", "line": 17, "action": "select", "active_low": true,
                         "bias": "pull-up", "debounce_ms": 10},
-                       {"role": "encoder", "lines": ["ROT_A", 23], "action": "scroll"}]},
+                       {"role": "encoder", "lines": ["ROT_A", 23], "action": "scroll", "step": "half"}]},
     "camera": {"device": "/dev/video0", "format": "MJPG", "width": 1280, "height": 720, "fps": 15},
     "idle": {"dim_after_s": 60, "off_after_s": 300, "wake_on_touch": false},
     "log": {"drm": "debug", "gpio": "off"}
@@ -63,6 +63,8 @@ TEST(ConfigJson, SetsEveryKindOfValue) {
   EXPECT_EQ(c.gpio.lines[1].role, GpioRole::encoder);
   EXPECT_EQ(c.gpio.lines[1].lines, (std::vector<GpioLineRef>{{"ROT_A", -1}, {"", 23}}));
   EXPECT_EQ(c.gpio.lines[1].chip, "gpiochip0");
+  EXPECT_EQ(c.gpio.lines[1].step, GpioStep::half);
+  EXPECT_EQ(c.gpio.lines[0].step, GpioStep::full);
   EXPECT_EQ(c.camera.format, "MJPG");
   EXPECT_EQ(c.camera.fps, 15);
   EXPECT_EQ(c.idle.off_after_s, 300);
@@ -138,6 +140,8 @@ TEST(ConfigJson, OutOfRange) {
 
 TEST(ConfigJson, GpioRolesNeedTheirLines) {
   EXPECT_EQ(error_of(R"({"gpio": {"lines": [{"role": "key"}]}})"), "dev.json: /gpio/lines/0: a key needs \"line\"");
+  EXPECT_EQ(error_of(R"({"gpio": {"lines": [{"role": "encoder", "lines": [3, 4], "step": "quarter"}]}})"),
+            "dev.json: /gpio/lines/0/step: expected one of full, half, got \"quarter\"");
   EXPECT_EQ(error_of(R"({"gpio": {"lines": [{"role": "encoder", "line": 3}]}})"),
             "dev.json: /gpio/lines/0/line: an encoder takes \"lines\", not \"line\"");
   EXPECT_EQ(error_of(R"({"gpio": {"lines": [{"role": "encoder", "lines": [3]}]}})"),

@@ -1,5 +1,5 @@
 // GpioInput (backends/gpio/gpio_input.h) on a host without GPIO chips, in the
-// real poll() loop: a missing chip is one warning and the program goes on; a
+// real poll() loop, through each implementation built: a missing chip is one warning and the program goes on; a
 // gpiochip node appearing in the watched folder makes it look again; LEDs are
 // known by name while their chip is away; actions are interned; a desc without
 // its queue is refused.
@@ -29,9 +29,10 @@ void keep_log(config::LogLevel level, const std::string& message, void* user) {
   static_cast<std::vector<Logged>*>(user)->push_back({level, message});
 }
 
-class GpioInputHost : public ::testing::Test {
+class GpioInputHost : public ::testing::TestWithParam<GpioApi> {
  protected:
   void SetUp() override {
+    if (!gpio_api_built(GetParam())) GTEST_SKIP() << gpio_api_name(GetParam()) << " is not built";
     char pattern[] = "/tmp/facet-gpio-dev-XXXXXX";
     ASSERT_NE(::mkdtemp(pattern), nullptr);
     dev_dir_ = pattern;
@@ -47,6 +48,7 @@ class GpioInputHost : public ::testing::Test {
 
   GpioInputDesc desc() {
     GpioInputDesc d;
+    d.api = GetParam();
     d.actions = &actions_;
     d.queue = &queue_;
     d.events = loop_.get();
@@ -77,7 +79,7 @@ class GpioInputHost : public ::testing::Test {
   std::vector<Logged> logged_;
 };
 
-TEST_F(GpioInputHost, MissingChipIsOneWarningAndTheProgramGoesOn) {
+TEST_P(GpioInputHost, MissingChipIsOneWarningAndTheProgramGoesOn) {
   auto input = GpioInput::create(lines(), desc());
   ASSERT_TRUE(input) << input.error().message;
   EXPECT_EQ((*input)->chip_count(), 1u);
@@ -90,12 +92,12 @@ TEST_F(GpioInputHost, MissingChipIsOneWarningAndTheProgramGoesOn) {
   EXPECT_TRUE(queue_.empty());
 }
 
-TEST_F(GpioInputHost, NodeAppearingMakesItLookAgain) {
+TEST_P(GpioInputHost, NodeAppearingMakesItLookAgain) {
   auto input = GpioInput::create(lines(), desc());
   ASSERT_TRUE(input) << input.error().message;
   ASSERT_EQ(logged_.size(), 1u);
   // Not a GPIO chip: a plain file where the node would be. The watch sees it
-  // come and the lookup runs again, which fails at the chip-info ioctl.
+  // come and the lookup runs again, which finds no chip there.
   const int fd = ::open(chip_.c_str(), O_CREAT | O_WRONLY, 0600);
   ASSERT_GE(fd, 0);
   ::close(fd);
@@ -105,11 +107,11 @@ TEST_F(GpioInputHost, NodeAppearingMakesItLookAgain) {
   ASSERT_EQ(logged_.size(), 2u);
   EXPECT_EQ(logged_[1].level, config::LogLevel::debug);
   EXPECT_NE(logged_[1].message.find("still waiting"), std::string::npos) << logged_[1].message;
-  EXPECT_NE(logged_[1].message.find("GPIO_GET_CHIPINFO_IOCTL"), std::string::npos) << logged_[1].message;
+  EXPECT_NE(logged_[1].message.find(chip_), std::string::npos) << logged_[1].message;
   EXPECT_EQ((*input)->chips_ready(), 0u);
 }
 
-TEST_F(GpioInputHost, LedsAreKnownByNameWhileTheirChipIsAway) {
+TEST_P(GpioInputHost, LedsAreKnownByNameWhileTheirChipIsAway) {
   auto input = GpioInput::create(lines(), desc());
   ASSERT_TRUE(input) << input.error().message;
   const Status away = (*input)->set_output("power", true);
@@ -122,7 +124,7 @@ TEST_F(GpioInputHost, LedsAreKnownByNameWhileTheirChipIsAway) {
   EXPECT_EQ((*input)->output("nope").error().code, ErrorCode::invalid_argument);
 }
 
-TEST_F(GpioInputHost, RefusesADescWithoutItsQueue) {
+TEST_P(GpioInputHost, RefusesADescWithoutItsQueue) {
   GpioInputDesc incomplete = desc();
   incomplete.queue = nullptr;
   auto input = GpioInput::create(lines(), incomplete);
@@ -130,13 +132,17 @@ TEST_F(GpioInputHost, RefusesADescWithoutItsQueue) {
   EXPECT_EQ(input.error().code, ErrorCode::invalid_argument);
 }
 
-TEST_F(GpioInputHost, LogLevelOffHidesEverything) {
+TEST_P(GpioInputHost, LogLevelOffHidesEverything) {
   GpioInputDesc quiet = desc();
   quiet.log_level = config::LogLevel::off;
   auto input = GpioInput::create(lines(), quiet);
   ASSERT_TRUE(input) << input.error().message;
   EXPECT_TRUE(logged_.empty());
 }
+
+std::string api_name(const ::testing::TestParamInfo<GpioApi>& info) { return gpio_api_name(info.param); }
+
+INSTANTIATE_TEST_SUITE_P(Api, GpioInputHost, ::testing::Values(GpioApi::uapi2, GpioApi::libgpiod), api_name);
 
 }  // namespace
 }  // namespace facet::gpio
