@@ -72,6 +72,7 @@ struct GpioInput::State {
   void detach(ChipState& chip, const std::string& why);
   void found_chip_missing(ChipState& chip, const std::string& why);
   void find_output_values(Chip& chip, const ChipPlan& plan);
+  void take_output_values(ChipPlan& plan) const;
   Status start_lines(ChipState& chip, const ChipPlan& plan);
   void read_events(ChipState& chip, std::uint32_t ready);
   void dispatch(ChipState& chip, const EdgeEvent& event);
@@ -133,6 +134,15 @@ void GpioInput::State::find_output_values(Chip& chip, const ChipPlan& plan) {
   }
 }
 
+// The LEDs are requested at the value wanted: as found, or as set while their chip was away.
+void GpioInput::State::take_output_values(ChipPlan& plan) const {
+  for (const PlannedLine& planned : plan.lines) {
+    if (states[planned.config_index].role() != config::GpioRole::led) continue;
+    for (LineConfig& line : plan.request.lines)
+      if (line.offset == planned.offsets[0]) line.settings.output_value = states[planned.config_index].wanted_value();
+  }
+}
+
 Status GpioInput::State::start_lines(ChipState& chip, const ChipPlan& plan) {
   chip.routes.clear();
   for (const PlannedLine& line : plan.lines) {
@@ -154,10 +164,7 @@ void GpioInput::State::attach(ChipState& chip) {
       desc.consumer);
   if (!plan) return found_chip_missing(chip, plan.error().message);
   find_output_values(found, *plan);
-  for (LineConfig& line : plan->request.lines)
-    for (const PlannedLine& planned : plan->lines)
-      if (planned.offsets[0] == line.offset && states[planned.config_index].role() == config::GpioRole::led)
-        line.settings.output_value = states[planned.config_index].wanted_value();
+  take_output_values(*plan);
   auto request = found.request_lines(plan->request);
   if (!request) return found_chip_missing(chip, request.error().message);
   chip.request = std::move(*request);

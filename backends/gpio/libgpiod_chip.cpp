@@ -79,7 +79,11 @@ class LibgpiodRequest final : public LineRequest {
       return errno == EINTR ? Result<std::size_t>(std::size_t{0}) : errno_error(path_ + ": epoll_wait", errno);
     std::size_t filled = 0;
     for (int i = 0; i < count && filled < out.size(); ++i) {
-      auto read = read_line(static_cast<gpiod_line*>(ready[i].data.ptr), out.subspan(filled));
+      auto* line = static_cast<gpiod_line*>(ready[i].data.ptr);
+      // A line fd that hung up or failed (its chip removed) stays ready without events.
+      if ((ready[i].events & (EPOLLHUP | EPOLLERR)) != 0 && (ready[i].events & EPOLLIN) == 0)
+        return make_error(ErrorCode::device_lost, where(gpiod_line_offset(line)) + ": the line's event fd hung up");
+      auto read = read_line(line, out.subspan(filled));
       if (!read) return read.error();
       filled += *read;
     }
