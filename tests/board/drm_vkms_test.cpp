@@ -173,12 +173,14 @@ TEST_F(DrmVkms, ScanoutCrcMatchesTheBytesDrawn) {
     EXPECT_EQ(hex(entry->crc), hex(first_crc))
         << "frame " << entry->frame << " of " << mode.name << " on " << card_->path;
   }
-  // After a flip the CRC turns to the second picture's within a few frames and stays.
+  // After a flip the CRC turns to the second picture's and stays. The entries
+  // vkms queued before it still show the first: on a loaded machine the guest
+  // reads them late, so the turn may come dozens of entries on.
   FlipEvents events;
   ASSERT_TRUE(flip_to(*second, events));
   const std::uint32_t second_crc = expected_crc(*second);
   int matching = 0;
-  for (int i = 0; i < 12 && matching < 3; ++i) {
+  for (int i = 0; i < 120 && matching < 3; ++i) {
     const auto entry = capture.next(kEventTimeoutMs);
     ASSERT_TRUE(entry) << capture.error();
     if (entry->crc == second_crc) {
