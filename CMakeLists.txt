@@ -30,6 +30,7 @@ set(FACET_WITH_GLES2 AUTO CACHE STRING "Build facet::gles2, the OpenGL ES 2.0 ba
 set(FACET_WITH_PROBE AUTO CACHE STRING "Build facet_probe and facet-probe, which list a machine's DRM, fbdev, input, GPIO and V4L2 devices: ON, OFF, or AUTO (ON where pkg-config finds libdrm, libevdev and libgpiod)")
 set(FACET_WITH_DRM AUTO CACHE STRING "Build facet::drm_display, the DRM/KMS dumb-buffer display (libdrm): ON, OFF, or AUTO (ON where pkg-config finds libdrm)")
 set(FACET_WITH_OSMESA AUTO CACHE STRING "Build facet::gles2_osmesa, the GLES2 backend on Mesa's OSMesa context: ON, OFF, or AUTO (ON where pkg-config finds osmesa)")
+set(FACET_WITH_SDL AUTO CACHE STRING "Build facet::window_display, the desktop window display on SDL2 (the simulator): ON, OFF, or AUTO (ON where pkg-config finds sdl2 and x11)")
 
 include(GNUInstallDirs)
 include(cmake/FacetCompileOptions.cmake)

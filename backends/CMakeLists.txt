@@ -36,6 +36,14 @@ set(FACET_HAVE_DRM ${FACET_HAVE_FACET_WITH_DRM} CACHE INTERNAL "facet::drm_displ
 if(FACET_HAVE_DRM)
   add_subdirectory(display/drm)
 endif()
+# facet::window_display (display/window/): the desktop window on SDL2, with
+# X11's headers for the connection's fd (the loop polls it). A cross build
+# finds them only where its sysroot has them: AUTO leaves it out on ARM.
+facet_optional_gl(FACET_WITH_SDL "sdl2;x11" FACET_SDL2)
+set(FACET_HAVE_SDL ${FACET_HAVE_FACET_WITH_SDL} CACHE INTERNAL "facet::window_display is built")
+if(FACET_HAVE_SDL)
+  add_subdirectory(display/window)
+endif()
 if(FACET_HAVE_GLES2 OR FACET_HAVE_OSMESA)
   add_subdirectory(gles2)
 endif()

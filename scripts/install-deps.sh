@@ -24,6 +24,10 @@ packages=(
   # libdrm for facet::drm_display too, the DRM/KMS dumb-buffer display
   # (FACET_WITH_DRM), and its host tests (tests/display/drm).
   libdrm-dev libevdev-dev libgpiod-dev
+  # facet::window_display, the desktop simulator (docs/DISPLAY.md): SDL2 (with
+  # libx11-dev), and its tests: Xvfb, which they start themselves, and XTest,
+  # through which they send the window real X mouse and key events.
+  libsdl2-dev xvfb libxtst-dev
   # The emulated ARM board (docs/BOARD.md): qemu-system-aarch64 boots it, cpio
   # packs its initramfs. Its kernel, headers, kbuild, source and busybox are
   # downloaded by toolchains/board/prepare.sh, not installed.
