@@ -26,6 +26,7 @@ struct DisplayFlag {
   bool given = false;
   HeadlessOptions headless;  // filled by apply_display_flag
   DrmOptions drm;            // filled by apply_display_flag
+  WindowOptions window;      // filled by apply_display_flag
 };
 
 // Adds --display SPEC to `app`, writing into `flag`, which must outlive the parse.

@@ -14,6 +14,9 @@
 #if FACET_HAVE_DRM
 #include "backends/display/drm/drm_display.h"
 #endif
+#if FACET_HAVE_WINDOW
+#include "backends/display/window/window_display.h"
+#endif
 
 namespace facet::apps {
 namespace {
@@ -77,13 +80,30 @@ Result<bool> take_drm_key(const config::SpecField& field, DrmOptions& drm) {
   return true;
 }
 
+// A window key taken into `window`; false for a key that is not one.
+Result<bool> take_window_key(const config::SpecField& field, WindowOptions& window) {
+  if (field.name == "renderer") {
+    if (field.value != "auto" && field.value != "software") return bad_key(field.name, field.value, "auto or software");
+    window.software = field.value == "software";
+    return true;
+  }
+  if (field.name != "scale") return false;
+  std::int32_t scale = 0;
+  const char* end = field.value.data() + field.value.size();
+  const auto [last, error] = std::from_chars(field.value.data(), end, scale);
+  if (error != std::errc{} || last != end || scale < 1 || scale > 8)
+    return bad_key(field.name, field.value, "an integer scale, 1..8");
+  window.scale = scale;
+  return true;
+}
+
 // A key that is neither the headless driver's nor the display section's:
 // refused here, so that the suggestion can be a headless key too (pgn: png).
 Status check_known_key(const config::SpecField& field) {
   std::vector<std::string_view> names = config::short_names_in("display");
   for (std::string_view name : names)
     if (field.name == name) return {};
-  names.insert(names.end(), {"png", "refresh", "size", "atomic"});
+  names.insert(names.end(), {"png", "refresh", "size", "atomic", "scale", "renderer"});
   std::string keys;
   for (std::string_view name : names) keys += (keys.empty() ? "" : ", ") + std::string(name);
   return make_error(ErrorCode::invalid_argument, "--display: unknown key \"" + field.name + "\"" +
@@ -160,6 +180,27 @@ Result<std::unique_ptr<display::Display>> open_drm(const DisplayOption&, const D
 }
 #endif
 
+#if FACET_HAVE_WINDOW
+// The window display at the headless display's size rules: size=, else the
+// tool's render size; mode=WxH gives the panel's mode instead.
+Result<std::unique_ptr<display::Display>> open_window(const DisplayOption& option, std::int32_t width,
+                                                      std::int32_t height) {
+  window::WindowDisplayDesc desc;
+  desc.display = display_desc_from(option.display);
+  desc.width = option.headless.width ? option.headless.width : width;
+  desc.height = option.headless.height ? option.headless.height : height;
+  desc.scale = option.window.scale;
+  desc.renderer = option.window.software ? window::WindowRenderer::software : window::WindowRenderer::automatic;
+  Result<std::unique_ptr<window::WindowDisplay>> display = window::WindowDisplay::create(desc);
+  if (!display) return display.error();
+  return std::unique_ptr<display::Display>(std::move(*display));
+}
+#else
+Result<std::unique_ptr<display::Display>> open_window(const DisplayOption&, std::int32_t, std::int32_t) {
+  return make_error(ErrorCode::unsupported, "--display window: this build has no window display (SDL2 not found)");
+}
+#endif
+
 }  // namespace
 
 Result<DisplaySpecParts> split_display_spec(std::string_view spec) {
@@ -174,6 +215,9 @@ Result<DisplaySpecParts> split_display_spec(std::string_view spec) {
       Result<bool> drm = take_drm_key(field, parts.drm);
       if (!drm) return drm.error();
       if (*drm) continue;
+      Result<bool> window = take_window_key(field, parts.window);
+      if (!window) return window.error();
+      if (*window) continue;
       if (Status known = check_known_key(field); !known) return known.error();
     }
     if (!parts.config_spec.empty()) parts.config_spec += ':';
@@ -191,7 +235,7 @@ Result<DisplayOption> parse_display_option(std::string_view spec, const config::
   if (!parts->config_spec.empty())
     if (Status applied = config::apply_section_spec(resolved, "display", parts->config_spec, origin); !applied)
       return applied.error();
-  return DisplayOption{resolved.config.display, parts->headless, parts->drm};
+  return DisplayOption{resolved.config.display, parts->headless, parts->drm, parts->window};
 }
 
 display::DisplayDesc display_desc_from(const config::DisplayConfig& display) {
@@ -217,11 +261,11 @@ Result<std::unique_ptr<display::Display>> open_display(const DisplayOption& opti
       write_log(log, "display: no DRM display (" + drm.error().message + "); drawing headless");
       return open_headless(option, clock, width, height);
     }
-    case config::DisplayDriver::fbdev:
-    case config::DisplayDriver::window: break;
+    case config::DisplayDriver::window: return open_window(option, width, height);
+    case config::DisplayDriver::fbdev: break;
   }
   return make_error(ErrorCode::unsupported, "--display " + std::string(config::name_of(option.display.driver)) +
-                                                ": this build has no such display driver (headless, drm)");
+                                                ": this build has no such display driver (headless, drm, window)");
 }
 
 std::string describe_display(const display::DisplayInfo& info) {

@@ -10,8 +10,15 @@
 // and the DRM driver's:
 //   atomic=auto|on|off  atomic commits where the card has them (auto, the
 //                       default), atomic or fail (on), legacy page flips (off)
+// and the window driver's (the desktop simulator, an SDL2 window; size= gives
+// its logical size too):
+//   scale=N        window pixels per panel pixel, 1..8 (default 1)
+//   renderer=auto|software  SDL's first working renderer (auto, the default;
+//                  OpenGL on a desktop) or its software one (the same bytes
+//                  on every machine)
 // Opening switches on the driver: headless always, drm where the build has
-// libdrm (FACET_HAVE_DRM), auto the DRM display where one opens, else headless.
+// libdrm (FACET_HAVE_DRM), window where it has SDL2 (FACET_HAVE_WINDOW), auto
+// the DRM display where one opens, else headless.
 #pragma once
 
 #include <cstdint>
@@ -38,10 +45,16 @@ struct DrmOptions {
   DrmAtomic atomic = DrmAtomic::automatic;
 };
 
+struct WindowOptions {
+  std::int32_t scale = 1;  // window pixels per panel pixel
+  bool software = false;   // renderer=software
+};
+
 struct DisplayOption {
   config::DisplayConfig display;  // the configuration's display section, with the spec's keys laid over it
   HeadlessOptions headless;
   DrmOptions drm;
+  WindowOptions window;
 };
 
 // A spec cut into the headless and DRM drivers' keys and the rest, which is the
@@ -52,6 +65,7 @@ struct DisplaySpecParts {
   std::string config_spec;
   HeadlessOptions headless;
   DrmOptions drm;
+  WindowOptions window;
 };
 Result<DisplaySpecParts> split_display_spec(std::string_view spec);
 
@@ -65,7 +79,8 @@ display::DisplayDesc display_desc_from(const config::DisplayConfig& display);
 // Opens the display the option names; width x height is the tool's render
 // size, the headless display's unless size= gives one. `clock` drives the
 // headless display's simulated flips and must outlive it. unsupported for a
-// driver this build has no code for (fbdev, window; drm without libdrm).
+// driver this build has no code for (fbdev; drm without libdrm; window
+// without SDL2).
 // `log` receives a line for each choice and fallback (nullptr: stderr).
 struct DisplayLog {
   void (*write)(void* user, std::string_view line) = nullptr;

@@ -3,6 +3,7 @@
 // what it names.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,44 @@ TEST(DisplayOption, AutomaticFallsBackToHeadlessWhenNoDrmDisplayOpens) {
   EXPECT_EQ((*display)->info().driver, "headless");
   ASSERT_FALSE(lines.empty());
   EXPECT_NE(lines.back().find("drawing headless"), std::string::npos) << lines.back();
+}
+
+TEST(DisplayOption, TheWindowsScaleKey) {
+  const Result<DisplayOption> option = parse_display_option("window:scale=3:size=320x240:rotation=90");
+  ASSERT_TRUE(option.ok()) << option.error().message;
+  EXPECT_EQ(option->display.driver, config::DisplayDriver::window);
+  EXPECT_EQ(option->window.scale, 3);
+  EXPECT_EQ(option->headless.width, 320);
+  EXPECT_EQ(option->display.rotation, Rotation::cw90);
+  EXPECT_EQ(parse_display_option("window").value().window.scale, 1);
+  EXPECT_FALSE(parse_display_option("window").value().window.software);
+  EXPECT_TRUE(parse_display_option("window:renderer=software").value().window.software);
+  EXPECT_FALSE(parse_display_option("window:renderer=opengl").ok());
+  for (const char* spec : {"window:scale=0", "window:scale=9", "window:scale=2x", "window:scale="}) {
+    const Result<DisplayOption> bad = parse_display_option(spec);
+    ASSERT_FALSE(bad.ok()) << spec;
+    EXPECT_NE(bad.error().message.find("scale="), std::string::npos) << bad.error().message;
+  }
+  const Result<DisplaySpecParts> misspelt = split_display_spec("window:scael=2");
+  ASSERT_FALSE(misspelt.ok());
+  EXPECT_NE(misspelt.error().message.find("scale"), std::string::npos) << misspelt.error().message;
+}
+
+TEST(DisplayOption, TheWindowWithoutAnXDisplayNamesDisplay) {
+  ::unsetenv("DISPLAY");
+  ::unsetenv("WAYLAND_DISPLAY");
+  ::unsetenv("SDL_VIDEODRIVER");
+  loop::FakeClock clock;
+  const Result<std::unique_ptr<display::Display>> window =
+      open_display(*parse_display_option("window:scale=2"), clock, 64, 32);
+  ASSERT_FALSE(window.ok());
+  if (FACET_HAVE_WINDOW) {
+    EXPECT_EQ(window.code(), ErrorCode::device_unavailable);
+    EXPECT_NE(window.error().message.find("DISPLAY"), std::string::npos) << window.error().message;
+    EXPECT_NE(window.error().message.find("--display headless"), std::string::npos) << window.error().message;
+  } else {
+    EXPECT_EQ(window.code(), ErrorCode::unsupported);
+  }
 }
 
 TEST(DisplayOption, ADriverThisBuildLacksIsUnsupported) {

@@ -42,7 +42,13 @@ Result<std::unique_ptr<SdlVideo>> SdlVideo::start() {
   return std::unique_ptr<SdlVideo>(new SdlVideo());
 }
 
-SdlVideo::~SdlVideo() { SDL_QuitSubSystem(SDL_INIT_VIDEO); }
+// The last of SDL's users also ends SDL itself: SDL_Quit closes what the
+// subsystems leave open (its D-Bus connection for the input method and the
+// screensaver), which SDL_QuitSubSystem does not.
+SdlVideo::~SdlVideo() {
+  SDL_QuitSubSystem(SDL_INIT_VIDEO);
+  if (SDL_WasInit(SDL_INIT_EVERYTHING) == 0) SDL_Quit();
+}
 
 std::optional<std::uint32_t> sdl_format_for(PixelFormat format) {
   switch (format) {

@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "apps/common/demo_scene.h"
+#include "apps/common/display_option.h"
 #include "backends/display/window/window_display.h"
 #include "backends/loop/event_loop.h"
 #include "backends/loop/frame_loop.h"
@@ -415,6 +416,26 @@ TEST_F(WindowDisplayTest, AnIdleWindowLoopSleeps) {
               double(clock.now_ns() - wall_before) / 1e6,
               static_cast<unsigned long long>(loop->stats().totals().wakeups));
   EXPECT_LE(loop->stats().totals().wakeups, 3u);  // the deadline, and at most an X event or two of the window's
+}
+
+// What facet-render --display window:scale=2 opens: the tool's size, scaled
+// (on SDL's software renderer: OpenGL under Xvfb is Mesa's, slow to start and
+// in sanitizer builds a leak report of its own).
+TEST_F(WindowDisplayTest, TheToolsDisplayOptionOpensAScaledWindow) {
+  loop::SteadyClock clock;
+  Result<apps::DisplayOption> option = apps::parse_display_option("window:scale=2:format=RGB565:renderer=software");
+  ASSERT_TRUE(option.ok()) << option.error().message;
+  Result<std::unique_ptr<display::Display>> opened = apps::open_display(*option, clock, width, height);
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  auto* window = dynamic_cast<WindowDisplay*>(opened->get());
+  ASSERT_NE(window, nullptr);
+  EXPECT_EQ(window->info().width, width);
+  EXPECT_EQ(window->info().format, PixelFormat::rgb565);
+  EXPECT_EQ(window->scale(), 2);
+  int shown_width = 0, shown_height = 0;
+  SDL_GetWindowSize(window->sdl_window(), &shown_width, &shown_height);
+  EXPECT_EQ(shown_width, 2 * width);
+  EXPECT_EQ(shown_height, 2 * height);
 }
 
 TEST(WindowDisplayErrors, NoDisplayNamesDisplayAndSuggestsHeadless) {
