@@ -8,7 +8,7 @@ void add_display_flag(CLI::App& app, DisplayFlag& flag) {
   app.add_option("--display", flag.spec,
                  "draw to a display: headless[:png=PATTERN][:refresh=HZ][:size=WxH], "
                  "drm[:device=PATH][:connector=NAME][:mode=preferred|current|WxH[@HZ]], "
-                 "window[:scale=N][:size=WxH][:renderer=auto|software] "
+                 "window[:scale=N][:size=WxH][:renderer=auto|software][:hold=on] "
                  "(a desktop window), or auto (drm, else "
                  "headless), with the display keys rotation, format, present, buffers too; as FACET_DISPLAY")
       ->type_name("SPEC")

@@ -1,7 +1,11 @@
 #include "apps/common/display_option.h"
 
+#include <poll.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include <vector>
 
@@ -87,6 +91,11 @@ Result<bool> take_window_key(const config::SpecField& field, WindowOptions& wind
     window.software = field.value == "software";
     return true;
   }
+  if (field.name == "hold") {
+    if (field.value != "on" && field.value != "off") return bad_key(field.name, field.value, "on or off");
+    window.hold = field.value == "on";
+    return true;
+  }
   if (field.name != "scale") return false;
   std::int32_t scale = 0;
   const char* end = field.value.data() + field.value.size();
@@ -103,7 +112,7 @@ Status check_known_key(const config::SpecField& field) {
   std::vector<std::string_view> names = config::short_names_in("display");
   for (std::string_view name : names)
     if (field.name == name) return {};
-  names.insert(names.end(), {"png", "refresh", "size", "atomic", "scale", "renderer"});
+  names.insert(names.end(), {"png", "refresh", "size", "atomic", "scale", "renderer", "hold"});
   std::string keys;
   for (std::string_view name : names) keys += (keys.empty() ? "" : ", ") + std::string(name);
   return make_error(ErrorCode::invalid_argument, "--display: unknown key \"" + field.name + "\"" +
@@ -191,11 +200,25 @@ Result<std::unique_ptr<display::Display>> open_window(const DisplayOption& optio
   desc.height = option.headless.height ? option.headless.height : height;
   desc.scale = option.window.scale;
   desc.renderer = option.window.software ? window::WindowRenderer::software : window::WindowRenderer::automatic;
+  desc.close_raises_sigterm = !option.window.hold;  // held: the close ends the hold instead
   Result<std::unique_ptr<window::WindowDisplay>> display = window::WindowDisplay::create(desc);
   if (!display) return display.error();
   return std::unique_ptr<display::Display>(std::move(*display));
 }
+
+Status hold_window(display::Display& display) {
+  auto* window = dynamic_cast<window::WindowDisplay*>(&display);
+  while (window && !window->close_requested()) {
+    pollfd fd{window->event_fd(), POLLIN, 0};
+    if (::poll(&fd, 1, -1) < 0 && errno != EINTR)
+      return make_error(ErrorCode::device_lost, "window display: poll: " + std::string(std::strerror(errno)));
+    if (Status dispatched = window->dispatch_events(); !dispatched) return dispatched;
+  }
+  return {};
+}
 #else
+Status hold_window(display::Display&) { return {}; }
+
 Result<std::unique_ptr<display::Display>> open_window(const DisplayOption&, std::int32_t, std::int32_t) {
   return make_error(ErrorCode::unsupported, "--display window: this build has no window display (SDL2 not found)");
 }
@@ -267,6 +290,8 @@ Result<std::unique_ptr<display::Display>> open_display(const DisplayOption& opti
   return make_error(ErrorCode::unsupported, "--display " + std::string(config::name_of(option.display.driver)) +
                                                 ": this build has no such display driver (headless, drm, window)");
 }
+
+Status hold_display(display::Display& display) { return hold_window(display); }
 
 std::string describe_display(const display::DisplayInfo& info) {
   char line[320];

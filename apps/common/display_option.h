@@ -16,6 +16,9 @@
 //   renderer=auto|software  SDL's first working renderer (auto, the default;
 //                  OpenGL on a desktop) or its software one (the same bytes
 //                  on every machine)
+//   hold=on|off    after the tool's last frame, keep the window until it is
+//                  closed (hold_display); off (the default): a close during
+//                  the frames ends the tool as SIGTERM does
 // Opening switches on the driver: headless always, drm where the build has
 // libdrm (FACET_HAVE_DRM), window where it has SDL2 (FACET_HAVE_WINDOW), auto
 // the DRM display where one opens, else headless.
@@ -48,6 +51,7 @@ struct DrmOptions {
 struct WindowOptions {
   std::int32_t scale = 1;  // window pixels per panel pixel
   bool software = false;   // renderer=software
+  bool hold = false;       // hold=on
 };
 
 struct DisplayOption {
@@ -89,6 +93,10 @@ struct DisplayLog {
 Result<std::unique_ptr<display::Display>> open_display(const DisplayOption& option, loop::Clock& clock,
                                                        std::int32_t width, std::int32_t height,
                                                        const DisplayLog& log = {});
+
+// A window display opened with hold=on: waits, asleep in poll() on its X
+// connection, until its window is closed. Any other display: returns at once.
+Status hold_display(display::Display& display);
 
 // One line for the tools' reports: driver, device, size, format, refresh,
 // buffers and the memory they hold (buffers x bytes each + shadow).

@@ -134,6 +134,9 @@ TEST(DisplayOption, TheWindowsScaleKey) {
   EXPECT_FALSE(parse_display_option("window").value().window.software);
   EXPECT_TRUE(parse_display_option("window:renderer=software").value().window.software);
   EXPECT_FALSE(parse_display_option("window:renderer=opengl").ok());
+  EXPECT_TRUE(parse_display_option("window:hold=on").value().window.hold);
+  EXPECT_FALSE(parse_display_option("window:hold=off").value().window.hold);
+  EXPECT_FALSE(parse_display_option("window:hold=yes").ok());
   for (const char* spec : {"window:scale=0", "window:scale=9", "window:scale=2x", "window:scale="}) {
     const Result<DisplayOption> bad = parse_display_option(spec);
     ASSERT_FALSE(bad.ok()) << spec;

@@ -438,6 +438,26 @@ TEST_F(WindowDisplayTest, TheToolsDisplayOptionOpensAScaledWindow) {
   EXPECT_EQ(shown_height, 2 * height);
 }
 
+// hold=on: the tool's wait after its last frame ends when the window is
+// closed, and the close raises no SIGTERM (which would end this test).
+TEST_F(WindowDisplayTest, HoldWaitsForTheWindowToBeClosed) {
+  loop::SteadyClock clock;
+  Result<apps::DisplayOption> option = apps::parse_display_option("window:hold=on:renderer=software");
+  ASSERT_TRUE(option.ok()) << option.error().message;
+  EXPECT_TRUE(option->window.hold);
+  Result<std::unique_ptr<display::Display>> opened = apps::open_display(*option, clock, width, height);
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  auto* window = dynamic_cast<WindowDisplay*>(opened->get());
+  ASSERT_NE(window, nullptr);
+  show_frame(*window);
+  EXPECT_FALSE(window->close_requested());
+  auto client = std::move(*X11Client::open(window->sdl_window()));
+  client->ask_to_close();
+  client->flush();
+  ASSERT_TRUE(apps::hold_display(*window).ok());
+  EXPECT_TRUE(window->close_requested());
+}
+
 TEST(WindowDisplayErrors, NoDisplayNamesDisplayAndSuggestsHeadless) {
   ::unsetenv("DISPLAY");
   ::unsetenv("WAYLAND_DISPLAY");
