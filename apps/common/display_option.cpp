@@ -291,7 +291,9 @@ Result<std::unique_ptr<display::Display>> open_display(const DisplayOption& opti
                                                 ": this build has no such display driver (headless, drm, window)");
 }
 
-Status hold_display(display::Display& display) { return hold_window(display); }
+Status hold_display(display::Display& display, const DisplayOption& option) {
+  return option.window.hold ? hold_window(display) : Status{};
+}
 
 std::string describe_display(const display::DisplayInfo& info) {
   char line[320];

@@ -94,9 +94,9 @@ Result<std::unique_ptr<display::Display>> open_display(const DisplayOption& opti
                                                        std::int32_t width, std::int32_t height,
                                                        const DisplayLog& log = {});
 
-// A window display opened with hold=on: waits, asleep in poll() on its X
-// connection, until its window is closed. Any other display: returns at once.
-Status hold_display(display::Display& display);
+// With hold=on in `option` and a window display: waits, asleep in poll() on
+// its X connection, until its window is closed. Otherwise returns at once.
+Status hold_display(display::Display& display, const DisplayOption& option);
 
 // One line for the tools' reports: driver, device, size, format, refresh,
 // buffers and the memory they hold (buffers x bytes each + shadow).

@@ -131,7 +131,8 @@ int run_render(const RenderCommand& c, const RenderRequest& given_request, const
   if (display)
     if (Status s = settle_display(*display, clock); !s) return fail(exit_status_for(s.code()), s.message());
   if (display)
-    if (Status s = hold_display(*display); !s) return fail(exit_status_for(s.code()), s.message());
+    if (Status s = hold_display(*display, display_request->option); !s)
+      return fail(exit_status_for(s.code()), s.message());
   if (c.stats) std::printf("%s\n", render_stats_line(settings, **backend, measure).c_str());
   return exit_code(ExitStatus::success);
 }

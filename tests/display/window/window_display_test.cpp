@@ -436,6 +436,9 @@ TEST_F(WindowDisplayTest, TheToolsDisplayOptionOpensAScaledWindow) {
   SDL_GetWindowSize(window->sdl_window(), &shown_width, &shown_height);
   EXPECT_EQ(shown_width, 2 * width);
   EXPECT_EQ(shown_height, 2 * height);
+  // Without hold=on the tool's hold returns at once, the window still open.
+  EXPECT_TRUE(apps::hold_display(*window, *option).ok());
+  EXPECT_FALSE(window->close_requested());
 }
 
 // hold=on: the tool's wait after its last frame ends when the window is
@@ -454,7 +457,7 @@ TEST_F(WindowDisplayTest, HoldWaitsForTheWindowToBeClosed) {
   auto client = std::move(*X11Client::open(window->sdl_window()));
   client->ask_to_close();
   client->flush();
-  ASSERT_TRUE(apps::hold_display(*window).ok());
+  ASSERT_TRUE(apps::hold_display(*window, *option).ok());
   EXPECT_TRUE(window->close_requested());
 }
 
