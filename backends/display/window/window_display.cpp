@@ -1,6 +1,7 @@
 #include "backends/display/window/window_display.h"
 
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <utility>
@@ -121,6 +122,9 @@ Status WindowDisplay::open_window(const WindowDisplayDesc& desc) {
   Result<int> fd = x11_connection_fd(window_.get());
   if (!fd) return fd.error();
   x11_fd_ = *fd;
+  const char* display_name = std::getenv("DISPLAY");
+  info_.device =
+      std::string("SDL2 ") + SDL_GetCurrentVideoDriver() + (display_name ? std::string(" ") + display_name : "");
   if (Status made = open_renderer(desc.renderer, desc.display.present); !made) return made;
   texture_.reset(SDL_CreateTexture(renderer_.get(), *sdl_format_for(info_.format), SDL_TEXTUREACCESS_STREAMING,
                                    info_.mode_width, info_.mode_height));

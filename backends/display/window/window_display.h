@@ -80,7 +80,6 @@ class WindowDisplay final : public display::Display {
   bool close_requested() const { return close_requested_; }
   std::int32_t scale() const { return scale_; }
   SDL_Window* sdl_window() const { return window_.get(); }
-  const WindowInput& input() const { return input_; }
 
  private:
   WindowDisplay(const WindowDisplayDesc& desc, display::DisplayInfo info);

@@ -39,7 +39,6 @@ class WindowInput {
   // asks; SDL's own stamps count milliseconds from SDL_Init).
   WindowEventResult handle(const SDL_Event& event, std::int64_t time_ns);
 
-  const WindowPointer& pointer() const { return pointer_; }
   std::int32_t held_back() const { return held_count_; }  // refused ups waiting to be pushed
 
  private:

@@ -54,7 +54,6 @@ class WindowPointer {
   PointerEvents cancel();
 
   bool down() const { return down_; }
-  bool second_down() const { return second_; }
 
  private:
   input::InputEvent mirrored(const input::InputEvent& touch) const;

@@ -138,6 +138,7 @@ TEST_F(WindowDisplayTest, ShowsTheSoftwareRenderByteForByteAtScaleOne) {
   auto display = open(desc(1));
   ASSERT_TRUE(display);
   EXPECT_EQ(display->info().driver, "window");
+  EXPECT_EQ(display->info().device, "SDL2 x11 " + server_->display());
   EXPECT_EQ(display->info().width, width);
   EXPECT_GE(display->event_fd(), 0);
   show_frame(*display);
