@@ -3,6 +3,7 @@
 # x11 through pkg-config: X11's headers give the connection's fd).
 add_library(facet_window_display
   window_display.cpp
+  window_gles2.cpp
   window_input.cpp
   window_keys.cpp
   window_pointer.cpp

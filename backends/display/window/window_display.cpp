@@ -44,6 +44,10 @@ Status validate(const WindowDisplayDesc& desc) {
     return bad_field("scale " + std::to_string(desc.scale) + ": expected 1..8");
   if (std::int64_t(width) * desc.scale > max_side || std::int64_t(height) * desc.scale > max_side)
     return bad_field("size x scale is more than 16384 window pixels a side");
+  if (desc.renderer == WindowRenderer::gles2 && (desc.scale != 1 || desc.display.rotation != Rotation::none))
+    return bad_field("renderer gles2: scale " + std::to_string(desc.scale) + ", rotation " +
+                     std::to_string(rotation_degrees(desc.display.rotation)) +
+                     ": the GLES2 backend draws the window's surface itself, at scale 1 and unturned");
   if (desc.display.mode.kind == display::ModeRequest::Kind::current)
     return bad_field("mode current: a window has no mode to keep; give WxH or the tool's size");
   const PixelFormat format =
@@ -67,11 +71,16 @@ display::DisplayInfo info_for(const WindowDisplayDesc& desc) {
   info.format = desc.display.format == PixelFormat::undefined ? PixelFormat::xrgb8888 : desc.display.format;
   info.rotation = desc.display.rotation;
   info.present = desc.display.present;
-  info.target = display::TargetKind::cpu;
-  info.buffer_count = 1;  // the streaming texture; the renderer's own buffers are SDL's
   const std::size_t frame_bytes =
       std::size_t(info.width) * std::size_t(info.height) * std::size_t(bytes_per_pixel(info.format));
   info.bytes_per_buffer = frame_bytes;
+  if (desc.renderer == WindowRenderer::gles2) {
+    info.target = display::TargetKind::egl;
+    info.buffer_count = 2;  // an EGL window surface's front and back buffers
+    return info;
+  }
+  info.target = display::TargetKind::cpu;
+  info.buffer_count = 1;  // the streaming texture; the renderer's own buffers are SDL's
   info.shadow_bytes = frame_bytes;
   return info;
 }
@@ -112,12 +121,19 @@ WindowDisplay::~WindowDisplay() {
   // The texture, renderer and window go before SDL's video subsystem.
   texture_.reset();
   renderer_.reset();
+  gles_.reset();
   window_.reset();
 }
 
 Status WindowDisplay::open_window(const WindowDisplayDesc& desc) {
+  const bool gles2 = desc.renderer == WindowRenderer::gles2;
+  if (gles2) {
+    SDL_SetHint(SDL_HINT_VIDEO_X11_FORCE_EGL, "1");
+    SdlGlesContext::request_attributes();
+  }
   window_.reset(SDL_CreateWindow(desc.title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED,
-                                 info_.mode_width * scale_, info_.mode_height * scale_, SDL_WINDOW_SHOWN));
+                                 info_.mode_width * scale_, info_.mode_height * scale_,
+                                 SDL_WINDOW_SHOWN | (gles2 ? SDL_WINDOW_OPENGL : 0)));
   if (!window_) return sdl_error(ErrorCode::device_unavailable, "SDL_CreateWindow");
   Result<int> fd = x11_connection_fd(window_.get());
   if (!fd) return fd.error();
@@ -125,17 +141,28 @@ Status WindowDisplay::open_window(const WindowDisplayDesc& desc) {
   const char* display_name = std::getenv("DISPLAY");
   info_.device =
       std::string("SDL2 ") + SDL_GetCurrentVideoDriver() + (display_name ? std::string(" ") + display_name : "");
-  if (Status made = open_renderer(desc.renderer, desc.display.present); !made) return made;
+  if (gles2) {
+    Result<std::unique_ptr<SdlGlesContext>> gles = SdlGlesContext::create(window_.get(), desc.display.present);
+    if (!gles) return gles.error();
+    gles_ = std::move(*gles);
+  } else {
+    if (Status made = open_renderer(desc.renderer, desc.display.present); !made) return made;
+    if (Status made = open_texture(); !made) return made;
+  }
+  SDL_DisplayMode mode;
+  if (SDL_GetWindowDisplayMode(window_.get(), &mode) == 0 && mode.refresh_rate > 0)
+    info_.refresh_mhz = std::uint32_t(mode.refresh_rate) * 1000;
+  input_ = WindowInput(input_desc(desc, info_, SDL_GetWindowID(window_.get())));
+  return {};
+}
+
+Status WindowDisplay::open_texture() {
   texture_.reset(SDL_CreateTexture(renderer_.get(), *sdl_format_for(info_.format), SDL_TEXTUREACCESS_STREAMING,
                                    info_.mode_width, info_.mode_height));
   if (!texture_) return sdl_error(ErrorCode::device_unavailable, "SDL_CreateTexture");
   // The texture's pixels replace the window's: no blending with what was there.
   SDL_SetTextureBlendMode(texture_.get(), SDL_BLENDMODE_NONE);
   SDL_SetTextureScaleMode(texture_.get(), SDL_ScaleModeNearest);
-  SDL_DisplayMode mode;
-  if (SDL_GetWindowDisplayMode(window_.get(), &mode) == 0 && mode.refresh_rate > 0)
-    info_.refresh_mhz = std::uint32_t(mode.refresh_rate) * 1000;
-  input_ = WindowInput(input_desc(desc, info_, SDL_GetWindowID(window_.get())));
   return {};
 }
 
@@ -154,7 +181,20 @@ Status WindowDisplay::open_renderer(WindowRenderer renderer, display::PresentMod
   return {};
 }
 
+Result<display::Target> WindowDisplay::acquire_egl() {
+  FACET_CHECK(!egl_acquired_, "WindowDisplay::acquire: the previous target was not presented");
+  Result<display::EglTarget> egl = gles_->make_current(info_.width, info_.height);
+  if (!egl) return egl.error();
+  egl_acquired_ = true;
+  display::Target target;
+  target.kind = display::TargetKind::egl;
+  target.egl = *egl;
+  target.frame = next_frame_;
+  return target;
+}
+
 Result<display::Target> WindowDisplay::acquire() {
+  if (gles_) return acquire_egl();
   FACET_CHECK(!locked_, "WindowDisplay::acquire: the previous target was not presented");
   if (SDL_LockTexture(texture_.get(), nullptr, &locked_, &locked_pitch_) != 0) {
     locked_ = nullptr;
@@ -170,7 +210,15 @@ Result<display::Target> WindowDisplay::acquire() {
   return target;
 }
 
+Status WindowDisplay::present_egl() {
+  FACET_CHECK(egl_acquired_, "WindowDisplay::present: no target was acquired");
+  egl_acquired_ = false;
+  gles_->swap();
+  return count_flip();
+}
+
 Status WindowDisplay::present(const display::PresentDesc& desc) {
+  if (gles_) return present_egl();
   FACET_CHECK(locked_ != nullptr, "WindowDisplay::present: no target was acquired");
   if (desc.written == display::CpuWritten::color) {
     const ColorSurface scan_out{locked_, locked_pitch_, info_.mode_width, info_.mode_height, info_.format};
@@ -181,6 +229,12 @@ Status WindowDisplay::present(const display::PresentDesc& desc) {
   SDL_UnlockTexture(texture_.get());
   locked_ = nullptr;
   if (Status drawn = draw_texture(); !drawn) return drawn;
+  return count_flip();
+}
+
+// A frame is shown once present() has handed it to SDL: its flip, then
+// the events that came meanwhile.
+Status WindowDisplay::count_flip() {
   const std::uint64_t frame = next_frame_++;
   ++timing_.presented;
   ++timing_.flips;
@@ -218,6 +272,7 @@ void WindowDisplay::on_close() {
 }
 
 Status WindowDisplay::set_power(bool on) {
+  if (gles_) return display::Display::set_power(on);  // the backend draws the surface: black is its to draw
   powered_ = on;
   return {};
 }

@@ -23,6 +23,11 @@
 // window (no timer: an idle simulator uses no CPU). The window is not
 // resizable; a window manager that resizes it anyway gets the image at the
 // top-left corner, at its scale, on black.
+//
+// With WindowRenderer::gles2 the targets are egl ones instead: the window's
+// OpenGL ES 2.0 context and EGL surface (window_gles2.h), which the GLES2
+// backend draws into at the logical size; present() swaps. Scale 1 and no
+// rotation there (the backend would have to turn and scale the image).
 #pragma once
 
 #include <cstdint>
@@ -31,6 +36,7 @@
 #include <vector>
 
 #include "backends/display/display.h"
+#include "backends/display/window/window_gles2.h"
 #include "backends/display/window/window_input.h"
 #include "backends/display/window/window_sdl.h"
 
@@ -39,6 +45,7 @@ namespace facet::window {
 enum class WindowRenderer : std::uint8_t {
   automatic = 0,  // SDL's first renderer that works here (OpenGL on a desktop), else its software one
   software,       // SDL's software renderer: the same bytes on every machine (the tests read them back)
+  gles2,          // no SDL renderer: an OpenGL ES 2.0 context on the window, egl targets (window_gles2.h)
 };
 
 struct WindowDisplayDesc {
@@ -85,13 +92,18 @@ class WindowDisplay final : public display::Display {
   WindowDisplay(const WindowDisplayDesc& desc, display::DisplayInfo info);
   Status open_window(const WindowDisplayDesc& desc);
   Status open_renderer(WindowRenderer renderer, display::PresentMode present);
+  Status open_texture();
   Status draw_texture();
+  Result<display::Target> acquire_egl();
+  Status present_egl();
+  Status count_flip();
   void on_close();
 
   std::unique_ptr<SdlVideo> video_;
   SdlWindowPtr window_;
   SdlRendererPtr renderer_;
   SdlTexturePtr texture_;
+  std::unique_ptr<SdlGlesContext> gles_;  // renderer gles2 only
   display::DisplayInfo info_;
   display::FlipTiming timing_;
   WindowInput input_;
@@ -102,6 +114,7 @@ class WindowDisplay final : public display::Display {
   std::uint64_t next_frame_ = 1;
   void* locked_ = nullptr;  // the texture's pixels between acquire and present
   std::int32_t locked_pitch_ = 0;
+  bool egl_acquired_ = false;  // renderer gles2: between acquire and present
   bool close_raises_sigterm_ = true;
   bool close_requested_ = false;
   bool powered_ = true;

@@ -419,6 +419,41 @@ TEST_F(WindowDisplayTest, AnIdleWindowLoopSleeps) {
   EXPECT_LE(loop->stats().totals().wakeups, 3u);  // the deadline, and at most an X event or two of the window's
 }
 
+// The GLES2 path: an egl target on the window's OpenGL ES 2.0 context, what
+// is drawn into its surface shown at present (a clear through the GL entry
+// points SDL resolves, as the GLES2 backend would draw).
+TEST_F(WindowDisplayTest, AGles2ContextsClearReachesTheWindow) {
+  WindowDisplayDesc d = desc(1);
+  d.renderer = WindowRenderer::gles2;
+  auto display = open(d);
+  ASSERT_TRUE(display);
+  EXPECT_EQ(display->info().target, display::TargetKind::egl);
+  Result<display::Target> target = display->acquire();
+  ASSERT_TRUE(target.ok()) << target.error().message;
+  ASSERT_EQ(target->kind, display::TargetKind::egl);
+  EXPECT_NE(target->egl.egl_display, nullptr);
+  EXPECT_NE(target->egl.egl_surface, nullptr);
+  EXPECT_NE(target->egl.egl_context, nullptr);
+  EXPECT_EQ(target->egl.width, width);
+  using ClearColor = void (*)(float, float, float, float);
+  using Clear = void (*)(unsigned int);
+  auto clear_color = reinterpret_cast<ClearColor>(SDL_GL_GetProcAddress("glClearColor"));
+  auto clear = reinterpret_cast<Clear>(SDL_GL_GetProcAddress("glClear"));
+  ASSERT_TRUE(clear_color && clear);
+  clear_color(1.0f, 0.0f, 0.0f, 1.0f);
+  clear(0x4000);  // GL_COLOR_BUFFER_BIT
+  ASSERT_TRUE(display->present().ok());
+  const WindowPixels shown = read_back(*display);
+  ASSERT_EQ(shown.width, width);
+  const std::uint8_t red[3] = {0, 0, 0xFF};  // B, G, R
+  std::int32_t different = 0;
+  for (std::int32_t y = 0; y < shown.height; ++y)
+    for (std::int32_t x = 0; x < shown.width; ++x) different += std::memcmp(shown.at(x, y), red, 3) != 0;
+  EXPECT_EQ(different, 0);
+  EXPECT_EQ(display->timing().flips, 1u);
+  EXPECT_EQ(display->set_power(false).code(), ErrorCode::unsupported);
+}
+
 // What facet-render --display window:scale=2 opens: the tool's size, scaled
 // (on SDL's software renderer: OpenGL under Xvfb is Mesa's, slow to start and
 // in sanitizer builds a leak report of its own).
@@ -491,6 +526,14 @@ TEST(WindowDisplayErrors, BadDescsAreRefusedNamingTheField) {
   EXPECT_EQ(swapped.code(), ErrorCode::unsupported);
   EXPECT_NE(swapped.error().message.find("RGB565_BE"), std::string::npos) << swapped.error().message;
   d.display.format = PixelFormat::undefined;
+  d.renderer = WindowRenderer::gles2;
+  d.scale = 2;
+  Result<std::unique_ptr<WindowDisplay>> scaled_gles2 = WindowDisplay::create(d);
+  ASSERT_FALSE(scaled_gles2.ok());
+  EXPECT_NE(scaled_gles2.error().message.find("renderer gles2: scale 2"), std::string::npos)
+      << scaled_gles2.error().message;
+  d.renderer = WindowRenderer::software;
+  d.scale = 1;
   d.width = 0;
   EXPECT_EQ(WindowDisplay::create(d).code(), ErrorCode::invalid_argument);
 }
