@@ -25,7 +25,8 @@ Error bad_field(const std::string& what) { return make_error(ErrorCode::invalid_
 bool turned(Rotation rotation) { return rotation == Rotation::cw90 || rotation == Rotation::cw270; }
 
 // The logical size: the mode's (turned for a portrait panel) where the desc
-// names one, else width x height.
+// names one, else width x height (preferred and current, which a board's
+// configuration may say, mean no size of their own on a desktop).
 void logical_size(const WindowDisplayDesc& desc, std::int32_t& width, std::int32_t& height) {
   width = desc.width;
   height = desc.height;
@@ -48,8 +49,6 @@ Status validate(const WindowDisplayDesc& desc) {
     return bad_field("renderer gles2: scale " + std::to_string(desc.scale) + ", rotation " +
                      std::to_string(rotation_degrees(desc.display.rotation)) +
                      ": the GLES2 backend draws the window's surface itself, at scale 1 and unturned");
-  if (desc.display.mode.kind == display::ModeRequest::Kind::current)
-    return bad_field("mode current: a window has no mode to keep; give WxH or the tool's size");
   const PixelFormat format =
       desc.display.format == PixelFormat::undefined ? PixelFormat::xrgb8888 : desc.display.format;
   if (!pixel_format_name(format)) return bad_field("format: not a pixel format facet knows");

@@ -50,8 +50,8 @@ enum class WindowRenderer : std::uint8_t {
 
 struct WindowDisplayDesc {
   // rotation, format (undefined: XRGB8888), present and mode (WxH: the
-  // panel's mode size, unturned) are taken; device, connector, buffers are not
-  // the window's.
+  // panel's mode size, unturned; preferred and current: width x height) are
+  // taken; device, connector, buffers are not the window's.
   display::DisplayDesc display;
   std::int32_t width = 0, height = 0;  // the logical image where display.mode gives no size; 1..16384
   std::int32_t scale = 1;              // window pixels per panel pixel, 1..8

@@ -477,6 +477,28 @@ TEST_F(WindowDisplayTest, TheToolsDisplayOptionOpensAScaledWindow) {
   EXPECT_FALSE(window->close_requested());
 }
 
+// mode=WxH is the panel's own size, unturned: a 120x80 panel turned 90 is a
+// 120x80 window showing an 80x120 logical image; current is the desc's size.
+TEST_F(WindowDisplayTest, AModeIsThePanelsSizeAndCurrentIsTheDescs) {
+  WindowDisplayDesc d = desc(1, PixelFormat::xrgb8888, Rotation::cw90);
+  d.display.mode = {display::ModeRequest::Kind::size, 120, 80, 0};
+  auto panel = open(d);
+  ASSERT_TRUE(panel);
+  EXPECT_EQ(panel->info().width, 80);
+  EXPECT_EQ(panel->info().height, 120);
+  int shown_width = 0, shown_height = 0;
+  SDL_GetWindowSize(panel->sdl_window(), &shown_width, &shown_height);
+  EXPECT_EQ(shown_width, 120);
+  EXPECT_EQ(shown_height, 80);
+  panel.reset();
+  WindowDisplayDesc current = desc(1);
+  current.display.mode = {display::ModeRequest::Kind::current};
+  auto window = open(current);
+  ASSERT_TRUE(window);
+  EXPECT_EQ(window->info().width, width);
+  EXPECT_EQ(window->info().height, height);
+}
+
 // hold=on: the tool's wait after its last frame ends when the window is
 // closed, and the close raises no SIGTERM (which would end this test).
 TEST_F(WindowDisplayTest, HoldWaitsForTheWindowToBeClosed) {
