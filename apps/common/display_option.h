@@ -10,8 +10,18 @@
 // and the DRM driver's:
 //   atomic=auto|on|off  atomic commits where the card has them (auto, the
 //                       default), atomic or fail (on), legacy page flips (off)
+// and the window driver's (the desktop simulator, an SDL2 window; size= gives
+// its logical size too):
+//   scale=N        window pixels per panel pixel, 1..8 (default 1)
+//   renderer=auto|software  SDL's first working renderer (auto, the default;
+//                  OpenGL on a desktop) or its software one (the same bytes
+//                  on every machine)
+//   hold=on|off    after the tool's last frame, keep the window until it is
+//                  closed (hold_display); off (the default): a close during
+//                  the frames ends the tool as SIGTERM does
 // Opening switches on the driver: headless always, drm where the build has
-// libdrm (FACET_HAVE_DRM), auto the DRM display where one opens, else headless.
+// libdrm (FACET_HAVE_DRM), window where it has SDL2 (FACET_HAVE_WINDOW), auto
+// the DRM display where one opens, else headless.
 #pragma once
 
 #include <cstdint>
@@ -38,10 +48,17 @@ struct DrmOptions {
   DrmAtomic atomic = DrmAtomic::automatic;
 };
 
+struct WindowOptions {
+  std::int32_t scale = 1;  // window pixels per panel pixel
+  bool software = false;   // renderer=software
+  bool hold = false;       // hold=on
+};
+
 struct DisplayOption {
   config::DisplayConfig display;  // the configuration's display section, with the spec's keys laid over it
   HeadlessOptions headless;
   DrmOptions drm;
+  WindowOptions window;
 };
 
 // A spec cut into the headless and DRM drivers' keys and the rest, which is the
@@ -52,6 +69,7 @@ struct DisplaySpecParts {
   std::string config_spec;
   HeadlessOptions headless;
   DrmOptions drm;
+  WindowOptions window;
 };
 Result<DisplaySpecParts> split_display_spec(std::string_view spec);
 
@@ -65,7 +83,8 @@ display::DisplayDesc display_desc_from(const config::DisplayConfig& display);
 // Opens the display the option names; width x height is the tool's render
 // size, the headless display's unless size= gives one. `clock` drives the
 // headless display's simulated flips and must outlive it. unsupported for a
-// driver this build has no code for (fbdev, window; drm without libdrm).
+// driver this build has no code for (fbdev; drm without libdrm; window
+// without SDL2).
 // `log` receives a line for each choice and fallback (nullptr: stderr).
 struct DisplayLog {
   void (*write)(void* user, std::string_view line) = nullptr;
@@ -74,6 +93,10 @@ struct DisplayLog {
 Result<std::unique_ptr<display::Display>> open_display(const DisplayOption& option, loop::Clock& clock,
                                                        std::int32_t width, std::int32_t height,
                                                        const DisplayLog& log = {});
+
+// With hold=on in `option` and a window display: waits, asleep in poll() on
+// its X connection, until its window is closed. Otherwise returns at once.
+Status hold_display(display::Display& display, const DisplayOption& option);
 
 // One line for the tools' reports: driver, device, size, format, refresh,
 // buffers and the memory they hold (buffers x bytes each + shadow).
