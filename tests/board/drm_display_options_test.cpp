@@ -1,5 +1,7 @@
 // What facet's DRM display is asked for, on vkms: a turned panel (the CRC vkms
-// computes of the scan-out is that of the logical image turned), RGB565 among
+// computes of the scan-out is that of the logical image turned, by 90 as
+// configured and by 270 from a panel orientation read through the seam and
+// display.rotation 180), RGB565 among
 // the primary plane's formats, a connector the card does not have, and a
 // card another process is DRM master of, each refused with the reason.
 #include "backends/display/drm/drm_display.h"
@@ -15,7 +17,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace facet::board {
@@ -38,13 +42,25 @@ constexpr int kCrcTimeoutMs = 2000;
 
 using DrmDisplayOptions = VkmsDisplayTest;
 
-TEST_F(DrmDisplayOptions, ATurnedPanelScansOutTheLogicalImageTurned) {
+// A panel orientation as a connector would report it (vkms reports none).
+std::optional<std::string> panel_right_side_up(void* /*user*/, std::uint32_t /*connector*/, const char* name) {
+  if (std::string_view(name) == "panel orientation") return std::string("Right Side Up");
+  return std::nullopt;
+}
+
+// Opens the panel turned by `configured` (and by a "Right Side Up" panel
+// orientation when `panel` is set), flips one frame, and checks vkms's CRC
+// against the software render turned by `expected` as a panel shows it.
+void scan_out_turned(Rotation configured, bool panel, Rotation expected) {
   drm::DrmDisplayDesc desc = vkms_desc("640x480");
-  desc.display.rotation = Rotation::cw90;
+  desc.display.rotation = configured;
+  if (panel) desc.properties = drm::ConnectorProperties{panel_right_side_up, nullptr};
   auto opened = drm::DrmDisplay::open(desc);
   ASSERT_TRUE(opened.ok()) << opened.error().message;
   drm::DrmDisplay& display = **opened;
-  ASSERT_EQ(display.info().width, 480) << "the logical image of a panel turned by 90 degrees is portrait";
+  ASSERT_EQ(display.info().rotation, expected);
+  ASSERT_EQ(display.output().panel_orientation, panel ? "Right Side Up" : "");
+  ASSERT_EQ(display.info().width, 480) << "the logical image of a panel turned by 90 or 270 degrees is portrait";
   ASSERT_EQ(display.info().height, 640);
   SoftSceneFrames scene("cube");
   ASSERT_TRUE(scene.error().empty()) << scene.error();
@@ -54,17 +70,26 @@ TEST_F(DrmDisplayOptions, ATurnedPanelScansOutTheLogicalImageTurned) {
   ASSERT_TRUE(flip_one_frame(display, scene, &logical));
   // The scan-out the test expects: the logical image turned, as a panel shows it.
   std::vector<std::uint32_t> turned(640u * 480u);
-  const RotatedOutput out{{turned.data(), 640 * 4, 640, 480, PixelFormat::xrgb8888}, Rotation::cw90, 480, 640};
+  const RotatedOutput out{{turned.data(), 640 * 4, 640, 480, PixelFormat::xrgb8888}, expected, 480, 640};
   copy_rotated(out, logical.data(), 480 * 4, Rect{0, 0, 480, 640});
-  const std::uint32_t expected = vkms_frame_crc_xrgb8888(turned, 640, 480, 640);
+  const std::uint32_t crc = vkms_frame_crc_xrgb8888(turned, 640, 480, 640);
   const auto sequence = static_cast<std::uint32_t>(display.timing().last.sequence);
   for (;;) {
     const auto entry = capture.next(kCrcTimeoutMs);
     ASSERT_TRUE(entry) << capture.error();
     if (entry->frame < sequence) continue;
-    EXPECT_EQ(entry->crc, expected) << "vblank " << entry->frame << ", the frame flipped at " << sequence;
+    EXPECT_EQ(entry->crc, crc) << "vblank " << entry->frame << ", the frame flipped at " << sequence;
     break;
   }
+}
+
+TEST_F(DrmDisplayOptions, ATurnedPanelScansOutTheLogicalImageTurned) {
+  scan_out_turned(Rotation::cw90, false, Rotation::cw90);
+}
+
+TEST_F(DrmDisplayOptions, APanelOrientationCombinesWithTheConfiguredRotation) {
+  // Right Side Up (90) and display.rotation 180: 270.
+  scan_out_turned(Rotation::cw180, true, Rotation::cw270);
 }
 
 TEST_F(DrmDisplayOptions, Rgb565IsScannedOutWhenAsked) {

@@ -27,6 +27,11 @@ std::int64_t monotonic_ms() { return monotonic_ns() / 1000000; }
 
 bool turned(Rotation rotation) { return rotation == Rotation::cw90 || rotation == Rotation::cw270; }
 
+// ConnectorProperties read from the card, `user` the card's fd.
+std::optional<std::string> card_connector_enum(void* user, std::uint32_t connector, const char* name) {
+  return card_enum_value(*static_cast<const int*>(user), connector, DRM_MODE_OBJECT_CONNECTOR, name);
+}
+
 }  // namespace
 
 Result<std::unique_ptr<DrmDisplay>> DrmDisplay::open(const DrmDisplayDesc& desc) {
@@ -64,7 +69,25 @@ Status DrmDisplay::choose_output(const DrmDisplayDesc& desc) {
   std::string offered;
   for (const std::uint32_t code : plane->formats) offered += " " + format_code_name(code);
   log_line(log_, card_.path + ": the primary plane of CRTC " + std::to_string(output_.crtc.id) + " offers" + offered);
+  choose_rotation(desc);
   return choose_mode_and_format(desc.display, plane->formats);
+}
+
+void DrmDisplay::choose_rotation(const DrmDisplayDesc& desc) {
+  int card_fd = fd();
+  const ConnectorProperties card{card_connector_enum, &card_fd};
+  const ConnectorProperties& properties = desc.properties.enum_value != nullptr ? desc.properties : card;
+  std::string note;
+  const OutputRotation rotation =
+      output_rotation(properties, output_.connector_id, desc.display.rotation, desc.panel_orientation, note);
+  if (!note.empty()) log_line(log_, card_.path + " " + card_.connector.name + ": " + note);
+  output_.panel_orientation = rotation.panel;
+  info_.rotation = rotation.rotation;
+  log_line(log_, card_.path + " " + card_.connector.name + ": panel orientation " +
+                     (rotation.panel.empty() ? std::string(desc.panel_orientation ? "none" : "ignored")
+                                             : "\"" + rotation.panel + "\"") +
+                     ", display.rotation " + std::to_string(rotation_degrees(desc.display.rotation)) +
+                     ": drawing turned " + std::to_string(rotation_degrees(info_.rotation)) + " degrees");
 }
 
 Status DrmDisplay::keep_current_mode(PixelFormat& wanted) {
@@ -119,12 +142,11 @@ Status DrmDisplay::choose_mode_and_format(const display::DisplayDesc& desc, cons
   if (!format) return make_error(format.code(), card_.path + ": " + format.error().message);
   log_line(log_, card_.path + ": scanning out " + pixel_format_name(*format));
   info_.format = *format;
-  info_.rotation = desc.rotation;
   info_.present = desc.present;
   info_.mode_width = output_.mode.hdisplay;
   info_.mode_height = output_.mode.vdisplay;
-  info_.width = turned(desc.rotation) ? info_.mode_height : info_.mode_width;
-  info_.height = turned(desc.rotation) ? info_.mode_width : info_.mode_height;
+  info_.width = turned(info_.rotation) ? info_.mode_height : info_.mode_width;
+  info_.height = turned(info_.rotation) ? info_.mode_width : info_.mode_height;
   // The mode's exact rate: pixel clock (kHz) over the pixels of a frame.
   const std::uint64_t pixels = std::uint64_t{output_.mode.htotal} * output_.mode.vtotal;
   info_.refresh_mhz =

@@ -40,6 +40,7 @@ struct DrmOutputInfo {
   std::uint32_t plane_id = 0;          // the CRTC's primary plane
   bool modeset = false;                // false: `mode current` kept the CRTC's mode and framebuffer
   bool atomic = false;                 // presents with atomic commits; false: legacy page flips
+  std::string panel_orientation;       // the connector's "panel orientation" honoured; empty: none
   std::uint32_t framebuffers[3] = {};  // the dumb buffers' framebuffer ids
 };
 
@@ -64,6 +65,7 @@ class DrmDisplay final : public display::Display {
  private:
   explicit DrmDisplay(OpenCard card) : card_(std::move(card)) {}
   Status choose_output(const DrmDisplayDesc& desc);
+  void choose_rotation(const DrmDisplayDesc& desc);
   Status choose_mode_and_format(const display::DisplayDesc& desc, const std::vector<std::uint32_t>& formats);
   Status keep_current_mode(PixelFormat& wanted);
   Status create_buffers(const display::DisplayDesc& desc);

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "backends/display/display.h"
+#include "backends/display/drm/drm_panel_orientation.h"
 
 namespace facet::drm {
 
@@ -41,10 +42,16 @@ struct DrmLog {
 // 6.8); on fails where atomic is refused; off always flips the legacy way.
 enum class AtomicUse { automatic, on, off };
 
+// The panel orientation: where the connector has a "panel orientation"
+// property, the display draws turned by it and then by display.rotation
+// (drm_panel_orientation.h); `panel_orientation` false ignores the property.
+// `properties` is where it is read (unset: the card).
 struct DrmDisplayDesc {
   display::DisplayDesc display;
   AtomicUse atomic = AtomicUse::automatic;
   DrmLog log;
+  bool panel_orientation = true;
+  ConnectorProperties properties;
 };
 
 }  // namespace facet::drm
