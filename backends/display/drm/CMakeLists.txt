@@ -6,9 +6,12 @@ add_library(facet_drm_display
   drm_card.cpp
   drm_choice.cpp
   drm_display.cpp
+  drm_display_hotplug.cpp
+  drm_display_power.cpp
   drm_dumb_buffer.cpp
   drm_output.cpp
-  drm_panel_orientation.cpp)
+  drm_panel_orientation.cpp
+  drm_uevent.cpp)
 add_library(facet::drm_display ALIAS facet_drm_display)
 set_target_properties(facet_drm_display PROPERTIES EXPORT_NAME drm_display OUTPUT_NAME facet_drm_display)
 facet_target_options(facet_drm_display)

@@ -66,6 +66,14 @@ Status AtomicOutput::modeset(const drmModeModeInfo& mode, std::uint32_t framebuf
   return commit(DRM_MODE_ATOMIC_ALLOW_MODESET, nullptr, "modeset");
 }
 
+Status AtomicOutput::set_active(bool active) {
+  drmModeAtomicSetCursor(request_, 0);
+  if (drmModeAtomicAddProperty(request_, objects_.crtc, ids_.crtc.active, active ? 1 : 0) < 0) {
+    return make_error(ErrorCode::out_of_memory, path_ + ": drmModeAtomicAddProperty failed");
+  }
+  return commit(DRM_MODE_ATOMIC_ALLOW_MODESET, nullptr, active ? "ACTIVE 1" : "ACTIVE 0");
+}
+
 // libdrm's drmModeAtomicCommit copies and sorts the request into arrays it
 // mallocs on every call. A flip is one object and one property, so it goes
 // straight to DRM_IOCTL_MODE_ATOMIC (struct drm_mode_atomic, drm_mode.h) with

@@ -39,6 +39,11 @@ class AtomicOutput {
   // commit is still queued, as for a legacy page flip.
   Status flip(std::uint32_t framebuffer, void* user);
 
+  // DPMS the atomic way: the CRTC's ACTIVE, its mode and planes kept; a
+  // blocking commit with DRM_MODE_ATOMIC_ALLOW_MODESET. While inactive, a
+  // flip with an event is refused (EINVAL, drm_atomic_crtc_check).
+  Status set_active(bool active);
+
  private:
   AtomicOutput(int fd, std::string path, const AtomicObjects& objects, const AtomicPropertyIds& ids,
                drmModeAtomicReq* request)

@@ -42,11 +42,17 @@ Result<std::unique_ptr<DrmDisplay>> DrmDisplay::open(const DrmDisplayDesc& desc)
   std::unique_ptr<DrmDisplay> display(new DrmDisplay(std::move(*card)));
   display->log_ = desc.log;
   display->flip_timeout_ms_ = desc.display.flip_timeout_ms;
+  display->output_.power_off = desc.power_off;
+  display->display_desc_ = desc.display;
+  display->hotplug_ = desc.hotplug;
   if (Status output = display->choose_output(desc); !output) return output.error();
   if (Status path = display->choose_present_path(desc); !path) return path.error();
   if (Status buffers = display->create_buffers(desc.display); !buffers) return buffers.error();
   if (display->output_.modeset) {
     if (Status mode = display->set_mode(); !mode) return mode.error();
+  }
+  if (desc.hotplug) {
+    if (Status hotplug = display->open_hotplug(); !hotplug) return hotplug.error();
   }
   return display;
 }
@@ -143,6 +149,11 @@ Status DrmDisplay::choose_mode_and_format(const display::DisplayDesc& desc, cons
   log_line(log_, card_.path + ": scanning out " + pixel_format_name(*format));
   info_.format = *format;
   info_.present = desc.present;
+  set_mode_info();
+  return Status::success();
+}
+
+void DrmDisplay::set_mode_info() {
   info_.mode_width = output_.mode.hdisplay;
   info_.mode_height = output_.mode.vdisplay;
   info_.width = turned(info_.rotation) ? info_.mode_height : info_.mode_width;
@@ -151,7 +162,6 @@ Status DrmDisplay::choose_mode_and_format(const display::DisplayDesc& desc, cons
   const std::uint64_t pixels = std::uint64_t{output_.mode.htotal} * output_.mode.vtotal;
   info_.refresh_mhz =
       pixels == 0 ? 0 : static_cast<std::uint32_t>(std::uint64_t{output_.mode.clock} * 1000000u / pixels);
-  return Status::success();
 }
 
 Status DrmDisplay::create_buffers(const display::DisplayDesc& desc) {
@@ -258,7 +268,11 @@ Status DrmDisplay::connector_present() {
 }
 
 Status DrmDisplay::lost_or(Error error) {
-  if (Status connected = connector_present(); connected.code() == ErrorCode::device_lost) return connected;
+  if (Status connected = connector_present(); connected.code() == ErrorCode::device_lost) {
+    if (!hotplug_) return connected;
+    lose_connector();  // the frame, or the flip awaited, goes nowhere
+    return Status::success();
+  }
   return error;
 }
 
@@ -275,7 +289,11 @@ RotatedOutput DrmDisplay::output_of(int buffer) const {
 
 Result<display::Target> DrmDisplay::acquire() {
   FACET_CHECK(acquired_ < 0, "DrmDisplay::acquire twice without a present");
-  if (Status connected = connector_present(); !connected) return connected.error();
+  if (Status connected = hotplug_ ? follow_connector(std::exchange(reprobe_, false)) : connector_present();
+      !connected) {
+    return connected.error();
+  }
+  if (!shows_frames()) wait_one_refresh();
   // One flip event may free no buffer: it can start the flip of a frame that
   // waited (the third buffer, or the framebuffer found by `mode current`).
   while (!target_ready()) {
@@ -295,6 +313,7 @@ Result<display::Target> DrmDisplay::acquire() {
 Status DrmDisplay::present(const display::PresentDesc& desc) {
   FACET_CHECK(acquired_ >= 0, "DrmDisplay::present without an acquire");
   const int buffer = std::exchange(acquired_, -1);
+  if (!shows_frames()) return present_unshown(buffer);
   if (desc.written == display::CpuWritten::color) {
     copy_rotated(output_of(buffer), reinterpret_cast<const std::uint8_t*>(shadow_.data()), shadow_stride_,
                  Rect{0, 0, info_.width, info_.height});
@@ -334,6 +353,7 @@ void DrmDisplay::page_flip_handler(int /*fd*/, unsigned int sequence, unsigned i
 }
 
 void DrmDisplay::on_flip(unsigned int sequence, unsigned int seconds, unsigned int microseconds) {
+  if (pending_ < 0) return;  // a flip queued before the connector went away
   const std::int64_t shown_ns = static_cast<std::int64_t>(seconds) * 1000000000 + std::int64_t{microseconds} * 1000;
   const std::size_t buffer = static_cast<std::size_t>(pending_);
   // Missed: whole refreshes between the earliest the frame could have made
@@ -359,6 +379,12 @@ Status DrmDisplay::dispatch_events() {
       return lost_or(
           make_error(ErrorCode::device_unavailable, card_.path + ": drmHandleEvent: " + std::strerror(errno)));
     }
+  }
+  if (uevents_) read_uevents();
+  // Between an acquire and its present the buffers stay: the next acquire re-probes.
+  if (reprobe_ && acquired_ < 0) {
+    reprobe_ = false;
+    if (Status followed = follow_connector(true); !followed) return followed;
   }
   if (!std::exchange(flip_ready_, false)) return Status::success();
   // The frame presented while a flip was queued goes now.
@@ -402,6 +428,9 @@ void DrmDisplay::restore_crtc() {
 }
 
 DrmDisplay::~DrmDisplay() {
+  if (!powered_) {
+    if (Status on = set_power(true); !on) log_line(log_, on.message());
+  }
   ready_ = -1;
   if (pending_ >= 0) {
     if (Status waited = wait_for_flip(); !waited) log_line(log_, waited.message());

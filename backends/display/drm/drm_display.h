@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@
 #include "backends/display/drm/drm_display_desc.h"
 #include "backends/display/drm/drm_dumb_buffer.h"
 #include "backends/display/drm/drm_output.h"
+#include "backends/display/drm/drm_uevent.h"
 #include "runtime/core/error.h"
 
 namespace facet::drm {
@@ -37,11 +39,17 @@ struct DrmOutputInfo {
   std::uint32_t connector_id = 0;
   CrtcChoice crtc;
   drmModeModeInfo mode{};
-  std::uint32_t plane_id = 0;          // the CRTC's primary plane
-  bool modeset = false;                // false: `mode current` kept the CRTC's mode and framebuffer
-  bool atomic = false;                 // presents with atomic commits; false: legacy page flips
-  std::string panel_orientation;       // the connector's "panel orientation" honoured; empty: none
-  std::uint32_t framebuffers[3] = {};  // the dumb buffers' framebuffer ids
+  std::uint32_t plane_id = 0;           // the CRTC's primary plane
+  bool modeset = false;                 // false: `mode current` kept the CRTC's mode and framebuffer
+  bool atomic = false;                  // presents with atomic commits; false: legacy page flips
+  std::string panel_orientation;        // the connector's "panel orientation" honoured; empty: none
+  PowerOff power_off = PowerOff::dpms;  // how set_power(false) darkens: black where DPMS was refused
+  std::uint32_t framebuffers[3] = {};   // the dumb buffers' framebuffer ids
+  struct {
+    bool uevents = false;           // the uevent socket is in event_fd()'s poll
+    std::uint64_t card_events = 0;  // uevents that named this card's hotplug
+    std::uint64_t lost = 0, returned = 0, new_modes = 0;
+  } hotplug;
 };
 
 class DrmDisplay final : public display::Display {
@@ -59,8 +67,15 @@ class DrmDisplay final : public display::Display {
   Status present(const display::PresentDesc& desc = {}) override;
   bool target_ready() const override;
   display::FlipTiming timing() const override;
-  int event_fd() const override { return card_.fd.get(); }
+  // The card's fd; with hotplug, an epoll fd over it and the uevent socket.
+  int event_fd() const override { return events_.get() >= 0 ? events_.get() : card_.fd.get(); }
   Status dispatch_events() override;
+  // Off: the flips queued are waited for, then DPMS off (or a black frame);
+  // while off, acquire gives a buffer once a refresh and present shows
+  // nothing (the frame counts as dropped), so no flip reaches an inactive
+  // CRTC. On: the next present flips again (drm_display_power.cpp).
+  Status set_power(bool on) override;
+  bool powered() const override { return powered_; }
 
  private:
   explicit DrmDisplay(OpenCard card) : card_(std::move(card)) {}
@@ -83,6 +98,20 @@ class DrmDisplay final : public display::Display {
   RotatedOutput output_of(int buffer) const;
   void on_flip(unsigned int sequence, unsigned int seconds, unsigned int microseconds);
   void restore_crtc();
+  bool shows_frames() const { return powered_ && connected_; }
+  void set_mode_info();
+  Status open_hotplug();
+  void read_uevents();
+  Status follow_connector(bool probe);
+  void lose_connector();
+  Status connector_returned(bool probe);
+  Status take_new_mode(const drmModeModeInfo& mode);
+  Status settle_flips();
+  Status set_dpms(bool on);
+  Status set_dpms_legacy(bool on);
+  Status show_black(int buffer);
+  void wait_one_refresh();
+  Status present_unshown(int buffer);
   static void page_flip_handler(int fd, unsigned int sequence, unsigned int seconds, unsigned int microseconds,
                                 void* user);
   int fd() const { return card_.fd.get(); }
@@ -108,6 +137,15 @@ class DrmDisplay final : public display::Display {
   int pending_ = -1;   // flipped to, its event not yet read
   int ready_ = -1;     // presented, waiting for the pending flip's event
   bool flip_ready_ = false;
+  bool powered_ = true;
+  bool black_due_ = false;               // powered off by black frames, the black one not yet flipped
+  std::int64_t unshown_present_ns_ = 0;  // the last present while nothing is shown
+  display::DisplayDesc display_desc_;    // the mode request and buffer count, for a connector that returns
+  bool hotplug_ = false;
+  bool connected_ = true;
+  bool reprobe_ = false;  // a uevent named this card
+  std::optional<UeventSocket> uevents_;
+  CardFd events_;  // epoll over the card and the uevent socket; -1 without hotplug
 };
 
 }  // namespace facet::drm

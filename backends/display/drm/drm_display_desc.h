@@ -46,12 +46,31 @@ enum class AtomicUse { automatic, on, off };
 // property, the display draws turned by it and then by display.rotation
 // (drm_panel_orientation.h); `panel_orientation` false ignores the property.
 // `properties` is where it is read (unset: the card).
+//
+// Power (Display::set_power): dpms turns the output off through the
+// connector's DPMS property (legacy) or the CRTC's ACTIVE (atomic), the mode
+// kept; black shows a black frame and keeps it there, for panels that ignore
+// DPMS (their backlight stays on). dpms falls back to black where the driver
+// refuses it.
+enum class PowerOff { dpms, black };
+
+// Hotplug (`hotplug` true): the display follows its connector. The kernel's
+// uevents (drm_uevent.h) are read from event_fd()'s poll, and each acquire
+// checks the connector as part 1's display does; a connector that goes away
+// leaves the display headless inside (frames paced at the mode's rate, shown
+// nowhere, counted as dropped) instead of device_lost, and when it comes back
+// its modes are read again, the mode chosen again by the same request (a new
+// monitor may give a new size: info() changes with it), and a modeset shows
+// frames again. false: a lost connector answers device_lost.
+
 struct DrmDisplayDesc {
   display::DisplayDesc display;
   AtomicUse atomic = AtomicUse::automatic;
   DrmLog log;
   bool panel_orientation = true;
   ConnectorProperties properties;
+  PowerOff power_off = PowerOff::dpms;
+  bool hotplug = false;
 };
 
 }  // namespace facet::drm
