@@ -31,8 +31,8 @@ endif()
 target_sources(facet_board_tests PRIVATE soft_scene_frames.cpp drm_display_board.cpp drm_display_test.cpp
   drm_display_options_test.cpp drm_display_figures_test.cpp)
 # Power, hotplug and the console around the DRM display.
-target_sources(facet_board_tests PRIVATE drm_display_power_test.cpp drm_display_hotplug_test.cpp)
-target_link_libraries(facet_board_tests PRIVATE facet::event_loop)
+target_sources(facet_board_tests PRIVATE drm_display_power_test.cpp drm_display_hotplug_test.cpp vt_session_test.cpp)
+target_link_libraries(facet_board_tests PRIVATE facet::event_loop facet::vt)
 facet_target_options(facet_board_tests)
 target_include_directories(facet_board_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # 64-bit file offsets on 32-bit ARM too: a dumb buffer's mmap offset needs them.

@@ -76,6 +76,13 @@ class DrmDisplay final : public display::Display {
   // CRTC. On: the next present flips again (drm_display_power.cpp).
   Status set_power(bool on) override;
   bool powered() const override { return powered_; }
+  // VT switching (backends/display/vt's release and acquire): suspend waits
+  // for the flips queued and drops DRM master, the frames then go nowhere as
+  // while off; resume sets master again and modesets (the other VT's console
+  // or compositor changed the CRTC), and frames are shown again.
+  Status suspend();
+  Status resume();
+  bool suspended() const { return suspended_; }
 
  private:
   explicit DrmDisplay(OpenCard card) : card_(std::move(card)) {}
@@ -98,7 +105,7 @@ class DrmDisplay final : public display::Display {
   RotatedOutput output_of(int buffer) const;
   void on_flip(unsigned int sequence, unsigned int seconds, unsigned int microseconds);
   void restore_crtc();
-  bool shows_frames() const { return powered_ && connected_; }
+  bool shows_frames() const { return powered_ && connected_ && !suspended_; }
   void set_mode_info();
   Status open_hotplug();
   void read_uevents();
@@ -138,6 +145,7 @@ class DrmDisplay final : public display::Display {
   int ready_ = -1;     // presented, waiting for the pending flip's event
   bool flip_ready_ = false;
   bool powered_ = true;
+  bool suspended_ = false;
   bool black_due_ = false;               // powered off by black frames, the black one not yet flipped
   std::int64_t unshown_present_ns_ = 0;  // the last present while nothing is shown
   display::DisplayDesc display_desc_;    // the mode request and buffer count, for a connector that returns

@@ -49,6 +49,30 @@ Status DrmDisplay::set_power(bool on) {
   return show_black(free);
 }
 
+Status DrmDisplay::suspend() {
+  if (suspended_) return Status::success();
+  if (Status settled = settle_flips(); !settled) return settled;
+  suspended_ = true;
+  unshown_present_ns_ = now_ns();
+  if (drmDropMaster(fd()) != 0) {
+    return make_error(ErrorCode::device_unavailable, card_.path + ": drmDropMaster: " + std::strerror(errno));
+  }
+  log_line(log_, card_.path + ": DRM master dropped (another VT in front)");
+  return Status::success();
+}
+
+Status DrmDisplay::resume() {
+  if (!suspended_) return Status::success();
+  if (Status master = become_master(card_); !master) return master;
+  suspended_ = false;
+  front_ = -1;
+  log_line(log_, card_.path + ": DRM master again: modeset");
+  if (!connected_) return Status::success();  // the mode is set when the connector returns
+  if (Status mode = set_mode(); !mode) return mode;
+  if (!powered_ && output_.power_off == PowerOff::dpms) return set_dpms(false);
+  return Status::success();
+}
+
 // No frame waits and no flip is queued: what an inactive CRTC needs.
 Status DrmDisplay::settle_flips() {
   if (ready_ >= 0 && ready_ != acquired_) {
