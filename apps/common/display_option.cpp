@@ -150,6 +150,10 @@ Result<std::unique_ptr<display::Display>> open_drm(const DisplayOption& option, 
                 : option.drm.atomic == DrmAtomic::off ? drm::AtomicUse::off
                                                       : drm::AtomicUse::automatic;
   desc.log = {log.write, log.user};
+  desc.panel_orientation = option.display.panel_orientation;
+  desc.hotplug = option.display.hotplug;
+  desc.power_off = option.display.power_black ? drm::PowerOff::black : drm::PowerOff::dpms;
+  desc.vt = option.display.vt ? vt::VtUse::automatic : vt::VtUse::off;
   Result<std::unique_ptr<drm::DrmDisplay>> display = drm::DrmDisplay::open(desc);
   if (!display) return display.error();
   return std::unique_ptr<display::Display>(std::move(*display));

@@ -82,8 +82,9 @@ void apply_edid(DrmConnector& connector, std::span<const std::uint8_t> bytes) {
   if (connector.height_mm == 0) connector.height_mm = edid.height_mm;
 }
 
-// "panel orientation" (drm_connector.c: drm_connector_set_panel_orientation)
-// and "EDID" (a blob property the kernel sets on every connector it reads one from).
+// "panel orientation" (drm_connector.c: drm_connector_set_panel_orientation),
+// "DPMS" (every connector has one: On, Standby, Suspend, Off) and "EDID" (a
+// blob property the kernel sets on every connector it reads one from).
 void read_connector_properties(int fd, std::uint32_t id, DrmConnector& connector) {
   std::unique_ptr<drmModeObjectProperties, PropertiesDeleter> properties(
       drmModeObjectGetProperties(fd, id, DRM_MODE_OBJECT_CONNECTOR));
@@ -95,6 +96,8 @@ void read_connector_properties(int fd, std::uint32_t id, DrmConnector& connector
     const std::uint64_t value = properties->prop_values[i];
     if (name == "panel orientation" && drm_property_type_is(property.get(), DRM_MODE_PROP_ENUM)) {
       connector.panel_orientation = enum_value_name(*property, value);
+    } else if (name == "DPMS" && drm_property_type_is(property.get(), DRM_MODE_PROP_ENUM)) {
+      connector.dpms = enum_value_name(*property, value);
     } else if (name == "EDID" && value != 0) {
       std::unique_ptr<drmModePropertyBlobRes, BlobDeleter> blob(
           drmModeGetPropertyBlob(fd, static_cast<std::uint32_t>(value)));

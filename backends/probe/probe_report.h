@@ -43,6 +43,7 @@ struct DrmConnector {
   std::string panel_orientation;  // the "panel orientation" property's value; "" when it has none
   std::string monitor_name;       // EDID display product name (descriptor 0xFC); "" when none
   std::uint32_t width_mm = 0, height_mm = 0;
+  std::string dpms;  // the "DPMS" property's value ("On", "Off"); "" when unread (sysfs)
 };
 
 struct DrmCard {

@@ -5,7 +5,7 @@ namespace facet::probe {
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DrmMode, name, width, height, refresh_hz, preferred)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DrmConnector, name, status, modes, panel_orientation, monitor_name, width_mm,
-                                   height_mm)
+                                   height_mm, dpms)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DrmCard, path, by_path, driver, source, error, connectors)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FbDevice, path, name, width, height, bits_per_pixel, line_length, source, error)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GpioLine, offset, name, consumer, direction, active_low, used)

@@ -39,7 +39,8 @@ void write_drm(std::ostream& out, const std::vector<DrmCard>& cards) {
     for (const DrmConnector& connector : card.connectors) {
       out << "  connector " << connector.name << ": " << connector.status << ", " << connector.width_mm << "x"
           << connector.height_mm << " mm, panel orientation " << or_none(connector.panel_orientation) << ", monitor "
-          << (connector.monitor_name.empty() ? "none" : quoted(connector.monitor_name)) << "\n";
+          << (connector.monitor_name.empty() ? "none" : quoted(connector.monitor_name)) << ", DPMS "
+          << or_none(connector.dpms) << "\n";
       out << "    modes:";
       for (const DrmMode& mode : connector.modes) out << " " << mode_text(mode);
       out << (connector.modes.empty() ? " none\n" : "\n");

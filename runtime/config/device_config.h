@@ -39,7 +39,11 @@ struct DisplayConfig {
   Rotation rotation = Rotation::none;
   PixelFormat format = PixelFormat::undefined;  // undefined: the output's own ("auto")
   PresentMode present = PresentMode::vsync;
-  std::int32_t buffers = 2;  // 2 or 3
+  std::int32_t buffers = 2;       // 2 or 3
+  bool panel_orientation = true;  // turn by the connector's "panel orientation" too (DRM)
+  bool hotplug = true;            // follow the connector: headless while it is gone (DRM)
+  bool power_black = false;       // powered off by a black frame, not DPMS (panels that ignore DPMS)
+  bool vt = true;                 // take the console: KD_GRAPHICS, keyboard off, VT switching
   friend bool operator==(const DisplayConfig&, const DisplayConfig&) = default;
 };
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "runtime/loop/clock.h"
 #include "tests/board/drm_card.h"
 
 namespace facet::board {
@@ -46,6 +47,21 @@ drm::DrmDisplayDesc vkms_desc(const char* mode) {
     if (Status events = display.dispatch_events(); !events) return ::testing::AssertionFailure() << events.message();
   }
   return ::testing::AssertionSuccess();
+}
+
+Result<loop::LoopEnd> run_game_loop(display::Display& display, loop::EventLoop& events, const loop::FrameApp& app,
+                                    std::uint64_t max_frames) {
+  loop::SteadyClock clock;
+  loop::FrameLoopDesc desc;
+  desc.display = &display;
+  desc.events = &events;
+  desc.clock = &clock;
+  desc.pacing.mode = loop::LoopMode::game;
+  desc.app = app;
+  desc.max_frames = max_frames;
+  Result<std::unique_ptr<loop::FrameLoop>> frame_loop = loop::FrameLoop::create(desc);
+  if (!frame_loop) return frame_loop.error();
+  return (*frame_loop)->run();
 }
 
 }  // namespace facet::board

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "backends/display/drm/drm_display.h"
+#include "backends/loop/event_loop.h"
+#include "backends/loop/frame_loop.h"
 
 namespace facet::board {
 
@@ -22,5 +24,10 @@ drm::DrmDisplayDesc vkms_desc(const char* mode);
 
 // Reads flip events until no presented frame is waiting for one.
 ::testing::AssertionResult wait_all_flips(display::Display& display);
+
+// Runs `app` on `display` in a game-mode frame loop over `events` (the poll
+// set, with SIGINT and SIGTERM on its signalfd) until `max_frames` (0: a quit).
+Result<loop::LoopEnd> run_game_loop(display::Display& display, loop::EventLoop& events, const loop::FrameApp& app,
+                                    std::uint64_t max_frames);
 
 }  // namespace facet::board

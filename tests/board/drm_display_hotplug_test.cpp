@@ -12,9 +12,6 @@
 #include <string>
 
 #include "backends/display/drm/drm_display.h"
-#include "backends/loop/event_loop.h"
-#include "backends/loop/frame_loop.h"
-#include "runtime/loop/clock.h"
 #include "tests/board/drm_card.h"
 #include "tests/board/drm_crc_capture.h"
 #include "tests/board/drm_display_board.h"
@@ -86,17 +83,8 @@ TEST_F(DrmDisplayHotplug, AConnectorTurnedOffAndOnWhileTheLoopRunsComesBack) {
 
   auto events = loop::EventLoop::create();
   ASSERT_TRUE(events.ok()) << events.error().message;
-  loop::SteadyClock clock;
-  loop::FrameLoopDesc loop_desc;
-  loop_desc.display = &display;
-  loop_desc.events = events->get();
-  loop_desc.clock = &clock;
-  loop_desc.pacing.mode = loop::LoopMode::game;
-  loop_desc.app = {&run, nullptr, render_and_plug, nullptr};
-  loop_desc.max_frames = kFrames;
-  auto frame_loop = loop::FrameLoop::create(loop_desc);
-  ASSERT_TRUE(frame_loop.ok()) << frame_loop.error().message;
-  const Result<loop::LoopEnd> end = (*frame_loop)->run();
+  const Result<loop::LoopEnd> end =
+      run_game_loop(display, **events, {&run, nullptr, render_and_plug, nullptr}, kFrames);
   ASSERT_TRUE(end.ok()) << "the loop ended with the connector's change: " << end.error().message;
   EXPECT_EQ(*end, loop::LoopEnd::frame_limit);
   EXPECT_TRUE(run.error.empty()) << run.error;

@@ -18,9 +18,6 @@
 #include <vector>
 
 #include "backends/display/drm/drm_display.h"
-#include "backends/loop/event_loop.h"
-#include "backends/loop/frame_loop.h"
-#include "runtime/loop/clock.h"
 #include "tests/board/drm_card.h"
 #include "tests/board/drm_crc_capture.h"
 #include "tests/board/drm_display_board.h"
@@ -107,20 +104,11 @@ void dpms_off_and_on_in_a_running_loop(drm::AtomicUse atomic) {
   ASSERT_TRUE(scene.error().empty()) << scene.error();
   auto events = loop::EventLoop::create();
   ASSERT_TRUE(events.ok()) << events.error().message;
-  loop::SteadyClock clock;
   PowerRun run;
   run.display = &display;
   run.scene = &scene;
-  loop::FrameLoopDesc loop_desc;
-  loop_desc.display = &display;
-  loop_desc.events = events->get();
-  loop_desc.clock = &clock;
-  loop_desc.pacing.mode = loop::LoopMode::game;
-  loop_desc.app = {&run, nullptr, render_and_switch_power, nullptr};
-  loop_desc.max_frames = kFrames;
-  auto frame_loop = loop::FrameLoop::create(loop_desc);
-  ASSERT_TRUE(frame_loop.ok()) << frame_loop.error().message;
-  const Result<loop::LoopEnd> end = (*frame_loop)->run();
+  const Result<loop::LoopEnd> end =
+      run_game_loop(display, **events, {&run, nullptr, render_and_switch_power, nullptr}, kFrames);
   ASSERT_TRUE(end.ok()) << "the loop failed around DPMS: " << end.error().message;
   EXPECT_EQ(*end, loop::LoopEnd::frame_limit);
   EXPECT_FALSE(run.powered_while_off);

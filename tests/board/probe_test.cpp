@@ -54,6 +54,7 @@ TEST(Probe, FindsTheVkmsCardWithItsConnectedVirtualConnector) {
   const probe::DrmConnector& connector = card->connectors[0];
   EXPECT_EQ(connector.name, "Virtual-1");
   EXPECT_EQ(connector.status, "connected");
+  EXPECT_EQ(connector.dpms, "On") << "the DPMS property, read by its enum name";
   ASSERT_FALSE(connector.modes.empty());
   // vkms's connector has no EDID; its modes are the kernel's standard ones with
   // 1024x768 preferred (vkms_output.c: drm_set_preferred_mode).

@@ -209,14 +209,9 @@ int run_facet_until_sigterm(int ready) {
     int ready;
     std::uint64_t frames = 0;
   } app{ready};
-  loop::SteadyClock clock;
-  loop::FrameLoopDesc loop_desc;
-  loop_desc.display = display->get();
-  loop_desc.events = events->get();
-  loop_desc.clock = &clock;
-  loop_desc.pacing.mode = loop::LoopMode::game;
-  loop_desc.app.user = &app;
-  loop_desc.app.render = [](const display::Target& target, display::PresentDesc&, void* user) -> Status {
+  loop::FrameApp frame_app;
+  frame_app.user = &app;
+  frame_app.render = [](const display::Target& target, display::PresentDesc&, void* user) -> Status {
     auto& state = *static_cast<App*>(user);
     auto* pixels = static_cast<std::uint8_t*>(target.cpu.color.pixels);
     std::memset(pixels, static_cast<int>(target.frame & 0xff),
@@ -225,10 +220,9 @@ int run_facet_until_sigterm(int ready) {
       return make_error(ErrorCode::file_unwritable, "the ready pipe");
     return Status::success();
   };
-  auto frame_loop = loop::FrameLoop::create(loop_desc);
-  if (!frame_loop) return 13;
-  const Result<loop::LoopEnd> end = (*frame_loop)->run();
-  if (!end || *end != loop::LoopEnd::quit || (*events)->quit_signal() != SIGTERM) return 14;
+  const Result<loop::LoopEnd> end = run_game_loop(**display, **events, frame_app, 0);
+  if (!end) return 13;
+  if (*end != loop::LoopEnd::quit || (*events)->quit_signal() != SIGTERM) return 14;
   return 0;  // the frame loop, the session and the display close in that order: CRTC, KD_TEXT
 }
 
@@ -275,7 +269,7 @@ TEST_F(VtBoard, SigtermPutsFramebufferABackOnTheCrtcAndTheConsoleInText) {
   EXPECT_EQ(width, 640);
   EXPECT_EQ(during.kd, KD_GRAPHICS);
   ASSERT_TRUE(WIFEXITED(status)) << "the facet program did not exit by itself: status " << status;
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "10 events, 11 display, 12 VT, 13 loop, 14 not a SIGTERM quit";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10 events, 11 display, 12 VT, 13 the loop failed, 14 not a SIGTERM quit";
   std::uint16_t width_after = 0;
   EXPECT_EQ(crtc_framebuffer(*card, &width_after), a->framebuffer()) << "framebuffer A is back on the CRTC";
   EXPECT_EQ(width_after, 800) << "and its mode";

@@ -78,7 +78,7 @@ TEST(StarterConfig, FbdevWhenNoConnectorIsConnected) {
   ProbeReport report;
   DrmCard card;
   card.path = "/dev/dri/card0";
-  card.connectors = {{"HDMI-A-1", "disconnected", {}, "", "", 0, 0}};
+  card.connectors = {{"HDMI-A-1", "disconnected", {}, "", "", 0, 0, ""}};
   FbDevice fb;
   fb.path = "/dev/fb0";
   report.drm_cards = {card};
@@ -122,7 +122,7 @@ TEST(StarterConfig, ItsJsonReadsBackAsTheSameConfiguration) {
   DrmCard card;
   card.path = "/dev/dri/card1";
   card.by_path = "/dev/dri/by-path/platform-gpu-card";
-  card.connectors = {{"DSI-1", "connected", {}, "", "", 0, 0}};
+  card.connectors = {{"DSI-1", "connected", {}, "", "", 0, 0, ""}};
   report.drm_cards = {card};
   InputDevice touch;
   touch.path = "/dev/input/event3";

@@ -17,4 +17,4 @@ set_target_properties(facet_drm_display PROPERTIES EXPORT_NAME drm_display OUTPU
 facet_target_options(facet_drm_display)
 # A dumb buffer's mmap offset is 64 bits: 64-bit file offsets on 32-bit ARM too.
 target_compile_definitions(facet_drm_display PRIVATE _FILE_OFFSET_BITS=64)
-target_link_libraries(facet_drm_display PUBLIC facet::display PkgConfig::FACET_LIBDRM)
+target_link_libraries(facet_drm_display PUBLIC facet::display facet::vt PkgConfig::FACET_LIBDRM)

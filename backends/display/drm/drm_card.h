@@ -17,7 +17,7 @@
 
 namespace facet::drm {
 
-// A file descriptor owned by one object.
+// A file descriptor owned by one object (a card, an epoll set, a socket).
 class CardFd {
  public:
   CardFd() = default;

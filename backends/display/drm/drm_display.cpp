@@ -11,17 +11,11 @@
 #include <utility>
 
 #include "backends/display/drm/drm_choice.h"
+#include "backends/display/drm/drm_clock.h"
 
 namespace facet::drm {
 
 namespace {
-
-// CLOCK_MONOTONIC, the clock of DRM's event timestamps (DRM_CAP_TIMESTAMP_MONOTONIC).
-std::int64_t monotonic_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * 1000000000 + now.tv_nsec;
-}
 
 std::int64_t monotonic_ms() { return monotonic_ns() / 1000000; }
 
@@ -53,6 +47,13 @@ Result<std::unique_ptr<DrmDisplay>> DrmDisplay::open(const DrmDisplayDesc& desc)
   }
   if (desc.hotplug) {
     if (Status hotplug = display->open_hotplug(); !hotplug) return hotplug.error();
+  }
+  if (desc.vt == vt::VtUse::automatic) {
+    vt::VtSessionDesc console_desc;
+    console_desc.log = {desc.log.write, desc.log.user};
+    Result<std::unique_ptr<vt::VtSession>> console = vt::VtSession::open(console_desc);
+    if (!console) return console.error();
+    display->console_ = std::move(*console);
   }
   return display;
 }

@@ -153,7 +153,8 @@ class DrmDisplay final : public display::Display {
   bool connected_ = true;
   bool reprobe_ = false;  // a uevent named this card
   std::optional<UeventSocket> uevents_;
-  CardFd events_;  // epoll over the card and the uevent socket; -1 without hotplug
+  CardFd events_;                           // epoll over the card and the uevent socket; -1 without hotplug
+  std::unique_ptr<vt::VtSession> console_;  // desc.vt automatic; closed after the CRTC is put back
 };
 
 }  // namespace facet::drm

@@ -10,6 +10,7 @@
 
 #include "backends/display/display.h"
 #include "backends/display/drm/drm_panel_orientation.h"
+#include "backends/display/vt/vt_session.h"
 
 namespace facet::drm {
 
@@ -71,6 +72,11 @@ struct DrmDisplayDesc {
   ConnectorProperties properties;
   PowerOff power_off = PowerOff::dpms;
   bool hotplug = false;
+  // The console (display.vt): automatic opens a vt::VtSession with the
+  // display (KD_GRAPHICS, keyboard off, put back when the display closes,
+  // after the CRTC), for programs without a frame loop to switch VTs
+  // through; off leaves it to the program (or to nobody).
+  vt::VtUse vt = vt::VtUse::off;
 };
 
 }  // namespace facet::drm

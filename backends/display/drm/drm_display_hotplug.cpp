@@ -2,24 +2,18 @@
 // uevent socket beside the card in one epoll fd, a connector that goes away
 // and one that returns, perhaps with other modes.
 #include <sys/epoll.h>
-#include <time.h>
 #include <xf86drmMode.h>
 
 #include <cerrno>
 #include <cstring>
 
 #include "backends/display/drm/drm_choice.h"
+#include "backends/display/drm/drm_clock.h"
 #include "backends/display/drm/drm_display.h"
 
 namespace facet::drm {
 
 namespace {
-
-std::int64_t now_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * 1000000000 + now.tv_nsec;
-}
 
 bool same_mode(const drmModeModeInfo& a, const drmModeModeInfo& b) {
   return a.hdisplay == b.hdisplay && a.vdisplay == b.vdisplay && a.clock == b.clock && a.htotal == b.htotal &&
@@ -87,7 +81,7 @@ void DrmDisplay::lose_connector() {
   connected_ = false;
   ready_ = pending_ = front_ = -1;
   flip_ready_ = false;
-  unshown_present_ns_ = now_ns();
+  unshown_present_ns_ = monotonic_ns();
   ++output_.hotplug.lost;
   log_line(log_,
            card_.path + ": connector " + info_.connector + " is gone: drawing on, showing nothing, until it returns");

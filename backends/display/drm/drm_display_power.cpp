@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "backends/display/drm/drm_atomic_properties.h"
+#include "backends/display/drm/drm_clock.h"
 #include "backends/display/drm/drm_display.h"
 
 namespace facet::drm {
@@ -16,12 +17,6 @@ namespace {
 
 // The pace of frames nobody sees where the mode gives no rate: 60 Hz.
 constexpr std::int64_t unknown_refresh_ns = 16'666'667;
-
-std::int64_t now_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * 1000000000 + now.tv_nsec;
-}
 
 }  // namespace
 
@@ -34,7 +29,7 @@ Status DrmDisplay::set_power(bool on) {
   }
   if (Status settled = settle_flips(); !settled) return settled;
   powered_ = false;
-  unshown_present_ns_ = now_ns();
+  unshown_present_ns_ = monotonic_ns();
   if (output_.power_off == PowerOff::dpms) {
     const Status dpms = set_dpms(false);
     if (dpms) return dpms;
@@ -53,7 +48,7 @@ Status DrmDisplay::suspend() {
   if (suspended_) return Status::success();
   if (Status settled = settle_flips(); !settled) return settled;
   suspended_ = true;
-  unshown_present_ns_ = now_ns();
+  unshown_present_ns_ = monotonic_ns();
   if (drmDropMaster(fd()) != 0) {
     return make_error(ErrorCode::device_unavailable, card_.path + ": drmDropMaster: " + std::strerror(errno));
   }
@@ -128,7 +123,7 @@ void DrmDisplay::wait_one_refresh() {
 
 Status DrmDisplay::present_unshown(int buffer) {
   buffer_frames_[static_cast<std::size_t>(buffer)] = next_frame_++;
-  unshown_present_ns_ = now_ns();
+  unshown_present_ns_ = monotonic_ns();
   ++timing_.presented;
   if (black_due_) return show_black(buffer);
   ++timing_.dropped;

@@ -3,7 +3,6 @@
 
 #include <linux/netlink.h>
 #include <sys/socket.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <charconv>
@@ -96,19 +95,6 @@ Result<UeventSocket> UeventSocket::open() {
   return socket;
 }
 
-UeventSocket& UeventSocket::operator=(UeventSocket&& other) noexcept {
-  if (this != &other) {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = other.fd_;
-    other.fd_ = -1;
-  }
-  return *this;
-}
-
-UeventSocket::~UeventSocket() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
 std::optional<std::span<const char>> UeventSocket::receive(bool& overflowed) {
   for (;;) {
     sockaddr_nl sender{};
@@ -118,7 +104,7 @@ std::optional<std::span<const char>> UeventSocket::receive(bool& overflowed) {
     header.msg_namelen = sizeof sender;
     header.msg_iov = &part;
     header.msg_iovlen = 1;
-    const ssize_t size = ::recvmsg(fd_, &header, 0);
+    const ssize_t size = ::recvmsg(fd_.get(), &header, 0);
     if (size < 0 && errno == ENOBUFS) {
       overflowed = true;
       continue;

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "backends/display/drm/drm_card.h"
 #include "runtime/core/error.h"
 
 namespace facet::drm {
@@ -48,12 +49,7 @@ class UeventSocket {
  public:
   // device_unavailable naming socket(2) or bind(2) and errno.
   static Result<UeventSocket> open();
-  UeventSocket(UeventSocket&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
-  UeventSocket& operator=(UeventSocket&& other) noexcept;
-  UeventSocket(const UeventSocket&) = delete;
-  UeventSocket& operator=(const UeventSocket&) = delete;
-  ~UeventSocket();
-  int fd() const { return fd_; }
+  int fd() const { return fd_.get(); }
 
   // The next datagram from the kernel (a sender other than the kernel's port
   // 0 is skipped); nullopt when none is queued. `overflowed` is set when the
@@ -63,7 +59,7 @@ class UeventSocket {
 
  private:
   explicit UeventSocket(int fd) : fd_(fd) {}
-  int fd_ = -1;
+  CardFd fd_;
   std::array<char, max_uevent_bytes> buffer_{};
 };
 
