@@ -25,11 +25,17 @@ Status DrmDisplay::set_power(bool on) {
   if (on) {
     powered_ = true;
     if (std::exchange(black_due_, false) || output_.power_off == PowerOff::black) return Status::success();
-    return set_dpms(true);
+    // Without master or connector, resume() or the connector's return modesets with the CRTC active.
+    return suspended_ || !connected_ ? Status::success() : set_dpms(true);
   }
   if (Status settled = settle_flips(); !settled) return settled;
   powered_ = false;
   unshown_present_ns_ = monotonic_ns();
+  // resume() or the connector's return turns DPMS off after their modeset.
+  if (suspended_ || !connected_) {
+    black_due_ = output_.power_off == PowerOff::black;
+    return Status::success();
+  }
   if (output_.power_off == PowerOff::dpms) {
     const Status dpms = set_dpms(false);
     if (dpms) return dpms;
