@@ -36,6 +36,9 @@ if(NOT FACET_HAVE_GPIO)
 endif()
 target_sources(facet_board_tests PRIVATE gpio_input_test.cpp)
 target_link_libraries(facet_board_tests PRIVATE facet::gpio facet::event_loop)
+# Power, hotplug and the console around the DRM display.
+target_sources(facet_board_tests PRIVATE drm_display_power_test.cpp drm_display_hotplug_test.cpp vt_session_test.cpp)
+target_link_libraries(facet_board_tests PRIVATE facet::event_loop facet::vt)
 facet_target_options(facet_board_tests)
 target_include_directories(facet_board_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # 64-bit file offsets on 32-bit ARM too: a dumb buffer's mmap offset needs them.
