@@ -28,6 +28,7 @@ option(FACET_FUZZ "Also build libFuzzer targets (needs clang)" OFF)
 option(FACET_BOARD_TESTS "Build the device tests that run in the emulated ARM board (docs/BOARD.md; aarch64 and armhf)" OFF)
 set(FACET_WITH_GLES2 AUTO CACHE STRING "Build facet::gles2, the OpenGL ES 2.0 backend over EGL: ON, OFF, or AUTO (ON where pkg-config finds egl and glesv2)")
 set(FACET_WITH_PROBE AUTO CACHE STRING "Build facet_probe and facet-probe, which list a machine's DRM, fbdev, input, GPIO and V4L2 devices: ON, OFF, or AUTO (ON where pkg-config finds libdrm, libevdev and libgpiod)")
+option(FACET_WITH_FBDEV "Build facet::fbdev_display, the Linux framebuffer (/dev/fbN) display, and the panel and backlight drivers (kernel headers only; Linux)" ON)
 set(FACET_WITH_DRM AUTO CACHE STRING "Build facet::drm_display, the DRM/KMS dumb-buffer display (libdrm): ON, OFF, or AUTO (ON where pkg-config finds libdrm)")
 set(FACET_WITH_OSMESA AUTO CACHE STRING "Build facet::gles2_osmesa, the GLES2 backend on Mesa's OSMesa context: ON, OFF, or AUTO (ON where pkg-config finds osmesa)")
 

@@ -36,6 +36,13 @@ set(FACET_HAVE_DRM ${FACET_HAVE_FACET_WITH_DRM} CACHE INTERNAL "facet::drm_displ
 if(FACET_HAVE_DRM)
   add_subdirectory(display/drm)
 endif()
+# The fbdev display needs only the kernel's headers: every Linux target, armel too.
+if(FACET_WITH_FBDEV AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  set(FACET_HAVE_FBDEV TRUE CACHE INTERNAL "facet::fbdev_display is built")
+  add_subdirectory(display/fbdev)
+else()
+  set(FACET_HAVE_FBDEV FALSE CACHE INTERNAL "facet::fbdev_display is built")
+endif()
 if(FACET_HAVE_GLES2 OR FACET_HAVE_OSMESA)
   add_subdirectory(gles2)
 endif()
