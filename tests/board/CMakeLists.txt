@@ -30,6 +30,11 @@ if(NOT FACET_HAVE_DRM)
 endif()
 target_sources(facet_board_tests PRIVATE soft_scene_frames.cpp drm_display_board.cpp drm_display_test.cpp
   drm_display_options_test.cpp drm_display_figures_test.cpp)
+# facet's fbdev display on vkms's fbdev emulation.
+if(FACET_HAVE_FBDEV)
+  target_sources(facet_board_tests PRIVATE fbdev_display_test.cpp)
+  target_link_libraries(facet_board_tests PRIVATE facet::fbdev_display)
+endif()
 facet_target_options(facet_board_tests)
 target_include_directories(facet_board_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # 64-bit file offsets on 32-bit ARM too: a dumb buffer's mmap offset needs them.

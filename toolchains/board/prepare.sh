@@ -171,6 +171,8 @@ make_initramfs() {
 module_options() {
   case $1 in
     vivid) echo "n_devs=1 node_types=0x1" ;;  # one device, a video capture node only
+    # fbdev emulation with a virtual height of two screens, for FBIOPAN_DISPLAY.
+    drm_kms_helper) echo "drm_fbdev_overalloc=200" ;;
     *) echo "" ;;
   esac
 }
