@@ -40,6 +40,8 @@ struct DisplayConfig {
   PixelFormat format = PixelFormat::undefined;  // undefined: the output's own ("auto")
   PresentMode present = PresentMode::vsync;
   std::int32_t buffers = 2;  // 2 or 3
+  std::string backlight;     // a /sys/class/backlight name or folder; empty: the first there
+  std::string spi_device;    // the spidev node of a MIPI-DBI panel (/dev/spidev0.0); empty: none
   friend bool operator==(const DisplayConfig&, const DisplayConfig&) = default;
 };
 
@@ -112,6 +114,7 @@ struct IdleConfig {
   std::int32_t dim_after_s = 0;  // 0: never; at most a day
   std::int32_t off_after_s = 0;  // 0: never; at most a day
   bool wake_on_touch = true;
+  std::int32_t dim_percent = 30;  // the backlight's brightness when dimmed, a share of its maximum
   friend bool operator==(const IdleConfig&, const IdleConfig&) = default;
 };
 

@@ -26,7 +26,9 @@ DeviceConfig everything_set() {
                Rotation::cw90,
                PixelFormat::rgb565_be,
                PresentMode::immediate,
-               3};
+               3,
+               "rpi_backlight",
+               "/dev/spidev0.0"};
   c.renderer = {RendererBackend::gles2, Visibility{Visibility::Mode::scanline, 4}, 8};
   c.input.devices = {"/dev/input/by-path/platform-fe205000.i2c-event", "/dev/input/event5"};
   c.input.hotplug = false;
@@ -40,7 +42,7 @@ DeviceConfig everything_set() {
           GpioRole::encoder, "/dev/gpiochip1", {{"ROT_A", -1}, {"", 6}}, "scroll", "", false, GpioBias::disable, 2},
       GpioLine{GpioRole::led, "pinctrl-bcm2711", {{"", 22}}, "", "status", false, GpioBias::as_is, 0}};
   c.camera = {"/dev/video0", "MJPG", 1920, 1080, 60};
-  c.idle = {120, 600, false};
+  c.idle = {120, 600, false, 10};
   c.log = {LogLevel::off, LogLevel::debug, LogLevel::error, LogLevel::warn, LogLevel::info};
   return c;
 }
