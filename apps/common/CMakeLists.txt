@@ -97,6 +97,12 @@ if(TARGET facet_drm_display)
 else()
   target_compile_definitions(facet_display_option PRIVATE FACET_HAVE_DRM=0)
 endif()
+if(TARGET facet_fbdev_display)
+  target_link_libraries(facet_display_option PRIVATE facet::fbdev_display)
+  target_compile_definitions(facet_display_option PRIVATE FACET_HAVE_FBDEV=1)
+else()
+  target_compile_definitions(facet_display_option PRIVATE FACET_HAVE_FBDEV=0)
+endif()
 
 # facet_tool_display: the display facet-render and facet-bench draw to
 # (tool_display.h): opened at the tool's size, checked, its flips settled.

@@ -7,8 +7,9 @@ namespace facet::apps {
 void add_display_flag(CLI::App& app, DisplayFlag& flag) {
   app.add_option("--display", flag.spec,
                  "draw to a display: headless[:png=PATTERN][:refresh=HZ][:size=WxH], "
-                 "drm[:device=PATH][:connector=NAME][:mode=preferred|current|WxH[@HZ]], or auto (drm, else "
-                 "headless), with the display keys rotation, format, present, buffers too; as FACET_DISPLAY")
+                 "drm[:device=PATH][:connector=NAME][:mode=preferred|current|WxH[@HZ]], fbdev[:/dev/fbN], or auto "
+                 "(drm, else fbdev, else headless), with the display keys rotation, format, present, buffers too; as "
+                 "FACET_DISPLAY")
       ->type_name("SPEC")
       ->expected(1)
       ->allow_extra_args(false)

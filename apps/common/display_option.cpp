@@ -14,6 +14,9 @@
 #if FACET_HAVE_DRM
 #include "backends/display/drm/drm_display.h"
 #endif
+#if FACET_HAVE_FBDEV
+#include "backends/display/fbdev/fbdev_display.h"
+#endif
 
 namespace facet::apps {
 namespace {
@@ -160,13 +163,44 @@ Result<std::unique_ptr<display::Display>> open_drm(const DisplayOption&, const D
 }
 #endif
 
+#if FACET_HAVE_FBDEV
+// The node named, where it is a framebuffer's; else /dev/fb0 (auto after a
+// DRM card that did not open, say).
+Result<std::unique_ptr<display::Display>> open_fbdev(const DisplayOption& option, loop::Clock& clock,
+                                                     const DisplayLog& log) {
+  fbdev::FbdevDisplayDesc desc;
+  desc.display = display_desc_from(option.display);
+  if (option.display.driver != config::DisplayDriver::fbdev && desc.display.device.rfind("/dev/fb", 0) != 0)
+    desc.display.device.clear();
+  desc.clock = &clock;
+  desc.log = {log.write, log.user};
+  Result<std::unique_ptr<fbdev::FbdevDisplay>> display = fbdev::FbdevDisplay::open(std::move(desc));
+  if (!display) return display.error();
+  return std::unique_ptr<display::Display>(std::move(*display));
+}
+#else
+Result<std::unique_ptr<display::Display>> open_fbdev(const DisplayOption&, loop::Clock&, const DisplayLog&) {
+  return make_error(ErrorCode::unsupported, "--display fbdev: this build has no fbdev display (FACET_WITH_FBDEV)");
+}
+#endif
+
+// "drm:/dev/dri/card1", "fbdev:/dev/fb1": a path right after the head is the device.
+bool is_device_shorthand(const config::SpecField& field, bool after_head) {
+  return after_head && !field.has_name && field.value.rfind('/', 0) == 0;
+}
+
 }  // namespace
 
 Result<DisplaySpecParts> split_display_spec(std::string_view spec) {
   Result<std::vector<config::SpecField>> fields = config::split_spec(spec);
   if (!fields) return make_error(fields.code(), "--display: " + fields.error().message);
   DisplaySpecParts parts;
-  for (const config::SpecField& field : *fields) {
+  for (std::size_t index = 0; index < fields->size(); ++index) {
+    config::SpecField field = (*fields)[index];
+    if (is_device_shorthand(field, index == 1)) {
+      field.has_name = true;
+      field.name = "device";
+    }
     if (field.has_name) {
       Result<bool> taken = take_headless_key(field, parts.headless);
       if (!taken) return taken.error();
@@ -211,17 +245,20 @@ Result<std::unique_ptr<display::Display>> open_display(const DisplayOption& opti
   switch (option.display.driver) {
     case config::DisplayDriver::headless: return open_headless(option, clock, width, height);
     case config::DisplayDriver::drm: return open_drm(option, log);
+    case config::DisplayDriver::fbdev: return open_fbdev(option, clock, log);
     case config::DisplayDriver::automatic: {
       Result<std::unique_ptr<display::Display>> drm = open_drm(option, log);
       if (drm) return drm;
-      write_log(log, "display: no DRM display (" + drm.error().message + "); drawing headless");
+      Result<std::unique_ptr<display::Display>> fb = open_fbdev(option, clock, log);
+      if (fb) return fb;
+      write_log(log, "display: no DRM display (" + drm.error().message + "); no fbdev display (" + fb.error().message +
+                         "); drawing headless");
       return open_headless(option, clock, width, height);
     }
-    case config::DisplayDriver::fbdev:
     case config::DisplayDriver::window: break;
   }
   return make_error(ErrorCode::unsupported, "--display " + std::string(config::name_of(option.display.driver)) +
-                                                ": this build has no such display driver (headless, drm)");
+                                                ": this build has no such display driver (headless, drm, fbdev)");
 }
 
 std::string describe_display(const display::DisplayInfo& info) {

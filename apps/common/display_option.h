@@ -10,8 +10,11 @@
 // and the DRM driver's:
 //   atomic=auto|on|off  atomic commits where the card has them (auto, the
 //                       default), atomic or fail (on), legacy page flips (off)
+// A path right after the head is the device: "fbdev:/dev/fb1", "drm:/dev/dri/card1".
 // Opening switches on the driver: headless always, drm where the build has
-// libdrm (FACET_HAVE_DRM), auto the DRM display where one opens, else headless.
+// libdrm (FACET_HAVE_DRM), fbdev where it has the fbdev display
+// (FACET_HAVE_FBDEV: the device, /dev/fb0 without one), auto the DRM display
+// where one opens, else the fbdev display where one opens, else headless.
 #pragma once
 
 #include <cstdint>
@@ -64,8 +67,9 @@ display::DisplayDesc display_desc_from(const config::DisplayConfig& display);
 
 // Opens the display the option names; width x height is the tool's render
 // size, the headless display's unless size= gives one. `clock` drives the
-// headless display's simulated flips and must outlive it. unsupported for a
-// driver this build has no code for (fbdev, window; drm without libdrm).
+// headless display's simulated flips (the fbdev display's pacing where its
+// vsync wait fails) and must outlive it. unsupported for a driver this build
+// has no code for (window; drm without libdrm; fbdev without FACET_WITH_FBDEV).
 // `log` receives a line for each choice and fallback (nullptr: stderr).
 struct DisplayLog {
   void (*write)(void* user, std::string_view line) = nullptr;

@@ -124,13 +124,32 @@ TEST(DisplayOption, AutomaticFallsBackToHeadlessWhenNoDrmDisplayOpens) {
 
 TEST(DisplayOption, ADriverThisBuildLacksIsUnsupported) {
   loop::FakeClock clock;
-  EXPECT_EQ(open_display(*parse_display_option("fbdev"), clock, 64, 32).code(), ErrorCode::unsupported);
+  EXPECT_EQ(open_display(*parse_display_option("window"), clock, 64, 32).code(), ErrorCode::unsupported);
   const Result<std::unique_ptr<display::Display>> drm =
       open_display(*parse_display_option("drm:device=/nonexistent/facet-card"), clock, 64, 32,
                    {[](void*, std::string_view) {}, nullptr});
   ASSERT_FALSE(drm.ok());
   if (!FACET_HAVE_DRM) {
     EXPECT_EQ(drm.code(), ErrorCode::unsupported);
+  }
+}
+
+TEST(DisplayOption, APathAfterTheHeadIsTheDevice) {
+  EXPECT_EQ(parse_display_option("fbdev:/dev/fb1").value().display.device, "/dev/fb1");
+  EXPECT_EQ(parse_display_option("drm:/dev/dri/card1:mode=current").value().display.device, "/dev/dri/card1");
+  EXPECT_FALSE(parse_display_option("fbdev:rotation=90:/dev/fb1")) << "only right after the head";
+}
+
+TEST(DisplayOption, FbdevOpensTheNodeNamedAndSaysWhyNot) {
+  loop::FakeClock clock;
+  const Result<std::unique_ptr<display::Display>> fb =
+      open_display(*parse_display_option("fbdev:/nonexistent/fb7"), clock, 64, 32);
+  ASSERT_FALSE(fb.ok());
+  if (FACET_HAVE_FBDEV) {
+    EXPECT_EQ(fb.code(), ErrorCode::device_unavailable);
+    EXPECT_NE(fb.error().message.find("/nonexistent/fb7"), std::string::npos) << fb.error().message;
+  } else {
+    EXPECT_EQ(fb.code(), ErrorCode::unsupported);
   }
 }
 
