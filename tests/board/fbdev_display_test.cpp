@@ -157,11 +157,16 @@ TEST_F(FbdevDisplayVkms, PansBetweenTwoScreensAndShowsTheSoftwareRender) {
   SoftSceneFrames scene("cube");
   ASSERT_TRUE(scene.error().empty()) << scene.error();
   std::vector<std::uint32_t> offsets;
+  std::int64_t acquire_ns = 0, present_ns = 0;
   for (int frame = 1; frame <= kFrames; ++frame) {
+    const std::int64_t before_acquire = clock.now_ns();
     auto target = display->acquire();
+    acquire_ns += clock.now_ns() - before_acquire;
     ASSERT_TRUE(target) << target.error().message;
     ASSERT_TRUE(scene.draw(target->cpu.color, std::uint32_t(frame)));
+    const std::int64_t before_present = clock.now_ns();
     ASSERT_TRUE(display->present());
+    present_ns += clock.now_ns() - before_present;
     const std::uint32_t yoffset = view.variable().yoffset;
     offsets.push_back(yoffset);
     ASSERT_EQ(yoffset, std::uint32_t(target->buffer) * std::uint32_t(info.mode_height)) << "frame " << frame;
@@ -172,6 +177,11 @@ TEST_F(FbdevDisplayVkms, PansBetweenTwoScreensAndShowsTheSoftwareRender) {
       EXPECT_EQ(*crc, image_crc(target->cpu.color)) << "vkms's CRC of the panned screen";
     }
   }
+  std::printf(
+      "fbdev figures (%s): %d frames at %dx%d, present (copy into the back screen + FBIOPAN_DISPLAY) %.2f ms, "
+      "acquire (FBIO_WAITFORVSYNC) %.2f ms a frame\n",
+      sizeof(void*) == 8 ? "aarch64" : "armhf", kFrames, info.width, info.height, double(present_ns) / kFrames / 1e6,
+      double(acquire_ns) / kFrames / 1e6);
   for (std::size_t i = 1; i < offsets.size(); ++i) EXPECT_NE(offsets[i], offsets[i - 1]) << "frame " << i + 1;
   std::printf("fbdev: FBIO_WAITFORVSYNC: %llu waits, %llu failed, %s\n",
               static_cast<unsigned long long>(display->vsync().waits()),
