@@ -16,6 +16,15 @@ namespace facet::probe {
 
 namespace {
 
+// Offset/length of each channel, as the fbdev display names a layout it refuses.
+std::string layout_text(const fb_var_screeninfo& v) {
+  const auto field = [](const char* name, const fb_bitfield& f) {
+    return std::string(name) + " " + std::to_string(f.offset) + "/" + std::to_string(f.length);
+  };
+  return field("red", v.red) + ", " + field("green", v.green) + ", " + field("blue", v.blue) + ", " +
+         field("transp", v.transp);
+}
+
 bool probe_by_ioctl(FbDevice& device) {
   const DeviceFd fd(device.path, O_RDONLY);
   if (!fd.valid()) {
@@ -37,6 +46,9 @@ bool probe_by_ioctl(FbDevice& device) {
   device.height = variable.yres;
   device.bits_per_pixel = variable.bits_per_pixel;
   device.line_length = fixed.line_length;
+  device.virtual_height = variable.yres_virtual;
+  device.pan_step = fixed.ypanstep;
+  device.layout = layout_text(variable);
   return true;
 }
 
@@ -57,6 +69,7 @@ void probe_by_sysfs(const ProbeRoots& roots, FbDevice& device) {
   if (size && std::sscanf(size->c_str(), "%u,%u", &width, &height) == 2) {
     device.width = width;
     device.height = height;
+    device.virtual_height = height;
   }
   device.bits_per_pixel = number_attribute(folder + "/bits_per_pixel");
   device.line_length = number_attribute(folder + "/stride");

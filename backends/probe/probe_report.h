@@ -58,6 +58,10 @@ struct FbDevice {
   std::string path;
   std::string name;  // the driver's id: "simple-framebuffer"
   std::uint32_t width = 0, height = 0, bits_per_pixel = 0, line_length = 0;
+  // What the fbdev display would pan in: the virtual height (two screens: double
+  // buffering) and the pan step (0: no pan).
+  std::uint32_t virtual_height = 0, pan_step = 0;
+  std::string layout;  // the bit fields (ioctl only): "red 16/8, green 8/8, blue 0/8, transp 0/0"
   std::string source = source_ioctl;
   std::string error;
 };

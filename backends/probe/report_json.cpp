@@ -7,7 +7,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DrmMode, name, width, height, refresh_hz, pre
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DrmConnector, name, status, modes, panel_orientation, monitor_name, width_mm,
                                    height_mm)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DrmCard, path, by_path, driver, source, error, connectors)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FbDevice, path, name, width, height, bits_per_pixel, line_length, source, error)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FbDevice, path, name, width, height, bits_per_pixel, line_length, virtual_height,
+                                   pan_step, layout, source, error)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GpioLine, offset, name, consumer, direction, active_low, used)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GpioChip, path, name, label, num_lines, lines, error)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(V4l2FrameSize, width, height, max_width, max_height, step_width, step_height)

@@ -51,8 +51,9 @@ void write_fbdev(std::ostream& out, const std::vector<FbDevice>& devices) {
   if (devices.empty()) out << "no fbdev devices\n";
   for (const FbDevice& device : devices) {
     out << "fbdev " << device.path << ": " << quoted(device.name) << ", " << device.width << "x" << device.height
-        << ", " << device.bits_per_pixel << " bits a pixel, " << device.line_length << " bytes a line"
-        << origin(device.source, device.error) << "\n";
+        << ", " << device.bits_per_pixel << " bits a pixel, " << device.line_length << " bytes a line, virtual height "
+        << device.virtual_height << ", pan step " << device.pan_step
+        << (device.layout.empty() ? "" : ", " + device.layout) << origin(device.source, device.error) << "\n";
   }
 }
 

@@ -68,6 +68,18 @@ TEST(Probe, FindsTheVkmsCardWithItsConnectedVirtualConnector) {
   EXPECT_EQ(connector.monitor_name, "");
 }
 
+// vkms's fbdev emulation, loaded with drm_fbdev_overalloc=200: what the fbdev
+// display pans in (two screens of virtual height, pan step 1) and its layout.
+TEST(Probe, FindsTheVkmsFramebufferWithRoomToPan) {
+  const ProbeReport report = probe_real_roots();
+  const auto* fb = find(report.fbdev, [](const probe::FbDevice& f) { return f.name == "vkmsdrmfb"; });
+  FACET_REQUIRE_DEVICE(fb != nullptr, "the probe lists no vkmsdrmfb framebuffer");
+  EXPECT_EQ(fb->source, probe::source_ioctl);
+  EXPECT_EQ(fb->virtual_height, 2 * fb->height);
+  EXPECT_EQ(fb->pan_step, 1u);
+  EXPECT_EQ(fb->layout, "red 16/8, green 8/8, blue 0/8, transp 0/0");
+}
+
 TEST(Probe, ClassifiesTheUinputTouchScreenAndKeys) {
   std::string error;
   const Evdev touch_description = touchscreen_description();

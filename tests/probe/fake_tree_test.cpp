@@ -222,6 +222,8 @@ TEST_F(FakeMachine, FramebufferCameraAndGpioChip) {
   EXPECT_EQ(fb.height, 480u);
   EXPECT_EQ(fb.bits_per_pixel, 16u);
   EXPECT_EQ(fb.line_length, 1600u);
+  EXPECT_EQ(fb.virtual_height, 480u) << "sysfs's virtual_size";
+  EXPECT_EQ(fb.layout, "") << "the bit fields come from the ioctl only";
   EXPECT_EQ(fb.source, source_sysfs);
   EXPECT_THAT(fb.error, refused_ioctl("FBIOGET_FSCREENINFO"));
 
