@@ -4,8 +4,9 @@
 // backend and presented by FBIOPAN_DISPLAY, the kernel's yoffset alternating
 // between the two screens, the rows shown read back through a mapping of the
 // test's own equal to the render, vkms's CRC of the last frame equal to the
-// CRC of its pixels, FBIO_WAITFORVSYNC working, blanking, and the screen info
-// put back on close. The console is put in KD_GRAPHICS meanwhile so that
+// CRC of its pixels, FBIO_WAITFORVSYNC working (turned off for the armhf
+// build: the compat ioctl lacks it), blanking, and the screen info put back
+// on close. The console is put in KD_GRAPHICS meanwhile so that
 // fbcon (its cursor) draws nothing into the framebuffer.
 #include "backends/display/fbdev/fbdev_display.h"
 #include "runtime/loop/clock.h"
@@ -187,8 +188,18 @@ TEST_F(FbdevDisplayVkms, PansBetweenTwoScreensAndShowsTheSoftwareRender) {
               static_cast<unsigned long long>(display->vsync().waits()),
               static_cast<unsigned long long>(display->vsync().failures()),
               display->vsync().enabled() ? "on" : "turned off");
-  EXPECT_TRUE(display->vsync().enabled()) << "vkms's emulation answers FBIO_WAITFORVSYNC";
-  EXPECT_EQ(display->vsync().waits(), std::uint64_t(kFrames - 1));
+  if (sizeof(void*) == 8) {
+    EXPECT_TRUE(display->vsync().enabled()) << "vkms's emulation answers FBIO_WAITFORVSYNC (drm_fb_helper_ioctl)";
+    EXPECT_EQ(display->vsync().waits(), std::uint64_t(kFrames - 1));
+  } else {
+    // A 32-bit program on the arm64 kernel: fbmem's fb_compat_ioctl passes
+    // only the FBIOGET/PUT/PAN/BLANK calls on, and DRM's emulation has no
+    // fb_compat_ioctl, so FBIO_WAITFORVSYNC is ENOTTY there: the wait turns
+    // itself off after three and the frames are paced on the clock.
+    EXPECT_FALSE(display->vsync().enabled()) << "FBIO_WAITFORVSYNC through the compat ioctl";
+    EXPECT_EQ(display->vsync().waits(), 3u);
+    EXPECT_EQ(display->vsync().failures(), 3u);
+  }
   display.reset();
   EXPECT_EQ(view.variable().yoffset, found.yoffset) << "the rows found, shown again on close";
   EXPECT_EQ(view.variable().yres_virtual, found.yres_virtual);

@@ -260,7 +260,7 @@ TEST(PanelDisplay, BandModeSendsEachBandAndPresentSendsNothingMore) {
   EXPECT_EQ(rig.spi.sent[5].data, rows);
 }
 
-TEST(PanelDisplay, AFailedBandIsPresentsAnswer) {
+TEST(PanelDisplay, AFailedBandIsWhatPresentAnswers) {
   MipiDbiDesc desc;
   desc.width = 8;
   desc.height = 8;
