@@ -4,9 +4,9 @@
 // backend and presented by FBIOPAN_DISPLAY, the kernel's yoffset alternating
 // between the two screens, the rows shown read back through a mapping of the
 // test's own equal to the render, vkms's CRC of the last frame equal to the
-// CRC of its pixels, FBIO_WAITFORVSYNC working (turned off for the armhf
-// build: the compat ioctl lacks it), blanking, and the screen info put back
-// on close. The console is put in KD_GRAPHICS meanwhile so that
+// CRC of its pixels, no vsync wait after the emulation's blocking pan,
+// FBIO_WAITFORVSYNC answered (ENOTTY for the armhf build: the compat ioctl
+// lacks it), blanking, and the screen info put back on close. The console is put in KD_GRAPHICS meanwhile so that
 // fbcon (its cursor) draws nothing into the framebuffer.
 #include "backends/display/fbdev/fbdev_display.h"
 #include "runtime/loop/clock.h"
@@ -24,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -77,6 +78,10 @@ class FbView {
     if (memory_) munmap(const_cast<std::uint8_t*>(memory_), size_);
   }
   bool valid() const { return memory_ != nullptr; }
+  int wait_for_vsync() const {
+    std::uint32_t output = 0;
+    return ioctl(fd_.get(), FBIO_WAITFORVSYNC, &output) == 0 ? 0 : errno;
+  }
   fb_var_screeninfo variable() const {
     fb_var_screeninfo v{};
     ioctl(fd_.get(), FBIOGET_VSCREENINFO, &v);
@@ -180,25 +185,24 @@ TEST_F(FbdevDisplayVkms, PansBetweenTwoScreensAndShowsTheSoftwareRender) {
   }
   std::printf(
       "fbdev figures (%s): %d frames at %dx%d, present (copy into the back screen + FBIOPAN_DISPLAY) %.2f ms, "
-      "acquire (FBIO_WAITFORVSYNC) %.2f ms a frame\n",
+      "acquire %.2f ms a frame\n",
       sizeof(void*) == 8 ? "aarch64" : "armhf", kFrames, info.width, info.height, double(present_ns) / kFrames / 1e6,
       double(acquire_ns) / kFrames / 1e6);
   for (std::size_t i = 1; i < offsets.size(); ++i) EXPECT_NE(offsets[i], offsets[i - 1]) << "frame " << i + 1;
-  std::printf("fbdev: FBIO_WAITFORVSYNC: %llu waits, %llu failed, %s\n",
-              static_cast<unsigned long long>(display->vsync().waits()),
-              static_cast<unsigned long long>(display->vsync().failures()),
-              display->vsync().enabled() ? "on" : "turned off");
+  // DRM's emulation pans by a blocking atomic commit: the display does not
+  // wait again for the refresh the pan already waited for.
+  EXPECT_TRUE(display->output().pan_shows);
+  EXPECT_EQ(display->vsync().waits(), 0u);
+  EXPECT_EQ(display->timing().flips, std::uint64_t(kFrames));
+  const int vsync = view.wait_for_vsync();
+  std::printf("fbdev: FBIO_WAITFORVSYNC answers %s\n", vsync == 0 ? "at the vblank" : std::strerror(vsync));
   if (sizeof(void*) == 8) {
-    EXPECT_TRUE(display->vsync().enabled()) << "vkms's emulation answers FBIO_WAITFORVSYNC (drm_fb_helper_ioctl)";
-    EXPECT_EQ(display->vsync().waits(), std::uint64_t(kFrames - 1));
+    EXPECT_EQ(vsync, 0) << "vkms's emulation waits for a vblank (drm_fb_helper_ioctl)";
   } else {
     // A 32-bit program on the arm64 kernel: fbmem's fb_compat_ioctl passes
     // only the FBIOGET/PUT/PAN/BLANK calls on, and DRM's emulation has no
-    // fb_compat_ioctl, so FBIO_WAITFORVSYNC is ENOTTY there: the wait turns
-    // itself off after three and the frames are paced on the clock.
-    EXPECT_FALSE(display->vsync().enabled()) << "FBIO_WAITFORVSYNC through the compat ioctl";
-    EXPECT_EQ(display->vsync().waits(), 3u);
-    EXPECT_EQ(display->vsync().failures(), 3u);
+    // fb_compat_ioctl, so FBIO_WAITFORVSYNC is ENOTTY there.
+    EXPECT_EQ(vsync, ENOTTY) << "FBIO_WAITFORVSYNC through the compat ioctl";
   }
   display.reset();
   EXPECT_EQ(view.variable().yoffset, found.yoffset) << "the rows found, shown again on close";

@@ -86,6 +86,10 @@ Status FbdevDisplay::read_screen_info() {
   if (int error = device_->get_variable(variable_); error != 0)
     return device_error(ErrorCode::device_unavailable, path, "FBIOGET_VSCREENINFO", error);
   output_.id = std::string(fixed_.id, strnlen(fixed_.id, sizeof fixed_.id));
+  // drm_fb_helper names its framebuffers "%sdrmfb" with the DRM driver's name,
+  // and pans by a blocking atomic commit (drm_fb_helper_pan_display), which
+  // returns after the vblank that shows the new rows.
+  output_.pan_shows = output_.id.size() > 5 && output_.id.ends_with("drmfb");
   output_.virtual_height = variable_.yres_virtual;
   output_.line_length = fixed_.line_length;
   return {};
@@ -287,7 +291,8 @@ Status FbdevDisplay::present(const display::PresentDesc& desc) {
   flip_pending_ = true;
   timing_.pending = 1;
   // immediate: shown as soon as the pan (or the copy) is done; it may tear.
-  if (desc_.present == display::PresentMode::immediate) complete_flip();
+  // A pan that returned after its refresh is shown already.
+  if (desc_.present == display::PresentMode::immediate || (output_.panning && output_.pan_shows)) complete_flip();
   return {};
 }
 

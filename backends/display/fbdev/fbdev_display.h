@@ -7,7 +7,8 @@
 // Double buffering is by panning: where the virtual height holds two screens, or FBIOPUT_VSCREENINFO can make it so,
 // present() copies the shadow (turned for a rotated panel) into the buffer not shown and pans to it with
 // FBIOPAN_DISPLAY; the wait for the refresh that shows it is at the top of the next frame (acquire), with
-// FBIO_WAITFORVSYNC while it works (fb_vsync.h) and on the clock at the refresh rate after it stopped. Where no pan is
+// FBIO_WAITFORVSYNC while it works (fb_vsync.h) and on the clock at the refresh rate after it stopped; none
+// where the pan itself returns after that refresh (DRM's fbdev emulation). Where no pan is
 // possible (ypanstep 0, no room) there is one buffer, the visible one, which present() copies into. Closing puts back
 // the screen info found and unblanks. set_power blanks with FBIOBLANK.
 #pragma once
@@ -34,6 +35,9 @@ struct FbdevOutputInfo {
   std::uint32_t line_length = 0;     // bytes a row
   bool panning = false;              // double buffered by FBIOPAN_DISPLAY
   bool grew_virtual = false;         // FBIOPUT_VSCREENINFO made the room for it
+  // The pan returns once the screen panned to is shown: DRM's fbdev emulation
+  // (its id is "<driver>drmfb"), whose pan is a blocking atomic commit.
+  bool pan_shows = false;
 };
 
 class FbdevDisplay final : public display::Display {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -195,6 +196,28 @@ TEST_F(FbdevDisplayTest, ImmediateNeverWaits) {
   EXPECT_EQ(clock.now_ns(), 0);
   EXPECT_EQ(fb->timing().flips, 5u);
   EXPECT_EQ(state.pans, (std::vector<std::uint32_t>{8, 0, 8, 0, 8}));
+}
+
+TEST_F(FbdevDisplayTest, DrmsEmulationIsNotWaitedForAgainAfterItsPan) {
+  std::snprintf(state.fixed.id, sizeof state.fixed.id, "vc4drmfb");
+  auto fb = opened();
+  ASSERT_TRUE(fb);
+  EXPECT_TRUE(fb->output().pan_shows);
+  for (std::uint32_t frame = 1; frame <= 4; ++frame) draw_frame(*fb, frame);
+  EXPECT_EQ(state.vsync_waits, 0);
+  EXPECT_EQ(fb->timing().flips, 4u);
+  EXPECT_TRUE(fb->target_ready());
+  EXPECT_EQ(state.pans, (std::vector<std::uint32_t>{8, 0, 8, 0}));
+}
+
+TEST_F(FbdevDisplayTest, DrmsEmulationWithOneBufferIsStillPacedByTheRefresh) {
+  std::snprintf(state.fixed.id, sizeof state.fixed.id, "vc4drmfb");
+  state.fixed.ypanstep = 0;
+  auto fb = opened();
+  ASSERT_TRUE(fb);
+  EXPECT_FALSE(fb->output().panning);
+  for (std::uint32_t frame = 1; frame <= 3; ++frame) draw_frame(*fb, frame);
+  EXPECT_EQ(state.vsync_waits, 2);
 }
 
 TEST_F(FbdevDisplayTest, ATurnedPanelGetsTheLogicalImageTurned) {
