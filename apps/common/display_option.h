@@ -19,9 +19,12 @@
 //   hold=on|off    after the tool's last frame, keep the window until it is
 //                  closed (hold_display); off (the default): a close during
 //                  the frames ends the tool as SIGTERM does
+// A path right after the head is the device: "fbdev:/dev/fb1", "drm:/dev/dri/card1".
 // Opening switches on the driver: headless always, drm where the build has
-// libdrm (FACET_HAVE_DRM), window where it has SDL2 (FACET_HAVE_WINDOW), auto
-// the DRM display where one opens, else headless.
+// libdrm (FACET_HAVE_DRM), fbdev where it has the fbdev display
+// (FACET_HAVE_FBDEV: the device, /dev/fb0 without one), window where it has
+// SDL2 (FACET_HAVE_WINDOW), auto the DRM display where one opens, else the
+// fbdev display where one opens, else headless.
 #pragma once
 
 #include <cstdint>
@@ -82,8 +85,9 @@ display::DisplayDesc display_desc_from(const config::DisplayConfig& display);
 
 // Opens the display the option names; width x height is the tool's render
 // size, the headless display's unless size= gives one. `clock` drives the
-// headless display's simulated flips and must outlive it. unsupported for a
-// driver this build has no code for (fbdev; drm without libdrm; window
+// headless display's simulated flips (the fbdev display's pacing where its
+// vsync wait fails) and must outlive it. unsupported for a driver this build
+// has no code for (drm without libdrm; fbdev without FACET_WITH_FBDEV; window
 // without SDL2).
 // `log` receives a line for each choice and fallback (nullptr: stderr).
 struct DisplayLog {

@@ -39,6 +39,11 @@ target_link_libraries(facet_board_tests PRIVATE facet::gpio facet::event_loop)
 # Power, hotplug and the console around the DRM display.
 target_sources(facet_board_tests PRIVATE drm_display_power_test.cpp drm_display_hotplug_test.cpp vt_session_test.cpp)
 target_link_libraries(facet_board_tests PRIVATE facet::event_loop facet::vt)
+# facet's fbdev display on vkms's fbdev emulation.
+if(FACET_HAVE_FBDEV)
+  target_sources(facet_board_tests PRIVATE fbdev_display_test.cpp)
+  target_link_libraries(facet_board_tests PRIVATE facet::fbdev_display)
+endif()
 facet_target_options(facet_board_tests)
 target_include_directories(facet_board_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # 64-bit file offsets on 32-bit ARM too: a dumb buffer's mmap offset needs them.
