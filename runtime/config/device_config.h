@@ -44,9 +44,8 @@ struct DisplayConfig {
   bool hotplug = true;            // follow the connector: headless while it is gone (DRM)
   bool power_black = false;       // powered off by a black frame, not DPMS (panels that ignore DPMS)
   bool vt = true;                 // take the console: KD_GRAPHICS, keyboard off, VT switching
-  std::int32_t buffers = 2;  // 2 or 3
-  std::string backlight;     // a /sys/class/backlight name or folder; empty: the first there
-  std::string spi_device;    // the spidev node of a MIPI-DBI panel (/dev/spidev0.0); empty: none
+  std::string backlight;          // a /sys/class/backlight name or folder; empty: the first there
+  std::string spi_device;         // the spidev node of a MIPI-DBI panel (/dev/spidev0.0); empty: none
   friend bool operator==(const DisplayConfig&, const DisplayConfig&) = default;
 };
 

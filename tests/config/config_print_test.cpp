@@ -27,6 +27,10 @@ DeviceConfig everything_set() {
                PixelFormat::rgb565_be,
                PresentMode::immediate,
                3,
+               false,
+               false,
+               true,
+               false,
                "rpi_backlight",
                "/dev/spidev0.0"};
   c.renderer = {RendererBackend::gles2, Visibility{Visibility::Mode::scanline, 4}, 8};

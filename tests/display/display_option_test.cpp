@@ -166,7 +166,9 @@ TEST(DisplayOption, TheWindowWithoutAnXDisplayNamesDisplay) {
 
 TEST(DisplayOption, ADriverThisBuildLacksIsUnsupported) {
   loop::FakeClock clock;
-  EXPECT_EQ(open_display(*parse_display_option("window"), clock, 64, 32).code(), ErrorCode::unsupported);
+  if (!FACET_HAVE_WINDOW) {
+    EXPECT_EQ(open_display(*parse_display_option("window"), clock, 64, 32).code(), ErrorCode::unsupported);
+  }
   const Result<std::unique_ptr<display::Display>> drm =
       open_display(*parse_display_option("drm:device=/nonexistent/facet-card"), clock, 64, 32,
                    {[](void*, std::string_view) {}, nullptr});
