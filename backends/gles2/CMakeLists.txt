@@ -7,7 +7,12 @@ set(facet_gles2_sources
   cpu_deform.cpp
   gl_caps.cpp
   gl_state.cpp
+  draw_binding.cpp
+  frame_lights.cpp
+  gl_enums.cpp
   gles2_backend.cpp
+  gles2_frame.cpp
+  gles2_resources.cpp
   gles2_mesh.cpp
   gles2_texture.cpp
   offscreen_target.cpp
@@ -35,9 +40,7 @@ if(FACET_GLES2_HEADER_DIR)
   target_include_directories(facet_gles2_renderer PRIVATE ${FACET_GLES2_HEADER_DIR})
 endif()
 target_link_libraries(facet_gles2_renderer PRIVATE facet::runtime)
-# gles2_backend.cpp keeps its anonymous-namespace types in Gles2Backend::State,
-# which GCC refuses (-Wsubobject-linkage) once another file shares its unit.
-facet_unity_build(facet_gles2_renderer SKIP ${CMAKE_CURRENT_SOURCE_DIR}/gles2_backend.cpp)
+facet_unity_build(facet_gles2_renderer)
 
 if(FACET_HAVE_GLES2)
   add_library(facet_gles2 egl_context.cpp $<TARGET_OBJECTS:facet_gles2_renderer>)
