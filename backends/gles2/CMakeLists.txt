@@ -5,17 +5,19 @@
 # FACET_WITH_OSMESA; ../CMakeLists.txt).
 set(facet_gles2_sources
   cpu_deform.cpp
-  gl_caps.cpp
-  gl_state.cpp
   draw_binding.cpp
   frame_lights.cpp
+  gl_caps.cpp
   gl_enums.cpp
+  gl_state.cpp
   gles2_backend.cpp
   gles2_frame.cpp
-  gles2_resources.cpp
   gles2_mesh.cpp
+  gles2_resources.cpp
   gles2_texture.cpp
   offscreen_target.cpp
+  screen_resolve.cpp
+  screen_turn.cpp
   shader_cache.cpp
   shader_source.cpp)
 

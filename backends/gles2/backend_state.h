@@ -2,7 +2,7 @@
 // takes: gles2_backend.cpp (creation, the context), gles2_resources.cpp
 // (meshes, textures, materials, their upload and restore after a context
 // loss), gles2_frame.cpp (a frame's framebuffer, viewport, clear and read
-// back) and draw_binding.cpp (a draw's program, uniforms and attributes).
+// back or resolve to a screen) and draw_binding.cpp (a draw's program, uniforms and attributes).
 // Internal to backends/gles2.
 #pragma once
 
@@ -19,11 +19,18 @@
 #include "backends/gles2/gles2_mesh.h"
 #include "backends/gles2/gles2_texture.h"
 #include "backends/gles2/offscreen_target.h"
+#include "backends/gles2/screen_resolve.h"
 #include "backends/gles2/shader_cache.h"
 #include "runtime/backend/validate.h"
 #include "runtime/core/handle_pool.h"
 
 namespace facet::gles2 {
+
+enum class FramePath : std::uint8_t {
+  offscreen = 0,   // read back into the target's pixels
+  screen_resolve,  // drawn offscreen, then resolved (anti-aliasing, 565 dither) into the screen by a GPU pass
+  screen_direct,   // drawn into the screen's default framebuffer
+};
 
 struct Gles2Texture {
   TextureData data;  // pixels emptied after upload without keep_copies
@@ -43,6 +50,8 @@ struct Gles2Backend::State {
   ShaderCache shaders;
   GlState gl;
   OffscreenTarget offscreen;
+  ScreenResolve screen_resolve;
+  bool screen565 = false;              // a screen context's default framebuffer holds 5-6-5 bits
   std::uint32_t generation = 0;        // the context generation the GL objects belong to
   std::uint32_t morph_attributes = 0;  // attributes from attribute_morph_first on, for GPU morphing
   std::vector<glm::vec4> joint_rows;   // a palette's upload: 3 rows a joint, palette_joints joints
@@ -53,6 +62,11 @@ struct Gles2Backend::State {
   Rect region;               // the target's pixels the frame may write, in surface coordinates
   glm::vec4 viewport{0.0f};  // the shaders' u_viewport
   std::int32_t k = 1;
+  // Where the frame goes (screen_turn.h): the offscreen framebuffer (read back,
+  // or resolved to the screen at end_frame), or the screen's default
+  // framebuffer directly, turned by the projection.
+  FramePath path = FramePath::offscreen;
+  glm::mat4 projection{1.0f};  // the camera's, turned for the screen
   FrameLights lights;
   std::uint64_t frame_id = 0;
   // The frame's first failure: a restore at begin_frame, then its draws,
@@ -94,6 +108,9 @@ struct Gles2Backend::State {
   void place_viewport(const RenderTarget& target);
   void clear(const RenderTarget& target, const FrameDesc& frame);
   void set_line_width() const;
+  FramePath path_of(const RenderTarget& target) const;
+  void place_on_screen(const RenderTarget& target);
+  Status resolve_to_screen();
 };
 
 }  // namespace facet::gles2

@@ -91,7 +91,7 @@ ShaderFeatures Gles2Backend::State::features_of(const Gles2Mesh& mesh, const Mat
 void Gles2Backend::State::set_uniforms(ShaderProgram& p, const DrawDesc& d, const MaterialDesc& m,
                                        const Gles2Texture* texture) {
   const glm::mat4 model_view = frame.camera.view * d.model;
-  const glm::mat4 mvp = frame.camera.projection * model_view;
+  const glm::mat4 mvp = projection * model_view;
   glUniformMatrix4fv(p.model_view_projection, 1, GL_FALSE, glm::value_ptr(mvp));
   glUniform4fv(p.viewport, 1, glm::value_ptr(viewport));
   glUniform4fv(p.base_color, 1, glm::value_ptr(m.base_color));
@@ -284,7 +284,9 @@ Status Gles2Backend::State::draw(Gles2Mesh& mesh, const MaterialDesc& material, 
     info.programs_built = shaders.built();
   }
   gl.use_program((*program)->program);
-  gl.set_pipeline(pipeline_of(material, d.mirrored));
+  // The screen's default framebuffer is not mirrored as the offscreen one is
+  // (screen_turn.h): its windings are the other way round.
+  gl.set_pipeline(pipeline_of(material, d.mirrored != (path == FramePath::screen_direct)));
   set_uniforms(**program, d, material, texture);
   const glm::mat4* joints = features.skinned ? d.joint_matrices : nullptr;
   draw_batches(mesh, use_flat ? mesh.flat : mesh.gpu, use_flat, d.first_index, count, **program, joints);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "backends/gles2/gl_caps.h"
+#include "backends/gles2/screen_turn.h"
 
 namespace facet::gles2 {
 namespace {
@@ -65,7 +66,10 @@ Result<std::unique_ptr<EglContext>> EglContext::create(const EglContextDesc& des
   return context;
 }
 
-const char* EglContext::name() const { return kind_ == EglSurfaceKind::pbuffer ? "EGL pbuffer" : "EGL surfaceless"; }
+const char* EglContext::name() const {
+  if (desc_.screen) return "EGL pbuffer screen";
+  return kind_ == EglSurfaceKind::pbuffer ? "EGL pbuffer" : "EGL surfaceless";
+}
 
 Status EglContext::open_display() {
   display_ = surfaceless_or_default_display();
@@ -79,22 +83,46 @@ Status EglContext::open_display() {
   if (!eglBindAPI(EGL_OPENGL_ES_API)) return egl_error("eglBindAPI(EGL_OPENGL_ES_API)");
   const bool surfaceless = names_extension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context");
   switch (desc_.surface) {
-    case EglSurfaceKind::automatic: kind_ = surfaceless ? EglSurfaceKind::surfaceless : EglSurfaceKind::pbuffer; break;
+    case EglSurfaceKind::automatic:
+      kind_ = surfaceless && !desc_.screen ? EglSurfaceKind::surfaceless : EglSurfaceKind::pbuffer;
+      break;
     case EglSurfaceKind::surfaceless:
+      if (desc_.screen)
+        return make_error(ErrorCode::invalid_argument, "EGL: a screen needs a pbuffer, not a surfaceless context");
       if (!surfaceless)
         return make_error(ErrorCode::device_unavailable, "EGL: the display lacks EGL_KHR_surfaceless_context");
       kind_ = EglSurfaceKind::surfaceless;
       break;
     case EglSurfaceKind::pbuffer: kind_ = EglSurfaceKind::pbuffer; break;
   }
+  return choose_config();
+}
+
+// The first OpenGL ES 2.0 config of the surface kind; for a screen, with depth
+// and exactly 8-8-8 or 5-6-5 colour bits (eglChooseConfig sorts deeper colour first,
+// EGL 1.5 3.4.1.2, so it is picked from the list).
+Status EglContext::choose_config() {
   const EGLint surface_type = kind_ == EglSurfaceKind::pbuffer ? EGL_PBUFFER_BIT : 0;
-  const EGLint attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT, EGL_SURFACE_TYPE, surface_type, EGL_NONE};
-  EGLint configs = 0;
-  if (!eglChooseConfig(display_, attributes, &config_, 1, &configs)) return egl_error("eglChooseConfig");
-  if (configs == 0)
-    return make_error(ErrorCode::device_unavailable, std::string("EGL: eglChooseConfig found no OpenGL ES 2.0 config") +
-                                                         (surface_type ? " with pbuffers" : ""));
-  return {};
+  const EGLint depth = desc_.screen ? 16 : 0;
+  const EGLint attributes[] = {
+      EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT, EGL_SURFACE_TYPE, surface_type, EGL_DEPTH_SIZE, depth, EGL_NONE};
+  EGLConfig configs[64];
+  EGLint count = 0;
+  if (!eglChooseConfig(display_, attributes, configs, 64, &count)) return egl_error("eglChooseConfig");
+  for (EGLint i = 0; i < count; ++i) {
+    EGLint red = 0, green = 0, blue = 0;
+    eglGetConfigAttrib(display_, configs[i], EGL_RED_SIZE, &red);
+    eglGetConfigAttrib(display_, configs[i], EGL_GREEN_SIZE, &green);
+    eglGetConfigAttrib(display_, configs[i], EGL_BLUE_SIZE, &blue);
+    const bool wanted = desc_.rgb565 ? red == 5 && green == 6 && blue == 5 : red == 8 && green == 8 && blue == 8;
+    if (desc_.screen && !wanted) continue;
+    config_ = configs[i];
+    return {};
+  }
+  return make_error(ErrorCode::device_unavailable, std::string("EGL: eglChooseConfig found no OpenGL ES 2.0 config") +
+                                                       (surface_type ? " with pbuffers" : "") +
+                                                       (desc_.screen ? (desc_.rgb565 ? ", RGB565" : ", RGB888") : "") +
+                                                       (depth ? " and a depth buffer" : ""));
 }
 
 Status EglContext::create_context() {
@@ -102,9 +130,15 @@ Status EglContext::create_context() {
   context_ = eglCreateContext(display_, config_, EGL_NO_CONTEXT, attributes);
   if (context_ == EGL_NO_CONTEXT) return egl_error("eglCreateContext(OpenGL ES 2.0)");
   if (kind_ == EglSurfaceKind::pbuffer) {
-    const EGLint size[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
+    const ScreenSurface one{1, 1, Rotation::none};
+    const ScreenSurface& s = desc_.screen ? *desc_.screen : one;
+    const EGLint width = screen_width(s.rotation, s.width, s.height);
+    const EGLint height = screen_height(s.rotation, s.width, s.height);
+    const EGLint size[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
     surface_ = eglCreatePbufferSurface(display_, config_, size);
-    if (surface_ == EGL_NO_SURFACE) return egl_error("eglCreatePbufferSurface(1x1)");
+    if (surface_ == EGL_NO_SURFACE)
+      return egl_error(
+          ("eglCreatePbufferSurface(" + std::to_string(width) + "x" + std::to_string(height) + ")").c_str());
   }
   lost_ = false;
   return make_current();

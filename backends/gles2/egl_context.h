@@ -2,14 +2,17 @@
 // EGL_MESA_platform_surfaceless (no window system, X server or GPU needed), then
 // EGL_DEFAULT_DISPLAY. The context is made current with no surface where the
 // display has EGL_KHR_surfaceless_context, else with a 1x1 pbuffer: the backend
-// draws into a framebuffer object either way. The display work extends
-// EglSurfaceKind with GBM/DRM and X11 window surfaces.
+// draws into a framebuffer object either way. With EglContextDesc::screen the
+// pbuffer has the screen's size and depth, and stands in for a display's
+// window surface: the backend draws its frames into its default framebuffer
+// (gl_context.h), which tests read back with glReadPixels.
 #pragma once
 
 #include <EGL/egl.h>
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "backends/gles2/gl_context.h"
 
@@ -23,6 +26,11 @@ enum class EglSurfaceKind : std::uint8_t {
 
 struct EglContextDesc {
   EglSurfaceKind surface = EglSurfaceKind::automatic;
+  // A pbuffer screen (surface automatic or pbuffer): its logical size and turn.
+  std::optional<ScreenSurface> screen;
+  // The screen's colour buffer exactly 5-6-5 bits, as a 565 panel's (else 8-bit
+  // channels); device_unavailable where the display has no such config.
+  bool rgb565 = false;
 };
 
 class EglContext final : public GlContext {
@@ -40,6 +48,7 @@ class EglContext final : public GlContext {
   bool lost() const override { return lost_; }
   Status recreate() override;
   std::uint32_t generation() const override { return generation_; }
+  const ScreenSurface* screen() const override { return desc_.screen ? &*desc_.screen : nullptr; }
 
   EGLDisplay display() const { return display_; }
   EglSurfaceKind surface_kind() const { return kind_; }
@@ -47,6 +56,7 @@ class EglContext final : public GlContext {
  private:
   explicit EglContext(const EglContextDesc& desc) : desc_(desc) {}
   Status open_display();
+  Status choose_config();
   Status create_context();
   void destroy_context();
 

@@ -2,13 +2,17 @@
 // recreated after it is lost. Two kinds exist: EglContext (egl_context.h: a
 // headless EGL display, later GBM/DRM and X11 window surfaces) and OsMesaContext
 // (osmesa_context.h: Mesa's off-screen desktop-GL context, in its own library so
-// its GL symbols never meet libGLESv2's). The backend draws into a framebuffer
-// object of its own either way, so a context needs no surface of any size.
+// its GL symbols never meet libGLESv2's). A headless context needs no surface
+// of any size: the backend draws into a framebuffer object of its own. A
+// context whose default framebuffer is a screen (a display's EGL window
+// surface, or a pbuffer standing in for one in tests) says so with screen():
+// the backend then draws its frames there (gles2_backend.h).
 #pragma once
 
 #include <cstdint>
 #include <memory>
 
+#include "runtime/backend/rotation.h"
 #include "runtime/core/error.h"
 
 namespace facet::gles2 {
@@ -17,6 +21,13 @@ enum class GlApi : std::uint8_t {
   gles2 = 0,   // OpenGL ES 2.0: shaders are GLSL ES 1.00 as written
   desktop_gl,  // desktop GL 2.1+ with ARB_ES2_compatibility (OSMesa): the same
                // GLSL ES 1.00 shaders; point sizes need GL_VERTEX_PROGRAM_POINT_SIZE
+};
+
+// A default framebuffer that is a screen: the logical image's size, and the
+// panel's turn (the framebuffer is width x height, swapped for 90 and 270).
+struct ScreenSurface {
+  std::int32_t width = 0, height = 0;
+  Rotation rotation = Rotation::none;
 };
 
 class GlContext {
@@ -37,6 +48,8 @@ class GlContext {
   // Counts creations: 1 after the first, +1 for each recreate(). A backend whose
   // resources were made under another generation uploads them again.
   virtual std::uint32_t generation() const = 0;
+  // The screen its default framebuffer is; nullptr for a headless context.
+  virtual const ScreenSurface* screen() const { return nullptr; }
 };
 
 // The library's headless context, made current: EglContext in facet::gles2,

@@ -4,8 +4,10 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
 #include "backends/gles2/backend_state.h"
+#include "runtime/backend/pixel_format.h"
 
 namespace facet::gles2 {
 namespace {
@@ -50,6 +52,7 @@ void Gles2Backend::State::release_all() {
   }
   shaders.clear(alive);
   offscreen.release(alive);
+  screen_resolve.release(alive);
 }
 
 Status Gles2Backend::State::make_current() {
@@ -71,8 +74,15 @@ void Gles2Backend::State::query() {
                          ? caps.limits.vertex_attributes - attribute_morph_first
                          : 0u;
   joint_rows.assign(3 * std::size_t(info.palette_joints), glm::vec4(0.0f));
-  // We dither 565 targets ourselves at read back, keyed to logical pixels.
+  // We dither 565 targets ourselves at read back or in the screen resolve,
+  // keyed to logical pixels.
   glDisable(GL_DITHER);
+  if (context->screen()) {
+    GLint red_bits = 0;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glGetIntegerv(GL_RED_BITS, &red_bits);
+    screen565 = red_bits == 5;
+  }
   if (context->api() == GlApi::desktop_gl) glEnable(0x8642);  // GL_VERTEX_PROGRAM_POINT_SIZE: gl_PointSize counts
 }
 
@@ -85,6 +95,25 @@ bool Gles2Backend::has_texture(TextureHandle texture) const { return state_->tex
 
 const MaterialDesc* Gles2Backend::find_material(MaterialHandle material) const {
   return state_->materials.get(material.id);
+}
+
+// A screen context's frames go to its default framebuffer: the target names
+// the logical image (its size, and its format for the 565 dither) and has no
+// pixels.
+Status Gles2Backend::check_target(const RenderTarget& target) const {
+  const ScreenSurface* screen = state_->context->screen();
+  if (!screen) return validate_render_target(target);
+  const ColorSurface& c = target.color;
+  if (c.pixels)
+    return make_error(ErrorCode::invalid_argument,
+                      "render target: the GLES2 backend draws on its context's screen; the target must have no pixels");
+  if (c.width != screen->width || c.height != screen->height || target.origin_x != 0 || target.origin_y != 0)
+    return make_error(ErrorCode::invalid_argument,
+                      "render target: " + std::to_string(c.width) + "x" + std::to_string(c.height) + " at (" +
+                          std::to_string(target.origin_x) + ", " + std::to_string(target.origin_y) + ") is not the " +
+                          std::to_string(screen->width) + "x" + std::to_string(screen->height) + " screen");
+  if (bytes_per_pixel(c.format) == 0) return make_error(ErrorCode::unsupported, "render target: unknown pixel format");
+  return {};
 }
 
 BackendStats Gles2Backend::stats() const { return state_->stats; }

@@ -40,6 +40,19 @@
 // keep_copies says: the updates write it first, so a lost context gets the
 // current contents uploaded again.
 //
+// On a screen (a context whose default framebuffer is one: GlContext::screen,
+// a display's EGL window surface), frames go to the default framebuffer,
+// whose rows run bottom-up, turned by the panel's rotation; the target then
+// has no pixels, only the logical size and format. The turn is made by the
+// projection (screen_turn.h), vertices still snapped to the logical pixel
+// grid. A frame with anti-aliasing or a dithered 565 format is drawn into the
+// framebuffer object as above and taken to the screen by a GPU pass
+// (screen_resolve.h: the same rounded mean, the same dither); any other is
+// drawn on the screen directly. A frame without a colour clear draws over the
+// picture the framebuffer holds (the default framebuffer's after a swap is the
+// EGL surface's to define). The offscreen path is what headless use and the
+// agreement tests take.
+//
 // Stats: draws and triangles_submitted as counted; GL reports neither what it
 // culled nor the pixels it wrote, so triangles_rasterized and pixels_written
 // stay 0.
@@ -144,6 +157,9 @@ struct Gles2Info {
   std::uint64_t cpu_deformed_flat_draws = 0;  // flat draws of deformed meshes, deformed on the CPU
   std::size_t deformation_scratch_bytes = 0;  // CPU memory those take, sized once per mesh
   std::uint64_t dynamic_bytes_uploaded = 0;   // vertex bytes update_mesh sent (mesh buffers and flat variants)
+  // A screen context's frames (GlContext::screen).
+  std::uint64_t screen_frames_direct = 0;    // drawn straight into the default framebuffer
+  std::uint64_t screen_frames_resolved = 0;  // drawn offscreen, resolved into it by the GPU pass
 };
 
 class Gles2Backend final : public Backend {
@@ -166,6 +182,9 @@ class Gles2Backend final : public Backend {
   const MeshFacts* find_mesh(MeshHandle mesh) const override;
   bool has_texture(TextureHandle texture) const override;
   const MaterialDesc* find_material(MaterialHandle material) const override;
+  // A screen context's frames: a target with no pixels, of the screen's logical
+  // size (invalid_argument otherwise); else the contract's check.
+  Status check_target(const RenderTarget& target) const override;
 
   Result<MeshHandle> do_create_mesh(const MeshDesc& desc) override;
   void do_destroy_mesh(MeshHandle mesh) override;

@@ -4,6 +4,8 @@
 #include <string>
 
 #include "backends/gles2/backend_state.h"
+#include "backends/gles2/screen_turn.h"
+#include "runtime/backend/pixel_format.h"
 
 namespace facet::gles2 {
 namespace {
@@ -29,14 +31,23 @@ Status Gles2Backend::do_begin_frame(const RenderTarget& target, const FrameDesc&
   if (Status s = st.make_current(); !s) return s;
   Status restored;
   if (st.generation != st.context->generation()) restored = st.restore();
-  if (Status s = st.prepare_framebuffer(target, width, height); !s) return s;
   st.k = k;
-  st.place_viewport(target);
+  st.path = st.path_of(target);
+  if (st.path == FramePath::screen_direct) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    st.place_on_screen(target);
+  } else {
+    if (Status s = st.prepare_framebuffer(target, width, height); !s) return s;
+    st.place_viewport(target);
+  }
   st.clear(target, frame);
   st.set_line_width();
 
   st.target = target;
   st.frame = frame;
+  const ScreenSurface* screen = st.context->screen();
+  st.projection = clip_turn(st.path == FramePath::screen_direct, screen ? screen->rotation : Rotation::none) *
+                  frame.camera.projection;
   st.lights = prepare_lights(frame.lights, frame.camera.view);
   ++st.frame_id;
   st.stats = {};
@@ -79,10 +90,40 @@ void Gles2Backend::State::place_viewport(const RenderTarget& target) {
                        float(vp.y) + 0.5f * float(vp.height));
 }
 
+// A screen frame goes through the offscreen framebuffer where the GPU resolve
+// pass has work to do (anti-aliasing, 565 dither), else straight to the screen.
+FramePath Gles2Backend::State::path_of(const RenderTarget& target) const {
+  if (!context->screen()) return FramePath::offscreen;
+  const bool dither565 = target.dither && bytes_per_pixel(target.color.format) == 2;
+  return k > 1 || dither565 ? FramePath::screen_resolve : FramePath::screen_direct;
+}
+
+// The viewport and scissor of a frame drawn on the screen: the logical
+// rectangles' turned places, and u_viewport in the screen's pixels (y down),
+// where the shaders snap vertices (shader_source.cpp, on_pixel_grid): the
+// turned clip position, whose y the shader negates, is the screen's with y
+// down (screen_turn.cpp).
+void Gles2Backend::State::place_on_screen(const RenderTarget& target) {
+  const ScreenSurface& screen = *context->screen();
+  const Rect surface{0, 0, target.color.width, target.color.height};
+  const Rect logical_viewport = target.viewport.empty() ? surface : target.viewport;
+  region = target.scissor.empty() ? surface : intersect(surface, target.scissor);
+  const auto window = [&](const Rect& r) { return window_rect(screen.rotation, screen.width, screen.height, r); };
+  const Rect vp = window(logical_viewport), sc = window(region);
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(sc.x, sc.y, sc.width, sc.height);
+  const Rect down = turned_rect(screen.rotation, screen.width, screen.height, logical_viewport);
+  viewport = glm::vec4(0.5f * float(down.width), 0.5f * float(down.height), float(down.x) + 0.5f * float(down.width),
+                       float(down.y) + 0.5f * float(down.height));
+}
+
 void Gles2Backend::State::clear(const RenderTarget& target, const FrameDesc& frame) {
   // An anti-aliased frame has no earlier picture to draw over (as the software backend).
   const bool clear_color = frame.clear.color || k > 1, clear_depth = frame.clear.depth || k > 1;
-  if (!clear_color) offscreen.upload(target, region);
+  // On a screen, a frame without a colour clear draws over the framebuffer's
+  // picture: the offscreen one's keeps the previous frame's.
+  if (!clear_color && path == FramePath::offscreen) offscreen.upload(target, region);
   const Rgba8 c = frame.clear.color_value;
   glClearColor(float(c.r) / 255.0f, float(c.g) / 255.0f, float(c.b) / 255.0f, float(c.a) / 255.0f);
   glDepthMask(GL_TRUE);
@@ -104,13 +145,39 @@ void Gles2Backend::State::set_line_width() const {
 Status Gles2Backend::do_end_frame() {
   State& st = *state_;
   const bool cleared = st.frame.clear.color || st.k > 1;
-  st.offscreen.read_back(st.target, st.region, st.k, cleared ? &st.frame.clear.color_value : nullptr);
+  if (st.path == FramePath::offscreen)
+    st.offscreen.read_back(st.target, st.region, st.k, cleared ? &st.frame.clear.color_value : nullptr);
+  else if (st.path == FramePath::screen_resolve) st.frame_failure.keep(st.resolve_to_screen());
+  if (st.path == FramePath::screen_direct) ++st.info.screen_frames_direct;
+  if (st.path == FramePath::screen_resolve) ++st.info.screen_frames_resolved;
   st.info.state_changes_made = st.gl.made();
   st.info.state_changes_skipped = st.gl.skipped();
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     st.frame_failure.keep(
         make_error(ErrorCode::device_unavailable, "gles2: GL error " + std::to_string(error) + " in the frame"));
   return st.frame_failure.take();
+}
+
+// The offscreen picture into the screen. As read_back: a frame without
+// anti-aliasing leaves its clear colour undithered; one that drew over the
+// previous picture dithers all, which gives the pixels it did not touch the
+// screen's bytes of the frame before (the offscreen picture is undithered).
+Status Gles2Backend::State::resolve_to_screen() {
+  const ScreenSurface& screen = *context->screen();
+  ScreenResolveDesc d;
+  d.image = offscreen.color_texture();
+  d.image_width = offscreen.width();
+  d.image_height = offscreen.height();
+  d.k = k;
+  d.width = screen.width;
+  d.height = screen.height;
+  d.rotation = screen.rotation;
+  d.region = region;
+  d.dither565 = target.dither && bytes_per_pixel(target.color.format) == 2;
+  d.screen565 = screen565;
+  d.background = k == 1 && frame.clear.color ? &frame.clear.color_value : nullptr;
+  d.highp = caps.has(extension_fragment_highp);
+  return screen_resolve.draw(d, gl);
 }
 
 }  // namespace facet::gles2

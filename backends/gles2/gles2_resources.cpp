@@ -61,6 +61,7 @@ Status Gles2Backend::State::upload(Gles2Texture& texture) {
 Status Gles2Backend::State::restore() {
   shaders.clear(false);
   offscreen.release(false);
+  screen_resolve.release(false);
   gl.reset();
   query();
   FirstFailure first;

@@ -35,6 +35,7 @@ class OffscreenTarget {
   void release(bool context_alive);
 
   GLuint framebuffer() const { return framebuffer_; }
+  GLuint color_texture() const { return color_; }
   std::int32_t width() const { return width_; }
   std::int32_t height() const { return height_; }
   std::size_t gpu_bytes() const;

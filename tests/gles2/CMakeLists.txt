@@ -69,6 +69,8 @@ if(TARGET facet_gles2)
     facet_gles2_test(facet_gles2_agreement_test SOURCES agreement_test.cpp
       LIBS facet::gles2 facet_demo facet::gltf facet::png)
     facet_agreement_definitions(facet_gles2_agreement_test)
+    # The on-screen path: frames in a pbuffer screen's default framebuffer.
+    facet_gles2_test(facet_gles2_screen_test SOURCES screen_test.cpp LIBS facet::gles2 facet::soft facet_demo facet::png)
   endif()
 
   # No EGL vendor for glvnd to load: create() must say device_unavailable and

@@ -227,7 +227,9 @@ TEST(Gles2EveryPath, TheSceneOfEveryPathAgreesWithTheSoftwareBackend) {
 TEST(Gles2Contexts, APbufferContextDrawsAsTheSurfacelessOneDoes) {
   std::unique_ptr<Gles2Backend> surfaceless = create_backend_or_skip();
   if (!surfaceless) return;
-  Result<std::unique_ptr<EglContext>> pbuffer = EglContext::create({EglSurfaceKind::pbuffer});
+  EglContextDesc pbuffer_desc;
+  pbuffer_desc.surface = EglSurfaceKind::pbuffer;
+  Result<std::unique_ptr<EglContext>> pbuffer = EglContext::create(pbuffer_desc);
   if (!pbuffer) GTEST_SKIP() << "no pbuffer config on this display: " << pbuffer.error().message;
   EXPECT_STREQ((*pbuffer)->name(), "EGL pbuffer");
   Gles2BackendDesc desc;
