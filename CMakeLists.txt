@@ -29,6 +29,7 @@ option(FACET_BOARD_TESTS "Build the device tests that run in the emulated ARM bo
 set(FACET_WITH_GLES2 AUTO CACHE STRING "Build facet::gles2, the OpenGL ES 2.0 backend over EGL: ON, OFF, or AUTO (ON where pkg-config finds egl and glesv2)")
 set(FACET_WITH_PROBE AUTO CACHE STRING "Build facet_probe and facet-probe, which list a machine's DRM, fbdev, input, GPIO and V4L2 devices: ON, OFF, or AUTO (ON where pkg-config finds libdrm, libevdev and libgpiod)")
 set(FACET_WITH_DRM AUTO CACHE STRING "Build facet::drm_display, the DRM/KMS dumb-buffer display (libdrm): ON, OFF, or AUTO (ON where pkg-config finds libdrm)")
+set(FACET_WITH_GBM AUTO CACHE STRING "Build facet::gbm_display, DRM/KMS through GBM and EGL for the GLES2 backend: ON, OFF, or AUTO (ON where pkg-config finds gbm, egl and libdrm, and the DRM display is built)")
 set(FACET_WITH_OSMESA AUTO CACHE STRING "Build facet::gles2_osmesa, the GLES2 backend on Mesa's OSMesa context: ON, OFF, or AUTO (ON where pkg-config finds osmesa)")
 
 include(GNUInstallDirs)

@@ -39,6 +39,16 @@ endif()
 if(FACET_HAVE_GLES2 OR FACET_HAVE_OSMESA)
   add_subdirectory(gles2)
 endif()
+# facet::gbm_display (display/gbm/): GBM and EGL on the DRM display's card
+# selection, so it needs facet::drm_display too.
+if(NOT FACET_HAVE_DRM)
+  set(FACET_WITH_GBM OFF)
+endif()
+facet_optional_gl(FACET_WITH_GBM "gbm;egl;libdrm" FACET_GBM_EGL)
+set(FACET_HAVE_GBM ${FACET_HAVE_FACET_WITH_GBM} CACHE INTERNAL "facet::gbm_display is built")
+if(FACET_HAVE_GBM)
+  add_subdirectory(display/gbm)
+endif()
 
 # facet_probe (probe/): libdrm, libevdev and libgpiod for the target; armel's
 # cross setup installs none of them, so AUTO leaves the probe out there. It

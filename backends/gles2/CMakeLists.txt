@@ -45,7 +45,7 @@ target_link_libraries(facet_gles2_renderer PRIVATE facet::runtime)
 facet_unity_build(facet_gles2_renderer)
 
 if(FACET_HAVE_GLES2)
-  add_library(facet_gles2 egl_context.cpp $<TARGET_OBJECTS:facet_gles2_renderer>)
+  add_library(facet_gles2 egl_context.cpp egl_error.cpp egl_target_context.cpp $<TARGET_OBJECTS:facet_gles2_renderer>)
   add_library(facet::gles2 ALIAS facet_gles2)
   set_target_properties(facet_gles2 PROPERTIES EXPORT_NAME gles2 OUTPUT_NAME facet_gles2)
   facet_target_options(facet_gles2)

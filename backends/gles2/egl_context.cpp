@@ -7,18 +7,12 @@
 #include <mutex>
 #include <string>
 
+#include "backends/gles2/egl_error.h"
 #include "backends/gles2/gl_caps.h"
 #include "backends/gles2/screen_turn.h"
 
 namespace facet::gles2 {
 namespace {
-
-Error egl_error(const char* call, EGLint code) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%04X", static_cast<unsigned>(code));
-  return make_error(ErrorCode::device_unavailable, std::string("EGL: ") + call + " failed (EGL error " + text + ")");
-}
-Error egl_error(const char* call) { return egl_error(call, eglGetError()); }
 
 // The surfaceless platform needs no window system; older Mesa and other
 // vendors' EGL offer only the default display.

@@ -51,6 +51,8 @@ class EglContext final : public GlContext {
   const ScreenSurface* screen() const override { return desc_.screen ? &*desc_.screen : nullptr; }
 
   EGLDisplay display() const { return display_; }
+  EGLSurface surface() const { return surface_; }  // the pbuffer, EGL_NO_SURFACE where there is none
+  EGLContext egl_context() const { return context_; }
   EglSurfaceKind surface_kind() const { return kind_; }
 
  private:

@@ -18,6 +18,7 @@
 #include "apps/common/demo_scene.h"
 #include "backends/display/png/png_io.h"
 #include "backends/gles2/egl_context.h"
+#include "backends/gles2/egl_target_context.h"
 #include "backends/soft/soft_backend.h"
 #include "bench/mesa_reference/image_diff.h"
 #include "runtime/backend/image.h"
@@ -258,6 +259,37 @@ TEST(Gles2Screen, TheDitherIsTheSoftwareBackendsPixelForPixel) {
             << "pixel " << x << "," << y << " turned " << rotation_degrees(rotation);
       }
   }
+}
+
+// A display's EGL target (display.h: its display, surface and context) drawn
+// through EglTargetContext, the pbuffer screen standing in for the display's
+// window surface: the frames are those of the context that owns the surface.
+TEST(Gles2Screen, ADisplaysEglTargetIsDrawnAsItsOwnContextDraws) {
+  const SceneCase c = facet::test::scene_cases[2];
+  const apps::DemoScene* scene = apps::find_demo_scene(c.scene);
+  ASSERT_NE(scene, nullptr);
+  ScreenBackend owner = make_screen(c.width, c.height, Rotation::cw90, false);
+  if (!owner.backend) return;
+  RenderTarget target;
+  target.color = ColorSurface{nullptr, 0, c.width, c.height, PixelFormat::xrgb8888};
+  render(*scene, *owner.backend, target, c, AntiAliasing::grid2x2);
+  ASSERT_TRUE(owner.context->make_current().ok());
+  const Image by_owner = read_screen(c.width, c.height, Rotation::cw90, PixelFormat::xrgb8888);
+
+  EglTargetContext display_context(EglTargetContextDesc{owner.context->display(), owner.context->surface(),
+                                                        owner.context->egl_context(),
+                                                        ScreenSurface{c.width, c.height, Rotation::cw90}});
+  EXPECT_STREQ(display_context.name(), "EGL window surface");
+  Gles2BackendDesc desc;
+  desc.context = &display_context;
+  std::unique_ptr<Gles2Backend> backend = create_backend_or_skip(desc);
+  if (!backend) return;
+  render(*scene, *backend, target, c, AntiAliasing::grid2x2);
+  EXPECT_EQ(backend->info().screen_frames_resolved, 1u);
+  ASSERT_TRUE(display_context.make_current().ok());
+  EXPECT_EQ(must_diff(read_screen(c.width, c.height, Rotation::cw90, PixelFormat::xrgb8888), by_owner, 0).pixels_off,
+            0u);
+  EXPECT_EQ(display_context.recreate().code(), ErrorCode::device_unavailable) << "the display owns the context";
 }
 
 TEST(Gles2Screen, AScreenTargetHasNoPixelsAndTheScreensSize) {
