@@ -97,6 +97,9 @@ add_subdirectory(apps)
 add_subdirectory(cross)
 add_subdirectory(layers)
 add_subdirectory(fuzz)
+# The GLES2 smoke set's programs (tests/gles2: cross builds), a target that is
+# there in every build so that the ARM stages can always name it.
+add_custom_target(facet_gles2_smoke)
 if(TARGET facet_gles2)
   add_subdirectory(gles2)
 endif()

@@ -21,6 +21,10 @@ declare -A debian_arch=([aarch64]=arm64 [armhf]=armhf [armel]=armel)
 # aarch64 and armhf also get the libraries of the emulated board's device tests
 # (tests/board: libdrm, libevdev, libgpiod; linux-libc-dev, with libc6-dev, has
 # videodev2.h and uinput.h).
+# aarch64 and armhf also get the GLES2 backend's and the GBM display's libraries
+# (libegl-dev, libgles-dev, libgbm-dev) and Mesa's EGL and DRI drivers, which
+# its smoke tests run on under qemu-user (llvmpipe, EGL surfaceless) and the
+# board's GBM test on vkms (kms_swrast) through the host's root.
 declare -A target_libs=(
   [aarch64]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6 libdrm-dev libevdev-dev libgpiod-dev"
   [armhf]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6 libdrm-dev libevdev-dev libgpiod-dev"
@@ -29,6 +33,9 @@ declare -A target_libs=(
   # Its tests run on the cross toolchain's own libc and libstdc++ (qemu -L).
   [armel]="libgtest-dev libgmock-dev pkgconf"
 )
+gles2_libs="libegl-dev libgles-dev libgbm-dev libegl-mesa0 libgl1-mesa-dri"
+target_libs[aarch64]+=" $gles2_libs"
+target_libs[armhf]+=" $gles2_libs"
 # Where armel's libpng and zlib are unpacked (static archives only, linked into
 # the binaries, so qemu needs no target copy of them at run time).
 armel_root=/opt/facet-cross/arm-linux-gnueabi

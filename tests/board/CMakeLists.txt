@@ -37,6 +37,11 @@ target_compile_definitions(facet_board_tests PRIVATE _FILE_OFFSET_BITS=64)
 # facet_probe (backends/probe): built wherever these libraries are found, so here too.
 target_link_libraries(facet_board_tests PRIVATE facet_probe facet::drm_display facet::display facet_demo
   PkgConfig::FACET_BOARD_DEVICES GTest::gtest GTest::gtest_main)
+# The GLES2 backend on vkms through the GBM display, where the build has both.
+if(FACET_HAVE_GBM AND TARGET facet_gles2)
+  target_sources(facet_board_tests PRIVATE gbm_display_test.cpp ${PROJECT_SOURCE_DIR}/bench/mesa_reference/image_diff.cpp)
+  target_link_libraries(facet_board_tests PRIVATE facet::gbm_display facet::gles2)
+endif()
 set_target_properties(facet_board_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 if(CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")

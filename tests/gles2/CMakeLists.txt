@@ -51,6 +51,50 @@ function(facet_agreement_definitions target)
   endif()
 endfunction()
 
+# Cross builds (tests under qemu-user, llvmpipe on EGL surfaceless): a smoke
+# set only, label gles2_smoke, which the ARM stages run within the CI budget's
+# gles2-cross line: the two test programs the set needs (target
+# facet_gles2_smoke builds just them) and a few of their tests, each by its
+# GoogleTest filter: coverage, the 565 dither and the anti-aliased resolve
+# offscreen, and on a pbuffer screen the dither and one scene's agreement with
+# the software backend through the GPU resolve pass.
+set(gles2_smoke_tests
+  "facet_gles2_backend_test:Gles2Coverage.ATriangleFillsThePixelsWhoseCentresItCovers"
+  "facet_gles2_backend_test:Gles2Formats.Rgb565IsDitheredAsTheSoftwareBackendDithers"
+  "facet_gles2_backend_test:Gles2/Gles2AntiAliasing.EdgePixelsAreTheRoundedMeanOfTheirSamples/grid2x2"
+  "facet_gles2_screen_test:Gles2Screen.TheDitherIsTheSoftwareBackendsPixelForPixel"
+  "facet_gles2_screen_test:Gles2Screen/ScreenAgreement.AgreesWithTheSoftwareBackendAndTheOffscreenPath/cube_rgb565_dither_aa2")
+if(TARGET facet_gles2 AND CMAKE_CROSSCOMPILING)
+  add_executable(facet_gles2_backend_test gles2_backend_test.cpp ${image_diff})
+  set(smoke_targets facet_gles2_backend_test)
+  target_link_libraries(facet_gles2_backend_test PRIVATE facet::gles2 facet_test_paths GTest::gtest GTest::gtest_main)
+  if(TARGET facet_demo AND TARGET facet::png)
+    add_executable(facet_gles2_screen_test screen_test.cpp ${image_diff})
+    target_link_libraries(facet_gles2_screen_test PRIVATE facet::gles2 facet::soft facet_demo facet::png
+      facet_test_paths GTest::gtest GTest::gtest_main)
+    list(APPEND smoke_targets facet_gles2_screen_test)
+  endif()
+  foreach(target ${smoke_targets})
+    facet_target_options(${target})
+    add_dependencies(facet_gles2_smoke ${target})
+  endforeach()
+  foreach(entry ${gles2_smoke_tests})
+    string(REPLACE ":" ";" parts "${entry}")
+    list(GET parts 0 target)
+    list(GET parts 1 filter)
+    if(NOT TARGET ${target})
+      continue()
+    endif()
+    add_test(NAME gles2_smoke.${filter} COMMAND ${target} --gtest_filter=${filter})
+    # The filter must find its test: a renamed test fails here, not passes empty.
+    set_tests_properties(gles2_smoke.${filter} PROPERTIES LABELS "gles2_smoke;gles2"
+      PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\."
+      FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]|\\[  FAILED  \\]"
+      ENVIRONMENT "${gles2_env};FACET_REQUIRE_GLES2=1")
+  endforeach()
+  return()
+endif()
+
 if(TARGET facet_gles2)
   facet_gles2_test(facet_gles2_backend_test SOURCES gles2_backend_test.cpp LIBS facet::gles2)
   # The contract's checks alike on the null, software and GLES2 backends.
