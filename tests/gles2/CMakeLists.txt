@@ -78,6 +78,14 @@ if(TARGET facet_gles2 AND CMAKE_CROSSCOMPILING)
     facet_target_options(${target})
     add_dependencies(facet_gles2_smoke ${target})
   endforeach()
+  # 32-bit ARM: llvmpipe's JIT under qemu-arm draws these shaders' colours
+  # wrong (a flat triangle 255,120,120 for 200,60,120) where softpipe, Mesa's
+  # rasterizer without a JIT, draws them right; the smoke set runs on softpipe
+  # there.
+  set(smoke_env ${gles2_env} FACET_REQUIRE_GLES2=1)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
+    list(APPEND smoke_env GALLIUM_DRIVER=softpipe)
+  endif()
   foreach(entry ${gles2_smoke_tests})
     string(REPLACE ":" ";" parts "${entry}")
     list(GET parts 0 target)
@@ -90,7 +98,7 @@ if(TARGET facet_gles2 AND CMAKE_CROSSCOMPILING)
     set_tests_properties(gles2_smoke.${filter} PROPERTIES LABELS "gles2_smoke;gles2"
       PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\."
       FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]|\\[  FAILED  \\]"
-      ENVIRONMENT "${gles2_env};FACET_REQUIRE_GLES2=1")
+      ENVIRONMENT "${smoke_env}")
   endforeach()
   return()
 endif()
