@@ -15,8 +15,9 @@
 //   straight to the screen (soft::flush_to_output with user = &output): no
 //   full-size shadow is then needed. Scan-out memory may be write-combined
 //   (dumb buffers on VC4, Mali DP): write it, never read it.
-// - egl: an EGL window surface for the GLES2 backend. Declared here; no driver
-//   in this tree offers it yet (acquire never returns it).
+// - egl: an EGL window surface for the GLES2 backend, with its context: the
+//   GBM display's (backends/display/gbm). The backend draws into it through
+//   gles2::EglTargetContext; present() swaps it.
 //
 // Errors are values (runtime/core/error.h). A display that went away (its
 // connector unplugged, its device removed) answers ErrorCode::device_lost from
