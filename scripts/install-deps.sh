@@ -24,6 +24,9 @@ packages=(
   # libdrm for facet::drm_display too, the DRM/KMS dumb-buffer display
   # (FACET_WITH_DRM), and its host tests (tests/display/drm).
   libdrm-dev libevdev-dev libgpiod-dev
+  # facet::gbm_display (FACET_WITH_GBM): DRM/KMS through GBM and EGL for the
+  # GLES2 backend, and its host tests (tests/display/gbm).
+  libgbm-dev
   # The emulated ARM board (docs/BOARD.md): qemu-system-aarch64 boots it, cpio
   # packs its initramfs. Its kernel, headers, kbuild, source and busybox are
   # downloaded by toolchains/board/prepare.sh, not installed.
