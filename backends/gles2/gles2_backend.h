@@ -45,9 +45,9 @@
 // whose rows run bottom-up, turned by the panel's rotation; the target then
 // has no pixels, only the logical size and format. The turn is made by the
 // projection (screen_turn.h), vertices still snapped to the logical pixel
-// grid. A frame with anti-aliasing or a dithered 565 format is drawn into the
+// grid. A frame with anti-aliasing or a 565 format is drawn into the
 // framebuffer object as above and taken to the screen by a GPU pass
-// (screen_resolve.h: the same rounded mean, the same dither); any other is
+// (screen_resolve.h: the same rounded mean, truncation and dither); any other is
 // drawn on the screen directly. A frame without a colour clear draws over the
 // picture the framebuffer holds (the default framebuffer's after a swap is the
 // EGL surface's to define). The offscreen path is what headless use and the

@@ -91,11 +91,12 @@ void Gles2Backend::State::place_viewport(const RenderTarget& target) {
 }
 
 // A screen frame goes through the offscreen framebuffer where the GPU resolve
-// pass has work to do (anti-aliasing, 565 dither), else straight to the screen.
+// pass has work to do (anti-aliasing; a 565 target, truncated as the software
+// backend encodes it, where GL would round), else straight to the screen.
 FramePath Gles2Backend::State::path_of(const RenderTarget& target) const {
   if (!context->screen()) return FramePath::offscreen;
-  const bool dither565 = target.dither && bytes_per_pixel(target.color.format) == 2;
-  return k > 1 || dither565 ? FramePath::screen_resolve : FramePath::screen_direct;
+  const bool format565 = bytes_per_pixel(target.color.format) == 2;
+  return k > 1 || format565 ? FramePath::screen_resolve : FramePath::screen_direct;
 }
 
 // The viewport and scissor of a frame drawn on the screen: the logical
@@ -173,7 +174,8 @@ Status Gles2Backend::State::resolve_to_screen() {
   d.height = screen.height;
   d.rotation = screen.rotation;
   d.region = region;
-  d.dither565 = target.dither && bytes_per_pixel(target.color.format) == 2;
+  d.format565 = bytes_per_pixel(target.color.format) == 2;
+  d.dither565 = target.dither;
   d.screen565 = screen565;
   d.background = k == 1 && frame.clear.color ? &frame.clear.color_value : nullptr;
   d.highp = caps.has(extension_fragment_highp);

@@ -57,11 +57,13 @@ void main() {
     remainder += row - q * samples;
   }
   vec4 c = quotient + floor((remainder + floor(samples / 2.0)) / samples);
+#ifdef FORMAT565
 #ifdef DITHER565
   if (any(notEqual(c, u_background))) {
     float t = bayer4(pixel);
     c.rgb = min(c.rgb + floor(vec3(t / 2.0, t / 4.0, t / 2.0)), 255.0);
   }
+#endif
   vec3 levels = floor(c.rgb / vec3(8.0, 4.0, 8.0));
 #ifdef SCREEN565
   gl_FragColor = vec4(levels / vec3(31.0, 63.0, 31.0), 1.0);
@@ -81,7 +83,8 @@ int k_index(std::int32_t k) { return k == 4 ? 2 : k == 2 ? 1 : 0; }
 std::string defines(const ScreenResolveDesc& d) {
   std::string text = d.highp ? "precision highp float;\n" : "precision mediump float;\n";
   text += "#define K " + std::to_string(d.k) + "\n";
-  if (d.dither565) text += "#define DITHER565 1\n";
+  if (d.format565) text += "#define FORMAT565 1\n";
+  if (d.format565 && d.dither565) text += "#define DITHER565 1\n";
   if (d.screen565) text += "#define SCREEN565 1\n";
   return text;
 }
@@ -99,7 +102,8 @@ void turn_matrix(Rotation rotation, GLfloat out[4]) {
 }  // namespace
 
 Result<ScreenResolve::Program*> ScreenResolve::program_for(const ScreenResolveDesc& d) {
-  Program& p = programs_[std::size_t(k_index(d.k) * 2 + (d.dither565 ? 1 : 0))];
+  const int format = d.format565 ? (d.dither565 ? 2 : 1) : 0;
+  Program& p = programs_[std::size_t(k_index(d.k) * 3 + format)];
   if (p.program) return &p;
   const std::string head = defines(d);
   Result<ShaderProgram> built = build_program("precision highp float;\n" + std::string(vertex_source),

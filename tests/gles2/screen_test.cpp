@@ -126,6 +126,7 @@ constexpr Variant variants[] = {
     {"xrgb8888", PixelFormat::xrgb8888, false, AntiAliasing::none, Rotation::none},
     {"xrgb8888_cw90", PixelFormat::xrgb8888, false, AntiAliasing::none, Rotation::cw90},
     {"xrgb8888_cw270", PixelFormat::xrgb8888, false, AntiAliasing::none, Rotation::cw270},
+    {"rgb565", PixelFormat::rgb565, false, AntiAliasing::none, Rotation::none},
     {"rgb565_dither", PixelFormat::rgb565, true, AntiAliasing::none, Rotation::none},
     {"rgb565_dither_cw180", PixelFormat::rgb565, true, AntiAliasing::none, Rotation::cw180},
     {"xrgb8888_aa2", PixelFormat::xrgb8888, false, AntiAliasing::grid2x2, Rotation::none},
@@ -133,7 +134,7 @@ constexpr Variant variants[] = {
     {"rgb565_dither_aa2", PixelFormat::rgb565, true, AntiAliasing::grid2x2, Rotation::none},
 };
 
-bool resolved(const Variant& v) { return v.aa != AntiAliasing::none || v.dither; }
+bool resolved(const Variant& v) { return v.aa != AntiAliasing::none || bytes_per_pixel(v.format) == 2; }
 
 // One frame of the scene drawn into `target` by `backend`.
 void render(const apps::DemoScene& scene, Backend& backend, const RenderTarget& target, const SceneCase& c,
