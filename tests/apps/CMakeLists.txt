@@ -292,6 +292,18 @@ else()
   facet_tool_test(facet_bench.gles2_not_built TOOL facet-bench STATUS 5 ARGS --backend gles2
     STDERR "backend 'gles2' is not in this build")
 endif()
+# Cross builds: the tools' GLES2 renders take 8 to 32 s each under qemu-user
+# (aarch64, llvmpipe), past the CI budget's gles2-cross line, so there they are
+# registered disabled; the refusals and the missing EGL vendor still run, and
+# tests/gles2's gles2_smoke set renders on the target.
+if(CMAKE_CROSSCOMPILING AND TARGET facet_gles2)
+  foreach(render facet_render.gles2_handheld facet_render.gles2_stats facet_render.gles2_rotate_270
+                 facet_bench.gles2_one_line)
+    if(TEST ${render})
+      set_tests_properties(${render} PROPERTIES DISABLED TRUE)
+    endif()
+  endforeach()
+endif()
 
 if(TARGET embed-rgb565)
   facet_tool_test(embed_rgb565.writes_png TOOL embed-rgb565 STATUS 0 ARGS ${out}/embed-rgb565.png
@@ -329,6 +341,9 @@ if(TARGET facet-render AND TARGET facet_gltf)
       ARGS ${animated}/SimpleSkin/SimpleSkin.gltf --sheet 2x2 --frames 3 --size 40x30 --backend gles2
         --out ${seq}/skin_sheet_gles2.png
       FILE ${seq}/skin_sheet_gles2.png SIZE 80x60)
+    if(CMAKE_CROSSCOMPILING)  # as the tools' other GLES2 renders, above
+      set_tests_properties(facet_render.animation_sheet_gles2 PROPERTIES DISABLED TRUE)
+    endif()
   endif()
   facet_tool_test(facet_render.sequence_needs_pattern TOOL facet-render STATUS 2
     ARGS ${animated}/BoxAnimated/BoxAnimated.gltf --frames 4 --out ${seq}/plain.png
