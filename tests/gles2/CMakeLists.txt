@@ -78,10 +78,10 @@ if(TARGET facet_gles2 AND CMAKE_CROSSCOMPILING)
     facet_target_options(${target})
     add_dependencies(facet_gles2_smoke ${target})
   endforeach()
-  # 32-bit ARM: llvmpipe's JIT under qemu-arm draws these shaders' colours
-  # wrong (a flat triangle 255,120,120 for 200,60,120) where softpipe, Mesa's
-  # rasterizer without a JIT, draws them right; the smoke set runs on softpipe
-  # there.
+  # 32-bit ARM: llvmpipe's JIT under qemu-arm (qemu-user; on the emulated
+  # board it draws right) draws these shaders' colours wrong (a flat triangle
+  # 255,120,120 for 200,60,120) where softpipe, Mesa's rasterizer without a
+  # JIT, draws them right; the smoke set runs on softpipe there.
   set(smoke_env ${gles2_env} FACET_REQUIRE_GLES2=1)
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
     list(APPEND smoke_env GALLIUM_DRIVER=softpipe)
