@@ -62,8 +62,7 @@ Status GbmDisplay::choose_output(const drm::DrmDisplayDesc& desc) {
 }
 
 // The mode as the DRM display chooses it (`current`: the CRTC's mode now,
-// set again with the GBM buffer); the format among the plane's that GBM
-// renders: the one asked for, else XRGB8888, else RGB565.
+// set again with the GBM buffer), then the format.
 Status GbmDisplay::choose_mode_and_format(const display::DisplayDesc& desc, const drm::PrimaryPlane& plane) {
   const std::string& path = card_.path;
   if (desc.mode.kind == display::ModeRequest::Kind::current) {
@@ -77,32 +76,45 @@ Status GbmDisplay::choose_mode_and_format(const display::DisplayDesc& desc, cons
     if (!chosen) return make_error(chosen.code(), path + " " + card_.connector.name + ": " + chosen.error().message);
     output_.mode = card_.connector.modes[*chosen];
   }
-  PixelFormat wanted = desc.format;
+  Result<PixelFormat> format = choose_scanout_format(desc.format, plane);
+  if (!format) return format.error();
+  drm::log_line(log_, path + " " + card_.connector.name + ": mode " + drm::describe_mode(output_.mode) +
+                          ", scanning out " + pixel_format_name(*format) + " through GBM");
+  fill_info(desc, *format);
+  return {};
+}
+
+// Among the plane's formats, one that GBM renders: the one asked for, else
+// XRGB8888, else RGB565.
+Result<PixelFormat> GbmDisplay::choose_scanout_format(PixelFormat wanted, const drm::PrimaryPlane& plane) const {
+  const std::string& path = card_.path;
   if (wanted != PixelFormat::undefined && !renderable(wanted))
     return make_error(ErrorCode::unsupported, path + ": format " + drm::format_code_name(std::uint32_t(wanted)) +
                                                   ": GBM here renders XRGB8888 or RGB565");
+  const auto& offered = plane.formats;
   if (wanted == PixelFormat::undefined)
-    wanted = std::find(plane.formats.begin(), plane.formats.end(), std::uint32_t(PixelFormat::xrgb8888)) !=
-                     plane.formats.end()
+    wanted = std::find(offered.begin(), offered.end(), std::uint32_t(PixelFormat::xrgb8888)) != offered.end()
                  ? PixelFormat::xrgb8888
                  : PixelFormat::rgb565;
-  Result<PixelFormat> format = drm::choose_format(plane.formats, wanted);
+  Result<PixelFormat> format = drm::choose_format(offered, wanted);
   if (!format) return make_error(format.code(), path + ": " + format.error().message);
-  drm::log_line(log_, path + " " + card_.connector.name + ": mode " + drm::describe_mode(output_.mode) +
-                          ", scanning out " + pixel_format_name(*format) + " through GBM");
-  info_.format = *format;
+  return *format;
+}
+
+void GbmDisplay::fill_info(const display::DisplayDesc& desc, PixelFormat format) {
+  info_.format = format;
   info_.rotation = desc.rotation;
   info_.present = display::PresentMode::vsync;
   info_.mode_width = output_.mode.hdisplay;
   info_.mode_height = output_.mode.vdisplay;
   info_.width = turned(desc.rotation) ? info_.mode_height : info_.mode_width;
   info_.height = turned(desc.rotation) ? info_.mode_width : info_.mode_height;
+  // The mode's exact rate: pixel clock (kHz) over the pixels of a frame.
   const std::uint64_t pixels = std::uint64_t{output_.mode.htotal} * output_.mode.vtotal;
   info_.refresh_mhz = pixels == 0 ? 0 : std::uint32_t(std::uint64_t{output_.mode.clock} * 1000000u / pixels);
   info_.buffer_count = 2;
   info_.bytes_per_buffer =
       std::size_t(info_.mode_width) * std::size_t(info_.mode_height) * std::size_t(bytes_per_pixel(info_.format));
-  return {};
 }
 
 Status GbmDisplay::create_surface() {

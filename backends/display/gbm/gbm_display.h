@@ -66,6 +66,8 @@ class GbmDisplay final : public display::Display {
   explicit GbmDisplay(drm::OpenCard card) : card_(std::move(card)) {}
   Status choose_output(const drm::DrmDisplayDesc& desc);
   Status choose_mode_and_format(const display::DisplayDesc& desc, const drm::PrimaryPlane& plane);
+  Result<PixelFormat> choose_scanout_format(PixelFormat wanted, const drm::PrimaryPlane& plane) const;
+  void fill_info(const display::DisplayDesc& desc, PixelFormat format);
   Status create_surface();
   Status set_mode(std::uint32_t framebuffer);
   Status flip_to(gbm_bo* bo);
