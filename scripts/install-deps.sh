@@ -28,6 +28,9 @@ packages=(
   # libx11-dev), and its tests: Xvfb, which they start themselves, and XTest,
   # through which they send the window real X mouse and key events.
   libsdl2-dev xvfb libxtst-dev
+  # facet::gbm_display (FACET_WITH_GBM): DRM/KMS through GBM and EGL for the
+  # GLES2 backend, and its host tests (tests/display/gbm).
+  libgbm-dev
   # The emulated ARM board (docs/BOARD.md): qemu-system-aarch64 boots it, cpio
   # packs its initramfs. Its kernel, headers, kbuild, source and busybox are
   # downloaded by toolchains/board/prepare.sh, not installed.

@@ -57,6 +57,11 @@ if(NOT FACET_HAVE_EVDEV)
 endif()
 target_sources(facet_board_tests PRIVATE evdev_input_board_test.cpp)
 target_link_libraries(facet_board_tests PRIVATE facet::evdev_input facet::event_loop)
+# The GLES2 backend on vkms through the GBM display, where the build has both.
+if(FACET_HAVE_GBM AND TARGET facet_gles2)
+  target_sources(facet_board_tests PRIVATE gbm_display_test.cpp ${PROJECT_SOURCE_DIR}/bench/mesa_reference/image_diff.cpp)
+  target_link_libraries(facet_board_tests PRIVATE facet::gbm_display facet::gles2)
+endif()
 set_target_properties(facet_board_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 if(CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
