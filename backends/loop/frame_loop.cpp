@@ -1,5 +1,6 @@
 #include "backends/loop/frame_loop.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace facet::loop {
@@ -18,6 +19,7 @@ Result<std::unique_ptr<FrameLoop>> FrameLoop::create(const FrameLoopDesc& desc) 
   Result<FramePacer> pacer = FramePacer::create(desc.pacing, desc.clock->now_ns());
   if (!pacer) return pacer.error();
   std::unique_ptr<FrameLoop> loop(new FrameLoop(desc, *pacer));
+  if (desc.input) desc.input->start(desc.clock->now_ns());
   if (Status watched = loop->watch_display(); !watched) return watched.error();
   return loop;
 }
@@ -57,10 +59,24 @@ std::optional<LoopEnd> FrameLoop::ended() const {
   return std::nullopt;
 }
 
+bool FrameLoop::frame_due() const {
+  const std::int64_t now = desc_.clock->now_ns();
+  const bool animating = desc_.app.wants_redraw && desc_.app.wants_redraw(desc_.app.user);
+  return pacer_.frame_due(now, animating) || (desc_.input && desc_.input->pending(now));
+}
+
+// The pacer's deadline, or the input stage's where that is earlier.
+std::optional<std::int64_t> FrameLoop::wait_deadline() const {
+  std::optional<std::int64_t> deadline = pacer_.deadline(desc_.clock->now_ns());
+  if (!desc_.input) return deadline;
+  const std::optional<std::int64_t> input = desc_.input->next_deadline();
+  if (!input) return deadline;
+  return deadline ? std::min(*deadline, *input) : *input;
+}
+
 // Idle mode, nothing due: sleep in the event source until something is.
 Status FrameLoop::sleep_until_due() {
-  const std::int64_t now = desc_.clock->now_ns();
-  Result<Wake> wake = desc_.events->wait_until(pacer_.deadline(now));
+  Result<Wake> wake = desc_.events->wait_until(wait_deadline());
   stats_.count_wakeup();
   if (!wake) return wake.status();
   return event_failure_.take();
@@ -98,6 +114,10 @@ Status FrameLoop::run_frame() {
   const std::int64_t start_ns = desc_.clock->now_ns();
   const std::int64_t start_cpu_ns = desc_.clock->cpu_ns();
   const Steps steps = pacer_.begin_frame(start_ns);
+  if (desc_.input) {
+    const FrameInput& input = desc_.input->run(start_ns);
+    if (desc_.app.input) desc_.app.input(input, desc_.app.user);
+  }
   if (desc_.app.update)
     for (std::int32_t step = 0; step < steps.count; ++step) desc_.app.update(steps.each, desc_.app.user);
   display::PresentDesc present;
@@ -128,8 +148,7 @@ Result<LoopEnd> FrameLoop::run() {
   frames_this_run_ = 0;
   for (;;) {
     if (const std::optional<LoopEnd> end = ended()) return *end;
-    const bool animating = desc_.app.wants_redraw && desc_.app.wants_redraw(desc_.app.user);
-    const Status step = pacer_.frame_due(desc_.clock->now_ns(), animating) ? run_frame() : sleep_until_due();
+    const Status step = frame_due() ? run_frame() : sleep_until_due();
     if (!step) return step.error();
   }
 }

@@ -5,10 +5,14 @@
 // One frame: wait for a target (while no buffer is free and the display has
 // an fd, the wait is a poll on that fd, so signals and input still come in;
 // then acquire(), which waits for the flip where the display has no fd: the
-// wait at the top of the frame), update in the pacer's steps, render into the
-// target, present (queued, not waited for), and record the frame's statistics.
-// Idle mode sleeps in the event source between frames until an fd, a deadline
-// (wake_at) or a quit wakes it. Nothing is allocated per frame.
+// wait at the top of the frame), run the input stage where there is one (the
+// queue popped once, actions, record, gestures: input_stage.h) and hand its
+// events and gestures to the application, update in the pacer's steps, render
+// into the target, present (queued, not waited for), and record the frame's
+// statistics. Idle mode sleeps in the event source between frames until an
+// fd, a deadline (wake_at, the input stage's gesture deadlines and replayed
+// events) or a quit wakes it; queued input makes a frame due. Nothing is
+// allocated per frame.
 //
 // A display that goes away (ErrorCode::device_lost from the display) ends
 // run() with that error; the application may set_display() another one (the
@@ -25,11 +29,15 @@
 #include "runtime/loop/event_source.h"
 #include "runtime/loop/frame_pacer.h"
 #include "runtime/loop/frame_stats.h"
+#include "runtime/loop/input_stage.h"
 
 namespace facet::loop {
 
 struct FrameApp {
   void* user = nullptr;
+  // The frame's input events and gestures, before its updates; only with an
+  // input stage. Optional.
+  void (*input)(const FrameInput& input, void* user) = nullptr;
   // Advances the application's time by `step` ticks (animation, particles).
   // Optional.
   void (*update)(Ticks step, void* user) = nullptr;
@@ -48,6 +56,7 @@ struct FrameLoopDesc {
   Clock* clock = nullptr;               // required; SteadyClock with EventLoop (its deadlines are CLOCK_MONOTONIC)
   PacerDesc pacing;
   FrameApp app;
+  InputStage* input = nullptr;   // optional; the loop starts it (InputStage::start) at create()
   std::uint64_t max_frames = 0;  // run() returns after this many frames; 0: until a quit or stop()
 };
 
@@ -91,6 +100,8 @@ class FrameLoop {
   static void on_display_events(int fd, std::uint32_t ready, void* user);
   Status watch_display();
   std::optional<LoopEnd> ended() const;
+  bool frame_due() const;
+  std::optional<std::int64_t> wait_deadline() const;
   Status sleep_until_due();
   Status wait_for_target();
   Status run_frame();

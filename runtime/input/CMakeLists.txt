@@ -8,6 +8,6 @@
 # desktop window (backends/display).
 facet_runtime_library(input SOURCES action_map.cpp input_queue.cpp touch_transform.cpp
   gesture.cpp gesture_list.cpp gesture_math.cpp touch_contacts.cpp tap_recogniser.cpp drag_recogniser.cpp
-  two_finger_recogniser.cpp gesture_recogniser.cpp
+  two_finger_recogniser.cpp gesture_recogniser.cpp input_record.cpp input_recorder.cpp input_replayer.cpp
   USES facet_backend_api facet_math facet_core)
 facet_unity_build(facet_input)

@@ -115,3 +115,10 @@ if(TARGET facet_config)
     ${PROJECT_SOURCE_DIR}/tests/config/refused ${CMAKE_CURRENT_SOURCE_DIR}/corpus/config)
   set_tests_properties(fuzz.config_replay PROPERTIES LABELS "fuzz;config")
 endif()
+
+# facet::input's record files (input_record_fuzz.cpp): the parser, the round
+# trip of what it accepts, and a replay into the gesture recognisers. Seeds:
+# corpus/input_record.
+facet_add_fuzz_target(input_record_fuzz SOURCES input_record_fuzz.cpp LIBS facet::input)
+add_test(NAME fuzz.input_record_replay COMMAND input_record_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/input_record)
+set_tests_properties(fuzz.input_record_replay PROPERTIES LABELS "fuzz;input")
