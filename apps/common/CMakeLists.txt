@@ -19,6 +19,7 @@ add_library(facet_demo STATIC
   scene_tentacle.cpp
   scene_triangles.cpp
   tool_options.cpp
+  touch_scene.cpp
   # After the scenes, so that the unity build's batches of those stay as they are.
   render_options.cpp
   render_request.cpp
@@ -49,9 +50,10 @@ target_link_libraries(facet_bench_run PUBLIC facet_demo facet_tool_backend facet
 # facet_render_run: facet-render's rendering (render_run.h, render_frames.h), on
 # the backend --backend names, to PNG files.
 if(FACET_WITH_PNG)
-  add_library(facet_render_run STATIC render_frames.cpp render_run.cpp)
+  add_library(facet_render_run STATIC render_frames.cpp render_run.cpp touch_run.cpp)
   facet_target_options(facet_render_run)
-  target_link_libraries(facet_render_run PUBLIC facet_demo facet_tool_backend facet_tool_display facet::gltf facet::png)
+  target_link_libraries(facet_render_run PUBLIC facet_demo facet_tool_backend facet_tool_display facet::gltf facet::png
+    facet::event_loop)
 endif()
 
 # facet_cli_pch: CLI11 is header-only and the slowest header the tools compile

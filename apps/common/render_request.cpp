@@ -81,8 +81,35 @@ Status check_sequence(const RenderCommand& c, RenderRequest& request) {
   return {};
 }
 
+// The touch scene draws through the frame loop: its frames follow its input,
+// not --frame, and it is drawn whole, unturned, to files.
+Status check_touch(const RenderCommand& c, const RenderRequest& request) {
+  const bool input = !c.replay.empty() || !c.record.empty();
+  if (!request.touch) {
+    if (input) return bad_option("--replay and --record drive the touch scene: give --scene touch");
+    return {};
+  }
+  if (c.given.frame) return bad_option("--frame: the touch scene's frames follow its input (--replay)");
+  if (c.stats || request.sheet || c.display || request.rotation != Rotation::none)
+    return bad_option(
+        "the touch scene is drawn to files through the frame loop: not with --stats, --sheet, "
+        "--display or --rotate");
+  if (request.settings.visibility.mode != soft::Visibility::full)
+    return bad_option("--visibility: the touch scene is drawn in full mode");
+  if (!(c.fps >= 1.0 && c.fps <= 1000.0 && double(std::uint32_t(c.fps)) == c.fps))
+    return bad_option("--fps: the touch scene's frame loop takes a whole number of frames a second, 1..1000");
+  if (!c.replay.empty() && c.replay == c.record) return bad_option("--record would overwrite the --replay file");
+  return {};
+}
+
 // The scene: the file's view options or the built-in scene.
 Status check_scene(const RenderCommand& c, RenderRequest& request) {
+  if (c.gltf_path.empty() && c.scene == touch_scene_name) {
+    if (c.given.camera || c.given.background || c.given.shading || c.given.time || c.given.animation)
+      return bad_option("--camera, --background, --shading, --time and --animation need a glTF file");
+    request.touch = true;
+    return {};
+  }
   if (c.gltf_path.empty()) {
     Result<const DemoScene*> demo = check_demo(c);
     if (!demo) return demo.status();
@@ -110,6 +137,7 @@ Result<RenderRequest> check_render_command(const RenderCommand& c) {
   if (!rotation) return bad_option("--rotate '" + c.rotate + "' is not 0, 90, 180 or 270");
   request.rotation = *rotation;
   if (Status s = check_sequence(c, request); !s) return s.error();
+  if (Status s = check_touch(c, request); !s) return s.error();
   if (Status s = request.pattern || c.out.empty() ? Status{} : check_output_path(c.out); !s)
     return make_error(s.code(), "--out " + s.message());
   return request;

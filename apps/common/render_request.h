@@ -41,6 +41,9 @@ struct RenderCommand {
   std::uint32_t frames = 1;
   double fps = 30.0;
   std::string sheet;
+  // The touch scene's input (touch_run.h): an input record to replay, and one to write.
+  std::string replay;
+  std::string record;
   // Which of the options that belong to one kind of scene were given.
   struct Given {
     bool frame = false, camera = false, background = false, shading = false;
@@ -49,8 +52,12 @@ struct RenderCommand {
 };
 
 // What the command asks for, once every value is checked.
+// The scene --scene touch names: drawn through the frame loop, driven by input.
+inline constexpr const char* touch_scene_name = "touch";
+
 struct RenderRequest {
-  const DemoScene* demo = nullptr;  // nullptr: the glTF file
+  const DemoScene* demo = nullptr;  // nullptr: the glTF file, or the touch scene
+  bool touch = false;               // the touch scene (touch_scene.h), through the frame loop
   GltfViewOptions view;
   GltfLoadOptions load;  // the tools' texture budget (texture_budget.h) or the command's
   RenderSettings settings;

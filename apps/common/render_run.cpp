@@ -12,6 +12,7 @@
 #include "apps/common/render_stats.h"
 #include "apps/common/tool_backend.h"
 #include "apps/common/tool_display.h"
+#include "apps/common/touch_run.h"
 #include "backends/display/png/png_io.h"
 #include "runtime/backend/image.h"
 
@@ -91,9 +92,41 @@ Result<std::unique_ptr<display::Display>> open_render_display(const ToolDisplay&
   return opened;
 }
 
+// The touch scene's frames through the frame loop, each to its file.
+int run_touch_render(const RenderCommand& c, const RenderRequest& request) {
+  const RenderSettings& settings = request.settings;
+  Result<Image> output = Image::create(settings.size.width, settings.size.height, settings.format);
+  if (!output) return fail(ExitStatus::unrenderable_input, output.error().message);
+  const RotatedOutput unturned{output->surface(), Rotation::none, settings.size.width, settings.size.height};
+  Result<std::unique_ptr<Backend>> backend = create_backend(settings.backend, soft_backend_desc(settings, unturned));
+  if (!backend) return fail(exit_status_for(backend.code(), ToolStep::backend), backend.error().message);
+  struct Files {
+    const RenderCommand& command;
+    const RenderRequest& request;
+  } files{c, request};
+  TouchRunDesc desc;
+  desc.width = settings.size.width;
+  desc.height = settings.size.height;
+  desc.format = settings.format;
+  desc.frames = request.frames;
+  desc.fps = std::uint32_t(c.fps);
+  desc.replay_path = c.replay;
+  desc.record_path = c.record;
+  desc.backend = backend->get();
+  desc.user = &files;
+  desc.frame_done = [](const ColorSurface& image, std::uint32_t frame, void* user) -> Status {
+    const auto* f = static_cast<const Files*>(user);
+    if (f->command.out.empty()) return {};
+    return Delivery::write_file(f->request.pattern ? f->request.pattern->name(frame) : f->command.out, image);
+  };
+  if (Status s = run_touch_frames(desc); !s) return fail(exit_status_for(s.code()), s.message());
+  return exit_code(ExitStatus::success);
+}
+
 }  // namespace
 
 int run_render(const RenderCommand& c, const RenderRequest& given_request, const ToolDisplay* display_request) {
+  if (given_request.touch) return run_touch_render(c, given_request);
   RenderRequest request = given_request;
   loop::SteadyClock clock;
   std::unique_ptr<display::Display> display;

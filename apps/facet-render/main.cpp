@@ -32,6 +32,9 @@ namespace {
 std::string help_footer() {
   std::string text = "Scenes (--scene NAME, without a file):\n";
   for (const DemoScene& scene : demo_scenes()) text += "  " + std::string(scene.name) + ": " + scene.summary + "\n";
+  text += "  " + std::string(touch_scene_name) +
+          ": a cube and fireworks sparks driven by input through the frame loop (--replay, --record): drags turn\n"
+          "    the cube, a swipe spins it, a pinch scales it, a tap throws sparks, a double tap resets it\n";
   text += "\nFormats: " + render_format_names() + "\n";
   text +=
       "\nglTF files: --scene N picks scene N (default: the file's default scene). Camera:\n"
@@ -81,6 +84,9 @@ void add_options(CLI::App& app, RenderCommand& c, ConfigKeyFlags& keys) {
              given.frames);
   app.add_option("--fps", c.fps, "frames a second of a sequence")->capture_default_str();
   app.add_option("--sheet", c.sheet, "write the frames as one COLSxROWS contact sheet at --out");
+  app.add_option("--replay", c.replay,
+                 "--scene touch: an input record (docs/INPUT.md) fed at its ticks on the fake clock");
+  app.add_option("--record", c.record, "--scene touch: write the input the frames consumed to this record file");
   add_texture_budget_options(app, c.budget);
   app.footer(help_footer());
 }

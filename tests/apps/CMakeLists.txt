@@ -10,6 +10,10 @@ facet_add_test(facet_tool_options_test SOURCES tool_options_test.cpp tool_main_t
   render_request_test.cpp LIBS facet_demo facet_tool_backend facet_tool_main LABELS apps)
 facet_add_test(facet_tool_config_test SOURCES tool_config_test.cpp LIBS facet_tool_cli LABELS apps)
 facet_add_test(facet_tool_display_test SOURCES tool_display_test.cpp LIBS facet_tool_display LABELS apps display)
+if(TARGET facet_render_run)
+  # The touch scene through the frame loop: replays draw the same bytes (apps/common/touch_run.h).
+  facet_add_test(facet_touch_replay_test SOURCES touch_replay_test.cpp LIBS facet_render_run LABELS apps input)
+endif()
 facet_add_test(facet_gltf_view_test SOURCES gltf_view_test.cpp color_option_test.cpp particle_view_test.cpp
   LIBS facet_demo facet::null LABELS apps)
 
@@ -173,6 +177,24 @@ if(TARGET facet-render)
       ARGS ${FACET_GLTF_CORPUS}/validator/base/data/buffer_view/invalid_length.gltf --out ${out}/x.png
       STDERR "invalid_length.gltf: /bufferViews/0/byteLength")
   endif()
+  # The touch scene through the frame loop, driven by a hand-made input record
+  # (docs/INPUT.md): a replay writes its frames, a second replay writes the same
+  # bytes; a bad record is refused naming its line.
+  set(touch_script ${CMAKE_CURRENT_SOURCE_DIR}/data/touch_script.rec)
+  facet_tool_test(facet_render.touch_replay TOOL facet-render STATUS 0
+    ARGS --scene touch --size 96x64 --frames 40 --replay ${touch_script} --record ${out}/touch_a.rec
+      --out ${out}/touch_a_%04d.png
+    FILE ${out}/touch_a_0039.png SIZE 96x64)
+  facet_tool_test(facet_render.touch_replay_again TOOL facet-render STATUS 0
+    ARGS --scene touch --size 96x64 --frames 40 --replay ${out}/touch_a.rec --out ${out}/touch_b_%04d.png
+    FILE ${out}/touch_b_0039.png SAME_AS ${out}/touch_a_0039.png)
+  set_tests_properties(facet_render.touch_replay PROPERTIES FIXTURES_SETUP touch_replay)
+  set_tests_properties(facet_render.touch_replay_again PROPERTIES FIXTURES_REQUIRED touch_replay)
+  facet_tool_test(facet_render.touch_replay_bad_record TOOL facet-render STATUS 3
+    ARGS --scene touch --replay ${CMAKE_CURRENT_SOURCE_DIR}/data/far_triangle.gltf --out ${out}/x.png
+    STDERR "far_triangle.gltf:1: not an input record")
+  facet_tool_test(facet_render.record_needs_the_touch_scene TOOL facet-render STATUS 2
+    ARGS --scene cube --record ${out}/x.rec --out ${out}/x.png STDERR "give --scene touch")
 endif()
 
 if(corpus_found)
