@@ -79,22 +79,7 @@ MeshData ground(float half) {
   return m;
 }
 
-SceneMaterial material(glm::vec4 color) {
-  SceneMaterial m;
-  m.base_color = color;
-  m.metallic = 0.0f;
-  m.roughness = 0.9f;
-  return m;
-}
-
-std::uint32_t add_mesh(Scene& scene, MeshData data, const char* name, std::uint32_t material) {
-  ScenePrimitive primitive;
-  primitive.data = std::move(data);
-  primitive.bounds = aabb_of_points(primitive.data.positions.data(), primitive.data.vertex_count());
-  primitive.material = material;
-  scene.meshes.push_back({name, {std::move(primitive)}, {}});
-  return static_cast<std::uint32_t>(scene.meshes.size() - 1);
-}
+SceneMaterial material(glm::vec4 color) { return plain_material(color, 0.9f); }
 
 // The carried emitter's node goes round a circle in the XZ plane: cubic keys
 // every 1/8 turn for a minute, then it holds.
@@ -116,7 +101,7 @@ Scene particle_scene(const ParticleDemo& demo) {
   Scene scene;
   scene.materials = {material({0.30f, 0.32f, 0.36f, 1.0f}), material({0.12f, 0.11f, 0.10f, 1.0f}),
                      material({0.9f, 0.75f, 0.3f, 1.0f})};
-  const std::uint32_t ground_mesh = add_mesh(scene, ground(ground_half), "ground", 0);
+  const std::uint32_t ground_mesh = add_scene_mesh(scene, ground(ground_half), "ground", 0);
   scene.nodes.push_back({});
   scene.nodes[0].name = "ground";
   scene.nodes[0].mesh = ground_mesh;
@@ -134,7 +119,7 @@ Scene particle_scene(const ParticleDemo& demo) {
       }
       SceneNode node;
       node.name = std::string(e.preset) + " pedestal";
-      node.mesh = add_mesh(scene, std::move(box), "pedestal", 1);
+      node.mesh = add_scene_mesh(scene, std::move(box), "pedestal", 1);
       node.translation = {e.position.x, half_height, e.position.z};
       roots.push_back(static_cast<std::uint32_t>(scene.nodes.size()));
       scene.nodes.push_back(node);
@@ -148,7 +133,7 @@ Scene particle_scene(const ParticleDemo& demo) {
     scene.particle_emitters.push_back(desc);
     const auto index = static_cast<std::uint32_t>(scene.nodes.size());
     if (e.carried > 0.0f) {
-      node.mesh = add_mesh(scene, cube(e.carried), "carrier", 2);
+      node.mesh = add_scene_mesh(scene, cube(e.carried), "carrier", 2);
       node.translation = e.position + glm::vec3(carry_radius, 0, 0);
       scene.animations.push_back(carry_clip(index, e.position));
     }

@@ -1,6 +1,7 @@
 #include "apps/common/scene_resources.h"
 
 #include "runtime/core/check.h"
+#include "runtime/scene/bounds.h"
 
 namespace facet::apps {
 
@@ -65,6 +66,23 @@ Status SingleMeshScene::draw_single(const RenderTarget& target, const FrameDesc&
   draw.model = model;
   backend.draw(draw);
   return backend.end_frame();
+}
+
+SceneMaterial plain_material(glm::vec4 color, float roughness) {
+  SceneMaterial m;
+  m.base_color = color;
+  m.metallic = 0.0f;
+  m.roughness = roughness;
+  return m;
+}
+
+std::uint32_t add_scene_mesh(Scene& scene, MeshData data, const char* name, std::uint32_t material) {
+  ScenePrimitive primitive;
+  primitive.data = std::move(data);
+  primitive.bounds = aabb_of_points(primitive.data.positions.data(), primitive.data.vertex_count());
+  primitive.material = material;
+  scene.meshes.push_back({name, {std::move(primitive)}, {}});
+  return static_cast<std::uint32_t>(scene.meshes.size() - 1);
 }
 
 }  // namespace facet::apps

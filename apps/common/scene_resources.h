@@ -10,6 +10,7 @@
 #include "runtime/assets/primitives.h"
 #include "runtime/backend/backend.h"
 #include "runtime/core/error.h"
+#include "runtime/scene/scene.h"
 
 namespace facet::apps {
 
@@ -57,6 +58,11 @@ constexpr float pi = 3.14159265358979323846f;
 // The angle of frame `frame` of an animation turning once every frames_per_turn
 // frames. From frame % frames_per_turn, so frame 10^6 is as exact as frame 10.
 float turn_angle(std::uint32_t frame, std::uint32_t frames_per_turn);
+
+// A plain material of a built-in Scene: `color`, not metallic, this rough.
+SceneMaterial plain_material(glm::vec4 color, float roughness);
+// Appends a one-primitive mesh (its bounds computed) to a built-in Scene; its index.
+std::uint32_t add_scene_mesh(Scene& scene, MeshData data, const char* name, std::uint32_t material);
 
 // Appends a light to a frame's set (FACET_CHECK: at most max_lights).
 void add_light(LightSet& lights, LightType type, glm::vec3 color, glm::vec3 direction = {0, 0, -1});

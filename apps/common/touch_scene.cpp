@@ -18,26 +18,11 @@ constexpr float plane_half_width = 4.0f;  // the tap plane's half width at the o
 constexpr float radians_per_pixel = 0.01f;
 constexpr float spin_decay = 0.96f;  // a swipe's spin kept each 1/30 s
 
-SceneMaterial material(glm::vec4 color) {
-  SceneMaterial m;
-  m.base_color = color;
-  m.metallic = 0.0f;
-  m.roughness = 0.8f;
-  return m;
-}
+SceneMaterial touch_material(glm::vec4 color) { return plain_material(color, 0.8f); }
 
-std::uint32_t add_mesh(Scene& scene, MeshData data, const char* name, std::uint32_t material) {
-  ScenePrimitive primitive;
-  primitive.data = std::move(data);
-  primitive.bounds = aabb_of_points(primitive.data.positions.data(), primitive.data.vertex_count());
-  primitive.material = material;
-  scene.meshes.push_back({name, {std::move(primitive)}, {}});
-  return static_cast<std::uint32_t>(scene.meshes.size() - 1);
-}
-
-Scene touch_scene() {
+Scene make_touch_scene() {
   Scene scene;
-  scene.materials = {material({0.30f, 0.32f, 0.36f, 1.0f}), material({0.85f, 0.35f, 0.25f, 1.0f})};
+  scene.materials = {touch_material({0.30f, 0.32f, 0.36f, 1.0f}), touch_material({0.85f, 0.35f, 0.25f, 1.0f})};
   MeshData ground = cube(1.0f);
   for (std::size_t i = 0; i < ground.positions.size(); i += 3) {
     ground.positions[i] *= 8.0f;
@@ -46,9 +31,9 @@ Scene touch_scene() {
   }
   scene.nodes.resize(3);
   scene.nodes[0].name = "ground";
-  scene.nodes[0].mesh = add_mesh(scene, std::move(ground), "ground", 0);
+  scene.nodes[0].mesh = add_scene_mesh(scene, std::move(ground), "ground", 0);
   scene.nodes[cube_node].name = "cube";
-  scene.nodes[cube_node].mesh = add_mesh(scene, cube(1.0f), "cube", 1);
+  scene.nodes[cube_node].mesh = add_scene_mesh(scene, cube(1.0f), "cube", 1);
   scene.nodes[sparks_node].name = "sparks";
   scene.nodes[sparks_node].particle_emitter = 0;
   scene.particle_emitters.push_back(*particle_preset("fireworks"));
@@ -57,7 +42,7 @@ Scene touch_scene() {
 }
 
 // A turn about a unit axis, with facet's own sin and cos (the same bits on every CPU).
-glm::quat turn(float angle, glm::vec3 axis) {
+glm::quat axis_turn(float angle, glm::vec3 axis) {
   const float s = math::sin(angle * 0.5f);
   return glm::quat(math::cos(angle * 0.5f), axis.x * s, axis.y * s, axis.z * s);
 }
@@ -67,7 +52,7 @@ class Touch final : public TouchScene {
   explicit Touch(Backend& backend) : front_(backend) {}
 
   Status create() {
-    scene_ = touch_scene();
+    scene_ = make_touch_scene();
     if (Status s = link_node_hierarchy(scene_); !s) return s;
     pose();
     if (Status s = front_.upload(scene_, 0); !s) return s;
@@ -147,7 +132,7 @@ class Touch final : public TouchScene {
 
   void pose() {
     SceneNode& cube = scene_.nodes[cube_node];
-    cube.rotation = turn(yaw_ + drag_yaw_, {0, 1, 0}) * turn(pitch_ + drag_pitch_, {1, 0, 0});
+    cube.rotation = axis_turn(yaw_ + drag_yaw_, {0, 1, 0}) * axis_turn(pitch_ + drag_pitch_, {1, 0, 0});
     const float s = std::clamp(scale_ * pinch_, 0.25f, 3.0f);
     cube.scale = {s, s, s};
     scene_.world_transforms_dirty = true;  // the nodes were moved by hand (hierarchy.h)

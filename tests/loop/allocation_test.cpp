@@ -43,15 +43,20 @@ void invalidate_loop(void* user) { static_cast<FrameLoop*>(user)->invalidate(); 
 
 class LoopAllocation : public testing::TestWithParam<LoopMode> {};
 
-TEST_P(LoopAllocation, FramesAfterTheFirstAllocateNothing) {
-  ASSERT_TRUE(test::allocations_are_counted());
-  FakeClock clock;
+// The 80x48 headless display the tests draw to, with `buffers` buffers.
+std::unique_ptr<display::HeadlessDisplay> headless_display(FakeClock& clock, std::int32_t buffers) {
   display::HeadlessDesc display_desc;
   display_desc.width = 80;
   display_desc.height = 48;
-  display_desc.buffers = 3;
+  display_desc.buffers = buffers;
   display_desc.clock = &clock;
-  auto display = std::move(*display::HeadlessDisplay::create(display_desc));
+  return std::move(*display::HeadlessDisplay::create(display_desc));
+}
+
+TEST_P(LoopAllocation, FramesAfterTheFirstAllocateNothing) {
+  ASSERT_TRUE(test::allocations_are_counted());
+  FakeClock clock;
+  auto display = headless_display(clock, 3);
   soft::SoftBackend backend;
   auto scene = std::move(*apps::find_demo_scene("icosphere")->load(backend));
   FakeEvents events(clock, 60'000 * ms);
@@ -115,11 +120,7 @@ struct InputCount {
 
 TEST_P(LoopAllocation, FramesWithTheInputStageAllocateNothing) {
   FakeClock clock;
-  display::HeadlessDesc display_desc;
-  display_desc.width = 80;
-  display_desc.height = 48;
-  display_desc.clock = &clock;
-  auto display = std::move(*display::HeadlessDisplay::create(display_desc));
+  auto display = headless_display(clock, 2);
   soft::SoftBackend backend;
   auto scene = std::move(*apps::find_demo_scene("icosphere")->load(backend));
   FakeEvents events(clock, 60'000 * ms);
