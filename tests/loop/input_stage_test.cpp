@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "backends/display/headless/headless_display.h"
+#include "backends/loop/event_loop.h"
 #include "backends/loop/frame_loop.h"
 #include "runtime/loop/fake_events.h"
 
@@ -230,6 +231,57 @@ TEST_P(InputStageModes, ARecordingOfAScriptedStreamReplaysToTheSameFrames) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, InputStageModes, testing::Values(LoopMode::game, LoopMode::idle));
+
+// On the real clock: an idle loop with nothing else to do sleeps in poll()
+// until the timerfd the long press's deadline armed fires. Asserts what
+// happened, not how fast: the app saw the long press and stopped the loop
+// before the 5 s fallback wake.
+TEST(InputStageEventLoop, TheTimerfdWakesAnIdleLoopForALongPress) {
+  SteadyClock clock;
+  display::HeadlessDesc display_desc;
+  display_desc.width = 16;
+  display_desc.height = 8;
+  display_desc.clock = &clock;
+  auto display = std::move(*display::HeadlessDisplay::create(display_desc));
+  auto events = std::move(*EventLoop::create({false}));
+  input::InputQueue queue(8);
+  InputStageDesc stage_desc;
+  stage_desc.queue = &queue;
+  stage_desc.gestures.long_press_ns = 30 * ms;
+  auto stage = std::move(*InputStage::create(stage_desc));
+  struct App {
+    FrameLoop* loop = nullptr;
+    bool long_press = false;
+  } app;
+  FrameLoopDesc desc;
+  desc.display = display.get();
+  desc.events = events.get();
+  desc.clock = &clock;
+  desc.pacing.mode = LoopMode::idle;
+  desc.max_frames = 10;
+  desc.input = stage.get();
+  desc.app.user = &app;
+  desc.app.render = [](const display::Target&, display::PresentDesc&, void*) -> Status { return {}; };
+  desc.app.input = [](const FrameInput& in, void* user) {
+    auto* self = static_cast<App*>(user);
+    for (const input::Gesture& g : in.gestures)
+      if (g.kind == input::GestureKind::long_press && g.phase == input::GesturePhase::began) {
+        self->long_press = true;
+        self->loop->stop();
+      }
+  };
+  auto loop = std::move(*FrameLoop::create(desc));
+  app.loop = loop.get();
+  loop->wake_at(clock.now_ns() + 5000 * ms);  // a fallback, so that a broken deadline fails instead of hanging
+  input::InputEvent down = touch(input::EventKind::touch_down, 0, 4, 4);
+  down.time_ns = clock.now_ns();
+  queue.push(down);
+  const Result<LoopEnd> end = loop->run();
+  ASSERT_TRUE(end.ok());
+  EXPECT_TRUE(app.long_press);
+  EXPECT_EQ(*end, LoopEnd::stopped);
+  EXPECT_LE(loop->stats().totals().frames, 3u) << "the first frame, the down's, the long press's";
+}
 
 TEST(InputStage, AFloodLargerThanTheQueueIsBoundedAndLeavesNothingDown) {
   FakeClock clock;
