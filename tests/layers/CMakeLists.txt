@@ -15,7 +15,7 @@ set_tests_properties(layers.check layers.checker PROPERTIES LABELS layers)
 
 # layers.link_closure: what each runtime library's objects call is defined by the
 # libraries it links (nm over the archives), so the CMake links say the truth.
-set(runtime_libraries core math backend_api scene animation particles assets render loop)
+set(runtime_libraries core math backend_api scene animation particles assets render input loop)
 foreach(optional gltf config)
   if(TARGET facet_${optional})
     list(APPEND runtime_libraries ${optional})
