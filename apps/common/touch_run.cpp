@@ -95,7 +95,10 @@ Status run_touch_frames(const TouchRunDesc& desc) {
   loop_desc.pacing.step_ticks = ticks_per_second / Ticks(desc.fps);
   loop_desc.max_frames = desc.frames;
   loop_desc.input = stage->get();
-  loop_desc.app = {&app, TouchApp::input, TouchApp::update, TouchApp::render, nullptr};
+  loop_desc.app.user = &app;
+  loop_desc.app.input = TouchApp::input;
+  loop_desc.app.update = TouchApp::update;
+  loop_desc.app.render = TouchApp::render;
   Result<std::unique_ptr<loop::FrameLoop>> frame_loop = loop::FrameLoop::create(loop_desc);
   if (!frame_loop) return frame_loop.status();
   const Result<loop::LoopEnd> end = (*frame_loop)->run();

@@ -35,9 +35,6 @@ namespace facet::loop {
 
 struct FrameApp {
   void* user = nullptr;
-  // The frame's input events and gestures, before its updates; only with an
-  // input stage. Optional.
-  void (*input)(const FrameInput& input, void* user) = nullptr;
   // Advances the application's time by `step` ticks (animation, particles).
   // Optional.
   void (*update)(Ticks step, void* user) = nullptr;
@@ -48,6 +45,9 @@ struct FrameApp {
   // Whether something animates, so idle mode draws the next frame too.
   // Optional (nothing animates).
   bool (*wants_redraw)(void* user) = nullptr;
+  // The frame's input events and gestures, before its updates; only with an
+  // input stage. Optional.
+  void (*input)(const FrameInput& input, void* user) = nullptr;
 };
 
 struct FrameLoopDesc {
