@@ -124,3 +124,9 @@ if(TARGET facet_evdev_events)
   add_test(NAME fuzz.evdev_replay COMMAND evdev_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/evdev)
   set_tests_properties(fuzz.evdev_replay PROPERTIES LABELS "fuzz;evdev")
 endif()
+# facet::input's record files (input_record_fuzz.cpp): the parser, the round
+# trip of what it accepts, and a replay into the gesture recognisers. Seeds:
+# corpus/input_record.
+facet_add_fuzz_target(input_record_fuzz SOURCES input_record_fuzz.cpp LIBS facet::input)
+add_test(NAME fuzz.input_record_replay COMMAND input_record_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/input_record)
+set_tests_properties(fuzz.input_record_replay PROPERTIES LABELS "fuzz;input")
