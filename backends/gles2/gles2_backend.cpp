@@ -26,7 +26,8 @@ namespace facet::gles2 {
 namespace {
 
 struct Gles2Texture {
-  TextureData data;  // pixels emptied after upload without keep_copies
+  TextureFacts facts;  // what the contract's checks read (validate.h)
+  TextureData data;    // pixels emptied after upload without keep_copies
   bool has_copy = true;
   GpuTexture gpu;
 };
@@ -360,6 +361,11 @@ const MeshFacts* Gles2Backend::find_mesh(MeshHandle mesh) const {
 
 bool Gles2Backend::has_texture(TextureHandle texture) const { return state_->textures.get(texture.id) != nullptr; }
 
+const TextureFacts* Gles2Backend::find_texture_facts(TextureHandle texture) const {
+  const Gles2Texture* found = state_->textures.get(texture.id);
+  return found ? &found->facts : nullptr;
+}
+
 const MaterialDesc* Gles2Backend::find_material(MaterialHandle material) const {
   return state_->materials.get(material.id);
 }
@@ -435,6 +441,7 @@ Result<TextureHandle> Gles2Backend::do_create_texture(const TextureDesc& desc) {
   if (!data) return data.error();
   if (Status s = st.make_current(); !s) return s.error();
   Gles2Texture texture;
+  texture.facts = texture_facts_of(desc);
   texture.data = std::move(*data);
   if (Status s = st.upload(texture); !s) return s.error();
   if (!st.desc.keep_copies) {
@@ -457,6 +464,16 @@ void Gles2Backend::do_destroy_texture(TextureHandle handle) {
   }
   st.textures.erase(handle.id);
   st.update_memory();
+}
+
+Status Gles2Backend::do_update_texture(TextureHandle handle, const TextureUpdateDesc& update) {
+  State& st = *state_;
+  if (Status s = st.make_current(); !s) return s;
+  Gles2Texture& texture = *st.textures.get(handle.id);
+  const bool live = st.generation == st.context->generation();
+  Status s = update_texels(texture.data, live ? texture.gpu : GpuTexture{}, update);
+  st.gl.reset();
+  return s;
 }
 
 Result<MaterialHandle> Gles2Backend::do_create_material(const MaterialDesc& desc) {

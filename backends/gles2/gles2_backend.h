@@ -165,6 +165,7 @@ class Gles2Backend final : public Backend {
  private:
   const MeshFacts* find_mesh(MeshHandle mesh) const override;
   bool has_texture(TextureHandle texture) const override;
+  const TextureFacts* find_texture_facts(TextureHandle texture) const override;
   const MaterialDesc* find_material(MaterialHandle material) const override;
 
   Result<MeshHandle> do_create_mesh(const MeshDesc& desc) override;
@@ -175,6 +176,8 @@ class Gles2Backend final : public Backend {
   Status do_update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
   Result<TextureHandle> do_create_texture(const TextureDesc& desc) override;
   void do_destroy_texture(TextureHandle texture) override;
+  // glTexSubImage2D of the rectangle (and into the copy, where kept).
+  Status do_update_texture(TextureHandle texture, const TextureUpdateDesc& update) override;
   Result<MaterialHandle> do_create_material(const MaterialDesc& desc) override;
   void do_destroy_material(MaterialHandle material) override;
   // Makes the context current (recreating it and uploading every resource again

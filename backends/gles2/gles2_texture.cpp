@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <new>
 
 #include "runtime/backend/mipmaps.h"
@@ -231,6 +232,28 @@ Result<GpuTexture> upload_texture(const TextureData& t, const GlCaps& caps, floa
 void release(GpuTexture& texture) {
   if (texture.texture) glDeleteTextures(1, &texture.texture);
   texture = GpuTexture{};
+}
+
+Status update_texels(TextureData& t, const GpuTexture& gpu, const TextureUpdateDesc& u) {
+  if (gpu.resized)
+    return make_error(ErrorCode::unsupported, "gles2: texture '" + t.label +
+                                                  "' was resized at upload (a repeating non-power-of-two size "
+                                                  "without OES_texture_npot, or over the driver's limit): no update");
+  const std::size_t texel = texel_bytes(t.desc.format), row = std::size_t(u.width) * texel;
+  const auto* from = static_cast<const std::uint8_t*>(u.pixels);
+  for (std::uint32_t y = 0; y < u.height && !t.pixels.empty(); ++y)
+    std::memcpy(&t.pixels[((std::size_t(u.y) + y) * t.desc.width + u.x) * texel], from + y * row, row);
+  if (!gpu.texture) return {};
+  const GlFormat f = gl_format(t.desc.format);
+  glBindTexture(GL_TEXTURE_2D, gpu.texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, GLint(u.x), GLint(u.y), GLsizei(u.width), GLsizei(u.height), f.format, f.type,
+                  u.pixels);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  const GLenum error = glGetError();
+  if (error == GL_NO_ERROR) return {};
+  return make_error(ErrorCode::device_unavailable,
+                    "gles2: updating texture '" + t.label + "' failed (GL error " + std::to_string(error) + ")");
 }
 
 }  // namespace facet::gles2

@@ -37,6 +37,11 @@ struct GpuTexture {
 Result<TextureData> copy_texture(const TextureDesc& desc);
 Result<GpuTexture> upload_texture(const TextureData& data, const GlCaps& caps, float max_anisotropy);
 void release(GpuTexture& texture);
+// A validated update of a dynamic texture (validate_texture_update): into the
+// CPU copy where there is one, and by glTexSubImage2D into the GL texture where
+// it is live (a lost one goes up again from the copy). unsupported for a texture
+// resized at upload, whose texels are no longer where the update puts them.
+Status update_texels(TextureData& data, const GpuTexture& gpu, const TextureUpdateDesc& update);
 
 // Texels as 8-bit RGBA, resampled to width x height with GL's bilinear filter
 // (texel centres at half-integers, clamped at the edges). Exposed for tests.

@@ -28,11 +28,16 @@ Status NullBackend::do_update_mesh(MeshHandle mesh, const MeshUpdateDesc& update
 }
 
 Result<TextureHandle> NullBackend::do_create_texture(const TextureDesc& desc) {
-  TextureDesc kept = desc;
-  kept.pixels = nullptr;  // the caller's memory need not outlive the call
-  auto id = textures_.insert(kept);
+  TextureInfo info;
+  static_cast<TextureFacts&>(info) = texture_facts_of(desc);
+  auto id = textures_.insert(std::move(info));
   if (!id) return id.error();
   return TextureHandle{*id};
+}
+
+Status NullBackend::do_update_texture(TextureHandle texture, const TextureUpdateDesc&) {
+  ++textures_.get(texture.id)->updates;
+  return {};
 }
 
 Result<MaterialHandle> NullBackend::do_create_material(const MaterialDesc& desc) {

@@ -27,6 +27,10 @@ class NullBackend final : public Backend {
     std::uint32_t updates = 0;                   // update_mesh calls that succeeded
     std::uint32_t last_update_vertex_count = 0;  // the last such call's vertex_count
   };
+  // What a texture was created with (the contract's facts of it), and its updates.
+  struct TextureInfo : TextureFacts {
+    std::uint32_t updates = 0;  // update_texture calls that succeeded
+  };
 
   explicit NullBackend(const NullBackendDesc& desc = {});
   const char* name() const override { return "null"; }
@@ -44,6 +48,8 @@ class NullBackend final : public Backend {
   std::uint32_t live_materials() const { return materials_.size(); }
   // What a live mesh was created with and its updates, or nullptr.
   const MeshInfo* mesh_info(MeshHandle mesh) const { return meshes_.get(mesh.id); }
+  // What a live texture was created with and its updates, or nullptr.
+  const TextureInfo* texture_info(TextureHandle texture) const { return textures_.get(texture.id); }
   // The descriptor a live material was created with, or nullptr (its label
   // pointer is the caller's and may be gone).
   const MaterialDesc* material_desc(MaterialHandle material) const { return materials_.get(material.id); }
@@ -51,6 +57,7 @@ class NullBackend final : public Backend {
  private:
   const MeshFacts* find_mesh(MeshHandle mesh) const override { return meshes_.get(mesh.id); }
   bool has_texture(TextureHandle texture) const override { return textures_.get(texture.id) != nullptr; }
+  const TextureFacts* find_texture_facts(TextureHandle texture) const override { return textures_.get(texture.id); }
   const MaterialDesc* find_material(MaterialHandle material) const override { return materials_.get(material.id); }
 
   Result<MeshHandle> do_create_mesh(const MeshDesc& desc) override;
@@ -59,6 +66,8 @@ class NullBackend final : public Backend {
   Status do_update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
   Result<TextureHandle> do_create_texture(const TextureDesc& desc) override;
   void do_destroy_texture(TextureHandle texture) override { textures_.erase(texture.id); }
+  // Counts the update; there are no texels to rewrite.
+  Status do_update_texture(TextureHandle texture, const TextureUpdateDesc& update) override;
   Result<MaterialHandle> do_create_material(const MaterialDesc& desc) override;
   void do_destroy_material(MaterialHandle material) override { materials_.erase(material.id); }
   Status do_begin_frame(const RenderTarget& target, const FrameDesc& frame) override;
@@ -66,7 +75,7 @@ class NullBackend final : public Backend {
   Status do_end_frame() override;
 
   HandlePool<MeshInfo> meshes_;
-  HandlePool<TextureDesc> textures_;
+  HandlePool<TextureInfo> textures_;
   HandlePool<MaterialDesc> materials_;
   std::vector<DrawDesc> draws_;
   std::uint32_t max_recorded_draws_;

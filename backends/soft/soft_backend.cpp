@@ -162,6 +162,11 @@ const MeshFacts* SoftBackend::find_mesh(MeshHandle mesh) const {
 
 bool SoftBackend::has_texture(TextureHandle texture) const { return state_->res.textures.get(texture.id) != nullptr; }
 
+const TextureFacts* SoftBackend::find_texture_facts(TextureHandle texture) const {
+  const SoftTexture* found = state_->res.textures.get(texture.id);
+  return found ? &found->facts : nullptr;
+}
+
 const MaterialDesc* SoftBackend::find_material(MaterialHandle material) const {
   return state_->res.materials.get(material.id);
 }
@@ -204,6 +209,11 @@ Result<TextureHandle> SoftBackend::do_create_texture(const TextureDesc& desc) {
 void SoftBackend::do_destroy_texture(TextureHandle texture) {
   FACET_CHECK(!(in_frame() && state_->visibility != Visibility::full), "destroy_texture: inside a band-mode frame");
   state_->res.textures.erase(texture.id);
+}
+
+Status SoftBackend::do_update_texture(TextureHandle texture, const TextureUpdateDesc& update) {
+  update_soft_texture(*state_->res.textures.get(texture.id), update);
+  return {};
 }
 
 Result<MaterialHandle> SoftBackend::do_create_material(const MaterialDesc& desc) {

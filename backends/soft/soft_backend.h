@@ -158,6 +158,7 @@ class SoftBackend final : public Backend {
  private:
   const MeshFacts* find_mesh(MeshHandle mesh) const override;
   bool has_texture(TextureHandle texture) const override;
+  const TextureFacts* find_texture_facts(TextureHandle texture) const override;
   const MaterialDesc* find_material(MaterialHandle material) const override;
   // Band modes: validate_render_target's checks, the colour pixels taken as
   // present (unused), with a flush and no depth surface.
@@ -172,6 +173,9 @@ class SoftBackend final : public Backend {
   Status do_update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) override;
   Result<TextureHandle> do_create_texture(const TextureDesc& desc) override;
   void do_destroy_texture(TextureHandle texture) override;
+  // Copies the texels into the texture's level 0 in place, in every visibility
+  // mode (outside frames, as update_mesh); it allocates nothing.
+  Status do_update_texture(TextureHandle texture, const TextureUpdateDesc& update) override;
   Result<MaterialHandle> do_create_material(const MaterialDesc& desc) override;
   void do_destroy_material(MaterialHandle material) override;
   Status do_begin_frame(const RenderTarget& target, const FrameDesc& frame) override;

@@ -52,6 +52,7 @@ void build_mipmaps(SoftTexture& t) {
 
 SoftTexture make_soft_texture(const TextureDesc& desc) {
   SoftTexture t;
+  t.facts = texture_facts_of(desc);
   t.width = desc.width;
   t.height = desc.height;
   t.format = desc.format;
@@ -88,6 +89,16 @@ SoftTexture make_soft_texture(const TextureDesc& desc) {
   std::memcpy(base, desc.pixels, base_bytes);
   build_mipmaps(t);
   return t;
+}
+
+void update_soft_texture(SoftTexture& t, const TextureUpdateDesc& update) {
+  std::uint8_t* base = t.bytes8.data();
+  if (t.format == TextureFormat::rgba8) base = reinterpret_cast<std::uint8_t*>(t.rgba8.data());
+  if (t.format == TextureFormat::rgb565) base = reinterpret_cast<std::uint8_t*>(t.rgb565.data());
+  const std::size_t texel = texel_bytes(t.format), row = std::size_t(update.width) * texel;
+  const auto* from = static_cast<const std::uint8_t*>(update.pixels);
+  for (std::uint32_t y = 0; y < update.height; ++y)
+    std::memcpy(base + ((std::size_t(update.y) + y) * t.width + update.x) * texel, from + y * row, row);
 }
 
 Rgba8 sample_filtered(const SoftTexture& t, std::int32_t lambda, std::int64_t u, std::int64_t v) {

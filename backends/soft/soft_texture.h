@@ -21,6 +21,7 @@
 #include "backends/soft/color_pipeline.h"
 #include "runtime/backend/backend.h"
 #include "runtime/backend/pixel_format.h"
+#include "runtime/backend/validate.h"
 
 namespace facet::soft {
 
@@ -33,6 +34,7 @@ struct MipLevel {
 };
 
 struct SoftTexture {
+  TextureFacts facts;                   // what the contract's checks read (validate.h)
   std::uint32_t width = 0, height = 0;  // level 0
   TextureFormat format = TextureFormat::rgba8;
   TextureWrapMode wrap_s = TextureWrapMode::repeat;  // along u (columns)
@@ -61,5 +63,9 @@ struct SoftTexture {
 // Copies the texels of a validated descriptor (validate_texture_desc) and builds
 // its mipmaps when desc.mipmap_filter is not none.
 SoftTexture make_soft_texture(const TextureDesc& desc);
+
+// Copies a validated update (validate_texture_update) of a dynamic texture into
+// its level 0, row by row, where the texels already are: no reallocation.
+void update_soft_texture(SoftTexture& texture, const TextureUpdateDesc& update);
 
 }  // namespace facet::soft

@@ -36,6 +36,14 @@ void Backend::destroy_texture(TextureHandle texture) {
   do_destroy_texture(texture);
 }
 
+Status Backend::update_texture(TextureHandle texture, const TextureUpdateDesc& update) {
+  FACET_CHECK(!in_frame_, "update_texture: inside a frame (update between end_frame and begin_frame)");
+  const TextureFacts* facts = find_texture_facts(texture);
+  FACET_CHECK(facts, "update_texture: not a live texture handle");
+  if (Status s = validate_texture_update(update, *facts); !s) return s;
+  return do_update_texture(texture, update);
+}
+
 Result<MaterialHandle> Backend::create_material(const MaterialDesc& desc) {
   if (Status s = validate_material_desc(desc); !s) return s.error();
   if (desc.base_color_texture && !has_texture(desc.base_color_texture))

@@ -14,14 +14,16 @@
 
 namespace facet {
 
-struct MeshFacts;  // validate.h
+struct MeshFacts;     // validate.h
+struct TextureFacts;  // validate.h
 
 // The entry points are not virtual: each runs the checks the contract makes of
 // every call (validate.h), once and with one set of messages, then the
 // backend's own do_* function. So every backend refuses a bad call with the
 // same error code and message, or the same FACET_CHECK, and a backend cannot
 // leave a check out. A backend implements the do_* functions and tells the
-// checks what it holds (find_mesh, has_texture, find_material).
+// checks what it holds (find_mesh, has_texture, find_texture_facts,
+// find_material).
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -36,6 +38,12 @@ class Backend {
   Status update_mesh(MeshHandle mesh, const MeshUpdateDesc& update);
   Result<TextureHandle> create_texture(const TextureDesc& desc);
   void destroy_texture(TextureHandle texture);
+  // Rewrites a rectangle of a dynamic texture's texels in place (TextureUpdateDesc),
+  // the handle and the texture's storage staying the same, outside a frame only
+  // (as update_mesh). invalid_argument, naming the texture's label, for a texture
+  // that is not dynamic or an update without pixels; out_of_range for a
+  // rectangle outside the texture; nothing changes then.
+  Status update_texture(TextureHandle texture, const TextureUpdateDesc& update);
   Result<MaterialHandle> create_material(const MaterialDesc& desc);
   void destroy_material(MaterialHandle material);
 
@@ -54,6 +62,7 @@ class Backend {
   // What the checks read of the backend's live resources; null: not live.
   virtual const MeshFacts* find_mesh(MeshHandle mesh) const = 0;
   virtual bool has_texture(TextureHandle texture) const = 0;
+  virtual const TextureFacts* find_texture_facts(TextureHandle texture) const = 0;
   virtual const MaterialDesc* find_material(MaterialHandle material) const = 0;
   // The target a frame may render to: validate_render_target's, unless the
   // backend renders elsewhere (the software backend's band modes).
@@ -65,6 +74,7 @@ class Backend {
   virtual Status do_update_mesh(MeshHandle mesh, const MeshUpdateDesc& update) = 0;
   virtual Result<TextureHandle> do_create_texture(const TextureDesc& desc) = 0;
   virtual void do_destroy_texture(TextureHandle texture) = 0;
+  virtual Status do_update_texture(TextureHandle texture, const TextureUpdateDesc& update) = 0;
   virtual Result<MaterialHandle> do_create_material(const MaterialDesc& desc) = 0;
   virtual void do_destroy_material(MaterialHandle material) = 0;
   virtual Status do_begin_frame(const RenderTarget& target, const FrameDesc& frame) = 0;

@@ -131,6 +131,21 @@ struct TextureDesc {
   MipmapFilter mipmap_filter = MipmapFilter::none;  // not none: the backend builds the mipmaps at creation
   TextureColorSpace color_space = TextureColorSpace::srgb;
   const char* label = nullptr;
+  // Dynamic: its texels are rewritten in place between frames by update_texture
+  // (a camera's frames), the handle and the storage staying the same. A dynamic
+  // texture has no mipmaps (mipmap_filter none); pixels are its first contents.
+  bool dynamic = false;
+};
+
+// New texels for a rectangle of a dynamic texture (update_texture): width x
+// height texels whose top left is texel (x, y), rows top to bottom and tightly
+// packed (width * texel_bytes(format) bytes a row), in the texture's format.
+// Texels outside the rectangle keep what they had. The pointer need only live
+// for the call.
+struct TextureUpdateDesc {
+  const void* pixels = nullptr;
+  std::uint32_t x = 0, y = 0;
+  std::uint32_t width = 0, height = 0;
 };
 
 enum class CullMode : std::uint8_t { back = 0, none, front };

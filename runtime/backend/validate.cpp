@@ -173,6 +173,36 @@ Status validate_texture_desc(const TextureDesc& desc) {
   if (!known_filter(desc.min_filter)) return unknown(what, "min_filter", unsigned(desc.min_filter));
   if (!known_mipmap_filter(desc.mipmap_filter)) return unknown(what, "mipmap_filter", unsigned(desc.mipmap_filter));
   if (desc.color_space > TextureColorSpace::linear) return unknown(what, "color_space", unsigned(desc.color_space));
+  if (desc.dynamic && desc.mipmap_filter != MipmapFilter::none)
+    return invalid(what, "a dynamic texture has no mipmaps (mipmap_filter must be none)");
+  return {};
+}
+
+TextureFacts texture_facts_of(const TextureDesc& desc) {
+  TextureFacts facts;
+  facts.width = desc.width;
+  facts.height = desc.height;
+  facts.format = desc.format;
+  facts.dynamic = desc.dynamic;
+  facts.labelled = desc.label != nullptr;
+  if (desc.label) facts.label = desc.label;
+  return facts;
+}
+
+Status validate_texture_update(const TextureUpdateDesc& update, const TextureFacts& texture) {
+  // The strings are made only on refusal: a camera updates every frame.
+  const char* label = texture.label_or_null();
+  if (!texture.dynamic) return invalid(label_of(label, "texture"), "update_texture of a texture that is not dynamic");
+  if (!update.pixels) return invalid(label_of(label, "texture"), "update_texture with no pixels");
+  if (update.width == 0 || update.height == 0)
+    return invalid(label_of(label, "texture"), "update_texture of zero size");
+  if (std::uint64_t(update.x) + update.width > texture.width ||
+      std::uint64_t(update.y) + update.height > texture.height)
+    return make_error(ErrorCode::out_of_range,
+                      label_of(label, "texture") + ": update_texture of " + std::to_string(update.width) + "x" +
+                          std::to_string(update.height) + " texels at (" + std::to_string(update.x) + ", " +
+                          std::to_string(update.y) + ") is outside its " + std::to_string(texture.width) + "x" +
+                          std::to_string(texture.height));
   return {};
 }
 

@@ -27,6 +27,20 @@ struct MeshFacts {
 // The facts of a mesh made from a descriptor validate_mesh_desc accepted.
 MeshFacts mesh_facts_of(const MeshDesc& desc);
 
+// What the checks of update_texture read of a live texture: each backend keeps
+// the one texture_facts_of made at creation.
+struct TextureFacts {
+  std::uint32_t width = 0, height = 0;
+  TextureFormat format = TextureFormat::rgba8;
+  bool dynamic = false;
+  bool labelled = false;  // TextureDesc::label was given (it may be "")
+  std::string label;
+  const char* label_or_null() const { return labelled ? label.c_str() : nullptr; }
+};
+
+// The facts of a texture made from a descriptor validate_texture_desc accepted.
+TextureFacts texture_facts_of(const TextureDesc& desc);
+
 // Positions present (a dynamic mesh may have none: all zero), a known
 // topology, counts consistent (whole triangles or lines), every index below
 // vertex_count; a dynamic mesh without normals, joints, weights or morph
@@ -49,8 +63,14 @@ Status validate_mesh_deformation(const MeshDesc& desc);
 void check_draw(const DrawDesc& draw, const MeshFacts& mesh, bool texture_live);
 // A known anti-aliasing.
 Status validate_frame_desc(const FrameDesc& frame);
-// Pixels present, a size within the limits, a known format, wrap modes and filters.
+// Pixels present, a size within the limits, a known format, wrap modes and
+// filters; a dynamic texture without mipmaps.
 Status validate_texture_desc(const TextureDesc& desc);
+// An update_texture of a live texture: the texture dynamic, pixels present, a
+// rectangle of positive size inside the texture, else invalid_argument (out_of_range
+// for the rectangle) naming the texture. Builds no string (allocates nothing)
+// unless it refuses.
+Status validate_texture_update(const TextureUpdateDesc& update, const TextureFacts& texture);
 // Known blend mode and shading; alpha cutoff, specular and shininess 0 or more
 // (not NaN).
 Status validate_material_desc(const MaterialDesc& desc);

@@ -102,6 +102,11 @@ struct Bench {
     return backend.create_material(m).value();
   }
   TextureHandle texture() { return backend.create_texture(texture_2x2()).value(); }
+  TextureHandle dynamic_texture() {
+    TextureDesc d = texture_2x2();
+    d.dynamic = true;
+    return backend.create_texture(d).value();
+  }
   // A draw of the whole mesh, or the range given, begun in a frame.
   Status draw(MeshHandle mesh, MaterialHandle material, std::uint32_t first = 0, std::uint32_t count = 0) {
     DrawDesc d;
@@ -275,6 +280,58 @@ std::vector<Case> bad_calls() {
         return b.backend.update_mesh(mesh, {});
       },
       checked("update_mesh: not a live mesh handle"));
+  // create_texture, dynamic
+  add(
+      "DynamicTextureWithMipmaps",
+      [](Bench& b) {
+        TextureDesc d = texture_2x2();
+        d.dynamic = true;
+        d.mipmap_filter = MipmapFilter::nearest;
+        return b.backend.create_texture(d).status();
+      },
+      refused(E::invalid_argument, "texture 'bad': a dynamic texture has no mipmaps (mipmap_filter must be none)"));
+  // update_texture
+  add(
+      "UpdateOfATextureThatIsNotDynamic",
+      [](Bench& b) {
+        TextureUpdateDesc u{texels, 0, 0, 1, 1};
+        return b.backend.update_texture(b.texture(), u);
+      },
+      refused(E::invalid_argument, "texture 'bad': update_texture of a texture that is not dynamic"));
+  add(
+      "TextureUpdateWithoutPixels",
+      [](Bench& b) {
+        return b.backend.update_texture(b.dynamic_texture(), TextureUpdateDesc{nullptr, 0, 0, 1, 1});
+      },
+      refused(E::invalid_argument, "texture 'bad': update_texture with no pixels"));
+  add(
+      "TextureUpdateOfZeroSize",
+      [](Bench& b) {
+        return b.backend.update_texture(b.dynamic_texture(), TextureUpdateDesc{texels, 0, 0, 0, 1});
+      },
+      refused(E::invalid_argument, "texture 'bad': update_texture of zero size"));
+  add(
+      "TextureUpdateOutsideTheTexture",
+      [](Bench& b) {
+        return b.backend.update_texture(b.dynamic_texture(), TextureUpdateDesc{texels, 1, 0, 2, 1});
+      },
+      refused(E::out_of_range, "texture 'bad': update_texture of 2x1 texels at (1, 0) is outside its 2x2"));
+  add(
+      "TextureUpdateInsideAFrame",
+      [](Bench& b) {
+        const TextureHandle texture = b.dynamic_texture();
+        if (Status s = b.begin(); !s) return s;
+        return b.backend.update_texture(texture, TextureUpdateDesc{texels, 0, 0, 1, 1});
+      },
+      checked("update_texture: inside a frame (update between end_frame and begin_frame)"));
+  add(
+      "UpdateOfADestroyedTexture",
+      [](Bench& b) {
+        const TextureHandle texture = b.dynamic_texture();
+        b.backend.destroy_texture(texture);
+        return b.backend.update_texture(texture, TextureUpdateDesc{texels, 0, 0, 1, 1});
+      },
+      checked("update_texture: not a live texture handle"));
   // destroy_*
   add(
       "MeshDestroyedTwice",
@@ -510,6 +567,32 @@ TEST(BackendContract, AGoodCallSucceedsOnEveryBackend) {
     EXPECT_EQ(backend->stats().triangles_submitted, 1u) << maker.name;
     if (std::string(maker.name) != "null") {
       EXPECT_EQ(b.image.pixel(1, 1), (Rgba8{255, 255, 255, 255})) << maker.name;
+    }
+  }
+}
+
+// A dynamic texture updated in place: the same handle samples the new texels,
+// a whole update and then one of a single texel (the one an untextured-coordinate
+// mesh samples: texcoord (0, 0)), on every backend.
+TEST(BackendContract, AnUpdatedTextureSamplesTheNewTexelsOnEveryBackend) {
+  const std::uint8_t red[16] = {255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255};
+  const std::uint8_t green[4] = {0, 255, 0, 255};
+  for (const Maker& maker : backends()) {
+    std::unique_ptr<Backend> backend = maker.make();
+    Bench b{*backend};
+    const TextureHandle texture = b.dynamic_texture();
+    const MaterialHandle material = b.material(texture);
+    const MeshHandle mesh = b.mesh(triangle_mesh("good"));
+    ASSERT_TRUE(b.draw(mesh, material).ok()) << maker.name;
+    ASSERT_TRUE(backend->update_texture(texture, TextureUpdateDesc{red, 0, 0, 2, 2}).ok()) << maker.name;
+    ASSERT_TRUE(b.draw(mesh, material).ok()) << maker.name;
+    if (std::string(maker.name) != "null") {
+      EXPECT_EQ(b.image.pixel(1, 1), (Rgba8{255, 0, 0, 255})) << maker.name;
+    }
+    ASSERT_TRUE(backend->update_texture(texture, TextureUpdateDesc{green, 0, 0, 1, 1}).ok()) << maker.name;
+    ASSERT_TRUE(b.draw(mesh, material).ok()) << maker.name;
+    if (std::string(maker.name) != "null") {
+      EXPECT_EQ(b.image.pixel(1, 1), (Rgba8{0, 255, 0, 255})) << maker.name;
     }
   }
 }

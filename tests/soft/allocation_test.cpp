@@ -2,9 +2,11 @@
 // new watches frames 2..N of the scene that takes every path of the backend
 // (every_path_scene.h), in full mode and in band mode on several threads, and
 // of skinned and morphed draws (deform_scene.h) in full, band and anti-aliased
-// frames; and a dynamic mesh's update_mesh between frames, in every mode.
+// frames; a dynamic mesh's update_mesh between frames, in every mode; and a
+// dynamic texture's update_texture, a camera frame's path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -267,6 +269,27 @@ TEST(Allocation, DynamicMeshUpdatesAllocateNothing) {
     EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in frames 2..12, mode " << int(mode);
     EXPECT_GT(drawn, 2000u) << "the quads were drawn, mode " << int(mode);
   }
+}
+
+// A camera's frame each time: update_texture copies into the texels the texture
+// has, and the storage stays where it was.
+TEST(Allocation, TextureUpdatesAllocateNothing) {
+  soft::SoftBackend backend;
+  constexpr std::uint32_t side = 64;
+  std::vector<std::uint16_t> texels(side * side, 0x1234);
+  TextureDesc desc;
+  desc.pixels = texels.data();
+  desc.width = desc.height = side;
+  desc.format = TextureFormat::rgb565;
+  desc.dynamic = true;
+  const TextureHandle texture = backend.create_texture(desc).value();
+  ASSERT_TRUE(test::allocations_are_counted());
+  const long before = test::allocation_count();
+  for (std::uint16_t f = 0; f < 10; ++f) {
+    std::fill(texels.begin(), texels.end(), f);
+    ASSERT_TRUE(backend.update_texture(texture, {texels.data(), 0, 0, side, side}).ok());
+  }
+  EXPECT_EQ(test::allocation_count() - before, 0) << "allocations in 10 update_texture calls";
 }
 
 }  // namespace
