@@ -29,6 +29,8 @@ option(FACET_BOARD_TESTS "Build the device tests that run in the emulated ARM bo
 set(FACET_WITH_GLES2 AUTO CACHE STRING "Build facet::gles2, the OpenGL ES 2.0 backend over EGL: ON, OFF, or AUTO (ON where pkg-config finds egl and glesv2)")
 set(FACET_WITH_PROBE AUTO CACHE STRING "Build facet_probe and facet-probe, which list a machine's DRM, fbdev, input, GPIO and V4L2 devices: ON, OFF, or AUTO (ON where pkg-config finds libdrm, libevdev and libgpiod)")
 set(FACET_WITH_DRM AUTO CACHE STRING "Build facet::drm_display, the DRM/KMS dumb-buffer display (libdrm): ON, OFF, or AUTO (ON where pkg-config finds libdrm)")
+set(FACET_WITH_JPEG AUTO CACHE STRING "Decode MJPEG camera frames in facet::camera (libjpeg-turbo): ON, OFF, or AUTO (ON where pkg-config finds libjpeg)")
+set(FACET_WITH_V4L2 AUTO CACHE STRING "Build facet::camera's V4L2 capture and camera texture (the kernel's videodev2.h only): ON, OFF, or AUTO (ON where the header is found)")
 set(FACET_WITH_OSMESA AUTO CACHE STRING "Build facet::gles2_osmesa, the GLES2 backend on Mesa's OSMesa context: ON, OFF, or AUTO (ON where pkg-config finds osmesa)")
 
 include(GNUInstallDirs)

@@ -51,3 +51,30 @@ set(FACET_HAVE_PROBE ${FACET_HAVE_FACET_WITH_PROBE} CACHE INTERNAL "facet_probe 
 if(FACET_HAVE_PROBE)
   add_subdirectory(probe)
 endif()
+
+# facet::camera (camera/): conversions always; MJPEG with libjpeg (FACET_WITH_JPEG),
+# V4L2 capture with the kernel's videodev2.h (FACET_WITH_V4L2).
+# libjpeg through CMake's FindJPEG, not pkg-config: armel's is a static archive
+# unpacked outside multiarch (toolchains/setup-cross.sh), as its libpng is.
+string(TOUPPER "${FACET_WITH_JPEG}" facet_jpeg_wanted)
+set(facet_jpeg_found FALSE)
+if(NOT facet_jpeg_wanted STREQUAL "OFF")
+  find_package(JPEG)
+  set(facet_jpeg_found ${JPEG_FOUND})
+  if(NOT JPEG_FOUND AND facet_jpeg_wanted STREQUAL "ON")
+    message(FATAL_ERROR "FACET_WITH_JPEG=ON, but CMake finds no libjpeg (libjpeg62-turbo-dev)")
+  endif()
+endif()
+set(FACET_HAVE_JPEG ${facet_jpeg_found} CACHE INTERNAL "facet::camera decodes MJPEG")
+string(TOUPPER "${FACET_WITH_V4L2}" facet_v4l2_wanted)
+set(facet_v4l2_found FALSE)
+if(NOT facet_v4l2_wanted STREQUAL "OFF")
+  include(CheckIncludeFileCXX)
+  check_include_file_cxx(linux/videodev2.h FACET_VIDEODEV2_H)
+  set(facet_v4l2_found ${FACET_VIDEODEV2_H})
+  if(NOT FACET_VIDEODEV2_H AND facet_v4l2_wanted STREQUAL "ON")
+    message(FATAL_ERROR "FACET_WITH_V4L2=ON, but there is no linux/videodev2.h (linux-libc-dev)")
+  endif()
+endif()
+set(FACET_HAVE_V4L2 ${facet_v4l2_found} CACHE INTERNAL "facet::camera captures from V4L2")
+add_subdirectory(camera)

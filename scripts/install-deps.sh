@@ -28,6 +28,8 @@ packages=(
   # packs its initramfs. Its kernel, headers, kbuild, source and busybox are
   # downloaded by toolchains/board/prepare.sh, not installed.
   qemu-system-arm cpio
+  # The camera layer's MJPEG frames (backends/camera, FACET_WITH_JPEG): libjpeg-turbo.
+  libjpeg62-turbo-dev
 )
 
 if ! command -v dpkg-query >/dev/null; then

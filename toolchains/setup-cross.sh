@@ -22,8 +22,8 @@ declare -A debian_arch=([aarch64]=arm64 [armhf]=armhf [armel]=armel)
 # (tests/board: libdrm, libevdev, libgpiod; linux-libc-dev, with libc6-dev, has
 # videodev2.h and uinput.h).
 declare -A target_libs=(
-  [aarch64]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6 libdrm-dev libevdev-dev libgpiod-dev"
-  [armhf]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6 libdrm-dev libevdev-dev libgpiod-dev"
+  [aarch64]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6 libdrm-dev libevdev-dev libgpiod-dev libjpeg62-turbo-dev"
+  [armhf]="libpng-dev libgtest-dev libgmock-dev pkgconf libstdc++6 libdrm-dev libevdev-dev libgpiod-dev libjpeg62-turbo-dev"
   # armel has no security mirror, so its libpng16-16/zlib1g lag the amd64 versions and
   # Multi-Arch: same refuses to install them beside amd64's: see armel_private_libs.
   # Its tests run on the cross toolchain's own libc and libstdc++ (qemu -L).
@@ -78,4 +78,24 @@ armel_private_libs() {
   echo "setup-cross: unpacked armel libpng and zlib into $armel_root"
 }
 for t in "${targets[@]}"; do [[ $t == armel ]] && armel_private_libs; done
+
+# armel's libjpeg-turbo (the camera's MJPEG frames), as its libpng: Multi-Arch: same
+# refuses libjpeg62-turbo:armel beside amd64's, so its static archive is unpacked
+# into the same root, its .pc file pointed there.
+armel_private_jpeg() {
+  [[ -f $armel_root/usr/lib/arm-linux-gnueabi/libjpeg.a ]] &&
+    grep -q "^prefix=$armel_root/usr\$" "$armel_root"/usr/lib/arm-linux-gnueabi/pkgconfig/libjpeg.pc && return
+  "${sudo_cmd[@]}" apt-get update -qq
+  local tmp
+  tmp=$(mktemp -d)
+  chmod 755 "$tmp"
+  (cd "$tmp" && apt-get download -qq libjpeg62-turbo-dev:armel 2>/dev/null)
+  "${sudo_cmd[@]}" mkdir -p "$armel_root"
+  "${sudo_cmd[@]}" dpkg-deb -x "$tmp"/*.deb "$armel_root"
+  "${sudo_cmd[@]}" find "$armel_root" -name 'libjpeg.so*' -delete
+  "${sudo_cmd[@]}" sed -i "s|^prefix=/usr\$|prefix=$armel_root/usr|" "$armel_root"/usr/lib/arm-linux-gnueabi/pkgconfig/libjpeg.pc
+  rm -rf "$tmp"
+  echo "setup-cross: unpacked armel libjpeg-turbo into $armel_root"
+}
+for t in "${targets[@]}"; do [[ $t == armel ]] && armel_private_jpeg; done
 echo "setup-cross: ready for ${targets[*]}"

@@ -1,0 +1,6 @@
+# The camera layer's pure code (backends/camera): the Y'CbCr rule, the frame
+# layouts, and MJPEG frames from files where libjpeg is built in.
+facet_add_test(camera_convert_tests SOURCES camera_convert_test.cpp LIBS facet::camera LABELS camera bitexact)
+if(FACET_HAVE_JPEG)
+  facet_add_test(camera_mjpeg_tests SOURCES mjpeg_test.cpp LIBS facet::camera LABELS camera)
+endif()
