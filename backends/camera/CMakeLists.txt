@@ -11,3 +11,8 @@ if(FACET_HAVE_JPEG)
   target_link_libraries(facet_camera PRIVATE JPEG::JPEG)
   target_compile_definitions(facet_camera PUBLIC FACET_CAMERA_HAS_JPEG=1)
 endif()
+# The capture and the camera texture: V4L2 through the kernel's headers alone.
+if(FACET_HAVE_V4L2)
+  target_sources(facet_camera PRIVATE v4l2_camera.cpp camera_texture.cpp)
+  target_compile_definitions(facet_camera PUBLIC FACET_CAMERA_HAS_V4L2=1)
+endif()

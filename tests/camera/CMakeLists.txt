@@ -4,3 +4,6 @@ facet_add_test(camera_convert_tests SOURCES camera_convert_test.cpp LIBS facet::
 if(FACET_HAVE_JPEG)
   facet_add_test(camera_mjpeg_tests SOURCES mjpeg_test.cpp LIBS facet::camera LABELS camera)
 endif()
+if(FACET_HAVE_V4L2)
+  facet_add_test(camera_texture_tests SOURCES camera_texture_test.cpp LIBS facet::camera facet::soft LABELS camera)
+endif()
