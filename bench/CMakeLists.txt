@@ -53,3 +53,9 @@ if(TARGET facet_gltf AND TARGET facet_test_paths)
   facet_target_options(facet-picking-bench)
   target_link_libraries(facet-picking-bench PRIVATE facet::runtime facet::gltf facet_test_paths benchmark::benchmark)
 endif()
+
+# facet-camera-bench: CPU ms per converted 640x480 camera frame, YUYV, NV12 and
+# MJPEG (backends/camera); plain C++, so a cross build can run it under qemu-user.
+add_executable(facet-camera-bench camera_convert_bench.cpp)
+facet_target_options(facet-camera-bench)
+target_link_libraries(facet-camera-bench PRIVATE facet::camera)
