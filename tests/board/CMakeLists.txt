@@ -22,7 +22,7 @@ add_executable(facet_board_tests
   drm_card.cpp drm_crc_capture.cpp vkms_crc.cpp vkms_crc_test.cpp drm_vkms_test.cpp
   uinput_device.cpp uinput_test.cpp
   gpio_sim_chip.cpp gpio_sim_test.cpp
-  vivid_bars.cpp vivid_capture.cpp vivid_test.cpp
+  vivid_bars.cpp vivid_controls.cpp vivid_test.cpp
   probe_test.cpp)
 # facet's own DRM display on vkms, with frames the software backend draws.
 if(NOT FACET_HAVE_DRM)
@@ -37,6 +37,12 @@ target_compile_definitions(facet_board_tests PRIVATE _FILE_OFFSET_BITS=64)
 # facet_probe (backends/probe): built wherever these libraries are found, so here too.
 target_link_libraries(facet_board_tests PRIVATE facet_probe facet::drm_display facet::display facet_demo
   PkgConfig::FACET_BOARD_DEVICES GTest::gtest GTest::gtest_main)
+# facet's camera texture on vivid (backends/camera, FACET_WITH_V4L2).
+if(NOT FACET_HAVE_V4L2)
+  message(FATAL_ERROR "FACET_BOARD_TESTS: the camera's board tests need facet::camera's V4L2 capture (FACET_WITH_V4L2)")
+endif()
+target_sources(facet_board_tests PRIVATE vivid_camera_test.cpp)
+target_link_libraries(facet_board_tests PRIVATE facet::camera facet::soft)
 set_target_properties(facet_board_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 if(CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
