@@ -174,8 +174,12 @@ Status CameraTexture::update(std::int64_t now_ns) {
   // A frame that does not convert (a corrupt MJPEG frame, a short buffer) is
   // skipped: the texture keeps the frame before it.
   if (Status s = show_frame(); !s) {
-    if (s.code() == ErrorCode::invalid_argument || s.code() == ErrorCode::bad_format) return {};
-    return s;
+    if (s.code() != ErrorCode::invalid_argument && s.code() != ErrorCode::bad_format) return s;
+    if (frames_skipped_++ == 0)
+      write_log(desc_.log, "camera '" + device_name(desc_.camera) + "': frame " +
+                               std::to_string(camera_->frame().sequence) + " skipped: " + s.message() +
+                               " (warned once; frames_skipped() counts them)");
+    return {};
   }
   state_ = CameraState::live;
   ever_live_ = true;

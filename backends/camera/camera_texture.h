@@ -33,7 +33,8 @@ struct CameraTextureDesc {
   TextureFormat format = TextureFormat::rgba8;  // rgba8 or rgb565
   std::int64_t retry_ns = 1'000'000'000;        // between tries to open a camera that is not there
   CameraLog log;
-  // Where the camera's fd is watched (the frame loop's poll set), or null.
+  // Where the camera's fd is watched (the frame loop's poll set), or null; it
+  // must outlive the camera texture.
   loop::EventSource* events = nullptr;
 };
 
@@ -65,6 +66,9 @@ class CameraTexture {
   std::uint32_t last_sequence() const { return last_sequence_; }  // of the frame shown last
   std::uint64_t frames_shown() const { return frames_shown_; }
   std::uint64_t reconnects() const { return reconnects_; }  // times the camera was picked up again
+  // Frames that did not convert (a corrupt MJPEG frame, a short buffer): the
+  // texture kept the frame before; the first one is warned.
+  std::uint64_t frames_skipped() const { return frames_skipped_; }
 
  private:
   struct Decoder;
@@ -89,7 +93,7 @@ class CameraTexture {
   std::int64_t retry_at_ns_ = 0;
   bool ever_live_ = false;
   std::uint32_t last_sequence_ = 0;
-  std::uint64_t frames_shown_ = 0, reconnects_ = 0;
+  std::uint64_t frames_shown_ = 0, reconnects_ = 0, frames_skipped_ = 0;
 };
 
 }  // namespace facet::camera
