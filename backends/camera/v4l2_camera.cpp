@@ -67,7 +67,7 @@ Node open_node(const std::string& path) {
 }
 
 Result<Node> find_node(const std::string& device) {
-  if (device.empty()) return make_error(ErrorCode::invalid_argument, "camera: no device given");
+  if (device.empty()) return make_error(ErrorCode::invalid_argument, "no device given (camera.device)");
   if (device[0] == '/') {
     Node node = open_node(device);
     if (node.fd >= 0) return node;
@@ -81,7 +81,7 @@ Result<Node> find_node(const std::string& device) {
     if (node.fd >= 0) ::close(node.fd);
   }
   return make_error(ErrorCode::file_not_found,
-                    "camera '" + device + "': no streaming capture node under /dev/video0..63 has that driver or card");
+                    "no streaming capture node under /dev/video0..63 has the driver or card '" + device + "'");
 }
 
 // The colorimetry the driver reported, its defaults resolved as videodev2.h's

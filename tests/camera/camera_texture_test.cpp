@@ -75,7 +75,7 @@ TEST(CameraTexture, ACameraByANameNoNodeHasSaysSo) {
   auto texture = CameraTexture::create(backend, desc, 0);
   ASSERT_TRUE(texture.ok());
   EXPECT_EQ((*texture)->fault(),
-            "camera 'no-such-driver': no streaming capture node under /dev/video0..63 has that driver or card");
+            "no streaming capture node under /dev/video0..63 has the driver or card 'no-such-driver'");
 }
 
 TEST(CameraTexture, ABadDescriptorIsRefused) {

@@ -3,10 +3,12 @@
 // on its back wall whose unlit material samples the camera texture
 // (backends/camera/camera_texture.h), updated before every frame. Without a
 // camera, or when it goes away, the screen shows the placeholder and the room
-// goes on rendering. The last frame goes to a PNG.
+// goes on rendering. The last frame goes to a PNG. The camera is the device
+// configuration's camera section (docs/CONFIG.md: FACET_CONFIG, FACET_CAMERA,
+// FACET_CAMERA_DEVICE, ...), its device replaced by DEVICE where given.
 //
-//   camera-room DEVICE [OUT.png] [FRAMES]   (DEVICE: /dev/videoN, or a driver name such as vivid;
-//                                            default OUT camera-room.png, FRAMES 30)
+//   camera-room [DEVICE [OUT.png [FRAMES]]]   (DEVICE: /dev/videoN, or a driver name such as vivid;
+//                                              default OUT camera-room.png, FRAMES 30)
 #include <poll.h>
 #include <time.h>
 
@@ -14,12 +16,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "backends/camera/camera_texture.h"
 #include "backends/display/png/png_io.h"
 #include "backends/soft/soft_backend.h"
 #include "runtime/assets/primitives.h"
+#include "runtime/config/config_sources.h"
 #include "runtime/math/transform.h"
 
 namespace {
@@ -68,13 +72,26 @@ facet::MeshDesc screen_quad() {
   return d;
 }
 
+// The camera section as the capture takes it (the format is four characters: the configuration checks it).
+facet::camera::V4l2CameraDesc camera_of(const facet::config::CameraConfig& c) {
+  facet::camera::V4l2CameraDesc d;
+  d.device = c.device;
+  d.fourcc = 0;
+  for (std::size_t i = 0; i < 4 && i < c.format.size(); ++i)
+    d.fourcc |= std::uint32_t(std::uint8_t(c.format[i])) << (8 * i);
+  d.width = std::uint32_t(c.width);
+  d.height = std::uint32_t(c.height);
+  d.fps = std::uint32_t(c.fps);
+  return d;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: camera-room DEVICE [OUT.png] [FRAMES]\n");
-    return 2;
-  }
+  facet::config::CommandLineConfig command_line;
+  if (argc > 1) command_line.assignments.push_back(std::string("camera.device=") + argv[1]);
+  auto config = facet::config::resolve_config(facet::config::process_environment(), command_line);
+  if (!config) return report("configuration", config.status());
   const char* out_path = argc > 2 ? argv[2] : "camera-room.png";
   const int frames = argc > 3 ? std::atoi(argv[3]) : 30;
   std::vector<std::uint32_t> pixels(width * height);
@@ -83,7 +100,7 @@ int main(int argc, char** argv) {
 
   facet::soft::SoftBackend backend;
   facet::camera::CameraTextureDesc camera_desc;
-  camera_desc.camera.device = argv[1];
+  camera_desc.camera = camera_of(config->config.camera);
   auto camera = facet::camera::CameraTexture::create(backend, camera_desc, now_ns());
   if (!camera) return report("camera texture", camera.status());
 
