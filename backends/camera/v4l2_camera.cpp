@@ -42,15 +42,20 @@ struct Mapping {
   std::size_t length = 0;
 };
 
-// An open node and what QUERYCAP says of it; fd -1 where it is no streaming capture node.
+// An open node and what QUERYCAP says of it; fd -1 where it is no streaming
+// capture node (error: open's errno, or 0 for a node that is no such node).
 struct Node {
   int fd = -1;
   std::string path, driver, card;
+  int error = 0;
 };
 
 Node open_node(const std::string& path) {
-  Node node{::open(path.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC), path, {}, {}};
-  if (node.fd < 0) return node;
+  Node node{::open(path.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC), path, {}, {}, 0};
+  if (node.fd < 0) {
+    node.error = errno;
+    return node;
+  }
   v4l2_capability cap{};
   const std::uint32_t needed = V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_STREAMING;
   const bool usable =
@@ -71,9 +76,13 @@ Result<Node> find_node(const std::string& device) {
   if (device[0] == '/') {
     Node node = open_node(device);
     if (node.fd >= 0) return node;
-    if (errno == ENOENT) return failure(ErrorCode::file_not_found, device, "cannot be opened", errno);
-    return make_error(ErrorCode::device_unavailable,
-                      device + ": not a streaming V4L2 capture node (VIDIOC_QUERYCAP), or it cannot be opened");
+    if (node.error == ENOENT) return failure(ErrorCode::file_not_found, device, "cannot be opened", node.error);
+    if (node.error == EACCES || node.error == EPERM)
+      return failure(ErrorCode::device_unavailable, device,
+                     "permission denied: the user must be in the node's group, usually `video` (ls -l " + device + ")",
+                     node.error);
+    if (node.error != 0) return failure(ErrorCode::device_unavailable, device, "cannot be opened", node.error);
+    return make_error(ErrorCode::device_unavailable, device + ": not a streaming V4L2 capture node (VIDIOC_QUERYCAP)");
   }
   for (int n = 0; n < max_nodes; ++n) {
     Node node = open_node("/dev/video" + std::to_string(n));
