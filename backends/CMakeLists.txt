@@ -61,6 +61,10 @@ set(facet_jpeg_found FALSE)
 if(NOT facet_jpeg_wanted STREQUAL "OFF")
   find_package(JPEG)
   set(facet_jpeg_found ${JPEG_FOUND})
+  # jpeglib.h includes jconfig.h, which Debian keeps under include/<triplet>: the
+  # compiler looks there for its own target's multiarch root, not armel's unpacked one.
+  find_path(FACET_JCONFIG_DIR jconfig.h PATHS ${JPEG_INCLUDE_DIRS} PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE}
+    NO_DEFAULT_PATH)
   if(NOT JPEG_FOUND AND facet_jpeg_wanted STREQUAL "ON")
     message(FATAL_ERROR "FACET_WITH_JPEG=ON, but CMake finds no libjpeg (libjpeg62-turbo-dev)")
   endif()
