@@ -1,7 +1,8 @@
 // MJPEG frames from files (tests/data/camera, made by cjpeg: see README.md
 // there): decoded with libjpeg-turbo to Y'CbCr (mjpeg_decoder.h) and converted
 // by facet's rule in full range, as JFIF says; the eight 75% bars come back
-// within JPEG's loss. A truncated frame, one of another size and bytes that are
+// within JPEG's loss, and a 640x480 frame gives the same bytes on every CPU.
+// A truncated frame, one of another size and bytes that are
 // no JPEG are refused, naming libjpeg's reason.
 #include <gtest/gtest.h>
 
@@ -66,6 +67,30 @@ TEST(Mjpeg, TheSameFrameDecodesToTheSameBytesEveryTime) {
   ASSERT_TRUE(decoder.decode(jpeg.data(), jpeg.size(), width, height, first.data()).ok());
   ASSERT_TRUE(decoder.decode(jpeg.data(), jpeg.size(), width, height, second.data()).ok());
   EXPECT_EQ(first, second);
+}
+
+// FNV-1a of the bytes.
+std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
+  return h;
+}
+
+// The bytes every CPU gives (libjpeg-turbo's integer DCT and upsampling are
+// exact in its SIMD code too, and the rule is integer): the hash is the one
+// x86-64 gives, and the aarch64, armhf and armel builds run this test.
+TEST(Mjpeg, TheBytesAreTheSameOnEveryCpu) {
+  const std::vector<std::uint8_t> jpeg = read_file("noisy_bars_640x480_422.jpg");
+  ASSERT_FALSE(jpeg.empty());
+  MjpegDecoder decoder;
+  std::vector<std::uint8_t> ycbcr(640 * 480 * 3), rgba(640 * 480 * 4);
+  ASSERT_TRUE(decoder.decode(jpeg.data(), jpeg.size(), 640, 480, ycbcr.data()).ok());
+  const FrameView frame{ycbcr.data(), ycbcr.size(), 640, 480, 640 * 3, FrameLayout::ycbcr444};
+  ASSERT_TRUE(
+      convert_frame(frame, ycbcr_rule(YcbcrEncoding::bt601, Quantization::full), TextureFormat::rgba8, rgba.data())
+          .ok());
+  EXPECT_EQ(fnv1a(ycbcr), 0x25bf29c77f8d99ceull);
+  EXPECT_EQ(fnv1a(rgba), 0x0d809363b27c428bull);
 }
 
 TEST(Mjpeg, BadFramesAreRefusedAndTheDecoderGoesOn) {
