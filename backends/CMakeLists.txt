@@ -53,32 +53,28 @@ if(FACET_HAVE_PROBE)
 endif()
 
 # facet::camera (camera/): conversions always; MJPEG with libjpeg (FACET_WITH_JPEG),
-# V4L2 capture with the kernel's videodev2.h (FACET_WITH_V4L2).
+# V4L2 capture with the kernel's videodev2.h (FACET_WITH_V4L2). Both are looked
+# for whatever the option; facet_auto_outcome says what is built.
+function(facet_auto_outcome option found missing have)
+  string(TOUPPER "${${option}}" wanted)
+  if(NOT found AND wanted STREQUAL "ON")
+    message(FATAL_ERROR "${option}=ON, but ${missing}")
+  endif()
+  if(wanted STREQUAL "OFF")
+    set(found FALSE)
+  endif()
+  set(${have} ${found} CACHE INTERNAL "${option} is built")
+endfunction()
 # libjpeg through CMake's FindJPEG, not pkg-config: armel's is a static archive
 # unpacked outside multiarch (toolchains/setup-cross.sh), as its libpng is.
-string(TOUPPER "${FACET_WITH_JPEG}" facet_jpeg_wanted)
-set(facet_jpeg_found FALSE)
-if(NOT facet_jpeg_wanted STREQUAL "OFF")
-  find_package(JPEG)
-  set(facet_jpeg_found ${JPEG_FOUND})
-  # jpeglib.h includes jconfig.h, which Debian keeps under include/<triplet>: the
-  # compiler looks there for its own target's multiarch root, not armel's unpacked one.
-  find_path(FACET_JCONFIG_DIR jconfig.h PATHS ${JPEG_INCLUDE_DIRS} PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE}
-    NO_DEFAULT_PATH)
-  if(NOT JPEG_FOUND AND facet_jpeg_wanted STREQUAL "ON")
-    message(FATAL_ERROR "FACET_WITH_JPEG=ON, but CMake finds no libjpeg (libjpeg62-turbo-dev)")
-  endif()
-endif()
-set(FACET_HAVE_JPEG ${facet_jpeg_found} CACHE INTERNAL "facet::camera decodes MJPEG")
-string(TOUPPER "${FACET_WITH_V4L2}" facet_v4l2_wanted)
-set(facet_v4l2_found FALSE)
-if(NOT facet_v4l2_wanted STREQUAL "OFF")
-  include(CheckIncludeFileCXX)
-  check_include_file_cxx(linux/videodev2.h FACET_VIDEODEV2_H)
-  set(facet_v4l2_found ${FACET_VIDEODEV2_H})
-  if(NOT FACET_VIDEODEV2_H AND facet_v4l2_wanted STREQUAL "ON")
-    message(FATAL_ERROR "FACET_WITH_V4L2=ON, but there is no linux/videodev2.h (linux-libc-dev)")
-  endif()
-endif()
-set(FACET_HAVE_V4L2 ${facet_v4l2_found} CACHE INTERNAL "facet::camera captures from V4L2")
+find_package(JPEG)
+# jpeglib.h includes jconfig.h, which Debian keeps under include/<triplet>: the
+# compiler looks there for its own target's multiarch root, not armel's unpacked one.
+find_path(FACET_JCONFIG_DIR jconfig.h PATHS ${JPEG_INCLUDE_DIRS} PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE}
+  NO_DEFAULT_PATH)
+facet_auto_outcome(FACET_WITH_JPEG "${JPEG_FOUND}" "CMake finds no libjpeg (libjpeg62-turbo-dev)" FACET_HAVE_JPEG)
+include(CheckIncludeFileCXX)
+check_include_file_cxx(linux/videodev2.h FACET_VIDEODEV2_H)
+facet_auto_outcome(FACET_WITH_V4L2 "${FACET_VIDEODEV2_H}" "there is no linux/videodev2.h (linux-libc-dev)"
+  FACET_HAVE_V4L2)
 add_subdirectory(camera)
