@@ -32,6 +32,8 @@ option(FACET_WITH_FBDEV "Build facet::fbdev_display, the Linux framebuffer (/dev
 set(FACET_WITH_DRM AUTO CACHE STRING "Build facet::drm_display, the DRM/KMS dumb-buffer display (libdrm): ON, OFF, or AUTO (ON where pkg-config finds libdrm)")
 set(FACET_WITH_EVDEV AUTO CACHE STRING "Build facet::evdev_input, touch screens, keys and rotary knobs through evdev (libevdev): ON, OFF, or AUTO (ON where pkg-config finds libevdev)")
 set(FACET_WITH_GBM AUTO CACHE STRING "Build facet::gbm_display, DRM/KMS through GBM and EGL for the GLES2 backend: ON, OFF, or AUTO (ON where pkg-config finds gbm, egl and libdrm, and the DRM display is built)")
+set(FACET_WITH_JPEG AUTO CACHE STRING "Decode MJPEG camera frames in facet::camera (libjpeg-turbo): ON, OFF, or AUTO (ON where pkg-config finds libjpeg)")
+set(FACET_WITH_V4L2 AUTO CACHE STRING "Build facet::camera's V4L2 capture and camera texture (the kernel's videodev2.h only): ON, OFF, or AUTO (ON where the header is found)")
 set(FACET_WITH_OSMESA AUTO CACHE STRING "Build facet::gles2_osmesa, the GLES2 backend on Mesa's OSMesa context: ON, OFF, or AUTO (ON where pkg-config finds osmesa)")
 set(FACET_GPIO AUTO CACHE STRING "Build facet::gpio, GPIO keys, encoders and LEDs (docs/GPIO.md): uapi2 (the kernel's GPIO uAPI v2), libgpiod (libgpiod 1.6), AUTO (both where found; uapi2 the default) or OFF")
 set(FACET_WITH_SDL AUTO CACHE STRING "Build facet::window_display, the desktop window display on SDL2 (the simulator): ON, OFF, or AUTO (ON where pkg-config finds sdl2 and x11)")

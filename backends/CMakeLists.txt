@@ -85,3 +85,30 @@ set(FACET_HAVE_PROBE ${FACET_HAVE_FACET_WITH_PROBE} CACHE INTERNAL "facet_probe 
 if(FACET_HAVE_PROBE)
   add_subdirectory(probe)
 endif()
+
+# facet::camera (camera/): conversions always; MJPEG with libjpeg (FACET_WITH_JPEG),
+# V4L2 capture with the kernel's videodev2.h (FACET_WITH_V4L2). Both are looked
+# for whatever the option; facet_auto_outcome says what is built.
+function(facet_auto_outcome option found missing have)
+  string(TOUPPER "${${option}}" wanted)
+  if(NOT found AND wanted STREQUAL "ON")
+    message(FATAL_ERROR "${option}=ON, but ${missing}")
+  endif()
+  if(wanted STREQUAL "OFF")
+    set(found FALSE)
+  endif()
+  set(${have} ${found} CACHE INTERNAL "${option} is built")
+endfunction()
+# libjpeg through CMake's FindJPEG, not pkg-config: armel's is a static archive
+# unpacked outside multiarch (toolchains/setup-cross.sh), as its libpng is.
+find_package(JPEG)
+# jpeglib.h includes jconfig.h, which Debian keeps under include/<triplet>: the
+# compiler looks there for its own target's multiarch root, not armel's unpacked one.
+find_path(FACET_JCONFIG_DIR jconfig.h PATHS ${JPEG_INCLUDE_DIRS} PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE}
+  NO_DEFAULT_PATH)
+facet_auto_outcome(FACET_WITH_JPEG "${JPEG_FOUND}" "CMake finds no libjpeg (libjpeg62-turbo-dev)" FACET_HAVE_JPEG)
+include(CheckIncludeFileCXX)
+check_include_file_cxx(linux/videodev2.h FACET_VIDEODEV2_H)
+facet_auto_outcome(FACET_WITH_V4L2 "${FACET_VIDEODEV2_H}" "there is no linux/videodev2.h (linux-libc-dev)"
+  FACET_HAVE_V4L2)
+add_subdirectory(camera)

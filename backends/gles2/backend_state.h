@@ -33,7 +33,8 @@ enum class FramePath : std::uint8_t {
 };
 
 struct Gles2Texture {
-  TextureData data;  // pixels emptied after upload without keep_copies
+  TextureFacts facts;  // what the contract's checks read (validate.h)
+  TextureData data;    // pixels emptied after upload without keep_copies
   bool has_copy = true;
   GpuTexture gpu;
 };

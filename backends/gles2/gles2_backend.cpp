@@ -93,6 +93,11 @@ const MeshFacts* Gles2Backend::find_mesh(MeshHandle mesh) const {
 
 bool Gles2Backend::has_texture(TextureHandle texture) const { return state_->textures.get(texture.id) != nullptr; }
 
+const TextureFacts* Gles2Backend::find_texture_facts(TextureHandle texture) const {
+  const Gles2Texture* found = state_->textures.get(texture.id);
+  return found ? &found->facts : nullptr;
+}
+
 const MaterialDesc* Gles2Backend::find_material(MaterialHandle material) const {
   return state_->materials.get(material.id);
 }

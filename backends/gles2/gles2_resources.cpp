@@ -168,6 +168,7 @@ Result<TextureHandle> Gles2Backend::do_create_texture(const TextureDesc& desc) {
   if (!data) return data.error();
   if (Status s = st.make_current(); !s) return s.error();
   Gles2Texture texture;
+  texture.facts = texture_facts_of(desc);
   texture.data = std::move(*data);
   if (Status s = st.upload(texture); !s) return s.error();
   if (!st.desc.keep_copies) {
@@ -190,6 +191,16 @@ void Gles2Backend::do_destroy_texture(TextureHandle handle) {
   }
   st.textures.erase(handle.id);
   st.update_memory();
+}
+
+Status Gles2Backend::do_update_texture(TextureHandle handle, const TextureUpdateDesc& update) {
+  State& st = *state_;
+  if (Status s = st.make_current(); !s) return s;
+  Gles2Texture& texture = *st.textures.get(handle.id);
+  const bool live = st.generation == st.context->generation();
+  Status s = update_texels(texture.data, live ? texture.gpu : GpuTexture{}, update);
+  st.gl.reset();
+  return s;
 }
 
 Result<MaterialHandle> Gles2Backend::do_create_material(const MaterialDesc& desc) {
