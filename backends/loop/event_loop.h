@@ -28,7 +28,9 @@ struct EventLoopDesc {
 
 class EventLoop final : public EventSource {
  public:
-  static constexpr std::size_t capacity = 16;  // fds add_fd takes
+  // fds add_fd takes: eight evdev devices and hotplug (10), GPIO chips and their
+  // watch, the camera and its retry, the display, the console: room for all.
+  static constexpr std::size_t capacity = 32;
 
   // device_unavailable naming the call (signalfd, timerfd_create) that failed.
   static Result<std::unique_ptr<EventLoop>> create(const EventLoopDesc& desc = {});

@@ -55,7 +55,7 @@ target_link_libraries(facet_board_tests PRIVATE facet_probe facet::drm_display f
 if(NOT FACET_HAVE_EVDEV)
   message(FATAL_ERROR "FACET_BOARD_TESTS: the evdev input's board tests need facet::evdev_input (FACET_WITH_EVDEV)")
 endif()
-target_sources(facet_board_tests PRIVATE evdev_input_board_test.cpp)
+target_sources(facet_board_tests PRIVATE evdev_input_board_test.cpp evdev_gestures_board_test.cpp)
 target_link_libraries(facet_board_tests PRIVATE facet::evdev_input facet::event_loop)
 # The GLES2 backend on vkms through the GBM display, where the build has both.
 if(FACET_HAVE_GBM AND TARGET facet_gles2)
