@@ -57,8 +57,11 @@ if(NOT FACET_HAVE_EVDEV)
 endif()
 target_sources(facet_board_tests PRIVATE evdev_input_board_test.cpp evdev_gestures_board_test.cpp)
 target_link_libraries(facet_board_tests PRIVATE facet::evdev_input facet::event_loop)
-# The GLES2 backend on vkms through the GBM display, where the build has both.
-if(FACET_HAVE_GBM AND TARGET facet_gles2)
+# The GLES2 backend on vkms through the GBM display, where the build has both,
+# in the aarch64 program only: llvmpipe under the board's TCG takes over half a
+# minute for its frames, and the armhf program would run the same Mesa code
+# again (armhf's GLES2 backend runs its smoke set under qemu-user instead).
+if(FACET_HAVE_GBM AND TARGET facet_gles2 AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
   target_sources(facet_board_tests PRIVATE gbm_display_test.cpp ${PROJECT_SOURCE_DIR}/bench/mesa_reference/image_diff.cpp)
   target_link_libraries(facet_board_tests PRIVATE facet::gbm_display facet::gles2)
 endif()
