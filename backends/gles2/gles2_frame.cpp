@@ -10,6 +10,15 @@
 namespace facet::gles2 {
 namespace {
 
+int samples_per_axis(AntiAliasing aa) {
+  switch (aa) {
+    case AntiAliasing::none: return 1;
+    case AntiAliasing::grid2x2: return 2;
+    case AntiAliasing::grid4x4: return 4;
+  }
+  return 0;
+}
+
 Rect scaled(const Rect& r, std::int32_t k) { return {r.x * k, r.y * k, r.width * k, r.height * k}; }
 
 }  // namespace

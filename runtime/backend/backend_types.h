@@ -246,16 +246,6 @@ enum class AntiAliasing : std::uint8_t {
   grid4x4,  // 16 samples a pixel
 };
 
-// Samples along each axis of a pixel: 1, 2 or 4.
-constexpr int samples_per_axis(AntiAliasing aa) {
-  switch (aa) {
-    case AntiAliasing::none: return 1;
-    case AntiAliasing::grid2x2: return 2;
-    case AntiAliasing::grid4x4: return 4;
-  }
-  return 1;
-}
-
 struct FrameDesc {
   ClearDesc clear;
   CameraDesc camera;
