@@ -13,7 +13,10 @@ namespace {
 class ConfigPrecedence : public ::testing::Test {
  protected:
   void SetUp() override {
-    file_ = (std::filesystem::temp_directory_path() / "facet_config_precedence.json").string();
+    // A file of each test's own: ctest runs the tests of this fixture as
+    // processes side by side, and one's TearDown must not remove another's file.
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    file_ = (std::filesystem::temp_directory_path() / ("facet_config_precedence_" + test + ".json")).string();
     std::ofstream(file_) << R"({"display": {"driver": "fbdev", "connector": "DSI-1", "rotation": 90, "buffers": 3},
                                "renderer": {"threads": 2}})";
   }
